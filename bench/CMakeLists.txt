@@ -1,0 +1,5 @@
+foreach(part core plot video)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|video)$"))
+    add_subdirectory(${part})
+  endif()
+endforeach()

@@ -1,0 +1,91 @@
+#pragma once
+// Fixed points of a Poincaré map by Newton's method with a central-difference Jacobian, and
+// their Floquet multipliers. Generic in the map: any callable Vec -> optional<Vec>.
+#include <algorithm>
+#include <complex>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace kneewalk::analysis {
+
+struct NewtonOptions {
+  int max_iterations = 20;
+  double tolerance = 1e-11;    // on |P(x) − x|
+  double fd_step = 1e-6;       // relative central-difference step for the Jacobian
+  double max_update = 0.2;     // damping: largest Newton step norm
+};
+
+template <int N>
+struct FixedPoint {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  bool converged = false;
+  Vec x = Vec::Zero();
+  Mat jacobian = Mat::Zero();
+  std::vector<std::complex<double>> multipliers;  // eigenvalues of the Jacobian, largest |·| first
+  int iterations = 0;
+  double residual = 0.0;
+  double spectral_radius() const { return multipliers.empty() ? 0.0 : std::abs(multipliers[0]); }
+  bool stable() const { return converged && spectral_radius() < 1.0; }
+};
+
+// Central-difference Jacobian of P at x; nullopt if P fails at any probe.
+template <int N, class Map>
+std::optional<Eigen::Matrix<double, N, N>> jacobian(Map&& P, const Eigen::Matrix<double, N, 1>& x,
+                                                    double rel_step) {
+  Eigen::Matrix<double, N, N> J;
+  for (int j = 0; j < N; ++j) {
+    const double h = rel_step * std::max(1.0, std::abs(x[j]));
+    Eigen::Matrix<double, N, 1> xp = x, xm = x;
+    xp[j] += h;
+    xm[j] -= h;
+    const auto fp = P(xp);
+    const auto fm = P(xm);
+    if (!fp || !fm) return std::nullopt;
+    J.col(j) = (*fp - *fm) / (2.0 * h);
+  }
+  return J;
+}
+
+template <int N>
+std::vector<std::complex<double>> multipliers_of(const Eigen::Matrix<double, N, N>& J) {
+  Eigen::EigenSolver<Eigen::Matrix<double, N, N>> es(J, false);
+  std::vector<std::complex<double>> mu(es.eigenvalues().data(), es.eigenvalues().data() + N);
+  std::sort(mu.begin(), mu.end(), [](auto a, auto b) {
+    if (std::abs(a) != std::abs(b)) return std::abs(a) > std::abs(b);
+    return a.imag() > b.imag();  // deterministic order within a conjugate pair
+  });
+  return mu;
+}
+
+// Newton iteration on F(x) = P(x) − x.
+template <int N, class Map>
+FixedPoint<N> newton_fixed_point(Map&& P, Eigen::Matrix<double, N, 1> x, const NewtonOptions& opt = {}) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
+  FixedPoint<N> fp;
+  for (int it = 0; it < opt.max_iterations; ++it) {
+    fp.iterations = it + 1;
+    const std::optional<Vec> px = P(x);
+    if (!px) return fp;
+    const Vec F = *px - x;
+    fp.residual = F.norm();
+    const auto J = jacobian<N>(P, x, opt.fd_step);
+    if (!J) return fp;
+    fp.x = x;
+    fp.jacobian = *J;
+    if (fp.residual < opt.tolerance) {
+      fp.converged = true;
+      break;
+    }
+    Vec dx = (*J - Mat::Identity()).fullPivLu().solve(-F);
+    if (dx.norm() > opt.max_update) dx *= opt.max_update / dx.norm();
+    x += dx;
+  }
+  if (fp.converged) fp.multipliers = multipliers_of<N>(fp.jacobian);
+  return fp;
+}
+
+}  // namespace kneewalk::analysis

@@ -1,0 +1,8 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace kneewalk::cli {
+// Each registers one subcommand whose callback does the work.
+void register_fixed_point(CLI::App& app);
+void register_simulate(CLI::App& app);
+}  // namespace kneewalk::cli

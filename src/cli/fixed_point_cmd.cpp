@@ -1,0 +1,86 @@
+// `kneewalk fixed-point`: the period-1 gait, its multipliers and descriptors.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/gait.hpp"
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+
+namespace kneewalk::cli {
+
+namespace {
+
+struct FixedPointArgs {
+  ModelOptions model;
+  std::string guess;
+  int settle = 200;
+  bool json = false;
+};
+
+void run(const FixedPointArgs& a) {
+  const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
+  const Vec3 guess = a.guess.empty() ? analysis::paper_fixed_point() : parse_triple(a.guess, "--guess");
+  analysis::GaitFixedPoint g = analysis::find_gait(w, guess);
+  if (!g.fp.converged) g = analysis::settle_and_find_gait(w, guess, a.settle);
+  if (!g.fp.converged) {
+    const std::string why = g.failure == sim::Outcome::Walked ? "Newton did not converge"
+                                                              : std::string(sim::to_string(g.failure));
+    throw std::runtime_error("no gait for these parameters: " + why);
+  }
+  const sim::JointState s = sim::from_section(g.fp.x);
+  const analysis::GaitDescriptors d = analysis::describe(a.model.params, g.step);
+  std::vector<double> moduli;
+  for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
+
+  if (a.json) {
+    nlohmann::json j;
+    j["state"] = {s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]};
+    j["multipliers"] = moduli;
+    nlohmann::json mc = nlohmann::json::array();
+    for (auto m : g.fp.multipliers) mc.push_back({m.real(), m.imag()});
+    j["multipliers_complex"] = mc;
+    j["stable"] = g.fp.stable();
+    j["step_period"] = d.step_period;
+    j["step_length"] = d.step_length;
+    j["speed"] = d.speed;
+    j["specific_resistance"] = d.specific_resistance;
+    j["clearance"] = d.clearance;
+    j["min_clearance"] = d.min_clearance;
+    j["scuffed"] = d.scuffed;
+    j["knee_work"] = d.knee_work;
+    j["impact_loss"] = d.impact_loss;
+    j["newton_iterations"] = g.fp.iterations;
+    j["residual"] = g.fp.residual;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("fixed point [th1 th2 th3 dth1 dth2 dth3] = [%.4f %.4f %.4f %.4f %.4f %.4f]\n",
+              s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]);
+  std::printf("multipliers |mu| =");
+  for (double m : moduli) std::printf(" %.4f", m);
+  std::printf("  (%s)\n", g.fp.stable() ? "stable" : "unstable");
+  std::printf("step period T = %.4f s, step length = %.4f m, speed = %.4f m/s\n", d.step_period,
+              d.step_length, d.speed);
+  std::printf("specific resistance mu = %.5f, mid-swing clearance = %.4f m%s\n",
+              d.specific_resistance, d.clearance, d.scuffed ? " (scuffs)" : "");
+}
+
+}  // namespace
+
+void register_fixed_point(CLI::App& app) {
+  auto a = std::make_shared<FixedPointArgs>();
+  CLI::App* cmd = app.add_subcommand("fixed-point", "find the period-1 gait and its multipliers");
+  add_model_options(*cmd, a->model);
+  cmd->add_option("--guess", a->guess, "initial guess th1,dth1,dth2 (default: the paper's fixed point)");
+  cmd->add_option("--settle", a->settle, "steps to walk before retrying Newton when it fails")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace kneewalk::cli

@@ -1,0 +1,34 @@
+// kneewalk: command-line front end of the library.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "model/params.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"kneewalk: kneed biped walking by parametric excitation (Harata et al.)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(KNEEWALK_VERSION) + " (" KNEEWALK_COMMIT ")");
+  kneewalk::cli::register_fixed_point(app);
+  kneewalk::cli::register_simulate(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return 2;
+  } catch (const kneewalk::ParameterError& e) {
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

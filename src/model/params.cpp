@@ -1,0 +1,55 @@
+#include "model/params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace kneewalk {
+
+namespace {
+void require(bool ok, const char* name, double value, const char* what) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "invalid parameter " << name << " = " << value << ": " << what;
+  throw ParameterError(os.str());
+}
+}  // namespace
+
+double BipedParams::I() const {
+  const double r = r1();
+  const double d2 = (a3 + a2 - r2) - r;
+  const double d3 = (a3 - r3) - r;
+  return m2 * d2 * d2 + m3 * d3 * d3;
+}
+
+void BipedParams::validate() const {
+  auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
+  require(finite_pos(m2), "m2", m2, "must be positive");
+  require(finite_pos(m3), "m3", m3, "must be positive");
+  require(std::isfinite(mH) && mH >= 0.0, "mH", mH, "must be non-negative");
+  require(finite_pos(a2), "a2", a2, "must be positive");
+  require(finite_pos(a3), "a3", a3, "must be positive");
+  require(finite_pos(l), "l", l, "must be positive");
+  require(std::abs(a2 + a3 - l) <= 1e-9 * l, "l", l, "must equal a2 + a3");
+  require(std::isfinite(r2) && r2 >= 0.0 && r2 <= a2, "r2", r2, "must lie on the thigh (0 <= r2 <= a2)");
+  require(std::isfinite(r3) && r3 >= 0.0 && r3 <= a3, "r3", r3, "must lie on the shank (0 <= r3 <= a3)");
+  require(finite_pos(R), "R", R, "must be positive");
+  require(R < a3, "R", R, "the foot centre must lie on the shank (R < a3)");
+  require(finite_pos(g), "g", g, "must be positive");
+}
+
+void ReferenceParams::validate() const {
+  require(std::isfinite(Am) && Am >= 0.0 && Am < M_PI, "Am", Am, "must be in [0, pi)");
+  require(std::isfinite(Tset) && Tset > 0.0, "Tset", Tset, "must be positive");
+  require(std::isfinite(delta) && delta >= 0.0 && delta < Tset, "delta", delta,
+          "must satisfy 0 <= delta < Tset");
+}
+
+BipedParams with_thigh_length(BipedParams p, double a2) {
+  p.a2 = a2;
+  p.a3 = p.l - a2;
+  p.r2 = p.a2 / 2.0;
+  p.r3 = p.a3 / 2.0;
+  return p;
+}
+
+}  // namespace kneewalk

@@ -1,0 +1,43 @@
+#pragma once
+// Plain geometric snapshot of a walker, model-agnostic: what renderers draw.
+// Produced by a model's kinematics; renderers never see model equations.
+#include <array>
+#include <vector>
+
+namespace kneewalk {
+
+struct Vec2 {
+  double x = 0.0;  // horizontal, +x is the walking direction
+  double z = 0.0;  // vertical, ground at z = 0
+};
+
+struct LegPose {
+  Vec2 hip;
+  Vec2 knee;           // for a rigid or telescopic leg: a point on the leg
+  Vec2 foot_centre;    // centre of the semicircular foot (the sole end when foot_radius == 0)
+  double foot_radius = 0.0;
+  double shank_angle = 0.0;  // from vertical, top toward +x; orients the semicircle (flat side up)
+  bool support = false;
+};
+
+struct PointMass {
+  Vec2 pos;
+  double mass = 0.0;
+};
+
+struct WalkerPose {
+  double t = 0.0;  // time since the start of the simulation [s]
+  int step = 0;    // index of the current step
+  std::array<LegPose, 2> legs;  // [0] support leg, [1] swing leg
+  std::vector<PointMass> masses;
+};
+
+// One frame's worth of data for animations: the pose plus the traces a live panel shows.
+struct AnimationSample {
+  WalkerPose pose;
+  double knee_angle = 0.0;  // knee flexion of the swing leg [rad], >= 0 when bent
+  double energy = 0.0;      // total mechanical energy [J]
+  double knee_torque = 0.0; // u_K [N m]
+};
+
+}  // namespace kneewalk

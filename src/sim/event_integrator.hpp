@@ -1,0 +1,124 @@
+#pragma once
+// Model-agnostic machinery for hybrid systems: integrate a smooth flow with Boost.Odeint's
+// dense-output Dormand–Prince stepper, watch witness functions, and locate their zero
+// crossings on the dense output (not at step granularity) by bracketing root finding.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include <boost/numeric/odeint.hpp>
+
+namespace kneewalk::sim {
+
+struct Tolerances {
+  double abs = 1e-11;
+  double rel = 1e-11;
+  double max_dt = 0.02;        // keeps double crossings of a witness within one step unlikely
+  double initial_dt = 1e-3;
+  double event_time = 1e-13;   // root-finding tolerance on the event time [s]
+};
+
+enum class Crossing { Down, Up };
+
+// Outcome of integrate_segment: either t1 was reached, or witness `event` fired at time t.
+template <class State>
+struct SegmentEnd {
+  int event = -1;  // -1: reached the end of the segment
+  double t = 0.0;
+  State y{};
+};
+
+// Illinois variant of regula falsi: keeps a bracket, converges superlinearly.
+template <class F>
+double find_root(F&& g, double a, double b, double ga, double gb, double tol) {
+  int side = 0;
+  for (int it = 0; it < 200 && b - a > tol; ++it) {
+    double c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    const double gc = g(c);
+    if (gc == 0.0) return c;
+    if ((gc > 0.0) == (gb > 0.0)) {
+      b = c;
+      gb = gc;
+      if (side == 1) ga *= 0.5;
+      side = 1;
+    } else {
+      a = c;
+      ga = gc;
+      if (side == -1) gb *= 0.5;
+      side = -1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+// Integrates sys from (t0, y) toward t1. witness(t, y) returns NW values; a crossing of witness i
+// in direction dirs[i] is reported to on_event(i, t, y), which returns true to stop the segment
+// there. observer(t_from, t_to, interp) sees every accepted piece of trajectory up to the stop,
+// with interp(t, y_out) evaluating the dense output on it.
+template <class State, class System, std::size_t NW, class Witness, class OnEvent, class Observer>
+SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, double t1,
+                                    Witness&& witness, const std::array<Crossing, NW>& dirs,
+                                    OnEvent&& on_event, Observer&& observer, const Tolerances& tol) {
+  namespace odeint = boost::numeric::odeint;
+  auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt,
+                                           odeint::runge_kutta_dopri5<State>());
+  stepper.initialize(y0, t0, std::min(tol.initial_dt, t1 - t0));
+  auto interp = [&stepper](double t, State& out) { stepper.calc_state(t, out); };
+
+  std::array<double, NW> w_old = witness(t0, y0);
+  double t_old = t0;
+  State y = y0;
+  while (t_old < t1) {
+    const auto [ta, tb] = stepper.do_step(sys);
+    const double t_new = std::min(tb, t1);
+    State y_new;
+    interp(t_new, y_new);
+    const std::array<double, NW> w_new = witness(t_new, y_new);
+
+    // Earliest crossing in this step; non-terminal events are passed on and the search resumes.
+    double t_from = t_old, t_seen = t_old;
+    std::array<double, NW> w_from = w_old;
+    for (;;) {
+      int first = -1;
+      double t_hit = t_new;
+      for (std::size_t i = 0; i < NW; ++i) {
+        const bool crossed = dirs[i] == Crossing::Down ? (w_from[i] > 0.0 && w_new[i] <= 0.0)
+                                                       : (w_from[i] < 0.0 && w_new[i] >= 0.0);
+        if (!crossed) continue;
+        auto gi = [&](double t) {
+          State s;
+          interp(t, s);
+          return witness(t, s)[i];
+        };
+        const double tr = find_root(gi, t_from, t_new, w_from[i], w_new[i], tol.event_time);
+        if (first < 0 || tr < t_hit) {
+          first = static_cast<int>(i);
+          t_hit = tr;
+        }
+      }
+      if (first < 0) break;
+      State y_hit;
+      interp(t_hit, y_hit);
+      observer(t_seen, t_hit, interp);
+      t_seen = t_hit;
+      if (on_event(first, t_hit, y_hit)) return {first, t_hit, y_hit};
+      // Resume just past the event: re-evaluate the witnesses there so it is not seen twice.
+      t_from = std::min(t_hit + tol.event_time, t_new);
+      State y_from;
+      interp(t_from, y_from);
+      w_from = witness(t_from, y_from);
+      w_from[first] = dirs[first] == Crossing::Down ? std::min(w_from[first], 0.0)
+                                                     : std::max(w_from[first], 0.0);
+    }
+    observer(t_seen, t_new, interp);
+    (void)ta;
+    t_old = t_new;
+    w_old = w_new;
+    y = y_new;
+  }
+  return {-1, t1, y};
+}
+
+}  // namespace kneewalk::sim
