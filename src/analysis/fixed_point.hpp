@@ -13,7 +13,7 @@ namespace kneewalk::analysis {
 struct NewtonOptions {
   int max_iterations = 20;
   double tolerance = 1e-11;    // on |P(x) − x|
-  double fd_step = 1e-6;       // relative central-difference step for the Jacobian
+  double fd_step = 4e-4;       // Richardson-extrapolated central differences (see jacobian())
   double max_update = 0.2;     // damping: largest Newton step norm
 };
 
@@ -31,20 +31,27 @@ struct FixedPoint {
   bool stable() const { return converged && spectral_radius() < 1.0; }
 };
 
-// Central-difference Jacobian of P at x; nullopt if P fails at any probe.
+// Jacobian of P at x by central differences at steps h and h/2, Richardson-extrapolated:
+// the O(h²) truncation cancels, so h can be large enough that the integrator's noise in P
+// (~1e-11 at tight tolerance) contributes only ~1e-11/h. nullopt if P fails at any probe.
 template <int N, class Map>
 std::optional<Eigen::Matrix<double, N, N>> jacobian(Map&& P, const Eigen::Matrix<double, N, 1>& x,
                                                     double rel_step) {
   Eigen::Matrix<double, N, N> J;
   for (int j = 0; j < N; ++j) {
     const double h = rel_step * std::max(1.0, std::abs(x[j]));
-    Eigen::Matrix<double, N, 1> xp = x, xm = x;
-    xp[j] += h;
-    xm[j] -= h;
-    const auto fp = P(xp);
-    const auto fm = P(xm);
-    if (!fp || !fm) return std::nullopt;
-    J.col(j) = (*fp - *fm) / (2.0 * h);
+    Eigen::Matrix<double, N, 1> d[2];
+    for (int k = 0; k < 2; ++k) {
+      const double hk = k == 0 ? h : h / 2;
+      Eigen::Matrix<double, N, 1> xp = x, xm = x;
+      xp[j] += hk;
+      xm[j] -= hk;
+      const auto fp = P(xp);
+      const auto fm = P(xm);
+      if (!fp || !fm) return std::nullopt;
+      d[k] = (*fp - *fm) / (2.0 * hk);
+    }
+    J.col(j) = (4.0 * d[1] - d[0]) / 3.0;
   }
   return J;
 }

@@ -28,7 +28,11 @@ GaitDescriptors describe(const BipedParams& p, const sim::StepResult& s) {
 
 GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOptions& opt) {
   GaitFixedPoint g;
-  auto P = [&w](const Vec3& x) { return poincare_map(w, x).next; };
+  sim::SimOptions precise_opt = w.options();
+  precise_opt.tol.abs = precise_opt.tol.rel = kNewtonTolerance;
+  precise_opt.measure_work = false;
+  const sim::Walker precise(w.params(), w.reference(), precise_opt);
+  auto P = [&precise](const Vec3& x) { return poincare_map(precise, x).next; };
   const MapStep first = poincare_map(w, guess);
   if (!first.next) {
     g.failure = first.step.outcome;
@@ -37,10 +41,12 @@ GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOp
   }
   g.fp = newton_fixed_point<3>(P, guess, opt);
   if (!g.fp.converged) {
-    g.failure = poincare_map(w, g.fp.x).step.outcome;
+    g.failure = poincare_map(precise, g.fp.x).step.outcome;
     return g;
   }
-  g.step = poincare_map(w, g.fp.x).step;
+  sim::SimOptions measured = precise_opt;
+  measured.measure_work = true;
+  g.step = sim::Walker(w.params(), w.reference(), measured).step(sim::from_section(g.fp.x));
   return g;
 }
 

@@ -35,6 +35,10 @@ struct GaitFixedPoint {
   sim::StepResult step;  // the step from the fixed point (when converged)
   sim::Outcome failure = sim::Outcome::Walked;  // what stopped the search, if it failed
 };
+// Integration tolerance of the maps inside Newton: tight, so that finite differences of the map
+// give a Jacobian good to ~1e-8.
+constexpr double kNewtonTolerance = 1e-12;
+
 // Newton from `guess`; when the map fails at the guess, the failing outcome is reported.
 GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOptions& opt = {});
 

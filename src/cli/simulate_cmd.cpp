@@ -26,17 +26,17 @@ void run(const SimulateArgs& a) {
   std::ostream& out = file.stream();
   out << "t,step,phase,theta1,theta2,theta3,dtheta1,dtheta2,dtheta3,energy,torque,clearance,"
          "knee_angle,hip_x,hip_z,hip_swing_com\n";
-  const BipedParams& p = a.model.params;
+  const KneedBiped& model = w.model();
   sim::Sampler sampler;
   sampler.dt = 1.0 / a.rate;
   sampler.emit = [&](const sim::Sample& s) {
-    const Kinematics k = kinematics(p, s.state.th, s.x_foot);
+    const Kinematics k = kinematics(model, s.state.th, s.x_foot);
     out << s.t << ',' << s.step << ',' << s.phase;
     for (int i = 0; i < 3; ++i) out << ',' << s.state.th[i];
     for (int i = 0; i < 3; ++i) out << ',' << s.state.dth[i];
     out << ',' << s.energy << ',' << s.torque << ',' << s.clearance << ','
         << s.state.th[2] - s.state.th[1] << ',' << k.hip.x << ',' << k.hip.z << ','
-        << hip_to_swing_com(p, s.state.th) << '\n';
+        << hip_to_swing_com(model, s.state.th) << '\n';
   };
   const sim::WalkResult r = sim::walk(w, sim::from_section(init), a.steps, &sampler);
   file.commit();

@@ -38,7 +38,8 @@ Vec2 mass_position(const LegMass& lm, const Vec8& q, int leg) {
 
 }  // namespace
 
-Mat8 extended_mass_matrix(const BipedParams& p, const Vec8& q) {
+Mat8 extended_mass_matrix(const KneedBiped& model, const Vec8& q) {
+  const BipedParams& p = model.params();
   Mat8 M = Mat8::Zero();
   for (int leg = 0; leg < 2; ++leg)
     for (const auto& lm : leg_masses(p)) {
@@ -48,7 +49,8 @@ Mat8 extended_mass_matrix(const BipedParams& p, const Vec8& q) {
   return M;
 }
 
-Mat68 impact_jacobian(const BipedParams& p, const Vec8& q) {
+Mat68 impact_jacobian(const KneedBiped& model, const Vec8& q) {
+  const BipedParams& p = model.params();
   const double s = p.a3 - p.R;
   Mat68 J = Mat68::Zero();
   // Foot 2 stays on the ground (z2 = R) and rolls (ẋ2 = R θ̇21), eq. (24).
@@ -74,8 +76,9 @@ Mat68 impact_jacobian(const BipedParams& p, const Vec8& q) {
   return J;
 }
 
-ExtendedState extend(const BipedParams& p, const Vec3& th, const Vec3& dth, double x_foot) {
-  const Kinematics k = kinematics(p, th, x_foot);
+ExtendedState extend(const KneedBiped& model, const Vec3& th, const Vec3& dth, double x_foot) {
+  const BipedParams& p = model.params();
+  const Kinematics k = kinematics(model, th, x_foot);
   ExtendedState e;
   // Leg 1: the stance leg, rigid, its foot rolling.
   e.q << k.stance_foot.x, k.stance_foot.z, th[0], th[0], 0, 0, th[2], th[1];
@@ -91,7 +94,8 @@ ExtendedState extend(const BipedParams& p, const Vec3& th, const Vec3& dth, doub
   return e;
 }
 
-double angular_momentum(const BipedParams& p, const Vec8& q, const Vec8& dq, Vec2 about) {
+double angular_momentum(const KneedBiped& model, const Vec8& q, const Vec8& dq, Vec2 about) {
+  const BipedParams& p = model.params();
   double L = 0.0;
   for (int leg = 0; leg < 2; ++leg)
     for (const auto& lm : leg_masses(p)) {
@@ -103,16 +107,17 @@ double angular_momentum(const BipedParams& p, const Vec8& q, const Vec8& dq, Vec
   return L;
 }
 
-double extended_kinetic_energy(const BipedParams& p, const Vec8& q, const Vec8& dq) {
-  return 0.5 * dq.dot(extended_mass_matrix(p, q) * dq);
+double extended_kinetic_energy(const KneedBiped& model, const Vec8& q, const Vec8& dq) {
+  return 0.5 * dq.dot(extended_mass_matrix(model, q) * dq);
 }
 
-HeelStrike heel_strike(const BipedParams& p, const Vec3& th, const Vec3& dth, double x_foot) {
+HeelStrike heel_strike(const KneedBiped& model, const Vec3& th, const Vec3& dth, double x_foot) {
+  const BipedParams& p = model.params();
   HeelStrike out;
-  out.before = extend(p, th, dth, x_foot);
+  out.before = extend(model, th, dth, x_foot);
   const Vec8& q = out.before.q;
-  const Mat8 M = extended_mass_matrix(p, q);
-  const Mat68 J = impact_jacobian(p, q);
+  const Mat8 M = extended_mass_matrix(model, q);
+  const Mat68 J = impact_jacobian(model, q);
   const Eigen::LDLT<Mat8> Mf(M);
   const Eigen::Matrix<double, 8, 6> MinvJt = Mf.solve(J.transpose());
   const Eigen::Matrix<double, 6, 6> X = J * MinvJt;  // eq. (27)

@@ -14,18 +14,18 @@ using Mat8 = Eigen::Matrix<double, 8, 8>;
 using Mat68 = Eigen::Matrix<double, 6, 8>;
 
 // Extended inertia matrix M̄(q) (eq. 21) and constraint Jacobian J_I(q) (eqs. 22–25).
-Mat8 extended_mass_matrix(const BipedParams& p, const Vec8& q);
-Mat68 impact_jacobian(const BipedParams& p, const Vec8& q);
+Mat8 extended_mass_matrix(const KneedBiped& model, const Vec8& q);
+Mat68 impact_jacobian(const KneedBiped& model, const Vec8& q);
 
 // Extended position and velocity of the robot just before the strike, from the joint state.
 struct ExtendedState {
   Vec8 q, dq;
 };
-ExtendedState extend(const BipedParams& p, const Vec3& th, const Vec3& dth, double x_foot);
+ExtendedState extend(const KneedBiped& model, const Vec3& th, const Vec3& dth, double x_foot);
 
 // Angular momentum of the whole robot about a point on the ground, in extended coordinates.
-double angular_momentum(const BipedParams& p, const Vec8& q, const Vec8& dq, Vec2 about);
-double extended_kinetic_energy(const BipedParams& p, const Vec8& q, const Vec8& dq);
+double angular_momentum(const KneedBiped& model, const Vec8& q, const Vec8& dq, Vec2 about);
+double extended_kinetic_energy(const KneedBiped& model, const Vec8& q, const Vec8& dq);
 
 struct HeelStrike {
   Vec3 th, dth;       // joint state after the strike, legs exchanged
@@ -33,6 +33,6 @@ struct HeelStrike {
   ExtendedState before, after;
 };
 // Completely inelastic impact, eq. (28), then relabelling of the legs.
-HeelStrike heel_strike(const BipedParams& p, const Vec3& th, const Vec3& dth, double x_foot);
+HeelStrike heel_strike(const KneedBiped& model, const Vec3& th, const Vec3& dth, double x_foot);
 
 }  // namespace kneewalk

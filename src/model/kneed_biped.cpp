@@ -7,21 +7,6 @@ namespace kneewalk {
 
 namespace {
 
-// Each point mass sits at base + Σ_j c_j e(θ_j), base = (x_foot + R θ1, R) being the stance-foot
-// centre. This one table is the whole model: M, C, g, energy and kinematics all follow from it.
-struct MassPoint {
-  double m;
-  std::array<double, 3> c;
-};
-
-std::array<MassPoint, 4> mass_points(const BipedParams& p) {
-  const double L = p.l - p.R;
-  return {{{p.m1(), {p.r1() - p.R, 0.0, 0.0}},
-           {p.mH, {L, 0.0, 0.0}},
-           {p.m2, {L, -p.r2, 0.0}},
-           {p.m3, {L, -p.a2, -p.r3}}}};
-}
-
 struct Trig {
   std::array<double, 3> s, c;
   explicit Trig(const Vec3& th) {
@@ -33,6 +18,8 @@ struct Trig {
 };
 
 // Column j of the Jacobian of a mass position: ∂p/∂θ_j.
+using MassPoint = KneedBiped::MassPoint;
+
 inline Vec2 jacobian_column(const BipedParams& p, const MassPoint& mp, const Trig& tr, int j) {
   Vec2 col{mp.c[j] * tr.c[j], -mp.c[j] * tr.s[j]};
   if (j == 0) col.x += p.R;  // rolling of the stance foot
@@ -40,6 +27,16 @@ inline Vec2 jacobian_column(const BipedParams& p, const MassPoint& mp, const Tri
 }
 
 }  // namespace
+
+KneedBiped::KneedBiped(const BipedParams& p) : p_(p) {
+  p_.validate();
+  const double L = p.l - p.R;
+  masses_ = {{{p.m1(), {p.r1() - p.R, 0.0, 0.0}},
+              {p.mH, {L, 0.0, 0.0}},
+              {p.m2, {L, -p.r2, 0.0}},
+              {p.m3, {L, -p.a2, -p.r3}}}};
+  I_ = p.I();
+}
 
 KneeReference knee_reference(const ReferenceParams& ref, double t) {
   if (t < ref.delta || t > ref.Tset) return {};
@@ -50,38 +47,41 @@ KneeReference knee_reference(const ReferenceParams& ref, double t) {
           ref.Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
 }
 
-Dynamics dynamics(const BipedParams& p, const Vec3& th, const Vec3& dth) {
+Dynamics dynamics(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
+  const BipedParams& p = model.params();
   const Trig tr(th);
-  Dynamics d;
-  d.M.setZero();
-  d.h.setZero();
-  d.g.setZero();
-  d.M(0, 0) = p.I();
-  for (const auto& mp : mass_points(p)) {
-    std::array<Vec2, 3> J;
-    for (int j = 0; j < 3; ++j) J[j] = jacobian_column(p, mp, tr, j);
-    // Velocity-product acceleration dJ/dt θ̇ = Σ_j c_j (−sin θ_j, −cos θ_j) θ̇_j².
-    Vec2 a;
+  // Plain scalars rather than Eigen element access: this is the simulator's inner loop.
+  double M[3][3] = {{model.stance_inertia(), 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double h[3] = {0, 0, 0}, g[3] = {0, 0, 0};
+  for (const auto& mp : model.mass_points()) {
+    double Jx[3], Jz[3];
+    double ax = 0.0, az = 0.0;  // velocity-product acceleration Σ_j c_j (−sin θ_j, −cos θ_j) θ̇_j²
     for (int j = 0; j < 3; ++j) {
-      a.x -= mp.c[j] * tr.s[j] * dth[j] * dth[j];
-      a.z -= mp.c[j] * tr.c[j] * dth[j] * dth[j];
+      Jx[j] = mp.c[j] * tr.c[j];
+      Jz[j] = -mp.c[j] * tr.s[j];
+      const double w2 = dth[j] * dth[j];
+      ax += Jz[j] * w2;
+      az -= Jx[j] * w2;
     }
+    Jx[0] += p.R;  // rolling of the stance foot
     for (int i = 0; i < 3; ++i) {
-      for (int j = i; j < 3; ++j) d.M(i, j) += mp.m * (J[i].x * J[j].x + J[i].z * J[j].z);
-      d.h[i] += mp.m * (J[i].x * a.x + J[i].z * a.z);
-      d.g[i] += p.g * mp.m * J[i].z;  // ∂(m g z)/∂θ_i
+      for (int j = i; j < 3; ++j) M[i][j] += mp.m * (Jx[i] * Jx[j] + Jz[i] * Jz[j]);
+      h[i] += mp.m * (Jx[i] * ax + Jz[i] * az);
+      g[i] += p.g * mp.m * Jz[i];  // ∂(m g z)/∂θ_i
     }
   }
-  d.M(1, 0) = d.M(0, 1);
-  d.M(2, 0) = d.M(0, 2);
-  d.M(2, 1) = d.M(1, 2);
+  Dynamics d;
+  d.M << M[0][0], M[0][1], M[0][2], M[0][1], M[1][1], M[1][2], M[0][2], M[1][2], M[2][2];
+  d.h << h[0], h[1], h[2];
+  d.g << g[0], g[1], g[2];
   return d;
 }
 
-Mat3 coriolis_matrix(const BipedParams& p, const Vec3& th, const Vec3& dth) {
+Mat3 coriolis_matrix(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
+  const BipedParams& p = model.params();
   const Trig tr(th);
   Mat3 C = Mat3::Zero();
-  for (const auto& mp : mass_points(p)) {
+  for (const auto& mp : model.mass_points()) {
     for (int i = 0; i < 3; ++i) {
       const Vec2 Ji = jacobian_column(p, mp, tr, i);
       for (int j = 0; j < 3; ++j) {
@@ -93,7 +93,8 @@ Mat3 coriolis_matrix(const BipedParams& p, const Vec3& th, const Vec3& dth) {
   return C;
 }
 
-Kinematics kinematics(const BipedParams& p, const Vec3& th, double x_foot) {
+Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot) {
+  const BipedParams& p = model.params();
   auto along = [](Vec2 from, double d, double angle) {
     return Vec2{from.x + d * std::sin(angle), from.z + d * std::cos(angle)};
   };
@@ -109,35 +110,40 @@ Kinematics kinematics(const BipedParams& p, const Vec3& th, double x_foot) {
   return k;
 }
 
-double clearance(const BipedParams& p, const Vec3& th) {
+double clearance(const KneedBiped& model, const Vec3& th) {
+  const BipedParams& p = model.params();
   return (p.l - p.R) * std::cos(th[0]) - p.a2 * std::cos(th[1]) - (p.a3 - p.R) * std::cos(th[2]);
 }
 
-double clearance_rate(const BipedParams& p, const Vec3& th, const Vec3& dth) {
+double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
+  const BipedParams& p = model.params();
   return -(p.l - p.R) * std::sin(th[0]) * dth[0] + p.a2 * std::sin(th[1]) * dth[1] +
          (p.a3 - p.R) * std::sin(th[2]) * dth[2];
 }
 
-double swing_foot_lead(const BipedParams& p, const Vec3& th) {
+double swing_foot_lead(const KneedBiped& model, const Vec3& th) {
+  const BipedParams& p = model.params();
   return (p.l - p.R) * std::sin(th[0]) - p.a2 * std::sin(th[1]) - (p.a3 - p.R) * std::sin(th[2]);
 }
 
-double hip_to_swing_com(const BipedParams& p, const Vec3& th) {
-  const Kinematics k = kinematics(p, th);
+double hip_to_swing_com(const KneedBiped& model, const Vec3& th) {
+  const BipedParams& p = model.params();
+  const Kinematics k = kinematics(model, th);
   const double m = p.m2 + p.m3;
   const double x = (p.m2 * k.thigh_mass.x + p.m3 * k.shank_mass.x) / m;
   const double z = (p.m2 * k.thigh_mass.z + p.m3 * k.shank_mass.z) / m;
   return std::hypot(x - k.hip.x, z - k.hip.z);
 }
 
-double kinetic_energy(const BipedParams& p, const Vec3& th, const Vec3& dth) {
-  const Dynamics d = dynamics(p, th, Vec3::Zero());
+double kinetic_energy(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
+  const Dynamics d = dynamics(model, th, Vec3::Zero());
   return 0.5 * dth.dot(d.M * dth);
 }
 
-double potential_energy(const BipedParams& p, const Vec3& th) {
+double potential_energy(const KneedBiped& model, const Vec3& th) {
+  const BipedParams& p = model.params();
   double V = 0.0;
-  for (const auto& mp : mass_points(p)) {
+  for (const auto& mp : model.mass_points()) {
     double z = p.R;
     for (int j = 0; j < 3; ++j) z += mp.c[j] * std::cos(th[j]);
     V += mp.m * p.g * z;
@@ -145,11 +151,11 @@ double potential_energy(const BipedParams& p, const Vec3& th) {
   return V;
 }
 
-ConstrainedMotion constrained_motion(const BipedParams& p, double th1, double th2, double dth1,
+ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
                                      double dth2, const KneeReference& f) {
   const Vec3 th = full_angles(th1, th2, f.f);
   const Vec3 dth{dth1, dth2, dth2 + f.df};
-  const Dynamics d = dynamics(p, th, dth);
+  const Dynamics d = dynamics(model, th, dth);
   // Project eq. (1) onto the directions the knee torque cannot act on: θ = T q + e3 f with
   // T = [e1, e2 + e3]; T^T S = 0 removes u_K.
   const double A11 = d.M(0, 0);
@@ -167,16 +173,17 @@ ConstrainedMotion constrained_motion(const BipedParams& p, double th1, double th
   return out;
 }
 
-Vec3 knee_impact(const BipedParams& p, const Vec3& th, const Vec3& dth_minus) {
-  const Mat3 M = dynamics(p, th, Vec3::Zero()).M;
+Vec3 knee_impact(const KneedBiped& model, const Vec3& th, const Vec3& dth_minus) {
+  const Mat3 M = dynamics(model, th, Vec3::Zero()).M;
   const Eigen::RowVector3d J(0.0, 1.0, -1.0);
   const Vec3 MinvJt = M.ldlt().solve(J.transpose());
   const double lambda = -(J * dth_minus)(0) / (J * MinvJt)(0);
   return dth_minus + MinvJt * lambda;
 }
 
-WalkerPose pose(const BipedParams& p, const Vec3& th, double x_foot, double t, int step) {
-  const Kinematics k = kinematics(p, th, x_foot);
+WalkerPose pose(const KneedBiped& model, const Vec3& th, double x_foot, double t, int step) {
+  const BipedParams& p = model.params();
+  const Kinematics k = kinematics(model, th, x_foot);
   WalkerPose w;
   w.t = t;
   w.step = step;

@@ -12,8 +12,8 @@
 namespace kneewalk::sim {
 
 struct Tolerances {
-  double abs = 1e-11;
-  double rel = 1e-11;
+  double abs = 1e-10;  // walking and recording; Newton's maps tighten these
+  double rel = 1e-10;
   double max_dt = 0.02;        // keeps double crossings of a witness within one step unlikely
   double initial_dt = 1e-3;
   double event_time = 1e-13;   // root-finding tolerance on the event time [s]

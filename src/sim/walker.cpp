@@ -19,8 +19,7 @@ std::string_view to_string(Outcome o) {
 }
 
 Walker::Walker(const BipedParams& p, const ReferenceParams& ref, const SimOptions& opt)
-    : p_(p), ref_(ref), opt_(opt) {
-  p_.validate();
+    : model_(p), ref_(ref), opt_(opt) {
   ref_.validate();
 }
 
@@ -32,12 +31,13 @@ using State = std::array<double, 5>;
 enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kWitnessCount };
 
 struct Flow {
-  const BipedParams& p;
+  const KneedBiped& model;
   const ReferenceParams& ref;
+  bool measure_work;
   void operator()(const State& y, State& dy, double t) const {
     const KneeReference f = knee_reference(ref, t);
-    const ConstrainedMotion m = constrained_motion(p, y[0], y[1], y[2], y[3], f);
-    dy = {y[2], y[3], m.ddth1, m.ddth2, std::abs(m.u * f.df)};
+    const ConstrainedMotion m = constrained_motion(model, y[0], y[1], y[2], y[3], f);
+    dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
   }
 };
 
@@ -53,13 +53,13 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   r.start = start;
   r.before_impact = start;
   r.min_clearance = std::numeric_limits<double>::infinity();
-  const Flow flow{p_, ref_};
+  const Flow flow{model_, ref_, opt_.measure_work};
 
   auto witness = [this](double t, const State& y) {
     const JointState js = joint_state(ref_, y, t);
-    return std::array<double, kWitnessCount>{clearance(p_, js.th), swing_foot_lead(p_, js.th),
+    return std::array<double, kWitnessCount>{clearance(model_, js.th), swing_foot_lead(model_, js.th),
                                              y[2], M_PI / 2 - std::abs(y[0]),
-                                             clearance_rate(p_, js.th, js.dth)};
+                                             clearance_rate(model_, js.th, js.dth)};
   };
   // kDip: the clearance rate turning positive marks a local minimum of the swing-foot height.
   const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Up, Crossing::Down,
@@ -69,7 +69,7 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
     const JointState js = joint_state(ref_, y, t);
     switch (which) {
       case kTouchdown:
-        if (swing_foot_lead(p_, js.th) > 0.0) {
+        if (swing_foot_lead(model_, js.th) > 0.0) {
           r.outcome = t < ref_.Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
           return true;
         }
@@ -80,10 +80,10 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
         }
         return false;
       case kPassing:
-        if (!r.midswing_clearance) r.midswing_clearance = clearance(p_, js.th);
+        if (!r.midswing_clearance) r.midswing_clearance = clearance(model_, js.th);
         return false;
       case kDip:
-        r.min_clearance = std::min(r.min_clearance, clearance(p_, js.th));
+        r.min_clearance = std::min(r.min_clearance, clearance(model_, js.th));
         return false;
       case kTurnBack:
         r.outcome = Outcome::SteppedBack;
@@ -109,9 +109,9 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
         smp.phase = tl < ref_.Tset ? 1 : 2;
         smp.state = joint_state(ref_, s, tl);
         smp.x_foot = x_foot;
-        smp.torque = constrained_motion(p_, s[0], s[1], s[2], s[3], f).u;
-        smp.energy = total_energy(p_, smp.state.th, smp.state.dth);
-        smp.clearance = clearance(p_, smp.state.th);
+        smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
+        smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
+        smp.clearance = clearance(model_, smp.state.th);
         sampler->emit(smp);
       }
       sampler->next_t += sampler->dt;
@@ -123,7 +123,7 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
     return r;
   }
   // A trailing foot that cannot rise scuffs at once (its witness starts at zero).
-  if (clearance_rate(p_, start.th, start.dth) < 0.0 && clearance(p_, start.th) <= 1e-12) {
+  if (clearance_rate(model_, start.th, start.dth) < 0.0 && clearance(model_, start.th) <= 1e-12) {
     r.scuffed = true;
     if (opt_.scuff_ends_step) {
       r.outcome = Outcome::Scuffed;
@@ -132,7 +132,8 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   }
 
   // Integrate piecewise so that the integrator never steps across the kinks of f''' at δ and T_set.
-  const std::array<double, 3> bounds{ref_.delta, ref_.Tset, opt_.max_step_time};
+  const double t_max = opt_.max_step_time;
+  const std::array<double, 3> bounds{std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
   State y{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0};
   double t = 0.0;
   bool ended = false;
@@ -150,9 +151,9 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
       // Knee lock, eq. (18). The reference arrives with zero relative velocity, so this is the
       // identity up to rounding; the loss is recorded to show it.
       const JointState js = joint_state(ref_, y, t);
-      const Vec3 after = knee_impact(p_, js.th, js.dth);
+      const Vec3 after = knee_impact(model_, js.th, js.dth);
       r.knee_lock_loss =
-          kinetic_energy(p_, js.th, js.dth) - kinetic_energy(p_, js.th, after);
+          kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
       y[2] = after[0];
       y[3] = after[1];
     }
@@ -162,16 +163,16 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   r.knee_work = y[4];
   r.before_impact = joint_state(ref_, y, t);
   if (!std::isfinite(r.min_clearance)) r.min_clearance = r.midswing_clearance.value_or(0.0);
-  const Kinematics k0 = kinematics(p_, start.th, x_foot);
-  const Kinematics k1 = kinematics(p_, r.before_impact.th, x_foot);
+  const Kinematics k0 = kinematics(model_, start.th, x_foot);
+  const Kinematics k1 = kinematics(model_, r.before_impact.th, x_foot);
   r.hip_advance = k1.hip.x - k0.hip.x;
   if (r.outcome != Outcome::Walked) return r;
 
-  const HeelStrike hs = heel_strike(p_, r.before_impact.th, r.before_impact.dth, x_foot);
+  const HeelStrike hs = heel_strike(model_, r.before_impact.th, r.before_impact.dth, x_foot);
   r.next = {hs.th, hs.dth};
   r.x_foot_next = hs.x_foot;
-  r.impact_loss = extended_kinetic_energy(p_, hs.before.q, hs.before.dq) -
-                  extended_kinetic_energy(p_, hs.after.q, hs.after.dq);
+  r.impact_loss = extended_kinetic_energy(model_, hs.before.q, hs.before.dq) -
+                  extended_kinetic_energy(model_, hs.after.q, hs.after.dq);
   return r;
 }
 

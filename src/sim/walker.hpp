@@ -26,6 +26,7 @@ std::string_view to_string(Outcome o);
 struct SimOptions {
   bool scuff_ends_step = true;  // Sections 6.2–6.3 ignore scuffing: set false there
   double max_step_time = 4.0;   // [s]
+  bool measure_work = true;     // integrate ∫|u_K ḟ| dt (μ); Newton's inner maps skip it
   Tolerances tol;
 };
 
@@ -80,12 +81,13 @@ class Walker {
   StepResult step(const JointState& start, double x_foot = 0.0, double t0 = 0.0,
                   Sampler* sampler = nullptr) const;
 
-  const BipedParams& params() const { return p_; }
+  const KneedBiped& model() const { return model_; }
+  const BipedParams& params() const { return model_.params(); }
   const ReferenceParams& reference() const { return ref_; }
   const SimOptions& options() const { return opt_; }
 
  private:
-  BipedParams p_;
+  KneedBiped model_;
   ReferenceParams ref_;
   SimOptions opt_;
 };
