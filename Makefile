@@ -4,7 +4,14 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test bench figures videos golden clean
+.PHONY: all deps build test bench figures videos golden clean figures-all
+
+KW        := $(BUILD)/src/cli/kneewalk
+SPECS     := $(wildcard paper/figures/*.toml)
+FIG_IDS   := $(basename $(notdir $(SPECS)))
+FIG_PNGS  := $(FIG_IDS:%=figures/%.png)
+# Data depend on the compute code only, so a style change re-renders without re-simulating.
+DATA_CODE := $(BUILD)/src/libkneewalk_core.a $(BUILD)/src/figures/libkneewalk_figdata.a
 
 all: build
 
@@ -23,5 +30,24 @@ test: build
 bench: build
 	@for b in $(BUILD)/bench/*/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done
 
+# Figures: build the code, then (in a sub-make, so the libraries' new timestamps are seen)
+# compute each dataset and render each figure, in parallel.
+figures: build
+	@$(MAKE) --no-print-directory -j $(JOBS) figures-all
+
+# Datasets are kept (not intermediates): they are part of the artifact.
+.SECONDARY:
+
+figures-all: $(FIG_PNGS)
+
+figures/data/%.csv: paper/figures/%.toml $(DATA_CODE)
+	@mkdir -p figures/data
+	@echo "data   $*"
+	@$(KW) figure-data $* --spec $< --out figures/data -j 1
+
+figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
+	@echo "render $*"
+	@$(KW) figure-render $* --spec paper/figures/$*.toml --data figures/data --out figures/$*
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/data

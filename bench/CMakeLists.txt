@@ -1,5 +1,5 @@
 foreach(part core plot video)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|video)$"))
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|figures|video)$"))
     add_subdirectory(${part})
   endif()
 endforeach()

@@ -5,4 +5,5 @@ namespace kneewalk::cli {
 // Each registers one subcommand whose callback does the work.
 void register_fixed_point(CLI::App& app);
 void register_simulate(CLI::App& app);
+void register_figure(CLI::App& app);
 }  // namespace kneewalk::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(KNEEWALK_VERSION) + " (" KNEEWALK_COMMIT ")");
   kneewalk::cli::register_fixed_point(app);
   kneewalk::cli::register_simulate(app);
+  kneewalk::cli::register_figure(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

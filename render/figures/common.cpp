@@ -1,0 +1,40 @@
+#include <stdexcept>
+
+#include "figures/figure_render.hpp"
+
+namespace kneewalk::figures {
+
+const std::map<std::string, RenderFn>& figure_render_registry() {
+  static const std::map<std::string, RenderFn> registry{
+      {"fig09", fig09_render},
+  };
+  return registry;
+}
+
+plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar) {
+  const std::vector<double> size = spec.has("plot.size_mm") ? spec.numbers("plot.size_mm")
+                                                            : std::vector<double>{170, 120};
+  if (size.size() != 2) throw std::runtime_error(spec.path() + ": plot.size_mm must hold two numbers");
+  plot::Figure fig(plot::PhysicalSize::mm(size[0], size[1]), rows, cols);
+  fig.set_dpi(spec.number("plot.dpi", 300));
+  fig.set_metadata(plot::meta::figure_id, spec.id());
+  nlohmann::json params = sidecar;
+  params.erase("provenance");
+  fig.set_metadata(plot::meta::parameters, params.dump());
+  if (sidecar.contains("provenance")) fig.set_metadata(plot::meta::commit, sidecar["provenance"].value("commit", "unknown"));
+  return fig;
+}
+
+void save_all(const plot::Figure& fig, const std::string& out_base) {
+  for (const char* ext : {".png", ".pdf", ".svg"}) fig.save(out_base + ext);
+}
+
+plot::LineStyle line_style(const Spec& spec, const std::string& name) {
+  if (name == "solid") return plot::LineStyle::Solid;
+  if (name == "dashed") return plot::LineStyle::Dashed;
+  if (name == "dashdot") return plot::LineStyle::DashDot;
+  if (name == "dotted") return plot::LineStyle::Dotted;
+  throw std::runtime_error(spec.path() + ": unknown line style '" + name + "'");
+}
+
+}  // namespace kneewalk::figures

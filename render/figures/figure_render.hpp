@@ -1,0 +1,27 @@
+#pragma once
+// The render stage of the figure pipeline: reads datasets written by the compute stage and
+// writes <out_base>.png, .pdf and .svg. Renderers never call the simulator.
+#include <functional>
+#include <map>
+#include <string>
+
+#include "figures/spec.hpp"
+#include "io/dataset.hpp"
+#include "plot/figure.hpp"
+
+namespace kneewalk::figures {
+
+using RenderFn = std::function<void(const Spec&, const std::string& data_dir, const std::string& out_base)>;
+
+const std::map<std::string, RenderFn>& figure_render_registry();
+
+// Figure sized by the spec's plot.size_mm, provenance (figure id, parameters, commit) attached.
+plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar);
+// Writes out_base + .png/.pdf/.svg.
+void save_all(const plot::Figure& fig, const std::string& out_base);
+// "solid", "dashed", "dashdot", "dotted"; throws naming the spec on anything else.
+plot::LineStyle line_style(const Spec& spec, const std::string& name);
+
+void fig09_render(const Spec&, const std::string&, const std::string&);
+
+}  // namespace kneewalk::figures

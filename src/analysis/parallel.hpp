@@ -1,0 +1,42 @@
+#pragma once
+// Deterministic data parallelism: work item i always produces result i, whichever thread
+// runs it, so results are identical for any thread count. Items are handed out dynamically
+// (an atomic counter) because walking simulations vary widely in cost.
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace kneewalk::analysis {
+
+// Threads to use: `requested` if > 0, else $KNEEWALK_THREADS, else the hardware's cores.
+unsigned thread_count(int requested = 0);
+
+// Calls fn(i) for i in [0, n) on `threads` threads. The first exception is rethrown.
+template <class Fn>
+void parallel_for(std::size_t n, unsigned threads, Fn&& fn) {
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        fn(i);
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  const unsigned t = threads == 0 ? 1 : threads;
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < t && k < n; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace kneewalk::analysis

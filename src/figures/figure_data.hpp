@@ -1,0 +1,24 @@
+#pragma once
+// The compute stage of the figure pipeline: spec -> datasets under the data directory
+// (<dir>/<id>.csv or <dir>/<id>_<part>.csv, each with its .json sidecar).
+#include <functional>
+#include <map>
+#include <string>
+
+#include "figures/spec.hpp"
+
+namespace kneewalk::figures {
+
+struct DataOptions {
+  int threads = 0;  // 0: KNEEWALK_THREADS or all cores
+};
+
+using DataFn = std::function<void(const Spec&, const std::string& data_dir, const DataOptions&)>;
+
+// Every figure with a compute stage, by id (fig09, fig10, ...).
+const std::map<std::string, DataFn>& figure_data_registry();
+
+// Per-figure compute functions (one source file each).
+void fig09_data(const Spec&, const std::string&, const DataOptions&);
+
+}  // namespace kneewalk::figures

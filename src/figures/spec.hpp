@@ -1,0 +1,39 @@
+#pragma once
+// A figure's declarative spec (paper/figures/<id>.toml): what to simulate, with which
+// parameters, and what to plot. Typed look-ups throw std::runtime_error naming file and key.
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "model/params.hpp"
+
+namespace kneewalk::figures {
+
+class Spec {
+ public:
+  static Spec load(const std::string& path);  // throws naming the file on parse errors
+  const std::string& id() const { return id_; }
+  const std::string& path() const { return path_; }
+
+  // Dotted keys, e.g. "simulation.duration".
+  bool has(const std::string& key) const;
+  double number(const std::string& key) const;
+  double number(const std::string& key, double fallback) const;
+  int integer(const std::string& key, int fallback) const;
+  std::string text(const std::string& key, const std::string& fallback = "") const;
+  std::vector<double> numbers(const std::string& key) const;
+  std::vector<std::string> texts(const std::string& key) const;
+
+  // [model] and [reference] tables override Table I and the Section 5.2 reference.
+  BipedParams biped() const;
+  ReferenceParams reference() const;
+
+ private:
+  toml::node_view<const toml::node> at(const std::string& key) const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  std::string id_, path_;
+  toml::table table_;
+};
+
+}  // namespace kneewalk::figures

@@ -1,0 +1,129 @@
+#include "io/dataset.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <Eigen/Core>
+#include <boost/version.hpp>
+
+#include "io/atomic_file.hpp"
+
+namespace kneewalk::io {
+
+Dataset::Dataset(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+void Dataset::add_row(std::vector<std::string> cells) {
+  if (cells.size() != columns_.size())
+    throw std::invalid_argument("dataset row has " + std::to_string(cells.size()) + " cells, expected " +
+                                std::to_string(columns_.size()));
+  cells_.push_back(std::move(cells));
+}
+
+std::size_t Dataset::index(const std::string& column) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == column) return i;
+  throw std::runtime_error("dataset has no column '" + column + "'");
+}
+
+std::vector<double> Dataset::numbers(const std::string& column) const {
+  const std::size_t c = index(column);
+  std::vector<double> out;
+  out.reserve(cells_.size());
+  for (std::size_t r = 0; r < cells_.size(); ++r) {
+    const std::string& s = cells_[r][c];
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0')
+      throw std::runtime_error("column '" + column + "' row " + std::to_string(r + 1) +
+                               ": not a number: '" + s + "'");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> Dataset::strings(const std::string& column) const {
+  const std::size_t c = index(column);
+  std::vector<std::string> out;
+  for (const auto& row : cells_) out.push_back(row[c]);
+  return out;
+}
+
+std::string number(double v) {
+  if (v == 0.0) return "0";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta) {
+  std::ostringstream csv;
+  for (std::size_t i = 0; i < data.columns().size(); ++i) csv << (i ? "," : "") << data.columns()[i];
+  csv << '\n';
+  for (std::size_t r = 0; r < data.rows(); ++r) {
+    for (std::size_t c = 0; c < data.columns().size(); ++c) csv << (c ? "," : "") << data.cell(r, c);
+    csv << '\n';
+  }
+  meta["provenance"] = provenance();
+  meta["data"] = path.substr(path.find_last_of('/') + 1);
+  write_file_atomic(path, csv.str());
+  write_file_atomic(path + ".json", meta.dump(2) + "\n");
+}
+
+Dataset read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  std::string line;
+  if (!std::getline(in, line) || line.empty()) throw std::runtime_error(path + ": empty file, no header");
+  Dataset d(split(line));
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    auto cells = split(line);
+    if (cells.size() != d.columns().size())
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
+                               " cells, expected " + std::to_string(d.columns().size()));
+    d.add_row(std::move(cells));
+  }
+  return d;
+}
+
+nlohmann::json read_sidecar(const std::string& data_path) {
+  std::ifstream in(data_path + ".json");
+  if (!in) throw std::runtime_error("cannot read " + data_path + ".json");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(data_path + ".json: malformed JSON: " + e.what());
+  }
+}
+
+nlohmann::json provenance() {
+  return {{"commit", KNEEWALK_COMMIT},
+          {"version", KNEEWALK_VERSION},
+          {"compiler", std::string("g++ ") + __VERSION__},
+          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                        std::to_string(EIGEN_MINOR_VERSION)},
+          {"boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000)}};
+}
+
+nlohmann::json to_json(const BipedParams& p) {
+  return {{"m2", p.m2}, {"m3", p.m3}, {"mH", p.mH}, {"a2", p.a2}, {"a3", p.a3}, {"r2", p.r2},
+          {"r3", p.r3}, {"l", p.l},   {"R", p.R},   {"g", p.g},   {"m1", p.m1()}, {"r1", p.r1()},
+          {"I", p.I()}};
+}
+
+nlohmann::json to_json(const ReferenceParams& r) {
+  return {{"Am", r.Am}, {"Tset", r.Tset}, {"delta", r.delta}};
+}
+
+}  // namespace kneewalk::io

@@ -1,0 +1,46 @@
+#pragma once
+// Datasets: the hand-off between computation and rendering. A CSV table plus a JSON sidecar
+// (<file>.json) with the parameters that made it and provenance (commit, versions).
+// Numbers are written with 17 significant digits so the bytes depend on the values only.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "model/params.hpp"
+
+namespace kneewalk::io {
+
+class Dataset {
+ public:
+  Dataset() = default;
+  explicit Dataset(std::vector<std::string> columns);
+
+  void add_row(std::vector<std::string> cells);  // throws std::invalid_argument on a width mismatch
+  const std::vector<std::string>& columns() const { return columns_; }
+  std::size_t rows() const { return cells_.size(); }
+  const std::string& cell(std::size_t row, std::size_t col) const { return cells_[row][col]; }
+
+  // Column by name; throws std::runtime_error naming the column when absent or not numeric.
+  std::size_t index(const std::string& column) const;
+  std::vector<double> numbers(const std::string& column) const;
+  std::vector<std::string> strings(const std::string& column) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<std::vector<std::string>> cells_;
+};
+
+std::string number(double v);  // shortest round-trip text: "%.17g", with -0 written as 0
+
+// Writes path (CSV) and path + ".json" (meta plus "provenance"), each atomically.
+void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta);
+// Throws std::runtime_error naming the file (and line) when unreadable or malformed.
+Dataset read_csv(const std::string& path);
+nlohmann::json read_sidecar(const std::string& data_path);
+
+nlohmann::json provenance();  // commit, version, compiler, library versions
+nlohmann::json to_json(const BipedParams& p);
+nlohmann::json to_json(const ReferenceParams& r);
+
+}  // namespace kneewalk::io
