@@ -1,0 +1,65 @@
+#pragma once
+// Coordinates used by the plotting library. Everything is laid out in points
+// (1/72 inch) with y growing downwards, like Cairo; PNG output only scales the
+// whole drawing by dpi/72, so a figure looks the same in every format.
+#include <algorithm>
+
+namespace kneewalk::plot {
+
+struct Point {
+  double x = 0.0;
+  double y = 0.0;
+};
+
+struct Rect {
+  double x = 0.0;  // left [pt]
+  double y = 0.0;  // top [pt]
+  double w = 0.0;
+  double h = 0.0;
+
+  double right() const { return x + w; }
+  double bottom() const { return y + h; }
+  bool contains(const Rect& o) const {
+    return o.x >= x && o.y >= y && o.right() <= right() && o.bottom() <= bottom();
+  }
+  bool overlaps(const Rect& o) const {
+    return o.x < right() && x < o.right() && o.y < bottom() && y < o.bottom();
+  }
+};
+
+// A closed data interval; lo > hi is never stored (setters sort).
+struct Range {
+  double lo = 0.0;
+  double hi = 1.0;
+  double span() const { return hi - lo; }
+};
+
+// Where a text's bounding box is pinned to its position.
+enum class Anchor { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
+
+// Data coordinates -> figure coordinates [pt] for one panel's plotting area.
+// Custom draw callbacks get one, so stick diagrams and the like can place
+// Cairo paths in data units while keeping line widths in points.
+class Transform {
+ public:
+  Transform() = default;
+  Transform(Rect area, Range x, Range y) : area_(area), x_(x), y_(y) {}
+
+  Point operator()(double x, double y) const { return {to_x(x), to_y(y)}; }
+  double to_x(double x) const { return area_.x + (x - x_.lo) * scale_x(); }
+  double to_y(double y) const { return area_.bottom() - (y - y_.lo) * scale_y(); }
+  // Points per data unit along each axis (both positive; y is flipped in to_y).
+  double scale_x() const { return area_.w / x_.span(); }
+  double scale_y() const { return area_.h / y_.span(); }
+
+  const Rect& area() const { return area_; }
+  const Range& xlim() const { return x_; }
+  const Range& ylim() const { return y_; }
+
+ private:
+  Rect area_{0, 0, 1, 1};
+  Range x_;
+  Range y_;
+};
+
+}  // namespace kneewalk::plot

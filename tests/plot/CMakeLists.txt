@@ -1,0 +1,18 @@
+# Tests for kneewalk_plot. The demo figure is shared with the benchmark and the
+# plot_demo tool that renders it for a visual check.
+add_library(kneewalk_plot_demo STATIC demo_figure.cpp)
+target_include_directories(kneewalk_plot_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kneewalk_plot_demo PUBLIC kneewalk_plot)
+
+add_executable(plot_tests
+  test_figure.cpp
+  test_image_compare.cpp
+  test_output.cpp
+  test_png_meta.cpp
+  test_stick.cpp
+  test_ticks.cpp)
+target_link_libraries(plot_tests PRIVATE kneewalk_plot_demo GTest::gtest_main)
+gtest_discover_tests(plot_tests)
+
+add_executable(plot_demo plot_demo.cpp)
+target_link_libraries(plot_demo PRIVATE kneewalk_plot_demo)
