@@ -9,7 +9,6 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-option(KNEEWALK_CORE_ONLY "build the core library, CLI and their tests without the renderers" OFF)
 
 # Every dependency is a Debian package (see scripts/deps.sh); nothing is downloaded.
 find_package(Eigen3 REQUIRED NO_MODULE)

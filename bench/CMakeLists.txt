@@ -1,5 +1,5 @@
-foreach(part core plot video)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|figures|video)$"))
+foreach(part core plot video sweep basin)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()

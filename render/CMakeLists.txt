@@ -1,6 +1,6 @@
 # Each renderer family owns a subdirectory with its own library target.
 foreach(part plot figures video)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|figures|video)$"))
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()

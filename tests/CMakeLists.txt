@@ -1,6 +1,6 @@
 include(GoogleTest)
-foreach(part model sim analysis cli plot video)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT (KNEEWALK_CORE_ONLY AND part MATCHES "^(plot|figures|video)$"))
+foreach(part model sim analysis cli plot figures video sweep basin)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()

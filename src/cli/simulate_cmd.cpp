@@ -39,11 +39,10 @@ void run(const SimulateArgs& a) {
         << hip_to_swing_com(model, s.state.th) << '\n';
   };
   const sim::WalkResult r = sim::walk(w, sim::from_section(init), a.steps, &sampler);
-  file.commit();
-  std::cerr << "kneewalk: " << r.steps.size() << " steps, " << r.end_time << " s, outcome "
-            << sim::to_string(r.outcome) << "\n";
   if (r.outcome != sim::Outcome::Walked)
-    throw std::runtime_error("the walk ended early: " + std::string(sim::to_string(r.outcome)));
+    throw std::runtime_error("the walk ended at step " + std::to_string(r.steps.size()) + ": " +
+                             std::string(sim::to_string(r.outcome)) + "; " + a.csv + " not written");
+  file.commit();
 }
 
 }  // namespace

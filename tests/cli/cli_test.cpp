@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(KNEEWALK_BIN) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("kneewalk_cli_" + name)).string();
+}
+
+}  // namespace
+
+TEST(Cli, FixedPointJsonHasTheDocumentedKeys) {
+  const Run r = run("fixed-point --json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"state", "multipliers", "stable", "step_period", "step_length", "speed",
+                          "specific_resistance", "clearance"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_EQ(j["state"].size(), 6u);
+  const double printed[6] = {-0.2548, 0.2548, 0.2548, 1.0992, 0.9299, 0.9299};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["state"][i].get<double>(), printed[i], 5e-4);
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_GE(j["multipliers"][0].get<double>(), j["multipliers"][1].get<double>());
+}
+
+TEST(Cli, NoGaitExitsNonZeroNamingTheOutcome) {
+  const Run r = run("fixed-point --Am 0.3 --settle 20");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("no gait"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadInputIsAOneLineErrorNamingTheCulprit) {
+  struct Case {
+    const char* args;
+    const char* culprit;
+  } cases[] = {{"fixed-point --bogus 1", "--bogus"},
+               {"fixed-point --Am abc", "--Am"},
+               {"fixed-point --R -0.5", "R"},
+               {"fixed-point --a2 0.5", "l"},
+               {"fixed-point --guess 1,2", "--guess"},
+               {"simulate --steps 2", "--csv"},
+               {"frobnicate", "frobnicate"}};
+  for (const auto& c : cases) {
+    const Run r = run(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_NE(r.out.find(c.culprit), std::string::npos) << c.args << " -> " << r.out;
+    EXPECT_LE(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.args << " -> " << r.out;
+  }
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* cmd : {"", "fixed-point", "simulate", "figure-data", "figure-render"}) {
+    const Run r = run(std::string(cmd) + " --help");
+    EXPECT_EQ(r.code, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+TEST(Cli, SimulateWritesSampledTrajectory) {
+  const std::string csv = temp_path("sim.csv");
+  const Run r = run("simulate --steps 2 --rate 100 --csv " + csv);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t,step,phase,theta1,theta2,theta3,dtheta1,dtheta2,dtheta3,energy,torque,clearance", 0), 0u);
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_NEAR(rows, 175, 2);  // two steps of 0.872 s at 100 Hz
+  std::filesystem::remove(csv);
+}
+
+TEST(Cli, UnwritableOutputFailsAndLeavesNothing) {
+  const Run r = run("simulate --steps 1 --csv /nonexistent-dir/x.csv");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.out.find("/nonexistent-dir/x.csv"), std::string::npos) << r.out;
+}
+
+TEST(Cli, FailedWalkLeavesNoPartialFile) {
+  const std::string csv = temp_path("fail.csv");
+  std::filesystem::remove(csv);
+  const Run r = run("simulate --steps 3 --Am 0.3 --csv " + csv);
+  EXPECT_NE(r.code, 0);
+  EXPECT_FALSE(std::filesystem::exists(csv));
+}
