@@ -1,0 +1,572 @@
+#include "frame3d.hpp"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kneewalk::video {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct V3 {
+  double x, y, z;
+};
+V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+V3 normalized(V3 a) { return (1.0 / std::sqrt(dot(a, a))) * a; }
+
+struct Rgba {
+  float r, g, b, a;
+};
+constexpr Rgba kSupport{0.16f, 0.38f, 0.66f, 1}, kSupportFoot{0.42f, 0.60f, 0.82f, 1};
+constexpr Rgba kSwing{0.90f, 0.48f, 0.14f, 1}, kSwingFoot{0.96f, 0.70f, 0.44f, 1};
+constexpr Rgba kHip{0.22f, 0.24f, 0.28f, 1};
+constexpr Rgba kSkyTop{0.55f, 0.68f, 0.83f, 1}, kHorizon{0.88f, 0.91f, 0.94f, 1};
+constexpr Rgba kGround{0.80f, 0.77f, 0.72f, 1};
+
+// Directions toward the lights (w = 0: directional). The key light casts the shadow.
+constexpr V3 kKeyLight{0.6, -0.45, 1.0};
+constexpr V3 kFillLight{-0.3, -1.0, 0.3};  // from the camera's side, lifting the faces it sees
+
+constexpr double kFovY = 30.0 * kPi / 180.0;
+constexpr double kNear = 0.5, kFar = 60.0;
+// Camera offset from the point it looks at: a three-quarter view from ahead of the walker and
+// to its -y side, looking down a little.
+constexpr double kCamDistance = 3.9, kCamYaw = 32.0 * kPi / 180.0, kCamPitch = 13.0 * kPi / 180.0;
+
+// Triangles with per-vertex colour, normal and position, in GL_C4F_N3F_V3F layout.
+class Mesh {
+ public:
+  void clear() { data_.clear(); }
+  std::size_t vertices() const { return data_.size() / 10; }
+  const float* data() const { return data_.data(); }
+
+  void vertex(V3 p, V3 n, Rgba c) {
+    data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x), float(n.y), float(n.z), float(p.x),
+                               float(p.y), float(p.z)});
+  }
+  void quad(V3 a, V3 b, V3 c, V3 d, V3 na, V3 nb, V3 nc, V3 nd, Rgba col) {
+    vertex(a, na, col), vertex(b, nb, col), vertex(c, nc, col);
+    vertex(a, na, col), vertex(c, nc, col), vertex(d, nd, col);
+  }
+  void flat_quad(V3 a, V3 b, V3 c, V3 d, V3 n, Rgba col) { quad(a, b, c, d, n, n, n, n, col); }
+
+  // Cylinder from a to b with hemispherical caps.
+  void capsule(V3 a, V3 b, double r, Rgba col) {
+    constexpr int kSlices = 20, kCapRings = 5;
+    const V3 axis = b - a;
+    const double len = std::sqrt(dot(axis, axis));
+    const V3 w = len > 1e-9 ? (1.0 / len) * axis : V3{0, 0, 1};
+    const V3 u = normalized(cross(w, std::abs(w.y) < 0.9 ? V3{0, 1, 0} : V3{1, 0, 0}));
+    const V3 v = cross(w, u);
+    // Rings from the pole below a to the pole above b; psi is the angle from -w.
+    std::array<std::pair<double, V3>, 2 * kCapRings + 2> rings;
+    for (int i = 0; i <= kCapRings; ++i) rings[i] = {0.5 * kPi * i / kCapRings, a};
+    for (int i = 0; i <= kCapRings; ++i)
+      rings[kCapRings + 1 + i] = {0.5 * kPi * (1.0 + double(i) / kCapRings), b};
+    auto normal = [&](double psi, double phi) {
+      return -std::cos(psi) * w + std::sin(psi) * (std::cos(phi) * u + std::sin(phi) * v);
+    };
+    for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
+      const auto [p0, c0] = rings[i];
+      const auto [p1, c1] = rings[i + 1];
+      for (int j = 0; j < kSlices; ++j) {
+        const double f0 = 2 * kPi * j / kSlices, f1 = 2 * kPi * (j + 1) / kSlices;
+        const V3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0),
+                 n11 = normal(p1, f1);
+        quad(c0 + r * n00, c0 + r * n01, c1 + r * n11, c1 + r * n10, n00, n01, n11, n10, col);
+      }
+    }
+  }
+
+  // Half-disc of radius r about centre c in the x-z plane, flat side toward the knee
+  // (direction (sin a, cos a)), extruded over y in [centre.y - t/2, centre.y + t/2].
+  void foot(V3 c, double r, double shank_angle, double t, Rgba col) {
+    constexpr int kSegments = 28;
+    const V3 up{std::sin(shank_angle), 0, std::cos(shank_angle)};
+    const V3 side{std::cos(shank_angle), 0, -std::sin(shank_angle)};
+    const V3 half{0, 0.5 * t, 0};
+    auto rim = [&](int i) {
+      const double f = kPi * i / kSegments;  // 0 and pi are the ends of the flat side
+      return std::cos(f) * side - std::sin(f) * up;
+    };
+    for (int i = 0; i < kSegments; ++i) {
+      const V3 n0 = rim(i), n1 = rim(i + 1);
+      const V3 p0 = c + r * n0, p1 = c + r * n1;
+      quad(p0 - half, p1 - half, p1 + half, p0 + half, n0, n1, n1, n0, col);  // the rolling arc
+      for (double s : {-1.0, 1.0}) {                                          // the two faces
+        const V3 n{0, s, 0}, o = s * half;
+        vertex(c + o, n, col), vertex(p0 + o, n, col), vertex(p1 + o, n, col);
+      }
+    }
+    const V3 e0 = c + r * side, e1 = c - r * side;
+    flat_quad(e0 - half, e1 - half, e1 + half, e0 + half, up, col);
+  }
+
+  void box(V3 c, V3 h, Rgba col) {
+    auto p = [&](double sx, double sy, double sz) {
+      return V3{c.x + sx * h.x, c.y + sy * h.y, c.z + sz * h.z};
+    };
+    flat_quad(p(1, -1, -1), p(1, 1, -1), p(1, 1, 1), p(1, -1, 1), {1, 0, 0}, col);
+    flat_quad(p(-1, -1, -1), p(-1, -1, 1), p(-1, 1, 1), p(-1, 1, -1), {-1, 0, 0}, col);
+    flat_quad(p(-1, 1, -1), p(-1, 1, 1), p(1, 1, 1), p(1, 1, -1), {0, 1, 0}, col);
+    flat_quad(p(-1, -1, -1), p(1, -1, -1), p(1, -1, 1), p(-1, -1, 1), {0, -1, 0}, col);
+    flat_quad(p(-1, -1, 1), p(1, -1, 1), p(1, 1, 1), p(-1, 1, 1), {0, 0, 1}, col);
+    flat_quad(p(-1, -1, -1), p(-1, 1, -1), p(1, 1, -1), p(1, -1, -1), {0, 0, -1}, col);
+  }
+
+ private:
+  std::vector<float> data_;
+};
+
+using Mat4 = std::array<double, 16>;  // column-major, as glLoadMatrixd wants
+
+Mat4 perspective(double fovy, double aspect, double near, double far) {
+  const double f = 1.0 / std::tan(0.5 * fovy);
+  Mat4 m{};
+  m[0] = f / aspect;
+  m[5] = f;
+  m[10] = (far + near) / (near - far);
+  m[11] = -1.0;
+  m[14] = 2.0 * far * near / (near - far);
+  return m;
+}
+
+Mat4 look_at(V3 eye, V3 centre, V3 up) {
+  const V3 f = normalized(centre - eye);
+  const V3 s = normalized(cross(f, up));
+  const V3 u = cross(s, f);
+  return {s.x, u.x, -f.x, 0, s.y,          u.y,          -f.y,        0,
+          s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+}
+
+Mat4 ortho(double l, double r, double b, double t) {
+  Mat4 m{};
+  m[0] = 2.0 / (r - l);
+  m[5] = 2.0 / (t - b);
+  m[10] = -1.0;
+  m[12] = -(r + l) / (r - l);
+  m[13] = -(t + b) / (t - b);
+  m[15] = 1.0;
+  return m;
+}
+
+// Projects along direction l (toward the light) onto the ground plane z = 0.
+Mat4 flatten_onto_ground(V3 l) {
+  return {1, 0, 0, 0, 0, 1, 0, 0, -l.x / l.z, -l.y / l.z, 0, 0, 0, 0, 0, 1};
+}
+
+void color(Rgba c) { glColor4f(c.r, c.g, c.b, c.a); }
+
+void light(GLenum id, V3 dir, float diffuse, float specular, Rgba tint) {
+  const GLfloat pos[4] = {float(dir.x), float(dir.y), float(dir.z), 0.0f};
+  const GLfloat dif[4] = {diffuse * tint.r, diffuse * tint.g, diffuse * tint.b, 1};
+  const GLfloat spec[4] = {specular, specular, specular, 1};
+  const GLfloat none[4] = {0, 0, 0, 1};
+  glLightfv(id, GL_POSITION, pos);
+  glLightfv(id, GL_DIFFUSE, dif);
+  glLightfv(id, GL_SPECULAR, spec);
+  glLightfv(id, GL_AMBIENT, none);
+  glEnable(id);
+}
+
+// Uploads a square single-channel image with its whole mipmap chain (GLU is not available).
+void upload_mipmapped(GLenum format, std::vector<std::uint8_t> level, int size) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (int lod = 0;; ++lod) {
+    glTexImage2D(GL_TEXTURE_2D, lod, format, size, size, 0, format, GL_UNSIGNED_BYTE, level.data());
+    if (size == 1) break;
+    const int half = size / 2;
+    std::vector<std::uint8_t> next(std::size_t(half) * half);
+    for (int y = 0; y < half; ++y)
+      for (int x = 0; x < half; ++x) {
+        const std::uint8_t* p = &level[std::size_t(2 * y) * size + 2 * x];
+        next[std::size_t(y) * half + x] =
+            std::uint8_t((p[0] + p[1] + p[size] + p[size + 1] + 2) / 4);
+      }
+    level = std::move(next);
+    size = half;
+  }
+}
+
+// One metre of ground: a grid line every 0.5 m, the whole metres stronger, with soft edges so
+// the mipmaps fade the grid smoothly into the distance.
+constexpr int kGroundTexels = 256;
+std::vector<std::uint8_t> ground_tile() {
+  auto coverage = [](double d, double half_width) {  // d and half_width in texels
+    return std::clamp(half_width - d + 0.5, 0.0, 1.0);
+  };
+  std::vector<double> line(kGroundTexels);
+  for (int i = 0; i < kGroundTexels; ++i) {
+    const double c = i + 0.5;
+    const double major = std::min(c, kGroundTexels - c), minor = std::abs(c - kGroundTexels / 2.0);
+    line[i] = std::max(0.32 * coverage(major, 3.0), 0.2 * coverage(minor, 1.5));
+  }
+  std::vector<std::uint8_t> tile(std::size_t(kGroundTexels) * kGroundTexels);
+  for (int y = 0; y < kGroundTexels; ++y)
+    for (int x = 0; x < kGroundTexels; ++x)
+      tile[std::size_t(y) * kGroundTexels + x] =
+          std::uint8_t(std::lround(255 * (1.0 - std::max(line[x], line[y]))));
+  return tile;
+}
+
+// Two box blurs in each direction approximate a Gaussian of the given radius.
+void blur(std::vector<std::uint8_t>& img, int n, int radius) {
+  std::vector<std::uint8_t> tmp(img.size());
+  const int span = 2 * radius + 1;
+  auto pass = [&](const std::uint8_t* in, std::uint8_t* out, std::ptrdiff_t step,
+                  std::ptrdiff_t line) {
+    for (int l = 0; l < n; ++l) {
+      const std::uint8_t* src = in + l * line;
+      std::uint8_t* dst = out + l * line;
+      int sum = 0;
+      for (int i = -radius; i <= radius; ++i) sum += (i >= 0 && i < n) ? src[i * step] : 0;
+      for (int i = 0; i < n; ++i) {
+        dst[i * step] = std::uint8_t((sum + span / 2) / span);
+        const int add = i + radius + 1, drop = i - radius;
+        if (add < n) sum += src[add * step];
+        if (drop >= 0) sum -= src[drop * step];
+      }
+    }
+  };
+  for (int k = 0; k < 2; ++k) {
+    pass(img.data(), tmp.data(), 1, n);  // along rows
+    pass(tmp.data(), img.data(), n, 1);  // along columns
+  }
+}
+
+// Averages S x S blocks of the supersampled RGBA image; S is a template argument so the
+// division compiles to a multiply. Alpha is forced opaque (blending leaves it below 1).
+template <int S>
+void box_filter(const std::uint8_t* in, int in_w, std::uint8_t* out, std::ptrdiff_t stride, int w,
+                int h) {
+  constexpr unsigned kArea = S * S;
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* o = out + std::ptrdiff_t(y) * stride;
+    const std::uint8_t* row = in + std::size_t(y) * S * in_w * 4;
+    for (int x = 0; x < w; ++x, o += 4) {
+      unsigned r = 0, g = 0, b = 0;
+      for (int dy = 0; dy < S; ++dy) {
+        const std::uint8_t* p = row + (std::size_t(dy) * in_w + std::size_t(x) * S) * 4;
+        for (int dx = 0; dx < S; ++dx, p += 4) r += p[0], g += p[1], b += p[2];
+      }
+      o[0] = std::uint8_t((r + kArea / 2) / kArea);
+      o[1] = std::uint8_t((g + kArea / 2) / kArea);
+      o[2] = std::uint8_t((b + kArea / 2) / kArea);
+      o[3] = 255;
+    }
+  }
+}
+
+// The shadow is a blurred silhouette in a texture laid on the ground: kShadowTexels across
+// 2 * kShadowHalf metres around the point below the hip.
+constexpr int kShadowTexels = 256;
+constexpr double kShadowHalf = 2.0;  // m
+constexpr int kShadowBlur = 3;       // texels per box pass: about 6 cm of penumbra
+constexpr float kShadowDarkness = 0.45f;
+
+// Capsule links, extruded half-disc feet and the hip block, each leg on its own side.
+void build_walker(Mesh& m, const WalkerPose& pose) {
+  m.clear();
+  for (int role : {0, 1}) {
+    const LegPose& leg = pose.legs[role];
+    const double y = Renderer3D::leg_y(role, pose.step);
+    auto at = [&](Vec2 p) { return V3{p.x, y, p.z}; };
+    const Rgba link = role == 0 ? kSupport : kSwing;
+    m.capsule(at(leg.hip), at(leg.knee), 0.035, link);
+    m.capsule(at(leg.knee), at(leg.foot_centre), 0.03, link);
+    if (leg.foot_radius > 0.0)
+      m.foot(at(leg.foot_centre), leg.foot_radius, leg.shank_angle, 0.05,
+             role == 0 ? kSupportFoot : kSwingFoot);
+  }
+  const Vec2 hip = pose.legs[0].hip;
+  m.box({hip.x, 0.0, hip.z}, {0.07, Renderer3D::kLegOffset + 0.05, 0.05}, kHip);
+}
+
+// A gradient from the horizon (where a level line of sight lands: the camera pitch above the
+// view axis) up to the top; the fog below it has the horizon colour, so the end of the
+// ground plane never shows.
+void draw_sky() {
+  const double horizon_ndc = std::tan(kCamPitch) / std::tan(0.5 * kFovY);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_FOG);
+  glDisable(GL_TEXTURE_2D);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glBegin(GL_QUADS);
+  color(kHorizon);
+  glVertex2d(-1, horizon_ndc), glVertex2d(1, horizon_ndc);
+  color(kSkyTop);
+  glVertex2d(1, 1), glVertex2d(-1, 1);
+  glEnd();
+}
+
+void set_camera_and_lights(V3 eye, V3 target, double aspect) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(perspective(kFovY, aspect, kNear, kFar).data());
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(look_at(eye, target, {0, 0, 1}).data());
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_LIGHTING);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+  const GLfloat ambient[4] = {0.28f, 0.29f, 0.32f, 1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  light(GL_LIGHT0, kKeyLight, 0.80f, 0.35f, {1.0f, 0.97f, 0.92f, 1});
+  light(GL_LIGHT1, kFillLight, 0.35f, 0.0f, {0.85f, 0.9f, 1.0f, 1});
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  const GLfloat spec[4] = {0.5f, 0.5f, 0.5f, 1};
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+
+  // Distance fog melts the far ground into the horizon.
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  const GLfloat fog[4] = {kHorizon.r, kHorizon.g, kHorizon.b, 1};
+  glFogfv(GL_FOG_COLOR, fog);
+  glFogf(GL_FOG_START, float(kCamDistance + 4.0));
+  glFogf(GL_FOG_END, float(kCamDistance + 26.0));
+}
+
+// The grid texture repeating every metre, on 2 m tiles because fixed-function fog and
+// lighting are computed per vertex and one huge quad would be fogged all over. Texture
+// coordinates count from a whole metre near the camera to keep them small.
+void draw_ground(GLuint texture, double cam_x) {
+  const double ox = std::floor(cam_x);
+  constexpr int kReach = 30, kTile = 2;  // m
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glNormal3f(0, 0, 1);
+  color(kGround);
+  glBegin(GL_QUADS);
+  for (int i = -kReach; i < kReach; i += kTile)
+    for (int j = -kReach; j < kReach; j += kTile)
+      for (auto [di, dj] : {std::pair{0, 0}, {kTile, 0}, {kTile, kTile}, {0, kTile}}) {
+        glTexCoord2i(i + di, j + dj);
+        glVertex3d(ox + i + di, j + dj, 0);
+      }
+  glEnd();
+}
+
+// The shadow texture and the footprints, blended over the ground without writing depth.
+void draw_decals(GLuint shadow_texture, double shadow_x, double shadow_y,
+                 const std::vector<Footprint>& footprints, std::size_t index) {
+  glDisable(GL_LIGHTING);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-1.0f, -4.0f);
+
+  glEnable(GL_TEXTURE_2D);
+  glBindTexture(GL_TEXTURE_2D, shadow_texture);
+  glColor4f(0.05f, 0.05f, 0.08f, kShadowDarkness);
+  const double x0 = shadow_x - kShadowHalf, x1 = shadow_x + kShadowHalf;
+  const double y0 = shadow_y - kShadowHalf, y1 = shadow_y + kShadowHalf;
+  glBegin(GL_QUADS);
+  glTexCoord2d(0, 0), glVertex3d(x0, y0, 0);
+  glTexCoord2d(1, 0), glVertex3d(x1, y0, 0);
+  glTexCoord2d(1, 1), glVertex3d(x1, y1, 0);
+  glTexCoord2d(0, 1), glVertex3d(x0, y1, 0);
+  glEnd();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glDisable(GL_TEXTURE_2D);
+
+  // Where each support foot touched, on that foot's side.
+  glColor4f(0.25f, 0.20f, 0.15f, 0.35f);
+  glBegin(GL_QUADS);
+  for (const Footprint& f : footprints) {
+    if (f.first_sample > index) break;
+    const double y = Renderer3D::leg_y(0, f.step);
+    glVertex3d(f.x - 0.09, y - 0.035, 0), glVertex3d(f.x + 0.09, y - 0.035, 0);
+    glVertex3d(f.x + 0.09, y + 0.035, 0), glVertex3d(f.x - 0.09, y + 0.035, 0);
+  }
+  glEnd();
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+}
+
+}  // namespace
+
+struct Renderer3D::Gl {
+  OSMesaContext ctx = nullptr;
+  int w = 0, h = 0;  // supersampled size
+  std::vector<std::uint8_t> pixels;
+  std::vector<std::uint8_t> shadow;  // silhouette read back, then blurred
+  Mesh walker;
+  GLuint ground_tex = 0, shadow_tex = 0;
+
+  Gl(int width, int height) : w(width), h(height), pixels(std::size_t(4) * width * height) {
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!ctx) throw std::runtime_error("Renderer3D: OSMesa cannot create an RGBA context");
+    make_current();
+
+    glGenTextures(1, &ground_tex);
+    glBindTexture(GL_TEXTURE_2D, ground_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    upload_mipmapped(GL_LUMINANCE, ground_tile(), kGroundTexels);
+
+    glGenTextures(1, &shadow_tex);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  ~Gl() {
+    if (OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, w, h)) {
+      glDeleteTextures(1, &ground_tex);
+      glDeleteTextures(1, &shadow_tex);
+    }
+    OSMesaDestroyContext(ctx);
+  }
+  Gl(const Gl&) = delete;
+  Gl& operator=(const Gl&) = delete;
+
+  void make_current() {
+    if (!OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, w, h))
+      throw std::runtime_error("Renderer3D: OSMesa cannot render at " + std::to_string(w) + "x" +
+                               std::to_string(h));
+    OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, like the video frame
+  }
+
+  void draw_walker() const {
+    glInterleavedArrays(GL_C4F_N3F_V3F, 0, walker.data());
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(walker.vertices()));
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+  }
+
+  // Renders the walker flattened along the key light into a corner of the frame, reads it back,
+  // blurs it and keeps it as an alpha texture; the frame is cleared afterwards.
+  void make_shadow(double cx, double cy) {
+    glViewport(0, 0, kShadowTexels, kShadowTexels);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_FOG);
+    glDisable(GL_BLEND);
+    glDisable(GL_TEXTURE_2D);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(
+        ortho(cx - kShadowHalf, cx + kShadowHalf, cy - kShadowHalf, cy + kShadowHalf).data());
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(flatten_onto_ground(kKeyLight).data());
+    glInterleavedArrays(GL_C4F_N3F_V3F, 0, walker.data());
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glColor4f(1, 1, 1, 1);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(walker.vertices()));
+    glDisableClientState(GL_VERTEX_ARRAY);
+    shadow.resize(std::size_t(kShadowTexels) * kShadowTexels);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, kShadowTexels, kShadowTexels, GL_ALPHA, GL_UNSIGNED_BYTE, shadow.data());
+    blur(shadow, kShadowTexels, kShadowBlur);
+    glBindTexture(GL_TEXTURE_2D, shadow_tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, kShadowTexels, kShadowTexels, 0, GL_ALPHA,
+                 GL_UNSIGNED_BYTE, shadow.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+};
+
+double Renderer3D::leg_y(int role, int step) {
+  return ((step + role) & 1) ? kLegOffset : -kLegOffset;
+}
+
+Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample)
+    : samples_(std::move(samples)), width_(width), height_(height), supersample_(supersample) {
+  if (samples_.empty()) throw std::invalid_argument("Renderer3D: the sample sequence is empty");
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("Renderer3D: size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " must be positive");
+  if (supersample < 1 || supersample > 4 || std::max(width, height) * supersample > 8192)
+    throw std::invalid_argument("Renderer3D: supersample " + std::to_string(supersample) +
+                                " must be in [1, 4] with the supersampled size <= 8192");
+  camera_x_ = follow_camera(samples_);
+  footprints_ = video::footprints(samples_);
+  gl_ = std::make_unique<Gl>(std::max(width * supersample, kShadowTexels),
+                             std::max(height * supersample, kShadowTexels));
+}
+
+Renderer3D::~Renderer3D() = default;
+
+void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_t stride) {
+  if (index >= samples_.size())
+    throw std::out_of_range("Renderer3D: frame " + std::to_string(index) + " requested but only " +
+                            std::to_string(samples_.size()) + " samples");
+  if (!out_rgba || stride < std::ptrdiff_t(4) * width_)
+    throw std::invalid_argument("Renderer3D: output buffer is null or its stride " +
+                                std::to_string(stride) + " < 4 * width");
+  Gl& g = *gl_;
+  g.make_current();
+  const WalkerPose& pose = samples_[index].pose;
+  build_walker(g.walker, pose);
+
+  // Centred below the walker's middle along the key light, so the silhouette fits the texture.
+  const Vec2 hip = pose.legs[0].hip;
+  const double shadow_x = hip.x - kKeyLight.x / kKeyLight.z * 0.5 * hip.z;
+  const double shadow_y = -kKeyLight.y / kKeyLight.z * 0.5 * hip.z;
+  g.make_shadow(shadow_x, shadow_y);
+
+  // The frame occupies the top rows of the buffer (memory row 0, as OSMESA_Y_UP = 0 stores
+  // it), which is larger than the frame only when the shadow texture needs more room.
+  const int vw = width_ * supersample_, vh = height_ * supersample_;
+  glViewport(0, g.h - vh, vw, vh);
+  glClearColor(kHorizon.r, kHorizon.g, kHorizon.b, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_sky();
+
+  const V3 target{camera_x_[index] + 0.15, 0.0, 0.5};
+  const V3 eye =
+      target + kCamDistance * V3{std::sin(kCamYaw) * std::cos(kCamPitch),
+                                 -std::cos(kCamYaw) * std::cos(kCamPitch), std::sin(kCamPitch)};
+  set_camera_and_lights(eye, target, double(width_) / height_);
+  draw_ground(g.ground_tex, camera_x_[index]);
+  draw_decals(g.shadow_tex, shadow_x, shadow_y, footprints_, index);
+  glEnable(GL_LIGHTING);
+  g.draw_walker();
+  glFinish();
+
+  switch (supersample_) {
+    case 1:
+      box_filter<1>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
+      break;
+    case 2:
+      box_filter<2>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
+      break;
+    case 3:
+      box_filter<3>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
+      break;
+    default:
+      box_filter<4>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
+      break;
+  }
+}
+
+}  // namespace kneewalk::video

@@ -1,0 +1,33 @@
+#pragma once
+// One call from simulated motion to an MP4: renders sample k as frame k and encodes it at once.
+//
+//   kneewalk::video::VideoOptions opt;
+//   opt.out = "walk.mp4";
+//   opt.view = kneewalk::video::VideoOptions::ThreeD;
+//   kneewalk::video::render_walk_video(samples_at_frame_times, opt);
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "encoder.hpp"
+#include "model/pose.hpp"
+
+namespace kneewalk::video {
+
+struct VideoOptions {
+  std::string out;  // .mp4 path
+  int width = 1280, height = 720;
+  double fps = 60;
+  enum View { TwoD, ThreeD } view = TwoD;
+  EncoderOptions encoder;                             // its pixel order is chosen by the driver
+  int supersample = 2;                                // 3-D anti-aliasing factor (1 = off)
+  std::function<void(int done, int total)> progress;  // called after each frame, if set
+};
+
+// samples[k] must be at time samples[0].pose.t + k / fps (within a quarter frame): the caller
+// resamples the simulation at frame times. Throws std::invalid_argument for empty or
+// mistimed samples and bad options, std::runtime_error for rendering or encoding failures; on
+// any failure nothing is left under opt.out (an existing file there is kept).
+void render_walk_video(const std::vector<AnimationSample>& samples, const VideoOptions& opt);
+
+}  // namespace kneewalk::video

@@ -1,0 +1,186 @@
+// The frame renderers and what they derive from the sequence: camera path, footprints, feet.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "expect.hpp"
+#include "synthetic_walk.hpp"
+#include "test_dir.hpp"
+#include "video/frame2d.hpp"
+#include "video/frame3d.hpp"
+#include "video/probe.hpp"
+#include "video/track.hpp"
+#include "video/walk_video.hpp"
+
+namespace kneewalk::video {
+namespace {
+
+using testing::synthetic_walk;
+using testing::TempDir;
+
+template <class F>
+std::string what_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Track, FootprintsAreTheSupportContactAtEachNewStep) {
+  const auto s = synthetic_walk(3.0, 30.0);
+  const auto prints = footprints(s);
+  ASSERT_EQ(prints.size(), 5u);  // steps 0..4 in 3 s of 0.7 s steps
+  for (std::size_t i = 0; i < prints.size(); ++i) {
+    EXPECT_EQ(prints[i].step, int(i));
+    const auto& first = s[prints[i].first_sample].pose;
+    EXPECT_EQ(first.step, int(i));
+    EXPECT_TRUE(prints[i].first_sample == 0 ||
+                s[prints[i].first_sample - 1].pose.step == int(i) - 1);
+    EXPECT_DOUBLE_EQ(prints[i].x, first.legs[0].foot_centre.x);
+    if (i > 0) {
+      EXPECT_NEAR(prints[i].x - prints[i - 1].x, 0.497, 0.03);  // one stride
+    }
+  }
+}
+
+TEST(Track, CameraIsExactForUniformMotionUpToTheEnds) {
+  auto s = synthetic_walk(2.0, 30.0);
+  for (auto& a : s) a.pose.legs[0].hip.x = 0.3 + 0.7 * a.pose.t;
+  const auto cam = follow_camera(s);
+  for (std::size_t k = 0; k < s.size(); ++k) EXPECT_NEAR(cam[k], s[k].pose.legs[0].hip.x, 1e-9);
+}
+
+TEST(Track, CameraGlidesWithoutLagAndIgnoresTheFrameRate) {
+  const auto s30 = synthetic_walk(6.0, 30.0), s60 = synthetic_walk(6.0, 60.0);
+  const auto c30 = follow_camera(s30), c60 = follow_camera(s60);
+  for (std::size_t k = 0; k < s30.size(); ++k) EXPECT_NEAR(c30[k], c60[2 * k], 0.005) << k;
+
+  // Hip speed surges with every step; the camera's barely varies, and it stays on the walker.
+  auto speed_spread = [&](auto x) {
+    std::vector<double> v;
+    for (std::size_t k = 31; k + 31 < s60.size(); ++k) v.push_back((x(k + 1) - x(k - 1)) * 30.0);
+    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+    double var = 0;
+    for (double e : v) var += (e - mean) * (e - mean);
+    return std::sqrt(var / v.size());
+  };
+  const double hip_spread = speed_spread([&](std::size_t k) { return s60[k].pose.legs[0].hip.x; });
+  const double cam_spread = speed_spread([&](std::size_t k) { return c60[k]; });
+  EXPECT_LT(cam_spread, 0.2 * hip_spread);
+  double lag = 0;
+  for (std::size_t k = 60; k + 60 < s60.size(); ++k) lag += c60[k] - s60[k].pose.legs[0].hip.x;
+  EXPECT_LT(std::abs(lag / (s60.size() - 120)), 0.02);
+}
+
+// One still pose: a lone leg with its foot centre at (0, 0.5) and the given shank angle.
+std::vector<AnimationSample> lone_leg(double shank_angle) {
+  AnimationSample a;
+  LegPose leg;
+  leg.foot_radius = 0.5;
+  leg.shank_angle = shank_angle;
+  leg.foot_centre = {0.0, 0.5};
+  leg.knee = {0.2 * std::sin(shank_angle), 0.5 + 0.2 * std::cos(shank_angle)};
+  leg.hip = {leg.knee.x, leg.knee.z + 0.3};
+  leg.support = true;
+  a.pose.legs = {leg, leg};
+  return {a};
+}
+
+TEST(Renderer2D, FootArcFacesAwayFromTheKnee) {
+  for (double angle : {0.0, 0.5, -0.4}) {
+    Renderer2D r(lone_leg(angle), 640, 360);
+    std::vector<std::uint8_t> px(640 * 360 * 4);
+    r.render(0, px.data(), 640 * 4);
+    auto rgb_at = [&](Vec2 w) {
+      const auto p = r.to_pixel(0, w);
+      const std::uint8_t* c = &px[(std::size_t(std::lround(p[1])) * 640 + std::lround(p[0])) * 4];
+      return std::array<int, 3>{c[0], c[1], c[2]};
+    };
+    auto sky_beside = [&](Vec2 w) { return rgb_at({w.x + 1.2, w.z}); };  // same row, nothing drawn
+    const Vec2 knee_dir{std::sin(angle), std::cos(angle)},
+        across{std::cos(angle), -std::sin(angle)};
+    auto at = [&](double along_knee, double sideways) {
+      return Vec2{knee_dir.x * along_knee + across.x * sideways,
+                  0.5 + knee_dir.z * along_knee + across.z * sideways};
+    };
+    const Vec2 in_arc = at(-0.3, 0.25), past_flat_side = at(0.12, 0.3);
+    EXPECT_NE(rgb_at(in_arc), sky_beside(in_arc)) << angle;
+    EXPECT_EQ(rgb_at(past_flat_side), sky_beside(past_flat_side)) << angle;
+  }
+}
+
+TEST(Renderer2D, DrawsTheSameFrameTheSameWay) {
+  const auto s = synthetic_walk(1.0, 30.0);
+  Renderer2D r(s, 320, 180);
+  std::vector<std::uint8_t> a(320 * 180 * 4), b(a.size()), c(a.size());
+  r.render(10, a.data(), 320 * 4);
+  r.render(20, c.data(), 320 * 4);
+  r.render(10, b.data(), 320 * 4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_CONTAINS(what_of([&] { r.render(30, a.data(), 320 * 4); }), "frame 30");
+  EXPECT_CONTAINS(what_of([] { Renderer2D({}, 320, 180); }), "empty");
+}
+
+TEST(Renderer3D, EachLegKeepsItsSideAsRolesSwap) {
+  for (int step = 0; step < 4; ++step) {
+    EXPECT_EQ(Renderer3D::leg_y(1, step), Renderer3D::leg_y(0, step + 1));  // swing becomes support
+    EXPECT_EQ(std::abs(Renderer3D::leg_y(0, step) - Renderer3D::leg_y(1, step)),
+              2 * Renderer3D::kLegOffset);
+  }
+}
+
+TEST(Renderer3D, DrawsTheSameFrameTheSameWay) {
+  const auto s = synthetic_walk(1.0, 30.0);
+  Renderer3D r(s, 160, 90);
+  std::vector<std::uint8_t> a(160 * 90 * 4), b(a.size()), c(a.size());
+  r.render(5, a.data(), 160 * 4);
+  r.render(25, c.data(), 160 * 4);
+  r.render(5, b.data(), 160 * 4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_CONTAINS(what_of([&] { r.render(99, a.data(), 160 * 4); }), "frame 99");
+  EXPECT_CONTAINS(what_of([&] { Renderer3D(s, 160, 90, 7); }), "supersample 7");
+}
+
+TEST(WalkVideo, OneFramePerSampleWithProgress) {
+  TempDir dir;
+  VideoOptions opt;
+  opt.out = dir.file("walk.mp4");
+  opt.width = 160;
+  opt.height = 90;
+  opt.fps = 24;
+  std::vector<int> done;
+  opt.progress = [&](int d, int total) {
+    EXPECT_EQ(total, 12);
+    done.push_back(d);
+  };
+  render_walk_video(synthetic_walk(0.5, 24.0, 1.0), opt);
+  EXPECT_EQ(done, (std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
+  const VideoInfo info = probe(opt.out);
+  EXPECT_EQ(info.frames, 12);
+  EXPECT_NEAR(info.duration_s, 0.5, 1.0 / 24);
+}
+
+TEST(WalkVideo, RejectsSamplesNotAtFrameTimesAndLeavesNoFile) {
+  TempDir dir;
+  VideoOptions opt;
+  opt.out = dir.file("walk.mp4");
+  opt.width = 160;
+  opt.height = 90;
+  opt.fps = 30;
+  EXPECT_CONTAINS(what_of([&] { render_walk_video(synthetic_walk(0.5, 60.0), opt); }),
+                  "resample the motion at 30");
+  EXPECT_CONTAINS(what_of([&] { render_walk_video({}, opt); }), "no samples");
+  opt.width = 161;
+  EXPECT_CONTAINS(what_of([&] { render_walk_video(synthetic_walk(0.5, 30.0), opt); }), "width 161");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+}  // namespace
+}  // namespace kneewalk::video
