@@ -15,6 +15,10 @@ using RenderFn = std::function<void(const Spec&, const std::string& data_dir, co
 
 const std::map<std::string, RenderFn>& figure_render_registry();
 
+// PNG resolution for every figure from now on, overriding the specs' plot.dpi (0: use the spec).
+// For thumbnails and image tests.
+void set_dpi_override(double dpi);
+
 // Figure sized by the spec's plot.size_mm, provenance (figure id, parameters, commit) attached.
 plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar);
 // Writes out_base + .png/.pdf/.svg.
@@ -22,6 +26,9 @@ void save_all(const plot::Figure& fig, const std::string& out_base);
 // "solid", "dashed", "dashdot", "dotted"; throws naming the spec on anything else.
 plot::LineStyle line_style(const Spec& spec, const std::string& name);
 
+void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
 void fig09_render(const Spec&, const std::string&, const std::string&);
+void fig10_render(const Spec&, const std::string&, const std::string&);
+void fig11_render(const Spec&, const std::string&, const std::string&);
 
 }  // namespace kneewalk::figures

@@ -14,6 +14,7 @@ namespace {
 struct FigureArgs {
   std::string id, spec, out, data;
   int threads = 0;
+  double dpi = 0;
 };
 
 figures::Spec load_spec(const FigureArgs& a) {
@@ -52,8 +53,10 @@ void register_figure(CLI::App& app) {
   render->add_option("--spec", r->spec, "spec file (default paper/figures/<id>.toml)");
   render->add_option("--data", r->data, "data directory")->required();
   render->add_option("--out", r->out, "output path without extension, e.g. figures/fig10")->required();
+  render->add_option("--dpi", r->dpi, "PNG resolution, overriding the spec")->check(CLI::PositiveNumber);
   render->callback([r] {
     const figures::Spec spec = load_spec(*r);
+    figures::set_dpi_override(r->dpi);
     lookup(figures::figure_render_registry(), r->id, "render")(spec, r->data, r->out);
   });
 }

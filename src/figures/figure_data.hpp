@@ -19,6 +19,10 @@ using DataFn = std::function<void(const Spec&, const std::string& data_dir, cons
 const std::map<std::string, DataFn>& figure_data_registry();
 
 // Per-figure compute functions (one source file each).
+// Figs. 6, 7, 8 share the double-pendulum computation; each spec picks its window.
+void double_pendulum_data(const Spec&, const std::string&, const DataOptions&);
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
+void fig10_data(const Spec&, const std::string&, const DataOptions&);
+void fig11_data(const Spec&, const std::string&, const DataOptions&);
 
 }  // namespace kneewalk::figures

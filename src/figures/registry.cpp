@@ -4,7 +4,12 @@ namespace kneewalk::figures {
 
 const std::map<std::string, DataFn>& figure_data_registry() {
   static const std::map<std::string, DataFn> registry{
+      {"fig06", double_pendulum_data},
+      {"fig07", double_pendulum_data},
+      {"fig08", double_pendulum_data},
       {"fig09", fig09_data},
+      {"fig10", fig10_data},
+      {"fig11", fig11_data},
   };
   return registry;
 }

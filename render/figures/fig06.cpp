@@ -1,0 +1,22 @@
+// Figs. 6–8: the double pendulum's energy and the length of its virtual telescopic pendulum.
+#include "figures/figure_render.hpp"
+
+namespace kneewalk::figures {
+
+void double_pendulum_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
+  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const io::Dataset d = io::read_csv(path);
+  plot::Figure fig = make_figure(spec, 1, 1, io::read_sidecar(path));
+  fig.set_panel_labels(plot::PanelLabels::None);
+  plot::Axes& ax = fig.add_panel(0, 0);
+  const auto t = d.numbers("t");
+  const bool distance = spec.id() == "fig08";
+  ax.plot(t, d.numbers(distance ? "pivot_to_com" : "energy"), {.color = plot::palette::black, .width = 1.0});
+  const ReferenceParams ref = spec.reference();
+  ax.axvline(ref.Tset, {.color = plot::palette::grey, .width = 0.6, .line = plot::LineStyle::Dotted});
+  ax.set_xlabel("Time [s]").set_ylabel(distance ? "Pivot – centre of mass [m]" : "Total mechanical energy [J]");
+  ax.set_xlim(t.front(), t.back());
+  save_all(fig, out_base);
+}
+
+}  // namespace kneewalk::figures

@@ -1,0 +1,92 @@
+// Figs. 10 and 11: the steady gait, recorded on the dense output after a long transient.
+#include <cmath>
+
+#include "analysis/gait.hpp"
+#include "figures/figure_data.hpp"
+#include "io/dataset.hpp"
+#include "io/pose_table.hpp"
+
+namespace kneewalk::figures {
+
+namespace {
+
+struct Recording {
+  std::vector<sim::Sample> samples;
+  std::vector<double> step_periods;  // of the steps that end inside the window
+};
+
+// Walks from the spec's start until `t_end`, keeping samples at `rate` within [t_from, t_end].
+Recording record(const sim::Walker& w, const Vec3& start, double t_from, double t_end, double rate) {
+  Recording rec;
+  sim::Sampler sampler;
+  sampler.dt = 1.0 / rate;
+  sampler.emit = [&](const sim::Sample& s) {
+    if (s.t >= t_from - 1e-9 && s.t <= t_end + 1e-9) rec.samples.push_back(s);
+  };
+  sim::JointState js = sim::from_section(start);
+  double x_foot = 0.0, t = 0.0;
+  for (int i = 0; t < t_end; ++i) {
+    sampler.step = i;
+    const sim::StepResult r = w.step(js, x_foot, t, &sampler);
+    if (r.outcome != sim::Outcome::Walked)
+      throw std::runtime_error("the gait failed at t = " + std::to_string(t) + " s: " + std::string(sim::to_string(r.outcome)));
+    if (t + r.duration >= t_from && t + r.duration <= t_end) rec.step_periods.push_back(r.duration);
+    t += r.duration;
+    js = r.next;
+    x_foot = r.x_foot_next;
+  }
+  return rec;
+}
+
+nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording& rec) {
+  const analysis::GaitFixedPoint g = analysis::find_gait(w, analysis::paper_fixed_point());
+  double mean = 0.0;
+  for (double T : rec.step_periods) mean += T / rec.step_periods.size();
+  return {{"figure", spec.id()},
+          {"model", io::to_json(w.params())},
+          {"reference", io::to_json(w.reference())},
+          {"init", spec.numbers("simulation.init")},
+          {"window", spec.numbers("simulation.window")},
+          {"rate", spec.number("simulation.rate")},
+          {"steady_step_periods", rec.step_periods},
+          {"steady_step_period", mean},
+          {"fixed_point_period", g.fp.converged ? g.step.duration : 0.0},
+          {"fixed_point", {g.fp.x[0], g.fp.x[1], g.fp.x[2]}}};
+}
+
+Vec3 start_of(const Spec& spec) {
+  const auto v = spec.numbers("simulation.init");
+  if (v.size() != 3) throw std::runtime_error(spec.path() + ": simulation.init needs th1, dth1, dth2");
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+void fig10_data(const Spec& spec, const std::string& dir, const DataOptions&) {
+  const sim::Walker w(spec.biped(), spec.reference());
+  const auto window = spec.numbers("simulation.window");
+  const Recording rec = record(w, start_of(spec), window.at(0), window.at(1), spec.number("simulation.rate"));
+  io::Dataset d({"t", "step", "phase", "theta1", "theta2", "theta3", "dtheta1", "dtheta2", "dtheta3", "energy",
+                 "torque", "clearance", "hip_swing_com", "knee_angle"});
+  const KneedBiped& m = w.model();
+  for (const sim::Sample& s : rec.samples) {
+    std::vector<std::string> row{io::number(s.t), std::to_string(s.step), std::to_string(s.phase)};
+    for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.th[i]));
+    for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.dth[i]));
+    for (double v : {s.energy, s.torque, s.clearance, hip_to_swing_com(m, s.state.th), s.state.th[2] - s.state.th[1]})
+      row.push_back(io::number(v));
+    d.add_row(std::move(row));
+  }
+  io::write_dataset(dir + "/" + spec.id() + ".csv", d, gait_meta(spec, w, rec));
+}
+
+void fig11_data(const Spec& spec, const std::string& dir, const DataOptions&) {
+  const sim::Walker w(spec.biped(), spec.reference());
+  const auto window = spec.numbers("simulation.window");
+  const Recording rec = record(w, start_of(spec), window.at(0), window.at(1), spec.number("simulation.rate"));
+  io::Dataset d(io::pose_columns());
+  for (const sim::Sample& s : rec.samples) d.add_row(io::pose_cells(pose(w.model(), s.state.th, s.x_foot, s.t, s.step)));
+  io::write_dataset(dir + "/" + spec.id() + ".csv", d, gait_meta(spec, w, rec));
+}
+
+}  // namespace kneewalk::figures

@@ -1,0 +1,137 @@
+// Each figure of Sections 4–5 is computed from its spec, rendered small, and compared with a
+// golden PNG; the numbers the figures claim are checked on the same datasets.
+// KNEEWALK_UPDATE_GOLDEN=1 rewrites the goldens instead (make golden), never automatically.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include <unistd.h>
+
+#include "figures/figure_data.hpp"
+#include "figures/figure_render.hpp"
+#include "plot/image_compare.hpp"
+
+using namespace kneewalk;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = KNEEWALK_SOURCE_DIR;
+
+fs::path work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("kneewalk_figure_tests_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Computes a figure's data once per process.
+const fs::path& data_of(const std::string& id) {
+  static std::map<std::string, fs::path> done;
+  auto it = done.find(id);
+  if (it != done.end()) return it->second;
+  const figures::Spec spec = figures::Spec::load(kSource + "/paper/figures/" + id + ".toml");
+  figures::figure_data_registry().at(id)(spec, work_dir().string(), {});
+  return done[id] = work_dir() / (id + ".csv");
+}
+
+io::Dataset dataset(const std::string& id) { return io::read_csv(data_of(id).string()); }
+nlohmann::json sidecar(const std::string& id) { return io::read_sidecar(data_of(id).string()); }
+
+class FigureImage : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(FigureImage, MatchesGolden) {
+  const std::string id = GetParam();
+  const figures::Spec spec = figures::Spec::load(kSource + "/paper/figures/" + id + ".toml");
+  data_of(id);
+  figures::set_dpi_override(40);  // small goldens
+  const fs::path out = work_dir() / id;
+  figures::figure_render_registry().at(id)(spec, work_dir().string(), out.string());
+  for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(fs::exists(out.string() + ext)) << ext;
+
+  const fs::path golden = fs::path(kSource) / "tests/golden/figures" / (id + ".png");
+  if (const char* up = std::getenv("KNEEWALK_UPDATE_GOLDEN"); up && std::string(up) == "1") {
+    fs::copy_file(out.string() + ".png", golden, fs::copy_options::overwrite_existing);
+    GTEST_SKIP() << "golden rewritten: " << golden;
+  }
+  ASSERT_TRUE(fs::exists(golden)) << "no golden " << golden << " (make golden)";
+  const std::string diff = out.string() + "_diff.png";
+  const plot::ImageDiff d = plot::compare_png(out.string() + ".png", golden.string(), 16, diff);
+  ASSERT_TRUE(d.same_size) << id;
+  // Tolerance: anti-aliasing differences of a different Cairo/pixman build move few pixels;
+  // a changed curve, label or layout moves far more than 0.5 % of them.
+  EXPECT_LT(d.differing_fraction, 0.005) << id << " differs; diff image: " << diff;
+  EXPECT_LT(d.mean_abs_diff, 2.0) << id << "; diff image: " << diff;
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, FigureImage,
+                         ::testing::Values("fig06", "fig07", "fig08", "fig09", "fig10", "fig11"));
+
+TEST(FigureClaims, PendulumGainsEnergyOverTheActuatedCycle) {
+  const nlohmann::json m = sidecar("fig06");
+  EXPECT_GT(m["energy_end"].get<double>(), m["energy_start"].get<double>());
+}
+
+TEST(FigureClaims, PendulumEnergyRisesWhileBendingAndFallsWhileStretching) {
+  const nlohmann::json m = sidecar("fig07");
+  const double start = m["energy_start"], peak = m["energy_peak_flexion"], lock = m["energy_at_lock"];
+  EXPECT_GT(peak, start + 1.0);
+  EXPECT_LT(lock, peak - 1.0);
+}
+
+TEST(FigureClaims, KneeLockLosesLessThanOnePercentOfTheGain) {
+  const nlohmann::json m = sidecar("fig07");
+  EXPECT_LT(m["knee_lock_loss"].get<double>(), 0.01 * m["energy_gain"].get<double>());
+}
+
+TEST(FigureClaims, PendulumShortensWhileTheKneeBends) {
+  const io::Dataset d = dataset("fig08");
+  const auto r = d.numbers("pivot_to_com"), t = d.numbers("t");
+  double shortest = r.front(), t_short = 0;
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (r[i] < shortest) shortest = r[i], t_short = t[i];
+  EXPECT_LT(shortest, r.front() - 0.05);
+  EXPECT_NEAR(t_short, 0.5, 0.05);  // at peak flexion, T_set / 2
+}
+
+TEST(FigureClaims, SteadyStepPeriodEqualsTheFixedPoints) {
+  const nlohmann::json m = sidecar("fig10");
+  EXPECT_NEAR(m["steady_step_period"].get<double>(), m["fixed_point_period"].get<double>(), 1e-6);
+  EXPECT_NEAR(m["steady_step_period"].get<double>(), 0.872, 1e-3);
+  EXPECT_GE(m["steady_step_periods"].size(), 3u);
+}
+
+TEST(FigureClaims, FootClearsTheGroundInMidSwing) {
+  const io::Dataset d = dataset("fig10");
+  const auto c = d.numbers("clearance"), k = d.numbers("knee_angle");
+  // While the knee is bent the swing foot is above the ground.
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (k[i] > 0.05) EXPECT_GT(c[i], 0.0) << "sample " << i;
+}
+
+TEST(FigureClaims, KneeAnglePeaksAtTheAmplitude) {
+  const io::Dataset d = dataset("fig10");
+  const auto k = d.numbers("knee_angle");
+  EXPECT_NEAR(*std::max_element(k.begin(), k.end()), 1.2, 2e-3);
+  EXPECT_GE(*std::min_element(k.begin(), k.end()), -1e-12);
+}
+
+TEST(FigureClaims, EnergyRisesWhileTheKneeBendsInTheGait) {
+  const io::Dataset d = dataset("fig10");
+  const auto e = d.numbers("energy"), k = d.numbers("knee_angle"), t = d.numbers("t");
+  // Across one bending: energy at peak flexion exceeds the energy at its start.
+  std::size_t start = 1;
+  while (start < k.size() && !(k[start - 1] == 0.0 && k[start] > 0.0)) ++start;
+  ASSERT_LT(start, k.size());
+  std::size_t peak = start;
+  while (peak + 1 < k.size() && k[peak + 1] >= k[peak]) ++peak;
+  EXPECT_GT(e[peak], e[start] + 1.0);
+  (void)t;
+}
