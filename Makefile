@@ -51,3 +51,9 @@ figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/l
 
 clean:
 	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/data
+
+# Rewrites the golden images of the image tests; run on purpose, inspect the diff, commit.
+golden: build
+	@KNEEWALK_UPDATE_GOLDEN=1 $(BUILD)/tests/figures/figure_tests >/dev/null
+	@KNEEWALK_UPDATE_GOLDEN=1 $(BUILD)/tests/video/video_tests >/dev/null
+	@git status --short tests/golden
