@@ -1,0 +1,170 @@
+#include "sim/telescopic_walker.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace kneewalk::sim {
+
+TelescopicWalker::TelescopicWalker(const TelescopicParams& p, const TelescopicReference& ref,
+                                   const SimOptions& opt)
+    : p_(p), ref_(ref), opt_(opt) {
+  p_.validate();
+  ref_.validate();
+  if (ref_.Am >= p_.b1) throw ParameterError("telescopic Am must be below b1 (the mass would pass the hip)");
+}
+
+namespace {
+
+// (θ1, θ2, θ̇1, θ̇2, ∫u ḃ2, ∫u ḃ2 while shortening)
+using State = std::array<double, 6>;
+enum Witness { kTouchdown, kTurnBack, kFall, kDip, kWitnessCount };
+
+TelescopicState joint(const State& y) { return {{y[0], y[1]}, {y[2], y[3]}}; }
+
+}  // namespace
+
+TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foot, double t0,
+                                      TelescopicSampler* sampler) const {
+  TelescopicStep r;
+  r.start = r.before_impact = start;
+  r.min_clearance = std::numeric_limits<double>::infinity();
+  r.energy_start = telescopic_energy(p_, start.th, start.dth, leg_reference(p_, ref_, 0.0));
+
+  auto flow = [this](const State& y, State& dy, double t) {
+    const LegReference b = leg_reference(p_, ref_, t);
+    const TelescopicMotion m = telescopic_motion(p_, {y[0], y[1]}, {y[2], y[3]}, b);
+    const double P = m.u * b.db;
+    dy = {y[2], y[3], m.ddth[0], m.ddth[1], P, b.db < 0 ? P : 0.0};
+  };
+  auto clearance_rate = [this](double t, const State& y) {
+    const LegReference b = leg_reference(p_, ref_, t);
+    // z = l cos θ1 − (l − b1 + b2) cos θ2
+    return -p_.l * std::sin(y[0]) * y[2] + (p_.l - p_.b1 + b.b) * std::sin(y[1]) * y[3] - b.db * std::cos(y[1]);
+  };
+  auto witness = [&](double t, const State& y) {
+    const double b2 = leg_reference(p_, ref_, t).b;
+    return std::array<double, kWitnessCount>{telescopic_clearance(p_, {y[0], y[1]}, b2), y[2],
+                                             M_PI / 2 - std::abs(y[0]), clearance_rate(t, y)};
+  };
+  const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Down, Crossing::Down, Crossing::Up};
+
+  auto on_event = [&](int which, double t, const State& y) {
+    const double b2 = leg_reference(p_, ref_, t).b;
+    switch (which) {
+      case kTouchdown:
+        if (telescopic_swing_lead(p_, {y[0], y[1]}, b2) > 0.0) {
+          r.outcome = t < ref_.Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
+          return true;
+        }
+        if (opt_.scuff_ends_step) {
+          r.outcome = Outcome::Scuffed;
+          return true;
+        }
+        return false;
+      case kDip:
+        r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2));
+        return false;
+      case kTurnBack:
+        r.outcome = Outcome::SteppedBack;
+        return true;
+      default:
+        r.outcome = Outcome::Fell;
+        return true;
+    }
+  };
+
+  auto observer = [&](double ta, double tb, auto& interp) {
+    if (!sampler || !sampler->emit) return;
+    while (sampler->next_t <= t0 + tb + 1e-12) {
+      const double t = sampler->next_t - t0;
+      if (t >= ta - 1e-12) {
+        const double tl = std::max(t, 0.0);
+        State s;
+        interp(tl, s);
+        TelescopicSample smp;
+        smp.t = sampler->next_t;
+        smp.step = sampler->step;
+        smp.state = joint(s);
+        smp.b = leg_reference(p_, ref_, tl);
+        smp.x_foot = x_foot;
+        smp.force = telescopic_motion(p_, smp.state.th, smp.state.dth, smp.b).u;
+        smp.energy = telescopic_energy(p_, smp.state.th, smp.state.dth, smp.b);
+        smp.clearance = telescopic_clearance(p_, smp.state.th, smp.b.b);
+        sampler->emit(smp);
+      }
+      sampler->next_t += sampler->dt;
+    }
+  };
+
+  if (!(start.dth[0] > 0.0)) {
+    r.outcome = Outcome::SteppedBack;
+    return r;
+  }
+  // Integrate in two pieces so that no step straddles the kink of b̈2 at T_set.
+  const double t_max = opt_.max_step_time;
+  State y{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0, 0.0};
+  double t = 0.0;
+  bool ended = false;
+  for (double t_end : {std::min(ref_.Tset, t_max), t_max}) {
+    if (t_end <= t) continue;
+    const SegmentEnd<State> seg = integrate_segment(flow, y, t, t_end, witness, dirs, on_event, observer, opt_.tol);
+    y = seg.y;
+    t = seg.t;
+    if (seg.event >= 0) {
+      ended = true;
+      break;
+    }
+  }
+  if (!ended) r.outcome = Outcome::NoHeelStrike;
+  r.duration = t;
+  r.before_impact = joint(y);
+  r.pumping_work = y[4];
+  r.shortening_work = y[5];
+  if (!std::isfinite(r.min_clearance)) r.min_clearance = 0.0;
+  const LegReference b = leg_reference(p_, ref_, t);
+  r.energy_before_impact = telescopic_energy(p_, r.before_impact.th, r.before_impact.dth, b);
+  const TelescopicKinematics k0 = telescopic_kinematics(p_, start.th, p_.b1, x_foot);
+  const TelescopicKinematics k1 = telescopic_kinematics(p_, r.before_impact.th, b.b, x_foot);
+  r.step_length = k1.hip.x - k0.hip.x;
+  if (r.outcome != Outcome::Walked) return r;
+
+  const TelescopicHeelStrike hs = telescopic_heel_strike(p_, r.before_impact.th, r.before_impact.dth, x_foot);
+  r.next = {hs.th, hs.dth};
+  r.x_foot_next = hs.x_foot;
+  r.impact_loss = telescopic_extended_kinetic_energy(p_, hs.q, hs.dq_minus) -
+                  telescopic_extended_kinetic_energy(p_, hs.q, hs.dq_plus);
+  return r;
+}
+
+TelescopicWalk walk(const TelescopicWalker& w, const TelescopicState& start, int n, TelescopicSampler* sampler) {
+  TelescopicWalk out;
+  TelescopicState s = start;
+  double x = 0.0, t = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (sampler) sampler->step = i;
+    TelescopicStep r = w.step(s, x, t, sampler);
+    t += r.duration;
+    out.steps.push_back(r);
+    if (r.outcome != Outcome::Walked) {
+      out.outcome = r.outcome;
+      break;
+    }
+    s = r.next;
+    x = r.x_foot_next;
+  }
+  out.end_time = t;
+  return out;
+}
+
+TelescopicState telescopic_from_section(const Eigen::Vector3d& s) { return {{s[0], -s[0]}, {s[1], s[2]}}; }
+Eigen::Vector3d telescopic_to_section(const TelescopicState& s) { return {s.th[0], s.dth[0], s.dth[1]}; }
+
+std::optional<Eigen::Vector3d> telescopic_map(const TelescopicWalker& w, const Eigen::Vector3d& s) {
+  const TelescopicStep r = w.step(telescopic_from_section(s));
+  if (r.outcome != Outcome::Walked) return std::nullopt;
+  return telescopic_to_section(r.next);
+}
+
+}  // namespace kneewalk::sim

@@ -1,0 +1,3 @@
+add_executable(telescopic_tests telescopic_model_test.cpp telescopic_walker_test.cpp)
+target_link_libraries(telescopic_tests PRIVATE kneewalk_core GTest::gtest_main)
+gtest_discover_tests(telescopic_tests)
