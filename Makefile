@@ -49,6 +49,13 @@ figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/l
 	@echo "render $*"
 	@$(KW) figure-render $* --spec paper/figures/$*.toml --data figures/data --out figures/$*
 
+# MP4 animations (1280x720, 60 fps): the nominal gait in both views and Section 4's double pendulum.
+videos: build
+	@mkdir -p figures
+	@echo "video  gait_2d" && $(KW) video --out figures/gait_2d.mp4 --view 2d --seconds 10
+	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --view 3d --seconds 10
+	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --subject pendulum --view 2d --seconds 8
+
 clean:
 	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/data
 

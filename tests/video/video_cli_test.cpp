@@ -1,0 +1,127 @@
+// Runs the real `kneewalk video` binary: what a user types, the files it leaves, what they hold.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "expect.hpp"
+#include "test_dir.hpp"
+#include "video/probe.hpp"
+
+namespace kneewalk::video {
+namespace {
+
+using testing::TempDir;
+
+struct CliRun {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(KNEEWALK_BIN) + " video " + args + " 2>&1 </dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+void expect_clip(const std::string& path, int frames, double fps) {
+  const VideoInfo info = probe(path);
+  EXPECT_EQ(info.codec, "h264");
+  EXPECT_EQ(info.pixel_format, "yuv420p");
+  EXPECT_EQ(info.width, 320);
+  EXPECT_EQ(info.height, 180);
+  EXPECT_EQ(info.frames, frames);
+  EXPECT_NEAR(info.duration_s, frames / fps, 0.5 / fps);
+  EXPECT_NEAR(info.avg_fps, fps, 1e-6);
+}
+
+class VideoCliView : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(VideoCliView, OneSecondClipDecodesAsAsked) {
+  TempDir dir;
+  const std::string out = dir.file("walk.mp4");
+  const CliRun r = run("--seconds 1 --fps 30 --size 320x180 --view " + std::string(GetParam()) +
+                    " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, "");  // no progress bar when stderr is not a terminal
+  expect_clip(out, 30, 30.0);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"walk.mp4"});  // no temporary left over
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, VideoCliView, ::testing::Values("2d", "3d"));
+
+TEST(VideoCli, DoublePendulumClip) {
+  TempDir dir;
+  const std::string out = dir.file("pendulum.mp4");
+  const CliRun r = run("--subject pendulum --seconds 1 --fps 30 --size 320x180 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_clip(out, 30, 30.0);
+}
+
+TEST(VideoCli, WholeStepsEndAtTheLastHeelStrike) {
+  TempDir dir;
+  const std::string out = dir.file("steps.mp4");
+  const CliRun r = run("--steps 1 --fps 30 --size 320x180 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const VideoInfo info = probe(out);
+  // One step of the paper's gait lasts about 0.7 s: frames at 0, 1/30, ... up to the strike.
+  EXPECT_GE(info.frames, 15);
+  EXPECT_LE(info.frames, 40);
+}
+
+TEST(VideoCli, BadInputIsAOneLineErrorNamingTheCulpritAndLeavesNoFile) {
+  TempDir dir;
+  const std::string out = dir.file("bad.mp4");
+  const std::string quick = " --seconds 0.2 --fps 10 --size 64x36";
+  struct Case {
+    std::string args, culprit;
+  } cases[] = {
+      {"--out " + out + " --seconds 0.2 --size 0x0", "--size"},
+      {"--out " + out + " --seconds 0.2 --size 641x480", "width 641"},
+      {"--out " + out + " --seconds 0.2 --size 640x481", "height 481"},
+      {"--out " + out + " --seconds 0.2 --size big", "--size"},
+      {"--out " + out + " --seconds 0.2 --fps 0", "fps"},
+      {"--out " + out + " --seconds 0.2 --fps=-5", "fps"},
+      {"--out " + out + " --view 4d" + quick, "--view"},
+      {"--out " + dir.file("missing/dir/x.mp4") + quick, "missing/dir"},
+      {"--out " + dir.path().string() + quick, "is a directory"},
+      {"--out " + out + " --init -0.2548,0.3,0.9 --seconds 2 --fps 10 --size 64x36", "stepped-back"},
+      {"--out " + out + " --Am 0.1 --seconds 3 --fps 10 --size 64x36", "scuffed"},
+      {"--out " + out + " --steps 2 --seconds 1", "--steps"},
+      {"--out " + out + " --subject pendulum --steps 2", "--steps"},
+      {"--out " + out + " --init 1,2" + quick, "--init"},
+  };
+  for (const Case& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_CONTAINS(r.out, c.culprit);
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.args << ": " << r.out;
+    EXPECT_TRUE(dir.entries().empty()) << c.args;
+  }
+}
+
+TEST(VideoCli, AFailedWalkKeepsAnExistingFile) {
+  TempDir dir;
+  const std::string out = dir.file("keep.mp4");
+  std::ofstream(out) << "old";
+  const CliRun r = run("--out " + out + " --init -0.2548,0.3,0.9 --seconds 2 --fps 10 --size 64x36");
+  EXPECT_NE(r.code, 0);
+  EXPECT_CONTAINS(r.out, "not written");
+  std::ifstream in(out);
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "old");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.mp4"});
+}
+
+}  // namespace
+}  // namespace kneewalk::video
