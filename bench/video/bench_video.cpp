@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "video/encoder.hpp"
 #include "video/frame2d.hpp"
 #include "video/frame3d.hpp"
+#include "video/walk_video.hpp"
 
 namespace kneewalk::video {
 namespace {
@@ -66,6 +68,35 @@ void BM_RenderEncode(benchmark::State& state) {
   label(state, state.iterations() * kFps);
 }
 
+// The whole driver, render_walk_video, on two-second clips: arg 2 = 1 overlaps encoding (its
+// own thread) with rendering, 0 alternates them on one thread; arg 3: x264 threads.
+void BM_WalkVideo(benchmark::State& state) {
+  static const std::vector<AnimationSample> clip(walk().begin(), walk().begin() + 2 * kFps);
+  VideoOptions opt;
+  opt.out = (std::filesystem::temp_directory_path() /
+             ("kneewalk_bench_walk_" + std::to_string(getpid()) + ".mp4"))
+                .string();
+  opt.width = kWidth;
+  opt.height = kHeight;
+  opt.fps = kFps;
+  opt.view = state.range(0) == 0 ? VideoOptions::TwoD : VideoOptions::ThreeD;
+  opt.supersample = int(state.range(1));
+  opt.overlap = state.range(2) != 0;
+  opt.encoder.threads = int(state.range(3));
+  // Process CPU time, all threads: on a busy machine the wall-clock fps understates what the
+  // pipeline can do; cpu_ms/frame is the work per frame whoever else runs.
+  const std::clock_t c0 = std::clock();
+  for (auto _ : state) render_walk_video(clip, opt);
+  const double cpu_ms = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::remove(opt.out.c_str());
+  label(state, state.iterations() * std::int64_t(clip.size()));
+  state.counters["cpu_ms/frame"] = cpu_ms / double(state.iterations() * clip.size());
+  state.SetLabel((state.range(0) == 0 ? std::string("2-D")
+                                      : "3-D supersample " + std::to_string(state.range(1))) +
+                 (opt.overlap ? ", overlapped" : ", sequential") + ", x264 threads " +
+                 std::to_string(opt.encoder.threads));
+}
+
 BENCHMARK(BM_Render)
     ->Args({0, 1})
     ->Args({1, 1})
@@ -76,6 +107,15 @@ BENCHMARK(BM_RenderEncode)
     ->Args({0, 1})
     ->Args({1, 1})
     ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_WalkVideo)
+    ->Args({0, 1, 0, 1})
+    ->Args({0, 1, 1, 1})
+    ->Args({0, 1, 1, 2})
+    ->Args({1, 2, 0, 1})
+    ->Args({1, 2, 1, 1})
+    ->Args({1, 2, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -4,4 +4,4 @@ add_library(kneewalk_video STATIC
 target_include_directories(kneewalk_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kneewalk_video
   PUBLIC kneewalk_core
-  PRIVATE PkgConfig::LIBAV PkgConfig::OSMESA PkgConfig::CAIRO)
+  PRIVATE PkgConfig::LIBAV PkgConfig::OSMESA PkgConfig::CAIRO Threads::Threads)

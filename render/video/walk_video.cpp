@@ -1,13 +1,92 @@
 #include "walk_video.hpp"
 
 #include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "frame2d.hpp"
 #include "frame3d.hpp"
 
 namespace kneewalk::video {
+namespace {
+
+using Frame = std::vector<std::uint8_t>;
+
+// Frames handed from the rendering thread to the encoding thread through a fixed set of
+// buffers: the renderer blocks when all are full, the encoder when none is ready. Either side
+// stops the other by failing (the encoder's exception is kept for the renderer to rethrow).
+class FramePipe {
+ public:
+  FramePipe(std::size_t buffers, std::size_t bytes) {
+    for (std::size_t i = 0; i < buffers; ++i) free_.push_back(std::make_unique<Frame>(bytes));
+  }
+
+  // Renderer side. Null when the encoder has failed.
+  std::unique_ptr<Frame> take_free() {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [&] { return !free_.empty() || error_; });
+    if (error_) return nullptr;
+    auto f = std::move(free_.front());
+    free_.pop_front();
+    return f;
+  }
+  void put_full(std::unique_ptr<Frame> f) {
+    {
+      std::lock_guard lock(mutex_);
+      full_.push_back(std::move(f));
+    }
+    cv_.notify_all();
+  }
+  void close() {  // no more frames (after the last one, or because rendering failed)
+    {
+      std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    cv_.notify_all();
+  }
+
+  // Encoder side. Null when closed and drained.
+  std::unique_ptr<Frame> take_full() {
+    std::unique_lock lock(mutex_);
+    cv_.wait(lock, [&] { return !full_.empty() || closed_; });
+    if (full_.empty()) return nullptr;
+    auto f = std::move(full_.front());
+    full_.pop_front();
+    return f;
+  }
+  void put_free(std::unique_ptr<Frame> f) {
+    {
+      std::lock_guard lock(mutex_);
+      free_.push_back(std::move(f));
+    }
+    cv_.notify_all();
+  }
+  void fail(std::exception_ptr e) {
+    {
+      std::lock_guard lock(mutex_);
+      error_ = std::move(e);
+    }
+    cv_.notify_all();
+  }
+  std::exception_ptr error() {
+    std::lock_guard lock(mutex_);
+    return error_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::unique_ptr<Frame>> free_, full_;
+  bool closed_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace
 
 void render_walk_video(const std::vector<AnimationSample>& samples, const VideoOptions& opt) {
   if (samples.empty()) throw std::invalid_argument("render_walk_video: no samples to render");
@@ -33,13 +112,48 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
     renderer = std::make_unique<Renderer2D>(samples, opt.width, opt.height);
 
   const std::ptrdiff_t stride = std::ptrdiff_t(4) * opt.width;
-  std::vector<std::uint8_t> frame(std::size_t(stride) * opt.height);
+  const std::size_t bytes = std::size_t(stride) * opt.height;
   const int total = int(samples.size());
-  for (int k = 0; k < total; ++k) {
-    renderer->render(std::size_t(k), frame.data(), stride);
-    encoder.push_frame(frame.data(), stride);
-    if (opt.progress) opt.progress(k + 1, total);
+
+  if (!opt.overlap) {
+    Frame frame(bytes);
+    for (int k = 0; k < total; ++k) {
+      renderer->render(std::size_t(k), frame.data(), stride);
+      encoder.push_frame(frame.data(), stride);
+      if (opt.progress) opt.progress(k + 1, total);
+    }
+    encoder.finish();
+    return;
   }
+
+  // Rendering stays on this thread (it owns the renderer's GL context); encoding runs beside it.
+  FramePipe pipe(4, bytes);
+  std::thread encoding([&] {
+    try {
+      while (auto f = pipe.take_full()) {
+        encoder.push_frame(f->data(), stride);
+        pipe.put_free(std::move(f));
+      }
+    } catch (...) {
+      pipe.fail(std::current_exception());
+    }
+  });
+  try {
+    for (int k = 0; k < total; ++k) {
+      auto f = pipe.take_free();
+      if (!f) break;  // the encoder failed: its error is rethrown below
+      renderer->render(std::size_t(k), f->data(), stride);
+      pipe.put_full(std::move(f));
+      if (opt.progress) opt.progress(k + 1, total);
+    }
+  } catch (...) {
+    pipe.close();
+    encoding.join();
+    throw;  // ~VideoEncoder discards the temporary file
+  }
+  pipe.close();
+  encoding.join();
+  if (auto e = pipe.error()) std::rethrow_exception(e);
   encoder.finish();
 }
 

@@ -22,12 +22,16 @@ struct VideoOptions {
   EncoderOptions encoder;                             // its pixel order is chosen by the driver
   int supersample = 2;                                // 3-D anti-aliasing factor (1 = off)
   std::function<void(int done, int total)> progress;  // called after each frame, if set
+  // Encode on a second thread while the next frames render (a few frames in flight). The
+  // encoder sees the same frames in the same order, so the bytes are the same either way.
+  bool overlap = true;
 };
 
 // samples[k] must be at time samples[0].pose.t + k / fps (within a quarter frame): the caller
 // resamples the simulation at frame times. Throws std::invalid_argument for empty or
 // mistimed samples and bad options, std::runtime_error for rendering or encoding failures; on
-// any failure nothing is left under opt.out (an existing file there is kept).
+// any failure nothing is left under opt.out (an existing file there is kept). `progress` is
+// called on the calling thread, in order, as frames are rendered and handed to the encoder.
 void render_walk_video(const std::vector<AnimationSample>& samples, const VideoOptions& opt);
 
 }  // namespace kneewalk::video

@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <numeric>
 #include <vector>
 
@@ -183,4 +186,33 @@ TEST(WalkVideo, RejectsSamplesNotAtFrameTimesAndLeavesNoFile) {
 }
 
 }  // namespace
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Encoding beside rendering changes nothing in the file; nor does running again with x264 on
+// two threads (x264 is deterministic for a given thread count).
+TEST(WalkVideo, OverlappedEncodingAndX264ThreadsGiveReproducibleBytes) {
+  TempDir dir;
+  const auto walk = synthetic_walk(1.0, 30.0);
+  VideoOptions opt;
+  opt.width = 320;
+  opt.height = 180;
+  opt.fps = 30;
+  auto render = [&](const std::string& name, bool overlap, int threads) {
+    opt.out = dir.file(name);
+    opt.overlap = overlap;
+    opt.encoder.threads = threads;
+    render_walk_video(walk, opt);
+    return bytes_of(opt.out);
+  };
+  const std::string seq = render("seq.mp4", false, 1);
+  ASSERT_FALSE(seq.empty());
+  EXPECT_EQ(render("overlap.mp4", true, 1), seq);
+  const std::string t2 = render("t2a.mp4", true, 2);
+  EXPECT_EQ(render("t2b.mp4", true, 2), t2);
+  EXPECT_EQ(probe(dir.file("t2a.mp4")).frames, 30);
+}
+
 }  // namespace kneewalk::video
