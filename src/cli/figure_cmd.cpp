@@ -1,11 +1,16 @@
 // `kneewalk figure-data` and `kneewalk figure-render`: the two stages of the figure pipeline.
+#include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/figure_render.hpp"
+#include "figures/report.hpp"
+#include "io/atomic_file.hpp"
 
 namespace kneewalk::cli {
 
@@ -31,6 +36,20 @@ const typename Registry::mapped_type& lookup(const Registry& r, const std::strin
   return it->second;
 }
 
+// Wall time of each pipeline stage, for the report's provenance: <data_dir>/<id>.timing.json.
+void record_time(const std::string& data_dir, const std::string& id, const char* key, double seconds) {
+  const std::string path = data_dir + "/" + id + ".timing.json";
+  nlohmann::json j = nlohmann::json::object();
+  if (std::ifstream in(path); in) j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) j = nlohmann::json::object();
+  j[key] = seconds;
+  io::write_file_atomic(path, j.dump() + "\n");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 void register_figure(CLI::App& app) {
@@ -44,7 +63,9 @@ void register_figure(CLI::App& app) {
   data->callback([a] {
     const figures::Spec spec = load_spec(*a);
     std::filesystem::create_directories(a->out);
+    const auto t0 = std::chrono::steady_clock::now();
     lookup(figures::figure_data_registry(), a->id, "data")(spec, a->out, {a->threads});
+    record_time(a->out, a->id, "data_s", seconds_since(t0));
   });
 
   auto r = std::make_shared<FigureArgs>();
@@ -57,7 +78,28 @@ void register_figure(CLI::App& app) {
   render->callback([r] {
     const figures::Spec spec = load_spec(*r);
     figures::set_dpi_override(r->dpi);
+    const auto t0 = std::chrono::steady_clock::now();
     lookup(figures::figure_render_registry(), r->id, "render")(spec, r->data, r->out);
+    if (r->dpi == 0) record_time(r->data, r->id, "render_s", seconds_since(t0));
+  });
+
+  auto rep = std::make_shared<figures::ReportInputs>();
+  auto check = std::make_shared<bool>(false);
+  CLI::App* report = app.add_subcommand("report", "write figures/index.html and REPORT.md: the paper's claims beside ours");
+  report->add_option("--claims", rep->claims, "claims file")->capture_default_str();
+  report->add_option("--specs", rep->specs_dir, "figure specs directory")->capture_default_str();
+  report->add_option("--data", rep->data_dir, "data directory")->capture_default_str();
+  report->add_option("--out", rep->out_dir, "output directory (figures beside the page)")->capture_default_str();
+  report->add_flag("--check", *check, "exit non-zero on a missing figure, a regressed or unexplained claim");
+  report->callback([rep, check] {
+    const figures::ReportSummary s = figures::write_report(*rep);
+    std::cout << "claims: " << s.count(figures::Verdict::Reproduced) << " reproduced, "
+              << s.count(figures::Verdict::DiffersExplained) << " differ (explained), "
+              << s.count(figures::Verdict::NotReproduced) << " not reproduced, "
+              << s.count(figures::Verdict::NotComputed) << " not computed (of " << s.results.size() << ")\n";
+    const auto problems = s.problems();
+    for (const auto& p : problems) std::cerr << "kneewalk: report: " << p << "\n";
+    if (*check && !problems.empty()) throw std::runtime_error("report check failed: " + std::to_string(problems.size()) + " problem(s)");
   });
 }
 

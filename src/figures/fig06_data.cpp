@@ -26,6 +26,8 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
                             {"theta0", spec.number("simulation.theta0")},
                             {"energy_start", run.energy_start},
                             {"energy_peak_flexion", e_peak},
+                            {"energy_rise_bending", e_peak - run.energy_start},
+                            {"energy_change_stretching", run.energy_at_lock - e_peak},
                             {"energy_at_lock", run.energy_at_lock},
                             {"knee_lock_loss", run.knee_lock_loss},
                             {"energy_end", run.energy_end},

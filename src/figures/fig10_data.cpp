@@ -42,7 +42,45 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
   const analysis::GaitFixedPoint g = analysis::find_gait(w, analysis::paper_fixed_point());
   double mean = 0.0;
   for (double T : rec.step_periods) mean += T / rec.step_periods.size();
+  const sim::JointState fp = sim::from_section(g.fp.x);
+  std::vector<double> moduli;
+  for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
+  // Facts the figure shows, measured on the recording (the claims in paper/claims.toml read them).
+  double clearance_bent = 1e9, knee_max = 0.0, energy_rise = 1e9;
+  // Each bending episode: energy at peak flexion minus energy when the knee starts to bend.
+  double e_start = 0.0, ep_peak_knee = 0.0, ep_peak_energy = 0.0;
+  // An episode already under way when the window opens is skipped: its start is not seen.
+  bool bending = !rec.samples.empty() && rec.samples.front().state.th[2] > rec.samples.front().state.th[1];
+  bool seen_start = false;
+  for (const sim::Sample& s : rec.samples) {
+    const double knee = s.state.th[2] - s.state.th[1];
+    if (knee > 0.05) clearance_bent = std::min(clearance_bent, s.clearance);
+    knee_max = std::max(knee_max, knee);
+    if (!bending && knee > 0.0) {
+      bending = seen_start = true;
+      e_start = s.energy;
+      ep_peak_knee = 0.0;
+    }
+    if (bending && knee > ep_peak_knee) ep_peak_knee = knee, ep_peak_energy = s.energy;
+    if (bending && knee == 0.0) {
+      bending = false;
+      if (seen_start) energy_rise = std::min(energy_rise, ep_peak_energy - e_start);
+    }
+  }
+  const analysis::GaitDescriptors d = analysis::describe(w.params(), g.step);
   return {{"figure", spec.id()},
+          {"fixed_point_state", {fp.th[0], fp.th[1], fp.th[2], fp.dth[0], fp.dth[1], fp.dth[2]}},
+          {"multipliers", moduli},
+          {"spectral_radius", g.fp.spectral_radius()},
+          {"knee_lock_loss", g.step.knee_lock_loss},
+          {"impact_loss", g.step.impact_loss},
+          {"scuffed", d.scuffed},
+          {"midswing_clearance", d.clearance},
+          {"speed", d.speed},
+          {"specific_resistance", d.specific_resistance},
+          {"min_clearance_knee_bent", clearance_bent},
+          {"knee_angle_max", knee_max},
+          {"energy_rise_while_bending", energy_rise},
           {"model", io::to_json(w.params())},
           {"reference", io::to_json(w.reference())},
           {"init", spec.numbers("simulation.init")},

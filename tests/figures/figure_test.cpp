@@ -7,10 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <unistd.h>
 
 #include "figures/figure_data.hpp"
+#include "figures/claims.hpp"
 #include "figures/figure_render.hpp"
 #include "plot/image_compare.hpp"
 
@@ -134,4 +136,20 @@ TEST(FigureClaims, EnergyRisesWhileTheKneeBendsInTheGait) {
   while (peak + 1 < k.size() && k[peak + 1] >= k[peak]) ++peak;
   EXPECT_GT(e[peak], e[start] + 1.0);
   (void)t;
+}
+
+// Every claim of paper/claims.toml whose dataset these tests compute must reach its expected
+// verdict: the same file and evaluation as the report.
+TEST(FigureClaims, PaperClaimsOnTheseFiguresAreReproduced) {
+  int checked = 0;
+  for (const figures::Claim& c : figures::load_claims(kSource + "/paper/claims.toml")) {
+    static const std::set<std::string> here{"fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
+    if (!here.count(c.dataset)) continue;
+    data_of(c.dataset);
+    const figures::ClaimResult r = figures::evaluate(c, work_dir().string());
+    EXPECT_LE(static_cast<int>(r.verdict), static_cast<int>(c.expected))
+        << c.id << ": ours " << r.ours_text << ", " << figures::to_string(r.verdict);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }

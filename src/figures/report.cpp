@@ -1,0 +1,192 @@
+#include "figures/report.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <sys/utsname.h>
+
+#include "figures/spec.hpp"
+#include "io/atomic_file.hpp"
+#include "io/dataset.hpp"
+
+namespace kneewalk::figures {
+
+namespace fs = std::filesystem;
+
+int ReportSummary::count(Verdict v) const {
+  return static_cast<int>(std::count_if(results.begin(), results.end(), [v](const auto& r) { return r.verdict == v; }));
+}
+
+std::vector<std::string> ReportSummary::problems() const {
+  std::vector<std::string> p;
+  for (const auto& f : missing_figures) p.push_back("figure missing: " + f);
+  for (const auto& r : results) {
+    if (static_cast<int>(r.verdict) > static_cast<int>(r.claim.expected))
+      p.push_back("claim " + r.claim.id + " is " + to_string(r.verdict) + ", expected " + to_string(r.claim.expected));
+    else if (r.verdict == Verdict::NotReproduced)
+      p.push_back("claim " + r.claim.id + " is not reproduced and has no explanation");
+  }
+  return p;
+}
+
+namespace {
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += c;
+    }
+  }
+  return o;
+}
+
+std::string md_escape(std::string s) {
+  std::string o;
+  for (char c : s) o += (c == '|') ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+struct FigureEntry {
+  std::string id, title, caption, assumed;
+  bool present = false;
+  double data_s = -1, render_s = -1;
+};
+
+double read_seconds(const fs::path& p, const char* key) {
+  std::ifstream in(p);
+  if (!in) return -1;
+  try {
+    return nlohmann::json::parse(in).value(key, -1.0);
+  } catch (...) {
+    return -1;
+  }
+}
+
+const char* kMisprints[] = {
+    "Knee flexion is θ3 − θ2 ≥ 0 (the shank swings back, human-like). Eq. (4) prints (θ2 − θ3)_d = f; "
+    "read literally with Appendix A's angles it bends the knee backward and does not give the printed fixed point.",
+    "Appendix A, C12 is garbled; the term consistent with M (Christoffel symbols) is "
+    "(m2 r2 + m3 a2)(−(l − R) sin(θ1 − θ2) + R sin θ2) θ̇2.",
+    "Appendix B, M̃34 is (m2(a2 − r2) + mH a2/2)(a3 − R) cos(θi1 − θi2).",
+    "Eq. (23): “(a1 − R)” stands for (a3 − R).",
+    "g = 9.81 m/s² (9.8 moves θ̇1 of the fixed point from 1.0992 to 1.0975).",
+    "Appendix B's (x_i, z_i) is the centre of foot i, θ_i1 its shank, θ_i2 its thigh; each leg carries half the hip mass.",
+};
+
+}  // namespace
+
+ReportSummary write_report(const ReportInputs& in) {
+  ReportSummary sum;
+  for (const Claim& c : load_claims(in.claims)) sum.results.push_back(evaluate(c, in.data_dir));
+
+  std::vector<FigureEntry> figs;
+  for (const auto& e : fs::directory_iterator(in.specs_dir))
+    if (e.path().extension() == ".toml") {
+      const Spec s = Spec::load(e.path().string());
+      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed")};
+      f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
+      f.data_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "data_s");
+      f.render_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "render_s");
+      if (!f.present) sum.missing_figures.push_back(f.id);
+      figs.push_back(f);
+    }
+  std::sort(figs.begin(), figs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+
+  utsname un{};
+  uname(&un);
+  const nlohmann::json prov = io::provenance();
+  std::ostringstream totals;
+  totals << sum.count(Verdict::Reproduced) << " reproduced, " << sum.count(Verdict::DiffersExplained)
+         << " differ (explained), " << sum.count(Verdict::NotReproduced) << " not reproduced, "
+         << sum.count(Verdict::NotComputed) << " not computed, of " << sum.results.size() << " claims";
+
+  // ---- HTML ----
+  std::ostringstream h;
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       "<title>kneewalk — reproduction report</title>\n<style>\n"
+       "body{font-family:'DejaVu Sans',sans-serif;max-width:60rem;margin:0 auto;padding:1rem;line-height:1.45;color:#222}\n"
+       "img{max-width:100%;height:auto;border:1px solid #ddd;background:#fff}\n"
+       "figure{margin:1.5rem 0}figcaption{font-size:.9rem;color:#444}\n"
+       ".table-wrap{overflow-x:auto}table{border-collapse:collapse;font-size:.85rem;width:100%}\n"
+       "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left}\n"
+       "tr.reproduced td.verdict{background:#d8f5d8}tr.differs-explained td.verdict{background:#fff2c2}\n"
+       "tr.not-reproduced td.verdict{background:#f8d0d0}tr.not-computed td.verdict{background:#eee}\n"
+       "code{font-size:.85rem}\n</style>\n"
+       // Test hook only: records each image's decoded width; the page needs no script to work.
+       "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth})</script>\n"
+       "</head><body>\n<h1>Biped gait generation based on parametric excitation by knee-joint actuation — reproduction</h1>\n"
+       "<p>Harata, Asano, Luo, Taji, Uno (<i>Robotica</i>). Every figure and number below was recomputed from source by "
+       "<code>make figures</code>.</p>\n";
+  h << "<h2 id=\"claims\">Claims</h2>\n<p class=\"totals\">" << html_escape(totals.str()) << "</p>\n"
+    << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>claim</th><th>printed</th><th>ours</th>"
+       "<th>difference</th><th>verdict</th></tr></thead><tbody>\n";
+  for (const auto& r : sum.results) {
+    std::string cls = to_string(r.verdict);
+    std::replace(cls.begin(), cls.end(), ' ', '-');
+    h << "<tr class=\"claim " << cls << "\" id=\"claim-" << html_escape(r.claim.id) << "\"><td>" << html_escape(r.claim.id)
+      << "</td><td>" << html_escape(r.claim.where) << "</td><td>" << html_escape(r.claim.claim) << "</td><td>"
+      << html_escape(r.claim.printed) << "</td><td>" << html_escape(r.ours_text) << "</td><td>" << html_escape(r.difference)
+      << "</td><td class=\"verdict\">" << html_escape(to_string(r.verdict))
+      << (r.claim.explanation.empty() ? "" : "<br><small>" + html_escape(r.claim.explanation) + "</small>") << "</td></tr>\n";
+  }
+  h << "</tbody></table></div>\n<h2 id=\"figures\">Figures</h2>\n";
+  for (const auto& f : figs) {
+    h << "<figure id=\"" << f.id << "\">";
+    if (f.present)
+      h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.title) << "\" loading=\"lazy\">";
+    else
+      h << "<p><b>missing</b></p>";
+    h << "<figcaption><b>" << html_escape(f.id) << ". " << html_escape(f.title) << ".</b> " << html_escape(f.caption)
+      << " <a href=\"" << f.id << ".pdf\">PDF</a> · <a href=\"" << f.id << ".svg\">SVG</a> · <a href=\"data/" << f.id
+      << ".csv\">data</a></figcaption></figure>\n";
+  }
+  h << "<h2 id=\"misprints\">Misprints and how we read them</h2>\n<ul>\n";
+  for (const char* m : kMisprints) h << "<li>" << html_escape(m) << "</li>\n";
+  h << "</ul>\n<h2 id=\"assumptions\">Parameters assumed where the paper is silent</h2>\n<ul>\n";
+  for (const auto& f : figs)
+    if (!f.assumed.empty()) h << "<li><b>" << f.id << "</b>: " << html_escape(f.assumed) << "</li>\n";
+  h << "</ul>\n<h2 id=\"provenance\">Provenance</h2>\n<ul>\n<li>commit " << html_escape(prov["commit"].get<std::string>())
+    << "</li>\n<li>" << html_escape(prov["compiler"].get<std::string>()) << ", Eigen " << html_escape(prov["eigen"].get<std::string>())
+    << ", Boost " << html_escape(prov["boost"].get<std::string>()) << "</li>\n<li>machine: " << html_escape(un.sysname) << " "
+    << html_escape(un.release) << " " << html_escape(un.machine) << "</li>\n</ul>\n<div class=\"table-wrap\"><table><thead><tr><th>figure</th>"
+       "<th>compute [s]</th><th>render [s]</th></tr></thead><tbody>\n";
+  for (const auto& f : figs)
+    h << "<tr><td>" << f.id << "</td><td>" << (f.data_s >= 0 ? io::number(std::round(f.data_s * 100) / 100) : "–")
+      << "</td><td>" << (f.render_s >= 0 ? io::number(std::round(f.render_s * 100) / 100) : "–") << "</td></tr>\n";
+  h << "</tbody></table></div>\n</body></html>\n";
+  io::write_file_atomic(in.out_dir + "/index.html", h.str());
+
+  // ---- Markdown twin ----
+  std::ostringstream m;
+  m << "# Reproduction report\n\n" << totals.str() << "\n\n## Claims\n\n| id | where | claim | printed | ours | difference | verdict |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (const auto& r : sum.results)
+    m << "| " << md_escape(r.claim.id) << " | " << md_escape(r.claim.where) << " | " << md_escape(r.claim.claim) << " | "
+      << md_escape(r.claim.printed) << " | " << md_escape(r.ours_text) << " | " << md_escape(r.difference) << " | "
+      << to_string(r.verdict) << (r.claim.explanation.empty() ? "" : ": " + md_escape(r.claim.explanation)) << " |\n";
+  m << "\n## Figures\n\n";
+  for (const auto& f : figs)
+    m << "### " << f.id << ". " << f.title << "\n\n" << (f.present ? "![" + f.id + "](" + f.id + ".png)\n\n" : "**missing**\n\n")
+      << f.caption << "\n\n";
+  m << "## Misprints and how we read them\n\n";
+  for (const char* x : kMisprints) m << "- " << x << "\n";
+  m << "\n## Parameters assumed where the paper is silent\n\n";
+  for (const auto& f : figs)
+    if (!f.assumed.empty()) m << "- **" << f.id << "**: " << f.assumed << "\n";
+  m << "\n## Provenance\n\n- commit " << prov["commit"].get<std::string>() << "\n- " << prov["compiler"].get<std::string>()
+    << ", Eigen " << prov["eigen"].get<std::string>() << ", Boost " << prov["boost"].get<std::string>() << "\n- machine: "
+    << un.sysname << " " << un.release << " " << un.machine << "\n";
+  io::write_file_atomic(in.out_dir + "/REPORT.md", m.str());
+  return sum;
+}
+
+}  // namespace kneewalk::figures

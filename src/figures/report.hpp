@@ -1,0 +1,30 @@
+#pragma once
+// The reproduction report: every figure with our caption, the paper's claims beside ours,
+// the misprints and assumptions, and provenance. HTML (self-contained, no JavaScript needed)
+// and a Markdown twin.
+#include <string>
+#include <vector>
+
+#include "figures/claims.hpp"
+
+namespace kneewalk::figures {
+
+struct ReportInputs {
+  std::string claims = "paper/claims.toml";
+  std::string specs_dir = "paper/figures";
+  std::string data_dir = "figures/data";
+  std::string out_dir = "figures";
+};
+
+struct ReportSummary {
+  std::vector<ClaimResult> results;
+  std::vector<std::string> missing_figures;  // specs whose PNG is absent
+  int count(Verdict v) const;
+  // Problems CI fails on: missing figures, claims worse than expected, unexplained failures.
+  std::vector<std::string> problems() const;
+};
+
+// Writes out_dir/index.html and out_dir/REPORT.md (atomically) and returns what it found.
+ReportSummary write_report(const ReportInputs& in);
+
+}  // namespace kneewalk::figures
