@@ -24,8 +24,13 @@ $(BUILD)/CMakeCache.txt: | deps
 build: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The tests, and the artifact itself: CI rebuilds every figure and the report, runs the test
+# suites (the report's browser test among them) and fails when a claim regresses.
 test: build
+	@$(MAKE) --no-print-directory figures
+	@scripts/deps.sh browser
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	@$(KW) report --check
 
 bench: build
 	@for b in $(BUILD)/bench/*/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done
@@ -34,6 +39,7 @@ bench: build
 # compute each dataset and render each figure, in parallel.
 figures: build
 	@$(MAKE) --no-print-directory -j $(JOBS) figures-all
+	@$(KW) report
 
 # Datasets are kept (not intermediates): they are part of the artifact.
 .SECONDARY:
@@ -43,7 +49,7 @@ figures-all: $(FIG_PNGS)
 figures/data/%.csv: paper/figures/%.toml $(DATA_CODE)
 	@mkdir -p figures/data
 	@echo "data   $*"
-	@$(KW) figure-data $* --spec $< --out figures/data -j 1
+	@$(KW) figure-data $* --spec $< --out figures/data
 
 figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
 	@echo "render $*"
@@ -57,7 +63,7 @@ videos: build
 	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --subject pendulum --view 2d --seconds 8
 
 clean:
-	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/data
+	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/index.html figures/REPORT.md figures/data
 
 # Rewrites the golden images of the image tests; run on purpose, inspect the diff, commit.
 golden: build

@@ -1,5 +1,5 @@
 include(GoogleTest)
-foreach(part model sim analysis cli plot figures video sweep basin telescopic)
+foreach(part model sim analysis cli plot figures video sweep basin telescopic report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

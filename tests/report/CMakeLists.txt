@@ -1,0 +1,5 @@
+# The report in a real browser (headless Chromium): every image decodes, every claim has a row.
+add_executable(report_tests report_test.cpp)
+target_link_libraries(report_tests PRIVATE kneewalk_figdata GTest::gtest_main)
+target_compile_definitions(report_tests PRIVATE KNEEWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(report_tests)
