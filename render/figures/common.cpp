@@ -12,6 +12,7 @@ const std::map<std::string, RenderFn>& figure_render_registry() {
       {"fig09", fig09_render},
       {"fig10", fig10_render},
       {"fig11", fig11_render},
+      {"fig12", fig12_render}, {"fig13", fig13_render}, {"fig14", fig14_render},
   };
   return registry;
 }

@@ -30,5 +30,6 @@ void double_pendulum_render(const Spec&, const std::string&, const std::string&)
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
+void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);
 
 }  // namespace kneewalk::figures

@@ -6,5 +6,6 @@ namespace kneewalk::cli {
 void register_fixed_point(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_figure(CLI::App& app);
+void register_sweep(CLI::App& app);
 void register_video(CLI::App& app);
 }  // namespace kneewalk::cli

@@ -24,5 +24,6 @@ void double_pendulum_data(const Spec&, const std::string&, const DataOptions&);
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
+void fig12_data(const Spec&, const std::string&, const DataOptions&), fig13_data(const Spec&, const std::string&, const DataOptions&), fig14_data(const Spec&, const std::string&, const DataOptions&);
 
 }  // namespace kneewalk::figures

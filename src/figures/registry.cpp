@@ -10,6 +10,7 @@ const std::map<std::string, DataFn>& figure_data_registry() {
       {"fig09", fig09_data},
       {"fig10", fig10_data},
       {"fig11", fig11_data},
+      {"fig12", fig12_data}, {"fig13", fig13_data}, {"fig14", fig14_data},
   };
   return registry;
 }

@@ -33,7 +33,9 @@ void BipedParams::validate() const {
   require(std::isfinite(r2) && r2 >= 0.0 && r2 <= a2, "r2", r2, "must lie on the thigh (0 <= r2 <= a2)");
   require(std::isfinite(r3) && r3 >= 0.0 && r3 <= a3, "r3", r3, "must lie on the shank (0 <= r3 <= a3)");
   require(finite_pos(R), "R", R, "must be positive");
-  require(R < a3, "R", R, "the foot centre must lie on the shank (R < a3)");
+  // The foot centre lies on the leg below the hip; above the knee (R > a3) is allowed: Section
+  // 6.1 pairs R = 0.55 m with a3 = 0.45 m, and every formula uses the signed a3 − R.
+  require(R < l, "R", R, "the foot centre must lie below the hip (R < l)");
   require(finite_pos(g), "g", g, "must be positive");
 }
 

@@ -85,7 +85,7 @@ TEST(Impact, KineticEnergyDoesNotIncrease) {
 }
 
 TEST(Impact, AngularMomentumAboutNewContactPointIsConserved) {
-  for (const double R : {0.45, 0.5, 0.55}) {
+  for (const double R : {0.45, 0.5, 0.55, 0.7}) {  // 0.7: foot centre above the knee (a3 − R < 0)
     BipedParams P;
     P.R = R;
     const KneedBiped model(P);

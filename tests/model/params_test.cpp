@@ -34,7 +34,7 @@ TEST(Params, ImpossibleValuesAreRejectedByName) {
   p.a2 = 0.5;  // a2 + a3 != l
   expect_error_naming(p, "l");
   p = {};
-  p.R = 0.7;  // foot centre beyond the knee
+  p.R = 1.2;  // foot centre above the hip
   expect_error_naming(p, "R");
   p = {};
   p.R = 0.0;
@@ -42,6 +42,11 @@ TEST(Params, ImpossibleValuesAreRejectedByName) {
   p = {};
   p.r3 = 0.8;
   expect_error_naming(p, "r3");
+}
+
+TEST(Params, FootCentreMayLieAboveTheKnee) {
+  // Section 6.1 shows R = 0.55 m with a2 = 0.55 m, a3 = 0.45 m.
+  EXPECT_NO_THROW(with_thigh_length(BipedParams{.R = 0.55}, 0.55).validate());
 }
 
 TEST(Params, ReferenceNeedsDelayBeforeSettlingTime) {

@@ -1,0 +1,121 @@
+// `kneewalk sweep`: a parameter study along A_m, δ or a2 for a list of foot radii (Figs. 12–14).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/sweep.hpp"
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "io/dataset.hpp"
+
+namespace kneewalk::cli {
+
+namespace {
+
+struct SweepArgs {
+  ModelOptions model;
+  std::string param;
+  double from = NAN, to = NAN, step = 0.01;
+  std::string radii = "0.45,0.5,0.55";
+  int threads = 0;
+  int max_steps = analysis::ContinuationOptions{}.max_steps;
+  bool no_fixed_points = false;
+  std::string csv;
+  bool quiet = false;
+};
+
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw CLI::ValidationError(option, "expected comma-separated numbers, got '" + text + "'");
+    out.push_back(v);
+  }
+  if (out.empty()) throw CLI::ValidationError(option, "expected at least one number");
+  return out;
+}
+
+void run(const SweepArgs& a) {
+  const auto param = analysis::parse_sweep_param(a.param);
+  if (!param) throw CLI::ValidationError("--param", "unknown parameter '" + a.param + "' (expected Am, delta or a2)");
+  if (!std::isfinite(a.step) || !(a.step > 0.0)) throw CLI::ValidationError("--step", "must be positive");
+  if (!(a.to >= a.from)) throw CLI::ValidationError("--to", "must not be below --from");
+  analysis::SweepSpec spec;
+  spec.param = *param;
+  spec.from = a.from;
+  spec.to = a.to;
+  spec.step = a.step;
+  spec.radii = parse_list(a.radii, "--R");
+  spec.base = a.model.params;
+  spec.ref = a.model.ref;
+  spec.continuation.scuffing_ends_step = !a.model.ignore_scuffing;
+  spec.continuation.max_steps = a.max_steps;
+  spec.continuation.fixed_points = !a.no_fixed_points;
+  spec.threads = a.threads;
+  spec.progress = !a.quiet;
+  const analysis::SweepResult r = analysis::run_sweep(spec);
+  const io::Dataset d = analysis::to_dataset(r);
+  nlohmann::json meta{{"study", std::string(analysis::to_string(*param))},
+                      {"from", a.from},
+                      {"to", a.to},
+                      {"step", a.step},
+                      {"radii", spec.radii},
+                      {"model", io::to_json(spec.base)},
+                      {"reference", io::to_json(spec.ref)},
+                      {"scuffing_ends_step", spec.continuation.scuffing_ends_step},
+                      {"max_steps", spec.continuation.max_steps},
+                      {"settle_tolerance", spec.continuation.settle_tolerance},
+                      {"continuation_start", r.grid[r.start_index]},
+                      {"summary", analysis::summary_json(r)}};
+  if (!a.csv.empty()) io::write_dataset(a.csv, d, meta);
+  for (const auto& s : r.summary) {
+    if (!s.any) {
+      std::printf("R = %.3f: no convergent walking at the start value\n", s.R);
+      continue;
+    }
+    std::printf("R = %.3f: convergent %g .. %g (below: %s at %g; above: %s at %g); least mu %.5f at %g",
+                s.R, s.lower.last, s.upper.last, s.lower.why.c_str(), s.lower.first_bad, s.upper.why.c_str(),
+                s.upper.first_bad, s.optimum_mu, s.optimum);
+    for (double x : s.period_doublings) std::printf("; multiplier crosses -1 at %.4f", x);
+    if (s.first_period2) std::printf("; period-2 from %g", *s.first_period2);
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "parameter study along Am, delta or a2 for several foot radii (Figs. 12-14)");
+  add_model_options(*cmd, a->model);
+  // --R here is a list of radii; the model's single --R is replaced.
+  cmd->remove_option(cmd->get_option("--R"));
+  cmd->add_option("--param", a->param, "swept parameter: Am, delta or a2")->required();
+  cmd->add_option("--from", a->from, "first value")->required();
+  cmd->add_option("--to", a->to, "last value")->required();
+  cmd->add_option("--step", a->step, "grid step")->capture_default_str();
+  cmd->add_option("--R", a->radii, "foot radii, comma-separated [m]")->capture_default_str();
+  cmd->add_option("-j,--threads", a->threads, "threads (default: KNEEWALK_THREADS or all cores)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-steps", a->max_steps, "steps walked per value before giving up on settling")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--no-fixed-points", a->no_fixed_points, "skip the period-1 fixed points and multipliers");
+  cmd->add_option("--csv", a->csv, "write the dataset (CSV + .json sidecar) here");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace kneewalk::cli

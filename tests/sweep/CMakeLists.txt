@@ -1,0 +1,7 @@
+add_executable(sweep_tests sweep_test.cpp)
+target_link_libraries(sweep_tests PRIVATE kneewalk_core GTest::gtest_main)
+if(TARGET kneewalk)
+  add_dependencies(sweep_tests kneewalk)
+  target_compile_definitions(sweep_tests PRIVATE KNEEWALK_CLI="$<TARGET_FILE:kneewalk>")
+endif()
+gtest_discover_tests(sweep_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
