@@ -8,3 +8,6 @@ foreach(lib kneewalk_video)
     target_link_libraries(kneewalk PRIVATE ${lib})
   endif()
 endforeach()
+
+# The MPI basin driver (only when MPI is found).
+add_subdirectory(mpi)

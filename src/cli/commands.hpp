@@ -7,5 +7,6 @@ void register_fixed_point(CLI::App& app);
 void register_simulate(CLI::App& app);
 void register_figure(CLI::App& app);
 void register_sweep(CLI::App& app);
+void register_basin(CLI::App& app);  // basin, basin-merge, basin-ball
 void register_video(CLI::App& app);
 }  // namespace kneewalk::cli

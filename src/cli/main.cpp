@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   kneewalk::cli::register_simulate(app);
   kneewalk::cli::register_figure(app);
   kneewalk::cli::register_sweep(app);
+  kneewalk::cli::register_basin(app);
   kneewalk::cli::register_video(app);
   try {
     app.parse(argc, argv);

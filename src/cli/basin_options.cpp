@@ -1,0 +1,82 @@
+#include "cli/basin_options.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace kneewalk::cli {
+
+void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
+  add_model_options(app, a.model);
+  app.add_option("slice", a.slice, "slice of Fig. 15: a (θ̇1×θ̇2), b (|θ1|×θ̇1), c (|θ1|×θ̇2) or all")
+      ->check(CLI::IsMember({"a", "b", "c", "all"}))
+      ->capture_default_str();
+  app.add_flag("--volume", a.volume, "the 3-D grid θ1 ∈ [−0.4, 0] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3] instead of slices");
+  app.add_option("--res", a.res, "points per axis (default 101 for slices, 31 for --volume)");
+  if (with_shard)
+    app.add_option("--shard", a.shard, "compute only shard I of N (0-based, points i with i mod N = I); merge with basin-merge");
+  app.add_option("-j,--threads", a.threads, "threads (default $KNEEWALK_THREADS or all cores)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--csv", a.csv, "write the dataset here (plus a .json sidecar)");
+  app.add_option("--max-steps", a.rules.max_steps, "steps a member must walk at most before converging")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--capture-tol", a.rules.capture_tol, "relative distance to the fixed point that counts as converged")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--cycle-tol", a.rules.cycle_tol, "relative |x_n − x_(n−k)| that counts as a period-k gait (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--count-scuffing", a.count_scuffing, "a scuffing step fails (the paper ignores scuffing here)");
+}
+
+analysis::BasinSetup basin_setup(const BasinArgs& a) {
+  analysis::BasinSetup s;
+  s.params = a.model.params;
+  s.ref = a.model.ref;
+  s.sim.scuff_ends_step = a.count_scuffing;
+  s.basin = a.rules;
+  return s;
+}
+
+std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fp) {
+  if (a.volume && a.slice != "all") throw std::invalid_argument("give either a slice or --volume, not both");
+  if (a.volume) return {analysis::basin_volume(fp, a.res.value_or(kDefaultVolumeRes))};
+  const int res = a.res.value_or(kDefaultSliceRes);
+  std::vector<analysis::BasinGrid> g;
+  for (char c : std::string(a.slice == "all" ? "abc" : a.slice)) g.push_back(analysis::paper_slice(c, fp, res));
+  return g;
+}
+
+void ensure_parent(const std::string& path) {
+  const auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty()) std::filesystem::create_directories(dir);
+}
+
+void report_basin(const BasinArgs& a, const analysis::BasinSetup& s, const analysis::BasinModel& m,
+                  const std::vector<analysis::BasinGrid>& grids, const io::Dataset& d,
+                  const std::optional<analysis::Shard>& shard, double seconds) {
+  if (!a.csv.empty()) {
+    ensure_parent(a.csv);
+    nlohmann::json meta = analysis::basin_meta(s, m, grids);
+    if (shard) meta["shard"] = {{"index", shard->index}, {"count", shard->count}};
+    io::write_dataset(a.csv, d, meta);
+  }
+  std::size_t total = 0;
+  double steps = 0.0;
+  for (const auto& g : grids) {
+    const analysis::BasinSummary sum = analysis::summarize(d, g.name);
+    total += sum.points;
+    steps += sum.mean_steps * sum.points;
+    std::printf("grid %s: %zu points, basin %.2f %%, mean %.1f steps/point\n", g.name.c_str(), sum.points,
+                100.0 * sum.share(analysis::BasinClass::Basin), sum.mean_steps);
+    for (int k = 1; k < analysis::kBasinClassCount; ++k)
+      if (sum.counts[k])
+        std::printf("  %-24s %6.2f %%\n", std::string(analysis::to_string(static_cast<analysis::BasinClass>(k))).c_str(),
+                    100.0 * sum.counts[k] / sum.points);
+  }
+  std::printf("%zu points in %.2f s (%.1f steps/point)%s%s\n", total, seconds, total ? steps / total : 0.0,
+              a.csv.empty() ? "" : ", written to ", a.csv.c_str());
+}
+
+}  // namespace kneewalk::cli

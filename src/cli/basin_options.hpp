@@ -1,0 +1,45 @@
+#pragma once
+// Options shared by `kneewalk basin` and the MPI driver `kneewalk-mpi-basin`: model, grid
+// (slice or volume, resolution), membership rules, shard, threads, output.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "analysis/basin.hpp"
+#include "cli/options.hpp"
+
+namespace kneewalk::cli {
+
+struct BasinArgs {
+  ModelOptions model;
+  bool count_scuffing = false;  // default: scuffing ignored, as Section 6.3
+  std::string slice = "all";    // a, b, c or all (the three of Fig. 15)
+  bool volume = false;
+  std::optional<int> res;       // default 101 for slices, kDefaultVolumeRes for the volume
+  std::string shard;            // "I/N"
+  int threads = 0;
+  std::string csv;
+  analysis::BasinOptions rules;
+};
+inline constexpr int kDefaultSliceRes = 101;
+inline constexpr int kDefaultVolumeRes = 31;
+
+// Adds the positional slice and --volume --res --shard -j --csv --max-steps --capture-tol
+// --cycle-tol --count-scuffing and the model options. `with_shard` false leaves out --shard.
+void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard = true);
+
+analysis::BasinSetup basin_setup(const BasinArgs& a);
+// The grids the arguments name, through the model's fixed point. Throws std::invalid_argument
+// (one line) for a bad resolution.
+std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fixed_point);
+
+void ensure_parent(const std::string& path);  // creates the folder a file will go to
+
+// Writes the run's dataset (+ sidecar) to a.csv, and prints a per-grid summary to stdout.
+void report_basin(const BasinArgs& a, const analysis::BasinSetup& s, const analysis::BasinModel& m,
+                  const std::vector<analysis::BasinGrid>& grids, const io::Dataset& d,
+                  const std::optional<analysis::Shard>& shard, double seconds);
+
+}  // namespace kneewalk::cli

@@ -1,0 +1,290 @@
+// Basin of attraction of the Section 6.3 gait: classification, the early-stop rules, thread
+// and shard independence, the MPI driver, the ball radius against the paper's 5.38 %.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "analysis/basin.hpp"
+
+using namespace kneewalk;
+using namespace kneewalk::analysis;
+namespace fs = std::filesystem;
+
+namespace {
+
+const BasinModel& model() {
+  static const BasinModel m = make_basin_model(BasinSetup{});
+  return m;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("kneewalk_basin_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct CmdResult {
+  int rc;
+  std::string out, err;
+};
+CmdResult sh(const std::string& cmd, const fs::path& dir) {
+  const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
+  const int st = std::system((cmd + " >" + o.string() + " 2>" + e.string()).c_str());
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, slurp(o), slurp(e)};
+}
+const std::string kCli = KNEEWALK_CLI;
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+TEST(BasinClassify, FixedPointIsAMemberAtOnce) {
+  const auto& c = model().classifier;
+  const BasinPoint p = c.classify(c.fixed_point());
+  EXPECT_EQ(p.cls, BasinClass::Basin);
+  EXPECT_EQ(p.steps, 0);
+  EXPECT_EQ(p.period, 1);
+}
+
+TEST(BasinClassify, NearbyPointConvergesWithinTheLinearRate) {
+  // 2 % away: ln(0.02 · 3.5 / 1e-4) / ln(1 / 0.887) ≈ 55 steps at most.
+  const auto& c = model().classifier;
+  const BasinPoint p = c.classify(c.metric().along(Vec3(1, 1, 1).normalized(), 0.02));
+  EXPECT_EQ(p.cls, BasinClass::Basin);
+  EXPECT_GT(p.steps, 10);
+  EXPECT_LT(p.steps, 60);
+}
+
+TEST(BasinClassify, FarAwayPointsFailWithANamedOutcome) {
+  const auto& c = model().classifier;
+  const double th1 = c.fixed_point()[0];
+  // Standing nearly still: the stance leg never passes the vertical.
+  EXPECT_EQ(c.classify({th1, 0.1, 0.9}).cls, BasinClass::SteppedBack);
+  // Far too fast a stance leg: the swing foot lands before the knee is straight.
+  EXPECT_EQ(c.classify({th1, 2.5, 0.9}).cls, BasinClass::SettlingTimeViolated);
+  // A large step with a fast swing leg.
+  const BasinPoint far = c.classify({-0.02, 2.9, 2.9});
+  EXPECT_NE(far.cls, BasinClass::Basin);
+  EXPECT_GE(far.steps, 1);
+  EXPECT_EQ(far.period, 0);
+}
+
+TEST(BasinClassify, StepLimitGivesNotConverged) {
+  BasinOptions o;
+  o.max_steps = 5;
+  const BasinClassifier c(model().classifier.walker(), model().gait.fp.x, o);
+  const BasinPoint p = c.classify(c.metric().along(Vec3(0, 1, 0), 0.03));
+  EXPECT_EQ(p.cls, BasinClass::NotConverged);
+  EXPECT_EQ(p.steps, 5);
+}
+
+TEST(BasinClassify, ConvergenceElsewhereIsAnotherGait) {
+  // Told that the fixed point sits 10 % off the true one, the classifier sees trajectories
+  // settle on a period-1 orbit away from "its" fixed point: another gait of period 1.
+  const Vec3 fp = model().gait.fp.x;
+  const BasinClassifier c(model().classifier.walker(), RelativeMetric(fp).along(Vec3(0, 0, 1), 0.10));
+  const BasinPoint p = c.classify(RelativeMetric(fp).along(Vec3(1, 0, 0), 0.01));
+  EXPECT_EQ(p.cls, BasinClass::OtherGait);
+  EXPECT_EQ(p.period, 1);
+  EXPECT_LT(p.steps, 200);
+}
+
+TEST(BasinClassify, CaptureToleranceIsJustifiedByTheLinearisation) {
+  // The numbers behind BasinOptions::capture_tol: multipliers, transient growth of J^k in the
+  // relative metric, and trajectories from the capture sphere that stay put and converge.
+  const auto& g = model().gait;
+  const auto& m = model().classifier.metric();
+  EXPECT_NEAR(g.fp.spectral_radius(), 0.887, 2e-3);
+  const Eigen::Matrix3d S = m.scale.asDiagonal();
+  const Eigen::Matrix3d J = S.inverse() * g.fp.jacobian * S;
+  Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+  double growth = 1.0;
+  for (int k = 1; k < 100; ++k) {
+    P = J * P;
+    growth = std::max(growth, P.operatorNorm());
+  }
+  EXPECT_LT(growth, 4.0);
+  const double r = model().classifier.options().capture_tol;
+  const auto& w = model().classifier.walker();
+  for (const Vec3& u : fibonacci_sphere(4)) {
+    Vec3 x = m.along(u, r);
+    double worst = 0.0;
+    for (int n = 0; n < 200; ++n) {
+      const MapStep s = poincare_map(w, x);
+      ASSERT_TRUE(s.next);
+      x = *s.next;
+      worst = std::max(worst, m.from_center(x));
+    }
+    EXPECT_LT(worst, growth * r * 1.05);
+    EXPECT_LT(m.from_center(x), 1e-7);  // the integrator's floor is 1.3e-8
+  }
+}
+
+TEST(BasinClassify, EarlyStopsAgreeWithFull200StepRuns) {
+  // Without the capture and cycle shortcuts (capture at the integrator's floor only), every
+  // point of a coarse slice keeps its class, except that slow members may need > 200 steps.
+  BasinOptions full;
+  full.capture_tol = 3e-8;
+  full.cycle_tol = 0.0;
+  full.max_steps = 400;
+  const BasinClassifier slow(model().classifier.walker(), model().gait.fp.x, full);
+  const BasinGrid g = paper_slice('b', model().gait.fp.x, 11);
+  const auto idx = shard_indices(g.size(), {});
+  const auto fast = classify_points(model().classifier, g, idx, 0);
+  const auto ref = classify_points(slow, g, idx, 0);
+  int members = 0;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    EXPECT_EQ(fast[k].cls, ref[k].cls) << "point " << k;
+    members += fast[k].cls == BasinClass::Basin;
+  }
+  EXPECT_GT(members, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(BasinGridTest, SlicesFollowThePaper) {
+  const Vec3 fp = model().gait.fp.x;
+  const BasinGrid a = paper_slice('a', fp, 101), b = paper_slice('b', fp, 101);
+  EXPECT_EQ(a.size(), 101u * 101u);
+  EXPECT_DOUBLE_EQ(a.point(0)[0], fp[0]);
+  EXPECT_DOUBLE_EQ(a.point(a.size() - 1)[1], 3.0);
+  EXPECT_DOUBLE_EQ(a.point(a.size() - 1)[2], 3.0);
+  EXPECT_DOUBLE_EQ(b.point(100)[0], -0.4);
+  EXPECT_DOUBLE_EQ(b.point(0)[2], fp[2]);
+  const BasinGrid v = basin_volume(fp, 5);
+  EXPECT_EQ(v.size(), 125u);
+  EXPECT_EQ(v.indices(124), (std::array<int, 3>{4, 4, 4}));
+  EXPECT_THROW(paper_slice('d', fp, 11), std::invalid_argument);
+  EXPECT_THROW(paper_slice('a', fp, 0), std::invalid_argument);
+}
+
+TEST(BasinShard, ParsesAndRejects) {
+  const Shard s = parse_shard("2/5");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 5);
+  EXPECT_EQ(shard_indices(12, s), (std::vector<std::size_t>{2, 7}));
+  for (const char* bad : {"3/2", "2/2", "-1/2", "1/0", "a/b", "1", "1/2/3", ""})
+    EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
+}
+
+TEST(BasinParallel, IdenticalForAnyThreadCount) {
+  const BasinGrid g = paper_slice('c', model().gait.fp.x, 17);
+  const auto idx = shard_indices(g.size(), {});
+  const auto one = classify_points(model().classifier, g, idx, 1);
+  EXPECT_EQ(classify_points(model().classifier, g, idx, 3), one);
+  EXPECT_EQ(classify_points(model().classifier, g, idx, 8), one);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reference single-process run of slice b at 21 × 21 (16 members), shared by the CLI tests.
+const fs::path& reference_run() {
+  static const fs::path dir = [] {
+    const fs::path d = temp_dir("ref");
+    const CmdResult r = sh(kCli + " basin b --res 21 -j 2 --csv " + (d / "basin.csv").string(), d);
+    EXPECT_EQ(r.rc, 0) << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+TEST(BasinCli, ShardsMergeToTheSingleRunByteForByte) {
+  const fs::path& ref = reference_run();
+  const fs::path d = temp_dir("shards");
+  std::string parts;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path p = d / ("part" + std::to_string(i) + ".csv");
+    const CmdResult r = sh(kCli + " basin b --res 21 -j " + std::to_string(i + 1) + " --shard " + std::to_string(i) +
+                         "/3 --csv " + p.string(), d);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    parts = p.string() + " " + parts;  // any order
+  }
+  const CmdResult m = sh(kCli + " basin-merge " + parts + " --csv " + (d / "basin.csv").string(), d);
+  ASSERT_EQ(m.rc, 0) << m.err;
+  EXPECT_EQ(slurp(d / "basin.csv"), slurp(ref / "basin.csv"));
+  EXPECT_EQ(slurp(d / "basin.csv.json"), slurp(ref / "basin.csv.json"));
+  // A missing part is an error naming it.
+  const CmdResult bad = sh(kCli + " basin-merge " + (d / "part0.csv").string() + " " + (d / "part2.csv").string() +
+                         " --csv " + (d / "bad.csv").string(), d);
+  EXPECT_NE(bad.rc, 0);
+  EXPECT_NE(bad.err.find("shard 1/3 is missing"), std::string::npos) << bad.err;
+}
+
+TEST(BasinCli, MpiTwoRanksEqualTheSingleRun) {
+#ifndef KNEEWALK_MPI_BASIN
+  GTEST_SKIP() << "kneewalk-mpi-basin was not built (no MPI)";
+#else
+  const fs::path& ref = reference_run();
+  const fs::path d = temp_dir("mpi");
+  const CmdResult r = sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " + KNEEWALK_MPI_BASIN +
+                       " b --res 21 -j 1 --chunk 7 --csv " + (d / "basin.csv").string(), d);
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_EQ(slurp(d / "basin.csv"), slurp(ref / "basin.csv"));
+  EXPECT_EQ(slurp(d / "basin.csv.json"), slurp(ref / "basin.csv.json"));
+#endif
+}
+
+TEST(BasinCli, BadInputIsAOneLineError) {
+  const fs::path d = temp_dir("bad");
+  for (const std::string& args : std::vector<std::string>{"basin b --shard 3/2 --csv x.csv", "basin b --res 0", "basin --volume --res 1",
+                                 "basin b --shard 1/2", "basin-merge --csv y.csv " + (d / "none.csv").string()}) {
+    const CmdResult r = sh(kCli + " " + args, d);
+    EXPECT_NE(r.rc, 0) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("kneewalk: ", 0), 0u) << r.err;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The paper: "the maximum radius of the ball, which is contained in the basin of attraction,
+// centered at the fixed point is 5.38 % in relative error". Our metric: the Euclidean norm of
+// the component-wise relative deviations in (θ1, θ̇1, θ̇2). At 500 directions it gives 4.8 %.
+//
+// Tolerance ±1.0 percentage point: the paper neither prints its metric nor its grid and says
+// the radius was "observed from the figures". With the same exit points, the ℓ∞ and ℓ1 norms
+// of the relative deviations give 3.3 % and 6.3 %, i.e. the choice of norm alone moves the
+// number by ±1.5 points; one cell of a 101-point slice is 2.7 % of θ̇1* and 1.6 % of |θ1*|,
+// so a radius read off such a figure is uncertain by ~1 point along the exit direction (which
+// lies in the θ1–θ̇1 plane). Fewer directions can only raise the minimum: the reduced count
+// here (60, coarser march and capture, ~10 s) stays within 0.3 points of the 500-direction value.
+TEST(BasinBall, RadiusMatchesThePaperWithinTheMetricAmbiguity) {
+  BasinOptions quick;
+  quick.capture_tol = 1e-3;
+  const BasinClassifier c(model().classifier.walker(), model().gait.fp.x, quick);
+  BallOptions o;
+  o.directions = 60;
+  o.march = 0.01;
+  o.tolerance = 5e-4;
+  o.max_radius = 0.3;
+  const BallResult r = basin_ball(c, o, 0);
+  EXPECT_NEAR(r.radius, 0.0538, 0.010);
+  EXPECT_NEAR(r.radius, 0.048, 0.003);  // our own number, as a regression check
+  // The nearest exit lowers θ̇1 and raises |θ1|: the swing foot lands before T_set.
+  EXPECT_EQ(r.worst_class, BasinClass::SettlingTimeViolated);
+
+  // Verified on the slices: the ball's cross-section with each of the paper's slice planes
+  // (a: θ̇1–θ̇2, b: θ1–θ̇1, c: θ1–θ̇2), sampled just inside its radius, is in the basin.
+  const int planes[3][2] = {{1, 2}, {0, 1}, {0, 2}};
+  for (const auto& pl : planes) {
+    for (int k = 0; k < 24; ++k) {
+      Vec3 u = Vec3::Zero();
+      u[pl[0]] = std::cos(2 * M_PI * k / 24);
+      u[pl[1]] = std::sin(2 * M_PI * k / 24);
+      EXPECT_EQ(c.classify(c.metric().along(u, 0.97 * r.radius)).cls, BasinClass::Basin)
+          << "plane " << pl[0] << pl[1] << " angle " << k;
+    }
+  }
+}
