@@ -134,7 +134,9 @@ TEST(SweepAm, LowerEndOfConvergenceMatchesPaper) {
     EXPECT_NEAR(e.last_good, paper[k], k == 2 ? 0.06 : 0.04) << "R = " << kRadii[k];
     // R = 0.55: a walk that does not settle within max_steps lies between the last convergent
     // value (0.9975) and the settling-time violation (0.99 on the 0.01 grid).
-    if (k < 2 || e.why != "unsettled") EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kRadii[k];
+    if (k < 2 || e.why != "unsettled") {
+      EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kRadii[k];
+    }
   }
 }
 
