@@ -100,7 +100,9 @@ ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
   r.ours_text = format(ours);
 
   bool ok = false;
-  if (c.check == "true" || c.check == "false") {
+  if (ours.is_null()) {
+    r.ours_text = "none";  // e.g. no bifurcation found in the range
+  } else if (c.check == "true" || c.check == "false") {
     ok = ours.is_boolean() && ours.get<bool>() == (c.check == "true");
   } else {
     std::vector<double> v;

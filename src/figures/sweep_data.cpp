@@ -39,7 +39,20 @@ void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptio
                       {"settle_tolerance", s.continuation.settle_tolerance},
                       {"continuation_start", r.grid[r.start_index]},
                       {"summary", analysis::summary_json(r)}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", analysis::to_dataset(r), meta);
+  const io::Dataset table = analysis::to_dataset(r);
+  // Where convergent walking starts to scuff, per radius (the paper: δ above about 0.33 s).
+  const auto R = table.numbers("R"), value = table.numbers(name), scuffed = table.numbers("scuffed");
+  const auto outcome = table.strings("outcome");
+  nlohmann::json first_scuff = nlohmann::json::array();
+  for (double radius : s.radii) {
+    nlohmann::json v = nullptr;
+    for (std::size_t i = 0; i < table.rows(); ++i)
+      if (R[i] == radius && outcome[i] == "walked" && scuffed[i] != 0.0 && (v.is_null() || value[i] < v.get<double>()))
+        v = value[i];
+    first_scuff.push_back(v);
+  }
+  meta["first_scuffing"] = first_scuff;
+  io::write_dataset(dir + "/" + spec.id() + ".csv", table, meta);
 }
 
 }  // namespace kneewalk::figures
