@@ -62,6 +62,14 @@ videos: build
 	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --view 3d --seconds 10
 	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --subject pendulum --view 2d --seconds 8
 
+# The 3-D basin of attraction (Section 6.3): volume grid, three orthogonal planes through the
+# fixed point plus a projection. Not in `make figures`: it grows as res^3 (see paper/extra/basin3d.toml).
+.PHONY: basin3d
+basin3d: build
+	@mkdir -p figures/data
+	@echo "data   basin3d" && $(KW) figure-data basin3d --spec paper/extra/basin3d.toml --out figures/data
+	@echo "render basin3d" && $(KW) figure-render basin3d --spec paper/extra/basin3d.toml --data figures/data --out figures/basin3d
+
 clean:
 	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/index.html figures/REPORT.md figures/data
 

@@ -10,6 +10,8 @@ const std::map<std::string, RenderFn>& figure_render_registry() {
       {"fig07", double_pendulum_render},
       {"fig08", double_pendulum_render},
       {"fig09", fig09_render},
+      {"fig15", fig15_render},
+      {"basin3d", basin3d_render},  // paper/extra/basin3d.toml, make basin3d
       {"fig10", fig10_render},
       {"fig11", fig11_render},
       {"fig12", fig12_render}, {"fig13", fig13_render}, {"fig14", fig14_render},

@@ -28,6 +28,8 @@ plot::LineStyle line_style(const Spec& spec, const std::string& name);
 
 void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
 void fig09_render(const Spec&, const std::string&, const std::string&);
+void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
+void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
 void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);

@@ -12,7 +12,7 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
       ->check(CLI::IsMember({"a", "b", "c", "all"}))
       ->capture_default_str();
   app.add_flag("--volume", a.volume, "the 3-D grid θ1 ∈ [−0.4, 0] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3] instead of slices");
-  app.add_option("--res", a.res, "points per axis (default 101 for slices, 31 for --volume)");
+  app.add_option("--res", a.res, "points per axis (default 101 for slices, 41 for --volume)");
   if (with_shard)
     app.add_option("--shard", a.shard, "compute only shard I of N (0-based, points i with i mod N = I); merge with basin-merge");
   app.add_option("-j,--threads", a.threads, "threads (default $KNEEWALK_THREADS or all cores)")

@@ -24,7 +24,7 @@ struct BasinArgs {
   analysis::BasinOptions rules;
 };
 inline constexpr int kDefaultSliceRes = 101;
-inline constexpr int kDefaultVolumeRes = 31;
+inline constexpr int kDefaultVolumeRes = 41;  // as paper/extra/basin3d.toml
 
 // Adds the positional slice and --volume --res --shard -j --csv --max-steps --capture-tol
 // --cycle-tol --count-scuffing and the model options. `with_shard` false leaves out --shard.

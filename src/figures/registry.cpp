@@ -8,6 +8,8 @@ const std::map<std::string, DataFn>& figure_data_registry() {
       {"fig07", double_pendulum_data},
       {"fig08", double_pendulum_data},
       {"fig09", fig09_data},
+      {"fig15", fig15_data},
+      {"basin3d", basin3d_data},  // paper/extra/basin3d.toml, make basin3d
       {"fig10", fig10_data},
       {"fig11", fig11_data},
       {"fig12", fig12_data}, {"fig13", fig13_data}, {"fig14", fig14_data},
