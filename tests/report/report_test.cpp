@@ -50,14 +50,17 @@ TEST_F(Report, EveryImageLoadsAndEveryClaimHasARow) {
   const std::string dom = run(chromium("--virtual-time-budget=15000 --dump-dom file://" + page_.string()));
   ASSERT_NE(dom.find("</html>"), std::string::npos) << "no page dumped";
 
-  const std::regex img(R"(<img[^>]*>)");
+  const std::regex img(R"re(<img[^>]*>)re");
   int images = 0, loaded = 0;
   for (auto it = std::sregex_iterator(dom.begin(), dom.end(), img); it != std::sregex_iterator(); ++it) {
     ++images;
     std::smatch m;
     const std::string tag = it->str();
-    if (std::regex_search(tag, m, std::regex(R"(data-loaded="(\d+)")")) && std::stoi(m[1]) > 0) ++loaded;
-    else ADD_FAILURE() << "image did not load: " << tag;
+    if (std::regex_search(tag, m, std::regex(R"re(data-loaded="(\d+)")re")) && std::stoi(m[1]) > 0) {
+      ++loaded;
+    } else {
+      ADD_FAILURE() << "image did not load: " << tag;
+    }
   }
   EXPECT_GE(images, 6);
   EXPECT_EQ(loaded, images);
