@@ -51,6 +51,14 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
                                {"mean_steps", sum.mean_steps},
                                {"nearest_non_member", analysis::slice_ball_radius(d, m.classifier.metric(), g.name)}};
   }
+  // The paper's 5.38 % ball, by bisection along evenly spread directions (spec: ball.directions).
+  analysis::BallOptions bo;
+  bo.directions = spec.integer("ball.directions", bo.directions);
+  const analysis::BallResult ball = analysis::basin_ball(m.classifier, bo, analysis::thread_count(opt.threads));
+  meta["ball"] = {{"radius_percent", 100.0 * ball.radius},
+                  {"directions", bo.directions},
+                  {"worst_direction", {ball.worst_direction[0], ball.worst_direction[1], ball.worst_direction[2]}},
+                  {"worst_class", std::string(analysis::to_string(ball.worst_class))}};
   io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
 }
 
