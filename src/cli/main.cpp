@@ -16,6 +16,15 @@ int main(int argc, char** argv) {
   kneewalk::cli::register_sweep(app);
   kneewalk::cli::register_basin(app);
   kneewalk::cli::register_video(app);
+  // CLI11 would only say "a subcommand is required": name the word it did not know.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) known |= sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "kneewalk: unknown command '" << argv[1] << "' (see kneewalk --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,24 +7,14 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+
+#include "run_command.hpp"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;  // stdout and stderr
-};
+using CliRun = kneewalk::testing::CommandRun;
 
-Run run(const std::string& args) {
-  const std::string cmd = std::string(KNEEWALK_BIN) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun run(const std::string& args) { return kneewalk::testing::run_command(std::string(KNEEWALK_BIN) + " " + args); }
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("kneewalk_cli_" + name)).string();
@@ -33,7 +23,7 @@ std::string temp_path(const std::string& name) {
 }  // namespace
 
 TEST(Cli, FixedPointJsonHasTheDocumentedKeys) {
-  const Run r = run("fixed-point --json");
+  const CliRun r = run("fixed-point --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"state", "multipliers", "stable", "step_period", "step_length", "speed",
@@ -47,7 +37,7 @@ TEST(Cli, FixedPointJsonHasTheDocumentedKeys) {
 }
 
 TEST(Cli, NoGaitExitsNonZeroNamingTheOutcome) {
-  const Run r = run("fixed-point --Am 0.3 --settle 20");
+  const CliRun r = run("fixed-point --Am 0.3 --settle 20");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("no gait"), std::string::npos) << r.out;
 }
@@ -64,7 +54,7 @@ TEST(Cli, BadInputIsAOneLineErrorNamingTheCulprit) {
                {"simulate --steps 2", "--csv"},
                {"frobnicate", "frobnicate"}};
   for (const auto& c : cases) {
-    const Run r = run(c.args);
+    const CliRun r = run(c.args);
     EXPECT_NE(r.code, 0) << c.args;
     EXPECT_NE(r.out.find(c.culprit), std::string::npos) << c.args << " -> " << r.out;
     EXPECT_LE(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.args << " -> " << r.out;
@@ -73,7 +63,7 @@ TEST(Cli, BadInputIsAOneLineErrorNamingTheCulprit) {
 
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* cmd : {"", "fixed-point", "simulate", "figure-data", "figure-render"}) {
-    const Run r = run(std::string(cmd) + " --help");
+    const CliRun r = run(std::string(cmd) + " --help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
   }
@@ -81,7 +71,7 @@ TEST(Cli, HelpOnEveryCommand) {
 
 TEST(Cli, SimulateWritesSampledTrajectory) {
   const std::string csv = temp_path("sim.csv");
-  const Run r = run("simulate --steps 2 --rate 100 --csv " + csv);
+  const CliRun r = run("simulate --steps 2 --rate 100 --csv " + csv);
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(csv);
   std::string header, line;
@@ -94,7 +84,7 @@ TEST(Cli, SimulateWritesSampledTrajectory) {
 }
 
 TEST(Cli, UnwritableOutputFailsAndLeavesNothing) {
-  const Run r = run("simulate --steps 1 --csv /nonexistent-dir/x.csv");
+  const CliRun r = run("simulate --steps 1 --csv /nonexistent-dir/x.csv");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.out.find("/nonexistent-dir/x.csv"), std::string::npos) << r.out;
 }
@@ -102,7 +92,7 @@ TEST(Cli, UnwritableOutputFailsAndLeavesNothing) {
 TEST(Cli, FailedWalkLeavesNoPartialFile) {
   const std::string csv = temp_path("fail.csv");
   std::filesystem::remove(csv);
-  const Run r = run("simulate --steps 3 --Am 0.3 --csv " + csv);
+  const CliRun r = run("simulate --steps 3 --init -0.2548,0.3,0.9 --csv " + csv);  // stance leg turns back
   EXPECT_NE(r.code, 0);
   EXPECT_FALSE(std::filesystem::exists(csv));
 }

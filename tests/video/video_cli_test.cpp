@@ -10,6 +10,7 @@
 #include <string>
 
 #include "expect.hpp"
+#include "run_command.hpp"
 #include "test_dir.hpp"
 #include "video/probe.hpp"
 
@@ -18,20 +19,9 @@ namespace {
 
 using testing::TempDir;
 
-struct CliRun {
-  int code;
-  std::string out;  // stdout and stderr
-};
+using CliRun = kneewalk::testing::CommandRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(KNEEWALK_BIN) + " video " + args + " 2>&1 </dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun run(const std::string& args) { return kneewalk::testing::run_command(std::string(KNEEWALK_BIN) + " video " + args); }
 
 void expect_clip(const std::string& path, int frames, double fps) {
   const VideoInfo info = probe(path);
