@@ -2,18 +2,13 @@
 #include "analysis/basin.hpp"
 #include "analysis/parallel.hpp"
 #include "figures/figure_data.hpp"
+#include "figures/basin_spec.hpp"
 #include "io/progress.hpp"
 
 namespace kneewalk::figures {
 
 void basin3d_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  analysis::BasinSetup s;
-  s.params = spec.biped();
-  s.ref = spec.reference();
-  s.basin.max_steps = spec.integer("basin.max_steps", s.basin.max_steps);
-  s.basin.capture_tol = spec.number("basin.capture_tol", s.basin.capture_tol);
-  s.basin.cycle_tol = spec.number("basin.cycle_tol", s.basin.cycle_tol);
-  s.basin.max_period = spec.integer("basin.max_period", s.basin.max_period);
+  const analysis::BasinSetup s = basin_setup(spec);
   const analysis::BasinModel m = analysis::make_basin_model(s);
   const analysis::BasinGrid g = analysis::basin_volume(m.gait.fp.x, spec.integer("basin.res", 41));
   const auto idx = analysis::shard_indices(g.size(), {});

@@ -4,18 +4,13 @@
 #include "analysis/basin.hpp"
 #include "analysis/parallel.hpp"
 #include "figures/figure_data.hpp"
+#include "figures/basin_spec.hpp"
 #include "io/progress.hpp"
 
 namespace kneewalk::figures {
 
 void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  analysis::BasinSetup s;
-  s.params = spec.biped();
-  s.ref = spec.reference();
-  s.basin.max_steps = spec.integer("basin.max_steps", s.basin.max_steps);
-  s.basin.capture_tol = spec.number("basin.capture_tol", s.basin.capture_tol);
-  s.basin.cycle_tol = spec.number("basin.cycle_tol", s.basin.cycle_tol);
-  s.basin.max_period = spec.integer("basin.max_period", s.basin.max_period);
+  const analysis::BasinSetup s = basin_setup(spec);
   const int res = spec.integer("basin.res", 101);
   const analysis::BasinModel m = analysis::make_basin_model(s);
   std::vector<analysis::BasinGrid> grids;

@@ -1,0 +1,19 @@
+#pragma once
+// The [basin] table of a spec as a basin setup: shared by Fig. 15 and the 3-D volume.
+#include "analysis/basin.hpp"
+#include "figures/spec.hpp"
+
+namespace kneewalk::figures {
+
+inline analysis::BasinSetup basin_setup(const Spec& spec) {
+  analysis::BasinSetup s;
+  s.params = spec.biped();
+  s.ref = spec.reference();
+  s.basin.max_steps = spec.integer("basin.max_steps", s.basin.max_steps);
+  s.basin.capture_tol = spec.number("basin.capture_tol", s.basin.capture_tol);
+  s.basin.cycle_tol = spec.number("basin.cycle_tol", s.basin.cycle_tol);
+  s.basin.max_period = spec.integer("basin.max_period", s.basin.max_period);
+  return s;
+}
+
+}  // namespace kneewalk::figures
