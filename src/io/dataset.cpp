@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -58,12 +59,48 @@ std::string number(double v) {
   return buf;
 }
 
+namespace {
+
+// RFC 4180 quoting, only where a cell needs it (text labels), so numeric tables keep their bytes.
+std::string csv_cell(const std::string& cell) {
+  if (cell.find_first_of("\n\r") != std::string::npos)
+    throw std::invalid_argument("dataset cell holds a line break: '" + cell + "'");
+  if (cell.find_first_of(",\"") == std::string::npos) return cell;
+  std::string out = "\"";
+  for (char ch : cell) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+// Splits one CSV line; nullopt on an unterminated quote.
+std::optional<std::vector<std::string>> split_csv(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch != '"') cells.back() += ch;
+      else if (i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
+      else quoted = false;
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += ch;
+    }
+  }
+  if (quoted) return std::nullopt;
+  return cells;
+}
+
+}  // namespace
+
 void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta) {
   std::ostringstream csv;
-  for (std::size_t i = 0; i < data.columns().size(); ++i) csv << (i ? "," : "") << data.columns()[i];
+  for (std::size_t i = 0; i < data.columns().size(); ++i) csv << (i ? "," : "") << csv_cell(data.columns()[i]);
   csv << '\n';
   for (std::size_t r = 0; r < data.rows(); ++r) {
-    for (std::size_t c = 0; c < data.columns().size(); ++c) csv << (c ? "," : "") << data.cell(r, c);
+    for (std::size_t c = 0; c < data.columns().size(); ++c) csv << (c ? "," : "") << csv_cell(data.cell(r, c));
     csv << '\n';
   }
   meta["provenance"] = provenance();
@@ -75,20 +112,17 @@ void write_dataset(const std::string& path, const Dataset& data, nlohmann::json 
 Dataset read_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path);
-  auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    return cells;
-  };
   std::string line;
+  auto split = [&](int n) {
+    auto cells = split_csv(line);
+    if (!cells) throw std::runtime_error(path + ":" + std::to_string(n) + ": unterminated quoted cell");
+    return *cells;
+  };
   if (!std::getline(in, line) || line.empty()) throw std::runtime_error(path + ": empty file, no header");
-  Dataset d(split(line));
+  Dataset d(split(1));
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    auto cells = split(line);
+    auto cells = split(n);
     if (cells.size() != d.columns().size())
       throw std::runtime_error(path + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
                                " cells, expected " + std::to_string(d.columns().size()));
