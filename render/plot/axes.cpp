@@ -219,7 +219,8 @@ class Text final : public Artist {
   Text(Point at, std::string markup, TextStyle s) : at_(at), markup_(std::move(markup)), s_(s) {}
   bool clipped() const override { return false; }
   void draw(const DrawContext& dc) const override {
-    dc.text.draw(markup_, font(dc.theme, s_), dc.t(at_.x, at_.y), s_.anchor, s_.color);
+    const Point p = dc.t(at_.x, at_.y);
+    dc.text.draw(markup_, font(dc.theme, s_), {p.x + s_.offset.x, p.y + s_.offset.y}, s_.anchor, s_.color);
   }
   static TextFont font(const Theme& theme, const TextStyle& s) {
     return {theme.font_family, s.size > 0.0 ? s.size : theme.font_size, s.bold};

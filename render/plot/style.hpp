@@ -73,6 +73,7 @@ struct TextStyle {
   Color color = palette::black;
   Anchor anchor = Anchor::Center;
   bool bold = false;
+  Point offset{};  // shift from the anchored position [pt], x right and y down (labels beside a mark)
 };
 
 struct ArrowStyle {
