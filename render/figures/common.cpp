@@ -6,6 +6,9 @@ namespace kneewalk::figures {
 
 const std::map<std::string, RenderFn>& figure_render_registry() {
   static const std::map<std::string, RenderFn> registry{
+      {"fig01", schematic_render},
+      {"fig05", schematic_render},
+      {"fig16", schematic_render},
       {"fig06", double_pendulum_render},
       {"fig07", double_pendulum_render},
       {"fig08", double_pendulum_render},

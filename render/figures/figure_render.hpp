@@ -26,6 +26,7 @@ void save_all(const plot::Figure& fig, const std::string& out_base);
 // "solid", "dashed", "dashdot", "dotted"; throws naming the spec on anything else.
 plot::LineStyle line_style(const Spec& spec, const std::string& name);
 
+void schematic_render(const Spec&, const std::string&, const std::string&);  // figs. 1, 3, 5, 16
 void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes

@@ -74,7 +74,9 @@ TEST_P(FigureImage, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FigureImage,
-                         ::testing::Values("fig06", "fig07", "fig08", "fig09", "fig10", "fig11"));
+                         ::testing::Values("fig01", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11",
+                                           "fig16"),
+                         [](const auto& info) { return info.param; });  // filter by id: *MatchesGolden/fig04
 
 TEST(FigureClaims, PendulumGainsEnergyOverTheActuatedCycle) {
   const nlohmann::json m = sidecar("fig06");

@@ -1,0 +1,281 @@
+// Figs. 1, 3, 5, 16: draws a schematic dataset (figures/schematic.hpp). Lengths come from the
+// data in metres; line widths, arrowheads, hatching and label gaps are in points, so every
+// schematic looks alike whatever its scale.
+#include <cmath>
+#include <numbers>
+
+#include "figures/figure_render.hpp"
+#include "figures/schematic.hpp"
+#include "plot/cairo_util.hpp"
+
+namespace kneewalk::figures {
+
+namespace {
+
+constexpr double kBody = 1.3;    // links, feet, ground [pt]
+constexpr double kThin = 0.5;    // dimensions, angle arcs, arrows
+constexpr double kGuide = 0.45;  // reference verticals
+constexpr double kGap = 2.5;     // between a mark and its label
+constexpr double kHead = 4.0;    // arrowhead length
+constexpr double kHatch = 4.5;   // spacing and length of the hatching of ground and ceiling
+
+struct Placement {
+  plot::Anchor anchor;
+  plot::Point offset;  // [pt], y down
+};
+
+// A compass place as a text anchor and a gap away from the anchor point.
+Placement placement(const std::string& place) {
+  struct Entry {
+    const char* name;
+    plot::Anchor anchor;
+    double dx, dy;  // unit direction, y up
+  };
+  static const Entry entries[] = {
+      {"e", plot::Anchor::Left, 1, 0},       {"ne", plot::Anchor::BottomLeft, 0.7, 0.7},
+      {"n", plot::Anchor::Bottom, 0, 1},     {"nw", plot::Anchor::BottomRight, -0.7, 0.7},
+      {"w", plot::Anchor::Right, -1, 0},     {"sw", plot::Anchor::TopRight, -0.7, -0.7},
+      {"s", plot::Anchor::Top, 0, -1},       {"se", plot::Anchor::TopLeft, 0.7, -0.7},
+  };
+  for (const Entry& e : entries)
+    if (place == e.name) return {e.anchor, {kGap * e.dx, -kGap * e.dy}};
+  return {plot::Anchor::Center, {0, 0}};
+}
+
+// The compass place of a direction (x right, z up).
+std::string compass(double dx, double dz) {
+  static const char* names[8] = {"e", "ne", "n", "nw", "w", "sw", "s", "se"};
+  const double a = std::atan2(dz, dx);
+  const int octant = static_cast<int>(std::lround(a / (std::numbers::pi / 4))) % 8;
+  return names[(octant + 8) % 8];
+}
+
+Vec2 on_circle(Vec2 c, double r, double angle) {
+  const Vec2 d = direction(angle);
+  return {c.x + r * d.x, c.z + r * d.z};
+}
+
+std::vector<Vec2> arc_points(Vec2 c, double r, double from, double to) {
+  const int n = std::max(8, static_cast<int>(std::ceil(std::abs(to - from) / 0.05)));
+  std::vector<Vec2> pts;
+  for (int i = 0; i <= n; ++i) pts.push_back(on_circle(c, r, from + (to - from) * i / n));
+  return pts;
+}
+
+// Left normal of a -> b, unit.
+Vec2 left_normal(Vec2 a, Vec2 b) {
+  const double dx = b.x - a.x, dz = b.z - a.z, n = std::hypot(dx, dz);
+  return {-dz / n, dx / n};
+}
+
+void stroke(cairo_t* cr, const plot::Transform& t, const std::vector<Vec2>& pts, plot::LineStyle style,
+            double width, const plot::Color& color = plot::palette::black) {
+  cairo_new_path(cr);
+  for (const Vec2& v : pts) cairo_line_to(cr, t.to_x(v.x), t.to_y(v.z));
+  plot::detail::set_line(cr, style, width);
+  plot::detail::set_color(cr, color);
+  cairo_stroke(cr);
+}
+
+// A filled arrowhead with its tip at `tip`, pointing along (dx, dy) in figure points.
+void arrowhead(cairo_t* cr, plot::Point tip, double dx, double dy) {
+  const double n = std::hypot(dx, dy);
+  if (n == 0.0) return;
+  dx /= n, dy /= n;
+  const double w = 0.38 * kHead;
+  cairo_new_path(cr);
+  cairo_move_to(cr, tip.x, tip.y);
+  cairo_line_to(cr, tip.x - kHead * dx - w * dy, tip.y - kHead * dy + w * dx);
+  cairo_line_to(cr, tip.x - kHead * dx + w * dy, tip.y - kHead * dy - w * dx);
+  cairo_close_path(cr);
+  plot::detail::set_color(cr, plot::palette::black);
+  cairo_fill(cr);
+}
+
+// Arrowhead at the end of a data-space polyline, along its last piece (in figure points).
+void arrow_end(cairo_t* cr, const plot::Transform& t, Vec2 before, Vec2 tip) {
+  const plot::Point p = t(tip.x, tip.z), q = t(before.x, before.z);
+  arrowhead(cr, p, p.x - q.x, p.y - q.y);
+}
+
+void hatch(cairo_t* cr, const plot::Transform& t, const SchematicMark& m, double side) {
+  const double y = t.to_y(m.a.z), x0 = t.to_x(std::min(m.a.x, m.b.x)), x1 = t.to_x(std::max(m.a.x, m.b.x));
+  cairo_new_path(cr);
+  for (double x = x0 + kHatch; x <= x1; x += kHatch) {
+    cairo_move_to(cr, x, y);
+    cairo_line_to(cr, x - kHatch, y + side * kHatch);
+  }
+  plot::detail::set_line(cr, plot::LineStyle::Solid, kThin);
+  cairo_stroke(cr);
+  cairo_move_to(cr, x0, y);
+  cairo_line_to(cr, x1, y);
+  plot::detail::set_line(cr, plot::LineStyle::Solid, kBody);
+  cairo_stroke(cr);
+}
+
+void circle(cairo_t* cr, plot::Point c, double diameter, bool filled) {
+  cairo_new_path(cr);
+  cairo_arc(cr, c.x, c.y, diameter / 2, 0, 2 * std::numbers::pi);
+  plot::detail::set_color(cr, filled ? plot::palette::black : plot::palette::white);
+  cairo_fill_preserve(cr);
+  plot::detail::set_color(cr, plot::palette::black);
+  plot::detail::set_line(cr, plot::LineStyle::Solid, kThin);
+  cairo_stroke(cr);
+}
+
+double mass_diameter(double mass) { return 3.0 + 1.3 * std::sqrt(std::max(mass, 0.0)); }
+
+void draw_mark(cairo_t* cr, const plot::Transform& t, const SchematicMark& m) {
+  const plot::Point a = t(m.a.x, m.a.z), b = t(m.b.x, m.b.z);
+  switch (m.mark) {
+    case Mark::Link: stroke(cr, t, {m.a, m.b}, plot::LineStyle::Solid, kBody); break;
+    case Mark::Virtual: stroke(cr, t, {m.a, m.b}, plot::LineStyle::Dashed, 0.9); break;
+    case Mark::Guide: stroke(cr, t, {m.a, m.b}, plot::LineStyle::Dashed, kGuide, plot::palette::grey); break;
+    case Mark::Arc: stroke(cr, t, arc_points(m.a, m.value, m.b.x, m.b.z), plot::LineStyle::Solid, kBody); break;
+    case Mark::Mass: circle(cr, a, mass_diameter(m.value), true); break;
+    case Mark::Joint: circle(cr, a, 3.2, false); break;
+    case Mark::Centre: {
+      circle(cr, a, 3.6, false);
+      cairo_move_to(cr, a.x - 1.8, a.y);
+      cairo_line_to(cr, a.x + 1.8, a.y);
+      cairo_move_to(cr, a.x, a.y - 1.8);
+      cairo_line_to(cr, a.x, a.y + 1.8);
+      cairo_stroke(cr);
+      break;
+    }
+    case Mark::Slider: {
+      // A sleeve 6 pt wide around the segment a -> b.
+      const double dx = b.x - a.x, dy = b.y - a.y, n = std::hypot(dx, dy), w = 3.0;
+      const double nx = -dy / n * w, ny = dx / n * w;
+      cairo_new_path(cr);
+      cairo_move_to(cr, a.x + nx, a.y + ny);
+      cairo_line_to(cr, b.x + nx, b.y + ny);
+      cairo_line_to(cr, b.x - nx, b.y - ny);
+      cairo_line_to(cr, a.x - nx, a.y - ny);
+      cairo_close_path(cr);
+      plot::detail::set_color(cr, plot::palette::white);
+      cairo_fill_preserve(cr);
+      plot::detail::set_color(cr, plot::palette::black);
+      plot::detail::set_line(cr, plot::LineStyle::Solid, 0.8);
+      cairo_stroke(cr);
+      break;
+    }
+    case Mark::Ground: hatch(cr, t, m, 1.0); break;
+    case Mark::Ceiling: hatch(cr, t, m, -1.0); break;
+    case Mark::Dimension: {
+      const Vec2 n = left_normal(m.a, m.b);
+      const Vec2 a2{m.a.x + m.value * n.x, m.a.z + m.value * n.z}, b2{m.b.x + m.value * n.x, m.b.z + m.value * n.z};
+      // Extension lines from the measured points to a little past the dimension line.
+      const double past = 0.15 * std::abs(m.value) * (m.value < 0 ? -1 : 1);
+      for (const auto& [from, to] : {std::pair{m.a, a2}, std::pair{m.b, b2}})
+        stroke(cr, t, {from, {to.x + past * n.x, to.z + past * n.z}}, plot::LineStyle::Solid, 0.35,
+               plot::palette::grey);
+      stroke(cr, t, {a2, b2}, plot::LineStyle::Solid, kThin);
+      arrow_end(cr, t, b2, a2);
+      arrow_end(cr, t, a2, b2);
+      break;
+    }
+    case Mark::Angle: {
+      const std::vector<Vec2> pts = arc_points(m.a, m.value, m.b.x, m.b.z);
+      stroke(cr, t, pts, plot::LineStyle::Solid, kThin);
+      arrow_end(cr, t, pts[pts.size() - 2], pts.back());
+      break;
+    }
+    case Mark::Arrow:
+      stroke(cr, t, {m.a, m.b}, plot::LineStyle::Solid, 0.7);
+      arrow_end(cr, t, m.a, m.b);
+      break;
+    case Mark::Label:
+    case Mark::Title: break;
+  }
+}
+
+// Where a mark's label goes: its anchor point and its natural compass place.
+std::pair<Vec2, std::string> label_site(const SchematicMark& m) {
+  switch (m.mark) {
+    case Mark::Dimension: {
+      const Vec2 n = left_normal(m.a, m.b);
+      const double s = m.value < 0 ? -1.0 : 1.0;
+      return {{(m.a.x + m.b.x) / 2 + m.value * n.x, (m.a.z + m.b.z) / 2 + m.value * n.z}, compass(s * n.x, s * n.z)};
+    }
+    case Mark::Angle: {
+      const double mid = (m.b.x + m.b.z) / 2;
+      const Vec2 d = direction(mid);
+      return {on_circle(m.a, m.value, mid), compass(d.x, d.z)};
+    }
+    case Mark::Arrow: return {m.b, compass(m.b.x - m.a.x, m.b.z - m.a.z)};
+    case Mark::Label: return {m.a, "c"};
+    default: return {m.a, "ne"};
+  }
+}
+
+plot::DataBox extent(const std::vector<const SchematicMark*>& marks) {
+  plot::DataBox box{{1e300, -1e300}, {1e300, -1e300}};
+  auto grow = [&](Vec2 v) {
+    box.x = {std::min(box.x.lo, v.x), std::max(box.x.hi, v.x)};
+    box.y = {std::min(box.y.lo, v.z), std::max(box.y.hi, v.z)};
+  };
+  for (const SchematicMark* m : marks) {
+    switch (m->mark) {
+      case Mark::Arc:
+      case Mark::Angle:
+        for (const Vec2& v : arc_points(m->a, m->value, m->b.x, m->b.z)) grow(v);
+        break;
+      case Mark::Mass:
+      case Mark::Joint:
+      case Mark::Centre:
+      case Mark::Label: grow(m->a); break;
+      case Mark::Title: break;
+      default: grow(m->a), grow(m->b);
+    }
+  }
+  return box;
+}
+
+}  // namespace
+
+void schematic_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
+  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const Schematic s = Schematic::from_dataset(io::read_csv(path));
+  const int panels = std::max(1, s.panels());
+  plot::Figure fig = make_figure(spec, 1, panels, io::read_sidecar(path));
+  fig.set_panel_labels(panels > 1 ? plot::PanelLabels::Caption : plot::PanelLabels::None);
+  std::vector<std::vector<const SchematicMark*>> marks(panels);
+  for (const SchematicMark& m : s.marks()) marks[m.panel].push_back(&m);
+  // Every panel at one scale, so lengths compare across panels (Fig. 5's two models).
+  std::vector<plot::DataBox> boxes;
+  double width = 0, height = 0;
+  for (const auto& in_panel : marks) {
+    boxes.push_back(extent(in_panel));
+    width = std::max(width, boxes.back().x.span());
+    height = std::max(height, boxes.back().y.span());
+  }
+  const double grow = 1 + 2 * spec.number("plot.margin", 0.08);
+  for (int p = 0; p < panels; ++p) {
+    plot::Axes& ax = fig.add_panel(0, p);
+    ax.set_equal_aspect(true).set_frame(plot::Frame::None).show_xaxis(false).show_yaxis(false);
+    const double cx = (boxes[p].x.lo + boxes[p].x.hi) / 2, cz = (boxes[p].y.lo + boxes[p].y.hi) / 2;
+    ax.set_xlim(cx - grow * width / 2, cx + grow * width / 2).set_ylim(cz - grow * height / 2, cz + grow * height / 2);
+    ax.custom([in_panel = marks[p]](cairo_t* cr, const plot::Transform& t) {
+      for (const SchematicMark* m : in_panel) draw_mark(cr, t, *m);
+    });
+    for (const SchematicMark* m : marks[p]) {
+      if (m->label.empty()) continue;
+      if (m->mark == Mark::Title) {
+        ax.set_caption(m->label);
+        continue;
+      }
+      auto [at, natural] = label_site(*m);
+      Placement place = placement(m->place.empty() ? natural : m->place);
+      if (m->mark == Mark::Mass) {
+        const double r = mass_diameter(m->value) / 2;
+        place.offset.x += place.offset.x > 0 ? r : place.offset.x < 0 ? -r : 0;
+        place.offset.y += place.offset.y > 0 ? r : place.offset.y < 0 ? -r : 0;
+      }
+      ax.text(at.x, at.z, m->label, {.anchor = place.anchor, .offset = place.offset});
+    }
+  }
+  save_all(fig, out_base);
+}
+
+}  // namespace kneewalk::figures
