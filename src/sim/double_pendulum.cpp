@@ -26,24 +26,22 @@ PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferencePar
       sample(next, s);
     }
   };
-  State y{theta0, 0.0};
-  run.energy_start = pendulum_energy(model, y[0], y[1], knee_reference(ref, 0.0));
-  double t = 0.0;
-  for (double t1 : {std::min(ref.delta, t_end), std::min(ref.Tset, t_end), t_end}) {
-    if (t1 <= t) continue;
-    y = integrate_segment(flow, y, t, t1, no_witness, std::array<Crossing, 0>{},
-                          [](int, double, const State&) { return false; }, observer, tol).y;
-    t = t1;
-    if (t1 == ref.Tset) {
-      // Knee lock, eq. (18), on the full velocities; the reference arrives at rest relative to the thigh.
-      const KneeReference f = knee_reference(ref, t);
-      const Vec3 th = full_angles(0.0, y[0], f.f), dth{0.0, y[1], y[1] + f.df};
-      run.energy_at_lock = pendulum_energy(model, y[0], y[1], f);
-      const Vec3 after = knee_impact(model, th, dth);
-      run.knee_lock_loss = kinetic_energy(model, th, dth) - kinetic_energy(model, th, after);
-      y[1] = after[1];
-    }
-  }
+  const State y0{theta0, 0.0};
+  run.energy_start = pendulum_energy(model, y0[0], y0[1], knee_reference(ref, 0.0));
+  auto knee_lock = [&](double t, State& y) {
+    if (t != ref.Tset) return;
+    // Eq. (18), on the full velocities; the reference arrives at rest relative to the thigh.
+    const KneeReference f = knee_reference(ref, t);
+    const Vec3 th = full_angles(0.0, y[0], f.f), dth{0.0, y[1], y[1] + f.df};
+    run.energy_at_lock = pendulum_energy(model, y[0], y[1], f);
+    const Vec3 after = knee_impact(model, th, dth);
+    run.knee_lock_loss = kinetic_energy(model, th, dth) - kinetic_energy(model, th, after);
+    y[1] = after[1];
+  };
+  const std::array<double, 3> breaks{std::min(ref.delta, t_end), std::min(ref.Tset, t_end), t_end};
+  const State y = integrate_piecewise(flow, y0, breaks, no_witness, std::array<Crossing, 0>{},
+                                      [](int, double, const State&) { return false; }, observer,
+                                      knee_lock, tol).y;
   run.energy_end = pendulum_energy(model, y[0], y[1], knee_reference(ref, t_end));
   return run;
 }

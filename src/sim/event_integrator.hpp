@@ -121,4 +121,25 @@ SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, do
   return {-1, t1, y};
 }
 
+// Integrates from (0, y0) in pieces ending at `breaks` (ascending, the last one the time limit),
+// so that no stepper step straddles a kink in the flow's time dependence, and stops at the first
+// terminal event (as integrate_segment). at_break(t, y) sees the state at each break reached
+// without one and may reset it there (an interior impact such as the knee lock). Event -1: the
+// last break was reached.
+template <class State, class Flow, class Breaks, std::size_t NW, class Witness, class OnEvent,
+          class Observer, class AtBreak>
+SegmentEnd<State> integrate_piecewise(Flow&& flow, const State& y0, const Breaks& breaks,
+                                      Witness&& witness, const std::array<Crossing, NW>& dirs,
+                                      OnEvent&& on_event, Observer&& observer, AtBreak&& at_break,
+                                      const Tolerances& tol) {
+  SegmentEnd<State> end{-1, 0.0, y0};
+  for (const double t_end : breaks) {
+    if (t_end <= end.t) continue;
+    end = integrate_segment(flow, end.y, end.t, t_end, witness, dirs, on_event, observer, tol);
+    if (end.event >= 0) break;
+    at_break(t_end, end.y);
+  }
+  return end;
+}
+
 }  // namespace kneewalk::sim

@@ -76,48 +76,33 @@ TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foo
   };
 
   auto observer = [&](double ta, double tb, auto& interp) {
-    if (!sampler || !sampler->emit) return;
-    while (sampler->next_t <= t0 + tb + 1e-12) {
-      const double t = sampler->next_t - t0;
-      if (t >= ta - 1e-12) {
-        const double tl = std::max(t, 0.0);
-        State s;
-        interp(tl, s);
-        TelescopicSample smp;
-        smp.t = sampler->next_t;
-        smp.step = sampler->step;
-        smp.state = joint(s);
-        smp.b = leg_reference(p_, ref_, tl);
-        smp.x_foot = x_foot;
-        smp.force = telescopic_motion(p_, smp.state.th, smp.state.dth, smp.b).u;
-        smp.energy = telescopic_energy(p_, smp.state.th, smp.state.dth, smp.b);
-        smp.clearance = telescopic_clearance(p_, smp.state.th, smp.b.b);
-        sampler->emit(smp);
-      }
-      sampler->next_t += sampler->dt;
-    }
+    sample_piece(sampler, t0, ta, tb, [&](double t) {
+      State s;
+      interp(t, s);
+      TelescopicSample smp;
+      smp.state = joint(s);
+      smp.b = leg_reference(p_, ref_, t);
+      smp.x_foot = x_foot;
+      smp.force = telescopic_motion(p_, smp.state.th, smp.state.dth, smp.b).u;
+      smp.energy = telescopic_energy(p_, smp.state.th, smp.state.dth, smp.b);
+      smp.clearance = telescopic_clearance(p_, smp.state.th, smp.b.b);
+      return smp;
+    });
   };
 
   if (!(start.dth[0] > 0.0)) {
     r.outcome = Outcome::SteppedBack;
     return r;
   }
-  // Integrate in two pieces so that no step straddles the kink of b̈2 at T_set.
+  // Two pieces, so that no integrator step straddles the kink of b̈2 at T_set.
   const double t_max = opt_.max_step_time;
-  State y{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0, 0.0};
-  double t = 0.0;
-  bool ended = false;
-  for (double t_end : {std::min(ref_.Tset, t_max), t_max}) {
-    if (t_end <= t) continue;
-    const SegmentEnd<State> seg = integrate_segment(flow, y, t, t_end, witness, dirs, on_event, observer, opt_.tol);
-    y = seg.y;
-    t = seg.t;
-    if (seg.event >= 0) {
-      ended = true;
-      break;
-    }
-  }
-  if (!ended) r.outcome = Outcome::NoHeelStrike;
+  const std::array<double, 2> breaks{std::min(ref_.Tset, t_max), t_max};
+  const State y0{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0, 0.0};
+  const SegmentEnd<State> end = integrate_piecewise(flow, y0, breaks, witness, dirs, on_event, observer,
+                                                    [](double, State&) {}, opt_.tol);
+  const double t = end.t;
+  const State& y = end.y;
+  if (end.event < 0) r.outcome = Outcome::NoHeelStrike;
   r.duration = t;
   r.before_impact = joint(y);
   r.pumping_work = y[4];
@@ -139,23 +124,7 @@ TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foo
 }
 
 TelescopicWalk walk(const TelescopicWalker& w, const TelescopicState& start, int n, TelescopicSampler* sampler) {
-  TelescopicWalk out;
-  TelescopicState s = start;
-  double x = 0.0, t = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (sampler) sampler->step = i;
-    TelescopicStep r = w.step(s, x, t, sampler);
-    t += r.duration;
-    out.steps.push_back(r);
-    if (r.outcome != Outcome::Walked) {
-      out.outcome = r.outcome;
-      break;
-    }
-    s = r.next;
-    x = r.x_foot_next;
-  }
-  out.end_time = t;
-  return out;
+  return walk_steps(w, start, n, sampler);
 }
 
 TelescopicState telescopic_from_section(const Eigen::Vector3d& s) { return {{s[0], -s[0]}, {s[1], s[2]}}; }

@@ -1,15 +1,13 @@
 #pragma once
 // Hybrid simulator of the telescopic-leg biped (Fig. 3), on the same machinery as the kneed
-// walker: integrate_segment's dense output and witness functions, typed sim::Outcome.
+// walker (sim/hybrid.hpp): piecewise integration with events on the dense output, typed
+// sim::Outcome, fixed-rate sampling and the walk loop.
 // One step: swing-leg mass pumped by eq. (2) until T_set, then the leg is straight; heel strike
 // at the swing foot's touchdown ahead; impact and exchange of legs.
-#include <functional>
 #include <optional>
-#include <vector>
 
 #include "model/telescopic_biped.hpp"
-#include "sim/event_integrator.hpp"
-#include "sim/walker.hpp"
+#include "sim/hybrid.hpp"
 
 namespace kneewalk::sim {
 
@@ -29,12 +27,7 @@ struct TelescopicSample {
   double clearance = 0.0; // swing-foot height [m]
 };
 
-struct TelescopicSampler {
-  double dt = 0.01;
-  std::function<void(const TelescopicSample&)> emit;
-  double next_t = 0.0;
-  int step = 0;
-};
+using TelescopicSampler = BasicSampler<TelescopicSample>;
 
 struct TelescopicStep {
   Outcome outcome = Outcome::NoHeelStrike;
@@ -65,11 +58,7 @@ class TelescopicWalker {
   SimOptions opt_;
 };
 
-struct TelescopicWalk {
-  Outcome outcome = Outcome::Walked;
-  std::vector<TelescopicStep> steps;
-  double end_time = 0.0;
-};
+using TelescopicWalk = BasicWalk<TelescopicStep>;
 TelescopicWalk walk(const TelescopicWalker& w, const TelescopicState& start, int n,
                     TelescopicSampler* sampler = nullptr);
 

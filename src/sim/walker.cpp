@@ -6,18 +6,6 @@
 
 namespace kneewalk::sim {
 
-std::string_view to_string(Outcome o) {
-  switch (o) {
-    case Outcome::Walked: return "walked";
-    case Outcome::Fell: return "fell";
-    case Outcome::SteppedBack: return "stepped-back";
-    case Outcome::SettlingTimeViolated: return "settling-time-violated";
-    case Outcome::Scuffed: return "scuffed";
-    case Outcome::NoHeelStrike: return "no-heel-strike";
-  }
-  return "unknown";
-}
-
 Walker::Walker(const BipedParams& p, const ReferenceParams& ref, const SimOptions& opt)
     : model_(p), ref_(ref), opt_(opt) {
   ref_.validate();
@@ -95,27 +83,19 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   };
 
   auto observer = [&](double ta, double tb, auto& interp) {
-    if (!sampler || !sampler->emit) return;
-    while (sampler->next_t <= t0 + tb + 1e-12) {
-      const double t = sampler->next_t - t0;
-      if (t >= ta - 1e-12) {
-        State s;
-        interp(std::max(t, 0.0), s);
-        const double tl = std::max(t, 0.0);
-        const KneeReference f = knee_reference(ref_, tl);
-        Sample smp;
-        smp.t = sampler->next_t;
-        smp.step = sampler->step;
-        smp.phase = tl < ref_.Tset ? 1 : 2;
-        smp.state = joint_state(ref_, s, tl);
-        smp.x_foot = x_foot;
-        smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
-        smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
-        smp.clearance = clearance(model_, smp.state.th);
-        sampler->emit(smp);
-      }
-      sampler->next_t += sampler->dt;
-    }
+    sample_piece(sampler, t0, ta, tb, [&](double t) {
+      State s;
+      interp(t, s);
+      const KneeReference f = knee_reference(ref_, t);
+      Sample smp;
+      smp.phase = t < ref_.Tset ? 1 : 2;
+      smp.state = joint_state(ref_, s, t);
+      smp.x_foot = x_foot;
+      smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
+      smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
+      smp.clearance = clearance(model_, smp.state.th);
+      return smp;
+    });
   };
 
   if (!(start.dth[0] > 0.0)) {
@@ -131,34 +111,25 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
     }
   }
 
-  // Integrate piecewise so that the integrator never steps across the kinks of f''' at δ and T_set.
+  // Pieces end at the kinks of f''' at δ and T_set; the knee locks at T_set.
   const double t_max = opt_.max_step_time;
-  const std::array<double, 3> bounds{std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
-  State y{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0};
-  double t = 0.0;
-  bool ended = false;
-  for (double t_end : bounds) {
-    if (t_end <= t) continue;
-    const SegmentEnd<State> seg =
-        integrate_segment(flow, y, t, t_end, witness, dirs, on_event, observer, opt_.tol);
-    y = seg.y;
-    t = seg.t;
-    if (seg.event >= 0) {
-      ended = true;
-      break;
-    }
-    if (t_end == ref_.Tset) {
-      // Knee lock, eq. (18). The reference arrives with zero relative velocity, so this is the
-      // identity up to rounding; the loss is recorded to show it.
-      const JointState js = joint_state(ref_, y, t);
-      const Vec3 after = knee_impact(model_, js.th, js.dth);
-      r.knee_lock_loss =
-          kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
-      y[2] = after[0];
-      y[3] = after[1];
-    }
-  }
-  if (!ended) r.outcome = Outcome::NoHeelStrike;
+  const std::array<double, 3> breaks{std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
+  auto knee_lock = [&](double t, State& y) {
+    if (t != ref_.Tset) return;
+    // Eq. (18). The reference arrives with zero relative velocity, so this is the identity up
+    // to rounding; the loss is recorded to show it.
+    const JointState js = joint_state(ref_, y, t);
+    const Vec3 after = knee_impact(model_, js.th, js.dth);
+    r.knee_lock_loss = kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
+    y[2] = after[0];
+    y[3] = after[1];
+  };
+  const State y0{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0};
+  const SegmentEnd<State> end =
+      integrate_piecewise(flow, y0, breaks, witness, dirs, on_event, observer, knee_lock, opt_.tol);
+  const double t = end.t;
+  const State& y = end.y;
+  if (end.event < 0) r.outcome = Outcome::NoHeelStrike;
   r.duration = t;
   r.knee_work = y[4];
   r.before_impact = joint_state(ref_, y, t);
@@ -177,23 +148,7 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
 }
 
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler) {
-  WalkResult out;
-  JointState s = start;
-  double x_foot = 0.0, t = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (sampler) sampler->step = i;
-    StepResult r = w.step(s, x_foot, t, sampler);
-    t += r.duration;
-    out.steps.push_back(r);
-    if (r.outcome != Outcome::Walked) {
-      out.outcome = r.outcome;
-      break;
-    }
-    s = r.next;
-    x_foot = r.x_foot_next;
-  }
-  out.end_time = t;
-  return out;
+  return walk_steps(w, start, n, sampler);
 }
 
 JointState from_section(const Vec3& s) {

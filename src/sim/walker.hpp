@@ -2,33 +2,13 @@
 // Hybrid simulator of the kneed biped: phase I (knee flexion tracking eq. 4), knee lock at
 // T_set, phase II (knee locked), heel strike located on the dense output, impact map and
 // exchange of legs. Every step ends in a typed Outcome; nothing throws once constructed.
-#include <functional>
 #include <optional>
-#include <string_view>
-#include <vector>
 
 #include "model/impact.hpp"
 #include "model/kneed_biped.hpp"
-#include "sim/event_integrator.hpp"
+#include "sim/hybrid.hpp"
 
 namespace kneewalk::sim {
-
-enum class Outcome {
-  Walked,                // heel strike after T_set with the swing foot ahead
-  Fell,                  // stance leg past horizontal
-  SteppedBack,           // the stance leg stopped and turned back
-  SettlingTimeViolated,  // swing foot reached the ground ahead before T_set
-  Scuffed,               // swing foot went below the ground mid-swing (when that ends a step)
-  NoHeelStrike,          // no heel strike within the time limit
-};
-std::string_view to_string(Outcome o);
-
-struct SimOptions {
-  bool scuff_ends_step = true;  // Sections 6.2–6.3 ignore scuffing: set false there
-  double max_step_time = 4.0;   // [s]
-  bool measure_work = true;     // integrate ∫|u_K ḟ| dt (μ); Newton's inner maps skip it
-  Tolerances tol;
-};
 
 struct JointState {
   Vec3 th = Vec3::Zero();
@@ -47,13 +27,7 @@ struct Sample {
   double clearance = 0.0;
 };
 
-// Receives samples every `dt` seconds of global time.
-struct Sampler {
-  double dt = 0.01;
-  std::function<void(const Sample&)> emit;
-  double next_t = 0.0;  // next global sample time; advanced by the simulator
-  int step = 0;         // index stamped on the samples; walk() sets it
-};
+using Sampler = BasicSampler<Sample>;
 
 struct StepResult {
   Outcome outcome = Outcome::NoHeelStrike;
@@ -92,11 +66,7 @@ class Walker {
   SimOptions opt_;
 };
 
-struct WalkResult {
-  Outcome outcome = Outcome::Walked;  // Walked when all requested steps were walked
-  std::vector<StepResult> steps;
-  double end_time = 0.0;
-};
+using WalkResult = BasicWalk<StepResult>;
 // Walks up to n steps; stops at the first step that fails.
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler = nullptr);
 
