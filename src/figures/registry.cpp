@@ -7,6 +7,7 @@ const std::map<std::string, DataFn>& figure_data_registry() {
       {"fig01", fig01_data},
       {"fig05", fig05_data},
       {"fig16", fig16_data},
+      {"fig02", fig02_data},
       {"fig06", double_pendulum_data},
       {"fig07", double_pendulum_data},
       {"fig08", double_pendulum_data},

@@ -74,8 +74,8 @@ TEST_P(FigureImage, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FigureImage,
-                         ::testing::Values("fig01", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11",
-                                           "fig16"),
+                         ::testing::Values("fig01", "fig02", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
+                                           "fig11", "fig16"),
                          [](const auto& info) { return info.param; });  // filter by id: *MatchesGolden/fig04
 
 TEST(FigureClaims, PendulumGainsEnergyOverTheActuatedCycle) {
@@ -140,12 +140,39 @@ TEST(FigureClaims, EnergyRisesWhileTheKneeBendsInTheGait) {
   (void)t;
 }
 
+TEST(FigureClaims, PumpedAmplitudeFollowsTheClosedForm) {
+  const nlohmann::json m = sidecar("fig02");
+  const double L = m["l_long"], S = m["l_short"], thA = m["theta_A"], thD = m["theta_D"];
+  // Table I: hip to the straight swing leg's centre of mass, (1 kg · 0.2 m + 4 kg · 0.7 m) / 5 kg.
+  EXPECT_NEAR(L, 0.6, 1e-12);
+  EXPECT_LT(S, L);
+  // Energy on the arcs and angular momentum at the shortening give the amplitude at D.
+  EXPECT_NEAR(1.0 - std::cos(thD), std::pow(L / S, 3) * (1.0 - std::cos(thA)), 1e-8);
+  EXPECT_GT(thD, std::abs(thA));
+  // θ̇ jumps by (L/S)² at B -> C.
+  EXPECT_NEAR(m["points"]["C"]["dtheta"].get<double>(), (L / S) * (L / S) * m["points"]["B"]["dtheta"].get<double>(), 1e-12);
+}
+
+TEST(FigureClaims, PumpingEnergyRisesAtTheBottomAndFallsLessAtRest) {
+  const nlohmann::json p = sidecar("fig02")["points"];
+  auto e = [&](const char* q) { return p[q]["energy"].get<double>(); };
+  EXPECT_GT(e("C"), e("B"));
+  EXPECT_LT(e("E"), e("D"));
+  EXPECT_LT(e("D") - e("E"), e("C") - e("B"));
+  EXPECT_GT(e("E"), e("A"));
+  // The arcs conserve energy: each row before E (the last, after the lengthening) has its arc's.
+  const io::Dataset d = dataset("fig02");
+  const auto energy = d.numbers("energy"), length = d.numbers("length");
+  for (std::size_t i = 0; i + 1 < energy.size(); ++i)
+    EXPECT_NEAR(energy[i], length[i] == length.front() ? e("A") : e("C"), 1e-8) << "row " << i;
+}
+
 // Every claim of paper/claims.toml whose dataset these tests compute must reach its expected
 // verdict: the same file and evaluation as the report.
 TEST(FigureClaims, PaperClaimsOnTheseFiguresAreReproduced) {
   int checked = 0;
   for (const figures::Claim& c : figures::load_claims(kSource + "/paper/claims.toml")) {
-    static const std::set<std::string> here{"fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
+    static const std::set<std::string> here{"fig02", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
     if (!here.count(c.dataset)) continue;
     data_of(c.dataset);
     const figures::ClaimResult r = figures::evaluate(c, work_dir().string());
