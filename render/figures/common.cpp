@@ -10,6 +10,7 @@ const std::map<std::string, RenderFn>& figure_render_registry() {
       {"fig05", schematic_render},
       {"fig16", schematic_render},
       {"fig02", fig02_render},
+      {"fig04", fig04_render},
       {"fig06", double_pendulum_render},
       {"fig07", double_pendulum_render},
       {"fig08", double_pendulum_render},

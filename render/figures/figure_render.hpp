@@ -29,6 +29,7 @@ plot::LineStyle line_style(const Spec& spec, const std::string& name);
 void schematic_render(const Spec&, const std::string&, const std::string&);  // figs. 1, 3, 5, 16
 void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
 void fig02_render(const Spec&, const std::string&, const std::string&);  // optimal pumping cycle
+void fig04_render(const Spec&, const std::string&, const std::string&);  // telescopic gait
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
 void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d

@@ -22,6 +22,7 @@ const std::map<std::string, DataFn>& figure_data_registry();
 // Figs. 6, 7, 8 share the double-pendulum computation; each spec picks its window.
 void double_pendulum_data(const Spec&, const std::string&, const DataOptions&);
 void fig02_data(const Spec&, const std::string&, const DataOptions&);  // optimal pumping cycle
+void fig04_data(const Spec&, const std::string&, const DataOptions&);  // telescopic gait (+ fig04_sticks)
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
 void fig15_data(const Spec&, const std::string&, const DataOptions&);  // basin of attraction
 void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make basin3d

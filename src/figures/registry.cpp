@@ -8,6 +8,7 @@ const std::map<std::string, DataFn>& figure_data_registry() {
       {"fig05", fig05_data},
       {"fig16", fig16_data},
       {"fig02", fig02_data},
+      {"fig04", fig04_data},
       {"fig06", double_pendulum_data},
       {"fig07", double_pendulum_data},
       {"fig08", double_pendulum_data},

@@ -74,8 +74,8 @@ TEST_P(FigureImage, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FigureImage,
-                         ::testing::Values("fig01", "fig02", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
-                                           "fig11", "fig16"),
+                         ::testing::Values("fig01", "fig02", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09",
+                                           "fig10", "fig11", "fig16"),
                          [](const auto& info) { return info.param; });  // filter by id: *MatchesGolden/fig04
 
 TEST(FigureClaims, PendulumGainsEnergyOverTheActuatedCycle) {
@@ -167,12 +167,67 @@ TEST(FigureClaims, PumpingEnergyRisesAtTheBottomAndFallsLessAtRest) {
     EXPECT_NEAR(energy[i], length[i] == length.front() ? e("A") : e("C"), 1e-8) << "row " << i;
 }
 
+TEST(FigureClaims, TelescopicGaitIsStableAndMeetsTheSettlingTime) {
+  const nlohmann::json m = sidecar("fig04");
+  EXPECT_TRUE(m["stable"].get<bool>());
+  EXPECT_LT(m["spectral_radius"].get<double>(), 1.0);
+  for (double mu : m["multipliers"]) EXPECT_LT(mu, 1.0);
+  EXPECT_GE(m["period"].get<double>(), m["telescopic"]["reference"]["Tset"].get<double>());
+  EXPECT_GT(m["step_length"].get<double>(), 0.0);
+  // The recorded steps are the steady gait: each lasts the fixed point's period.
+  for (double T : m["steady_step_periods"]) EXPECT_NEAR(T, m["period"].get<double>(), 1e-6);
+  // Sustained: a walk from a far start settles onto the gait.
+  EXPECT_EQ(m["far_outcome"], "walked");
+  EXPECT_LT(m["far_final_distance"].get<double>(), 1e-3);
+  // The point foot never dips below the ground between the strikes (scuffing does not end steps here).
+  for (double c : dataset("fig04").numbers("clearance")) EXPECT_GE(c, -1e-12);
+}
+
+TEST(FigureClaims, TelescopicPumpingRestoresTheHeelStrikeLoss) {
+  const nlohmann::json m = sidecar("fig04");
+  const double work = m["pumping_work"], loss = m["impact_loss"];
+  EXPECT_GT(loss, 0.0);
+  EXPECT_NEAR(work, loss, 1e-6);
+  // The same balance on the recorded energy: the rise over each step and the drop at its strike.
+  const io::Dataset d = dataset("fig04");
+  const auto e = d.numbers("energy"), step = d.numbers("step");
+  std::size_t first = 0;
+  int strikes = 0;
+  for (std::size_t i = 1; i <= e.size(); ++i) {
+    if (i < e.size() && step[i] == step[first]) continue;
+    EXPECT_NEAR(e[i - 1] - e[first], work, 1e-6) << "step " << step[first];
+    if (i < e.size()) {
+      EXPECT_NEAR(e[i - 1] - e[i], loss, 1e-6) << "strike after step " << step[first];
+      ++strikes;
+    }
+    first = i;
+  }
+  EXPECT_GE(strikes, 3);
+}
+
+TEST(FigureClaims, TelescopicEnergyRisesWhileTheLegShortens) {
+  const io::Dataset d = dataset("fig04");
+  const auto e = d.numbers("energy"), b2 = d.numbers("b2"), step = d.numbers("step");
+  // In each step: from the step start to the shortest leg (the end of shortening) the energy rises.
+  std::size_t first = 0, shortest = 0;
+  for (std::size_t i = 1; i <= e.size(); ++i) {
+    if (i < e.size() && step[i] == step[first]) {
+      if (b2[i] < b2[shortest]) shortest = i;
+      continue;
+    }
+    EXPECT_LT(b2[shortest], b2[first]);
+    EXPECT_GT(e[shortest], e[first] + 0.1) << "step " << step[first];
+    first = shortest = i;
+  }
+  EXPECT_GT(sidecar("fig04")["energy_rise_while_shortening"].get<double>(), 0.0);
+}
+
 // Every claim of paper/claims.toml whose dataset these tests compute must reach its expected
 // verdict: the same file and evaluation as the report.
 TEST(FigureClaims, PaperClaimsOnTheseFiguresAreReproduced) {
   int checked = 0;
   for (const figures::Claim& c : figures::load_claims(kSource + "/paper/claims.toml")) {
-    static const std::set<std::string> here{"fig02", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
+    static const std::set<std::string> here{"fig02", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
     if (!here.count(c.dataset)) continue;
     data_of(c.dataset);
     const figures::ClaimResult r = figures::evaluate(c, work_dir().string());
