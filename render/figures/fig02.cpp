@@ -1,6 +1,6 @@
 // Fig. 2: the optimal pumping cycle, drawn from its computed path.
-#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "figures/figure_render.hpp"
 
@@ -8,19 +8,35 @@ namespace kneewalk::figures {
 
 namespace {
 
+// A labelled point: the label's `anchor` side sits at the point (Anchor::Right puts the label
+// to its left), pushed `gap` points further away by away().
 struct Mark {
   const char* name;
   double x, y;
-  plot::Anchor anchor;  // where the label sits against the point
-  double dx, dy;        // label offset [data units]
+  plot::Anchor anchor;
 };
+
+plot::Point away(plot::Anchor a, double gap) {
+  switch (a) {
+    case plot::Anchor::Right: return {-gap, 0};
+    case plot::Anchor::Left: return {gap, 0};
+    case plot::Anchor::Top: return {0, gap};
+    case plot::Anchor::Bottom: return {0, -gap};
+    case plot::Anchor::TopLeft: return {gap, gap};
+    case plot::Anchor::TopRight: return {-gap, gap};
+    case plot::Anchor::BottomLeft: return {gap, -gap};
+    case plot::Anchor::BottomRight: return {-gap, -gap};
+    case plot::Anchor::Center: break;
+  }
+  return {};
+}
 
 void mark_points(plot::Axes& ax, const std::vector<Mark>& marks) {
   std::vector<double> xs, ys;
   for (const Mark& m : marks) {
     xs.push_back(m.x);
     ys.push_back(m.y);
-    ax.text(m.x + m.dx, m.y + m.dy, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor});
+    ax.text(m.x, m.y, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor, .offset = away(m.anchor, 2.5)});
   }
   ax.scatter(xs, ys, {.color = plot::palette::black, .marker = plot::Marker::Circle, .marker_size = 3.0});
 }
@@ -32,7 +48,6 @@ void fig02_render(const Spec& spec, const std::string& data_dir, const std::stri
   const io::Dataset d = io::read_csv(path);
   const nlohmann::json meta = io::read_sidecar(path);
   plot::Figure fig = make_figure(spec, 1, 3, meta);
-  fig.set_width_ratios({1.0, 1.0, 1.0});
   const plot::SeriesStyle line{.color = plot::palette::black, .width = 1.0};
   const plot::SeriesStyle guide{.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::Dotted};
   const auto t = d.numbers("t"), theta = d.numbers("theta"), dtheta = d.numbers("dtheta");
@@ -61,18 +76,17 @@ void fig02_render(const Spec& spec, const std::string& data_dir, const std::stri
   a.plot(x, z, line);
   const double pivot[] = {0.0};
   a.scatter(pivot, pivot, {.color = plot::palette::black, .marker = plot::Marker::Triangle, .marker_size = 5.0});
-  const double gap = 0.03 * L;
   auto at = [&](const char* p) { return std::pair{get(p, "length") * std::sin(get(p, "theta")), -get(p, "length") * std::cos(get(p, "theta"))}; };
   const auto [xa, za] = at("A");
   const auto [xb, zb] = at("B");
   const auto [xc, zc] = at("C");
   const auto [xd, zd] = at("D");
   const auto [xe, ze] = at("E");
-  mark_points(a, {{"A", xa, za, plot::Anchor::Right, -gap, 0.0},
-                  {"B", xb, zb, plot::Anchor::Top, 0.0, -gap},
-                  {"C", xc, zc, plot::Anchor::Right, -gap, gap},
-                  {"D", xd, zd, plot::Anchor::BottomRight, -gap, gap},
-                  {"E", xe, ze, plot::Anchor::Left, gap, 0.0}});
+  mark_points(a, {{"A", xa, za, plot::Anchor::Right},
+                  {"B", xb, zb, plot::Anchor::Top},
+                  {"C", xc, zc, plot::Anchor::BottomRight},
+                  {"D", xd, zd, plot::Anchor::BottomRight},
+                  {"E", xe, ze, plot::Anchor::Left}});
   a.set_xlim(-0.85 * L, 0.85 * L).set_ylim(-1.15 * L, 0.12 * L).set_equal_aspect(true);
   a.set_xlabel("<i>x</i> [m]").set_ylabel("<i>z</i> [m]");
 
@@ -80,24 +94,23 @@ void fig02_render(const Spec& spec, const std::string& data_dir, const std::stri
   plot::Axes& b = fig.add_panel(0, 1);
   b.plot(theta, dtheta, line);
   b.axhline(0.0, guide);
-  const double dgap = 0.03 * get("C", "dtheta"), tgap = 0.03 * get("D", "theta");
-  mark_points(b, {{"A", get("A", "theta"), 0.0, plot::Anchor::Right, -tgap, dgap},
-                  {"B", 0.0, get("B", "dtheta"), plot::Anchor::Left, tgap, 0.0},
-                  {"C", 0.0, get("C", "dtheta"), plot::Anchor::BottomRight, -tgap, 0.0},
-                  {"D, E", get("D", "theta"), 0.0, plot::Anchor::Left, tgap, dgap}});
-  b.set_xlim(get("A", "theta") - 10 * tgap, get("D", "theta") + 14 * tgap).set_margin(0.08);
+  mark_points(b, {{"A", get("A", "theta"), 0.0, plot::Anchor::BottomRight},
+                  {"B", 0.0, get("B", "dtheta"), plot::Anchor::Left},
+                  {"C", 0.0, get("C", "dtheta"), plot::Anchor::BottomRight},
+                  {"D, E", get("D", "theta"), 0.0, plot::Anchor::BottomLeft}});
+  // Room beside the outer points for their labels.
+  const double span = get("D", "theta") - get("A", "theta");
+  b.set_xlim(get("A", "theta") - 0.15 * span, get("D", "theta") + 0.25 * span).set_margin(0.08);
   b.set_xlabel("θ [rad]").set_ylabel("θ̇ [rad/s]");
 
   // (c) Energy: constant on each arc, up at B → C, down by less at D → E.
   plot::Axes& c = fig.add_panel(0, 2);
   c.plot(t, energy, line);
-  const double egap = 0.03 * (get("C", "energy") - get("A", "energy"));
-  const double tmid = 0.02 * get("D", "t");
-  mark_points(c, {{"A", 0.0, get("A", "energy"), plot::Anchor::BottomLeft, tmid, egap},
-                  {"B", get("B", "t"), get("B", "energy"), plot::Anchor::TopLeft, tmid, -egap},
-                  {"C", get("C", "t"), get("C", "energy"), plot::Anchor::BottomRight, -tmid, egap},
-                  {"D", get("D", "t"), get("D", "energy"), plot::Anchor::BottomRight, -tmid, egap},
-                  {"E", get("E", "t"), get("E", "energy"), plot::Anchor::TopRight, -tmid, -egap}});
+  mark_points(c, {{"A", 0.0, get("A", "energy"), plot::Anchor::BottomLeft},
+                  {"B", get("B", "t"), get("B", "energy"), plot::Anchor::TopLeft},
+                  {"C", get("C", "t"), get("C", "energy"), plot::Anchor::BottomRight},
+                  {"D", get("D", "t"), get("D", "energy"), plot::Anchor::BottomRight},
+                  {"E", get("E", "t"), get("E", "energy"), plot::Anchor::TopRight}});
   c.set_xlabel("Time [s]").set_ylabel("Total mechanical energy [J]");
   c.set_margin(0.1);
   save_all(fig, out_base);

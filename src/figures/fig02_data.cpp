@@ -1,4 +1,5 @@
 // Fig. 2: the optimal pumping cycle with lengths taken from the kneed robot's swing leg.
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/pumping.hpp"
