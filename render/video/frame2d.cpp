@@ -28,9 +28,9 @@ void set(cairo_t* cr, Rgb c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
-double knee_deg(const AnimationSample& s) { return s.knee_angle * 180.0 / kPi; }
+double actuated(const AnimationSample& s) { return s.actuated; }
 double energy_j(const AnimationSample& s) { return s.energy; }
-double torque_nm(const AnimationSample& s) { return s.knee_torque; }
+double effort(const AnimationSample& s) { return s.effort; }
 
 enum class Align { Left, Centre, Right };
 
@@ -92,8 +92,9 @@ struct Renderer2D::Cairo {
   }
 };
 
-Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int height)
-    : samples_(std::move(samples)), width_(width), height_(height) {
+Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int height,
+                       TraceLabels labels)
+    : samples_(std::move(samples)), labels_(std::move(labels)), width_(width), height_(height) {
   if (samples_.empty()) throw std::invalid_argument("Renderer2D: the sample sequence is empty");
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("Renderer2D: size " + std::to_string(width) + "x" +
@@ -111,9 +112,9 @@ Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int heig
     const double pad = hi > lo ? 0.08 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
     return Range{lo - pad, hi + pad};
   };
-  knee_ = range(knee_deg);
+  actuated_ = range(actuated);
   energy_ = range(energy_j);
-  torque_ = range(torque_nm);
+  effort_ = range(effort);
 
   // Everything scales with the frame; 1280x720 is the reference layout.
   unit_ = std::min(width / 1280.0, height / 720.0);
@@ -353,9 +354,9 @@ void Renderer2D::draw_panel(std::size_t index) const {
   const double block = (y + h - pad - axis_h - cy) / 3.0;
   const double gap = 8.0 * u;
   const Trace traces[] = {
-      {"swing knee flexion", knee_deg, knee_, "%.1f\u00b0", kSwing},
+      {labels_.actuated.c_str(), actuated, actuated_, labels_.actuated_format.c_str(), kSwing},
       {"energy", energy_j, energy_, "%.2f J", kEnergyTrace},
-      {"knee torque", torque_nm, torque_, "%.2f N m", kTorqueTrace},
+      {labels_.effort.c_str(), effort, effort_, labels_.effort_format.c_str(), kTorqueTrace},
   };
   for (int i = 0; i < 3; ++i)
     draw_trace(index, left, cy + i * block, inner, block - gap, traces[i]);

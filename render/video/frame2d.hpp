@@ -1,7 +1,8 @@
 #pragma once
 // Side view of the walker drawn with Cairo: links, semicircular feet and point masses to scale,
 // a ground with distance marks and past footprints, a camera following the hip, and a panel
-// with time, step count and scrolling traces of knee angle, energy and knee torque.
+// with time, step count and scrolling traces of the actuated coordinate, energy and the
+// actuator's effort (named by TraceLabels).
 #include <array>
 #include <memory>
 #include <vector>
@@ -15,7 +16,7 @@ namespace kneewalk::video {
 class Renderer2D final : public FrameRenderer {
  public:
   // Throws std::invalid_argument for an empty sequence or a non-positive size.
-  Renderer2D(std::vector<AnimationSample> samples, int width, int height);
+  Renderer2D(std::vector<AnimationSample> samples, int width, int height, TraceLabels labels = {});
   ~Renderer2D() override;
 
   int width() const override { return width_; }
@@ -43,10 +44,11 @@ class Renderer2D final : public FrameRenderer {
                   const Trace& trace) const;
 
   std::vector<AnimationSample> samples_;
+  TraceLabels labels_;
   int width_, height_;
   std::vector<double> camera_x_;
   std::vector<Footprint> footprints_;
-  Range knee_, energy_, torque_;
+  Range actuated_, energy_, effort_;
   // Layout in pixels, fixed for the whole video.
   double unit_, metre_, ground_y_, walker_x_;
   std::array<double, 4> panel_;  // x, y, w, h

@@ -109,7 +109,7 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
   if (opt.view == VideoOptions::ThreeD)
     renderer = std::make_unique<Renderer3D>(samples, opt.width, opt.height, opt.supersample);
   else
-    renderer = std::make_unique<Renderer2D>(samples, opt.width, opt.height);
+    renderer = std::make_unique<Renderer2D>(samples, opt.width, opt.height, opt.traces);
 
   const std::ptrdiff_t stride = std::ptrdiff_t(4) * opt.width;
   const std::size_t bytes = std::size_t(stride) * opt.height;

@@ -19,6 +19,7 @@ struct VideoOptions {
   int width = 1280, height = 720;
   double fps = 60;
   enum View { TwoD, ThreeD } view = TwoD;
+  TraceLabels traces;                                 // what the 2-D panel's traces show
   EncoderOptions encoder;                             // its pixel order is chosen by the driver
   int supersample = 2;                                // 3-D anti-aliasing factor (1 = off)
   std::function<void(int done, int total)> progress;  // called after each frame, if set

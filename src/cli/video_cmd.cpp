@@ -2,6 +2,7 @@
 // Frames are the simulation's dense output sampled at the exact video times t = k / fps.
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <regex>
 #include <stdexcept>
 #include <string>
@@ -77,9 +78,9 @@ std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
       if (n_frames > 0 && int(out.size()) >= n_frames) return;
       AnimationSample f;
       f.pose = pose(model, s.state.th, s.x_foot, s.t, s.step);
-      f.knee_angle = s.state.th[2] - s.state.th[1];
+      f.actuated = (s.state.th[2] - s.state.th[1]) * 180.0 / std::numbers::pi;
       f.energy = s.energy;
-      f.knee_torque = s.torque;
+      f.effort = s.torque;
       out.push_back(std::move(f));
     };
     return sim::walk(w, sim::from_section(init), steps, &sampler);
@@ -134,9 +135,9 @@ std::vector<AnimationSample> pendulum_samples(const VideoArgs& a, const Referenc
     stand.foot_radius = 0.0;
     stand.shank_angle = 0.0;
     f.pose.masses.erase(f.pose.masses.begin());  // the stance leg's mass: the stand is no part
-    f.knee_angle = s.th3 - s.th2;
+    f.actuated = (s.th3 - s.th2) * 180.0 / std::numbers::pi;
     f.energy = s.energy;
-    f.knee_torque = s.torque;
+    f.effort = s.torque;
     out.push_back(std::move(f));
   }
   if (int(out.size()) != n_frames)

@@ -2,6 +2,7 @@
 // Plain geometric snapshot of a walker, model-agnostic: what renderers draw.
 // Produced by a model's kinematics; renderers never see model equations.
 #include <array>
+#include <string>
 #include <vector>
 
 namespace kneewalk {
@@ -32,12 +33,19 @@ struct WalkerPose {
   std::vector<PointMass> masses;
 };
 
-// One frame's worth of data for animations: the pose plus the traces a live panel shows.
+// One frame's worth of data for animations: the pose plus the traces a live panel shows, in the
+// units its TraceLabels name (which coordinate is actuated depends on the model).
 struct AnimationSample {
   WalkerPose pose;
-  double knee_angle = 0.0;  // knee flexion of the swing leg [rad], >= 0 when bent
-  double energy = 0.0;      // total mechanical energy [J]
-  double knee_torque = 0.0; // u_K [N m]
+  double actuated = 0.0;  // what the actuator shapes: knee flexion [deg], swing-leg length [m]
+  double energy = 0.0;    // total mechanical energy [J]
+  double effort = 0.0;    // the actuator's torque [N m] or force [N]
+};
+
+// The panel's names and printf formats (with units) of AnimationSample::actuated and ::effort.
+struct TraceLabels {
+  std::string actuated = "swing knee flexion", actuated_format = "%.1f\u00b0";
+  std::string effort = "knee torque", effort_format = "%.2f N m";
 };
 
 }  // namespace kneewalk

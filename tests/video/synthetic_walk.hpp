@@ -64,9 +64,9 @@ inline AnimationSample walk_sample(double t, const WalkParams& w = {}) {
                  {mid(sw.hip, sw.knee), w.thigh_mass},
                  {mid(sw.knee, sw.foot_centre), w.shank_mass}};
 
-  s.knee_angle = kappa;
+  s.actuated = kappa * 180.0 / 3.14159265358979323846;  // degrees
   s.energy = 62.0 + 1.5 * smooth;  // the knee motor adds what heel strike takes away
-  s.knee_torque = p < 0.8 ? 4.0 * std::sin(2.0 * 3.14159265358979 * p / 0.8) : 0.0;
+  s.effort = p < 0.8 ? 4.0 * std::sin(2.0 * 3.14159265358979 * p / 0.8) : 0.0;
   return s;
 }
 
