@@ -7,6 +7,7 @@ namespace kneewalk::figures {
 const std::map<std::string, RenderFn>& figure_render_registry() {
   static const std::map<std::string, RenderFn> registry{
       {"fig01", schematic_render},
+      {"fig03", schematic_render},
       {"fig05", schematic_render},
       {"fig16", schematic_render},
       {"fig02", fig02_render},

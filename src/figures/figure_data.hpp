@@ -30,6 +30,7 @@ void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).
 void fig01_data(const Spec&, const std::string&, const DataOptions&);  // kneed biped
+void fig03_data(const Spec&, const std::string&, const DataOptions&);  // telescopic-leg biped
 void fig05_data(const Spec&, const std::string&, const DataOptions&);  // double pendulum, one-link model
 void fig16_data(const Spec&, const std::string&, const DataOptions&);  // geometry at heel strike
 void fig12_data(const Spec&, const std::string&, const DataOptions&), fig13_data(const Spec&, const std::string&, const DataOptions&), fig14_data(const Spec&, const std::string&, const DataOptions&);

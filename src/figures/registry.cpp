@@ -5,6 +5,7 @@ namespace kneewalk::figures {
 const std::map<std::string, DataFn>& figure_data_registry() {
   static const std::map<std::string, DataFn> registry{
       {"fig01", fig01_data},
+      {"fig03", fig03_data},
       {"fig05", fig05_data},
       {"fig16", fig16_data},
       {"fig02", fig02_data},

@@ -1,4 +1,4 @@
-// Figs. 1, 5 and 16: the kneed biped's schematics, drawn from their kinematics at the posture the
+// Figs. 1, 3, 5 and 16: the models' schematics, drawn from their kinematics at the posture the
 // spec names (schematic.*), so every length and angle shown is the model's own.
 #include <algorithm>
 #include <cmath>
@@ -7,6 +7,7 @@
 #include "analysis/gait.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/schematic.hpp"
+#include "figures/telescopic_spec.hpp"
 #include "model/double_pendulum.hpp"
 #include "model/impact.hpp"
 
@@ -80,6 +81,43 @@ void fig01_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.add(Mark::Arrow, origin, {origin.x, origin.z + 0.2}, 0.0, "<i>z</i>");
 
   write(spec, dir, s, {{"model", io::to_json(p)}, {"posture", {th[0], th[1], th[2]}}});
+}
+
+// Fig. 3: the telescopic-leg biped of Fig. 4's parameters, its swing-leg mass pumped toward the
+// hip by eq. (2) at the spec's time into the step.
+void fig03_data(const Spec& spec, const std::string& dir, const DataOptions&) {
+  const TelescopicSetup setup = telescopic_setup(spec);
+  const TelescopicParams& p = setup.params;
+  const auto v = spec.numbers("schematic.posture");
+  if (v.size() != 2) throw std::runtime_error(spec.path() + ": schematic.posture needs th1, th2");
+  const double t = spec.number("schematic.time");
+  const double b2 = leg_reference(p, setup.ref, t).b;
+  const TelescopicKinematics k = telescopic_kinematics(p, {v[0], v[1]}, b2);
+
+  Schematic s;
+  s.panel(0, "");
+  const double x_lo = std::min(k.stance_foot.x, k.swing_foot.x) - 0.25, x_hi = std::max(k.stance_foot.x, k.swing_foot.x) + 0.25;
+  s.add(Mark::Ground, {x_lo, 0.0}, {x_hi, 0.0});
+  s.add(Mark::Link, k.stance_foot, k.hip).add(Mark::Link, k.hip, k.swing_foot);
+  // The telescopic part: the mass slides along the swing leg, carrying the leg below it.
+  s.add(Mark::Slider, along(k.hip, v[1], -0.35 * b2), along(k.hip, v[1], -0.85 * b2));
+  s.add(Mark::Joint, k.hip);
+  s.add(Mark::Mass, k.hip, {}, p.mH, "<i>m</i><sub>H</sub>", "n");
+  s.add(Mark::Mass, k.stance_mass, {}, p.m, "<i>m</i>", "e");
+  s.add(Mark::Mass, k.swing_mass, {}, p.m, "<i>m</i>", "w");
+  s.angle_from_vertical(k.stance_foot, v[0], 0.2, "θ<sub>1</sub>");
+  s.angle_from_vertical(k.swing_foot, v[1], 0.2, "θ<sub>2</sub>");
+  s.dimension(k.stance_foot, k.hip, -0.14, "<i>l</i>");
+  s.dimension(k.stance_mass, k.hip, -0.07, "<i>b</i><sub>1</sub>");
+  s.dimension(k.swing_mass, k.hip, 0.07, "<i>b</i><sub>2</sub>");
+
+  write(spec, dir, s,
+        {{"parameters", setup.path},
+         {"model", {{"l", p.l}, {"m", p.m}, {"mH", p.mH}, {"b1", p.b1}, {"g", p.g}}},
+         {"reference", {{"Am", setup.ref.Am}, {"Tset", setup.ref.Tset}}},
+         {"posture", v},
+         {"time", t},
+         {"b2", b2}});
 }
 
 // Fig. 5: (a) Section 4's double pendulum, the swing leg hanging from a fixed pivot, with its

@@ -74,8 +74,8 @@ TEST_P(FigureImage, MatchesGolden) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, FigureImage,
-                         ::testing::Values("fig01", "fig02", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09",
-                                           "fig10", "fig11", "fig16"),
+                         ::testing::Values("fig01", "fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08",
+                                           "fig09", "fig10", "fig11", "fig16"),
                          [](const auto& info) { return info.param; });  // filter by id: *MatchesGolden/fig04
 
 TEST(FigureClaims, PendulumGainsEnergyOverTheActuatedCycle) {

@@ -198,6 +198,28 @@ TEST(SchematicFigures, Fig01FollowsAChangeOfParameters) {
   expect_fig01_true_to(s, p, {0.1, -0.3, 0.4});
 }
 
+TEST(SchematicFigures, Fig03CarriesTheTelescopicParameters) {
+  nlohmann::json meta;
+  const figures::Schematic s = paper_schematic("fig03", &meta);
+  const double l = meta["model"]["l"], b1 = meta["model"]["b1"], Am = meta["reference"]["Am"];
+  const auto dims = by_label(s, Mark::Dimension);
+  ASSERT_EQ(dims.size(), 3u);
+  EXPECT_NEAR(length(*dims.at("<i>l</i>")), l, 1e-12);
+  EXPECT_NEAR(length(*dims.at("<i>b</i><sub>1</sub>")), b1, 1e-12);
+  // Half the settling time into the step eq. (2) has the mass at its highest, b2 = b1 − A_m.
+  EXPECT_NEAR(meta["time"].get<double>(), meta["reference"]["Tset"].get<double>() / 2, 1e-12);
+  EXPECT_NEAR(length(*dims.at("<i>b</i><sub>2</sub>")), b1 - Am, 1e-12);
+  const auto angles = by_label(s, Mark::Angle);
+  const auto posture = meta["posture"].get<std::vector<double>>();
+  EXPECT_NEAR(angles.at("θ<sub>1</sub>")->b.z, posture[0], 1e-12);
+  EXPECT_NEAR(angles.at("θ<sub>2</sub>")->b.z, posture[1], 1e-12);
+  // The stance foot on the ground, the shortened swing leg's foot above it.
+  const auto legs = all(s, Mark::Link);
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_NEAR(legs[0]->a.z, 0.0, 1e-12);
+  EXPECT_GT(legs[1]->b.z, 0.0);
+}
+
 TEST(SchematicFigures, Fig05VirtualPendulumReachesTheCentreOfMass) {
   nlohmann::json meta;
   const figures::Schematic s = paper_schematic("fig05", &meta);
