@@ -64,6 +64,7 @@ videos: build
 	@echo "video  gait_2d" && $(KW) video --out figures/gait_2d.mp4 --view 2d --seconds 10
 	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --view 3d --seconds 10
 	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --subject pendulum --view 2d --seconds 8
+	@echo "video  telescopic_2d" && $(KW) video --out figures/telescopic_2d.mp4 --subject telescopic --view 2d --seconds 10
 
 # The 3-D basin of attraction (Section 6.3): volume grid, three orthogonal planes through the
 # fixed point plus a projection. Not in `make figures`: it grows as res^3 (see paper/extra/basin3d.toml).

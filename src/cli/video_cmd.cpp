@@ -1,5 +1,6 @@
-// `kneewalk video`: an MP4 of the gait (or of Section 4's double pendulum), rendered headlessly.
-// Frames are the simulation's dense output sampled at the exact video times t = k / fps.
+// `kneewalk video`: an MP4 of the gait, of Section 4's double pendulum or of the telescopic-leg
+// biped of Fig. 3, rendered headlessly. Frames are the simulation's dense output sampled at the
+// exact video times t = k / fps.
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -8,11 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "analysis/fixed_point.hpp"
 #include "analysis/gait.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "figures/telescopic_spec.hpp"
 #include "io/progress.hpp"
 #include "sim/double_pendulum.hpp"
+#include "sim/telescopic_walker.hpp"
 #include "video/walk_video.hpp"
 
 namespace kneewalk::cli {
@@ -29,6 +33,8 @@ struct VideoArgs {
   std::string view = "2d";
   std::string subject = "gait";
   std::string init;
+  std::string spec = "paper/figures/fig04.toml";  // the telescopic gait
+  std::vector<const CLI::Option*> model_options;  // the kneed biped's, refused for the telescopic one
   // Section 4 / Fig. 6's assumptions for the double pendulum (paper/figures/fig06.toml).
   static constexpr double kPendulumTheta0 = 0.4, kPendulumTset = 1.0, kPendulumDelta = 0.0;
   static constexpr double kDefaultSeconds = 10.0;
@@ -63,42 +69,37 @@ int frame_count(double seconds, double fps) {
   return int(n);
 }
 
-// The gait: `steps` whole steps, or the first n_frames frames of as many steps as that takes
-// (a walk that fails only after the last frame is not an error).
-std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
-  const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
-  const Vec3 init = a.init.empty() ? analysis::paper_fixed_point() : parse_triple(a.init, "--init");
-  const KneedBiped& model = w.model();
+// A walk rendered as `steps` whole steps, or as the first n_frames frames of as many steps as that
+// takes (a walk that fails only after the last frame is not an error). to_frame turns the
+// walker's samples (SampleT) into frames.
+template <class SampleT, class Walker, class State, class ToFrame>
+std::vector<AnimationSample> walk_frames(const VideoArgs& a, int n_frames, const Walker& w,
+                                         const State& start, ToFrame&& to_frame) {
   std::vector<AnimationSample> out;
   auto walk = [&](int steps) {
     out.clear();
-    sim::Sampler sampler;
+    sim::BasicSampler<SampleT> sampler;
     sampler.dt = 1.0 / a.fps;
-    sampler.emit = [&](const sim::Sample& s) {
+    sampler.emit = [&](const SampleT& s) {
       if (n_frames > 0 && int(out.size()) >= n_frames) return;
-      AnimationSample f;
-      f.pose = pose(model, s.state.th, s.x_foot, s.t, s.step);
-      f.actuated = (s.state.th[2] - s.state.th[1]) * 180.0 / std::numbers::pi;
-      f.energy = s.energy;
-      f.effort = s.torque;
-      out.push_back(std::move(f));
+      out.push_back(to_frame(s));
     };
-    return sim::walk(w, sim::from_section(init), steps, &sampler);
+    return sim::walk(w, start, steps, &sampler);
   };
-  auto failed = [&](const sim::WalkResult& r) {
+  auto failed = [&](const auto& r) {
     return std::runtime_error("the walk ended at step " + std::to_string(r.steps.size()) + " (t = " +
                               std::to_string(r.end_time) + " s): " +
                               std::string(sim::to_string(r.outcome)) + "; " + a.out +
                               " not written");
   };
   if (n_frames == 0) {  // --steps
-    const sim::WalkResult r = walk(a.steps);
+    const auto r = walk(a.steps);
     if (r.outcome != sim::Outcome::Walked) throw failed(r);
     return out;
   }
   // --seconds: guess the steps from the first one's period, double until the frames are there.
   const double needed = (n_frames - 1) / a.fps;
-  sim::WalkResult r = walk(1);
+  auto r = walk(1);
   if (int(out.size()) >= n_frames) return out;
   if (r.outcome != sim::Outcome::Walked) throw failed(r);
   int steps = int(std::ceil(needed / std::max(r.end_time, 0.05))) + 2;
@@ -108,6 +109,54 @@ std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
     if (r.outcome != sim::Outcome::Walked) throw failed(r);
     steps *= 2;
   }
+}
+
+std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
+  const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
+  const Vec3 init = a.init.empty() ? analysis::paper_fixed_point() : parse_triple(a.init, "--init");
+  const KneedBiped& model = w.model();
+  return walk_frames<sim::Sample>(a, n_frames, w, sim::from_section(init), [&](const sim::Sample& s) {
+    AnimationSample f;
+    f.pose = pose(model, s.state.th, s.x_foot, s.t, s.step);
+    f.actuated = (s.state.th[2] - s.state.th[1]) * 180.0 / std::numbers::pi;
+    f.energy = s.energy;
+    f.effort = s.torque;
+    return f;
+  });
+}
+
+// The telescopic gait of Fig. 4: its spec names the parameter file (paper/telescopic.toml) and
+// holds Newton's guess for the fixed point, from which the walk starts unless --init is given.
+std::vector<AnimationSample> telescopic_samples(const VideoArgs& a, int n_frames) {
+  const figures::Spec spec = figures::Spec::load(a.spec);
+  const figures::TelescopicSetup setup = figures::telescopic_setup(spec);
+  sim::SimOptions opt;
+  opt.scuff_ends_step = false;  // point feet: the swing foot leaves the ground by shortening
+  opt.tol.abs = opt.tol.rel = analysis::kNewtonTolerance;
+  const sim::TelescopicWalker w(setup.params, setup.ref, opt);
+  Vec3 init;
+  if (a.init.empty()) {
+    const std::vector<double> guess = spec.numbers("simulation.start");
+    if (guess.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
+    const auto fp = analysis::newton_fixed_point<3>([&](const Vec3& x) { return sim::telescopic_map(w, x); },
+                                                    Vec3{guess[0], guess[1], guess[2]});
+    if (!fp.converged)
+      throw std::runtime_error("no telescopic gait near " + spec.path() + "'s simulation.start; " + a.out +
+                               " not written");
+    init = fp.x;
+  } else {
+    init = parse_triple(a.init, "--init");
+  }
+  const TelescopicParams& p = setup.params;
+  return walk_frames<sim::TelescopicSample>(
+      a, n_frames, w, sim::telescopic_from_section(init), [&](const sim::TelescopicSample& s) {
+        AnimationSample f;
+        f.pose = telescopic_pose(p, s.state.th, s.b.b, s.x_foot, s.t, s.step);
+        f.actuated = p.l - p.b1 + s.b.b;  // the swing leg shortens with its mass
+        f.energy = s.energy;
+        f.effort = s.force;
+        return f;
+      });
 }
 
 // Section 4's double pendulum: the swing leg hanging from the hip, which is held on a fixed
@@ -148,29 +197,43 @@ std::vector<AnimationSample> pendulum_samples(const VideoArgs& a, const Referenc
 
 void run(const VideoArgs& a, const CLI::App& cmd) {
   const Size size = parse_size(a.size);
-  const bool pendulum = a.subject == "pendulum";
+  const bool pendulum = a.subject == "pendulum", telescopic = a.subject == "telescopic";
   if (pendulum && cmd.count("--steps"))
     throw CLI::ValidationError("--steps", "the pendulum takes no steps; give --seconds");
   if (pendulum && cmd.count("--init"))
     throw CLI::ValidationError("--init", "the pendulum starts at rest; --init is for the gait");
+  if (!telescopic && cmd.count("--spec"))
+    throw CLI::ValidationError("--spec", "is for --subject telescopic");
+  if (telescopic) {
+    if (a.view == "3d")
+      throw CLI::ValidationError("--view", "3d draws kneed legs only (no masses); the telescopic biped has --view 2d");
+    for (const CLI::Option* o : a.model_options)
+      if (o->count())
+        throw CLI::ValidationError(o->get_name(), "is a kneed-biped option; the telescopic biped takes its "
+                                                  "parameters from --spec");
+  }
   const int n_frames =
       a.steps > 0 ? 0
                   : frame_count(cmd.count("--seconds") ? a.seconds : VideoArgs::kDefaultSeconds,
                                 a.fps);
 
+  video::VideoOptions opt;
   std::vector<AnimationSample> samples;
   if (pendulum) {
     ReferenceParams ref = a.model.ref;
     if (!cmd.count("--Tset")) ref.Tset = VideoArgs::kPendulumTset;
     if (!cmd.count("--delta")) ref.delta = VideoArgs::kPendulumDelta;
     samples = pendulum_samples(a, ref, n_frames);
+  } else if (telescopic) {
+    samples = telescopic_samples(a, n_frames);
+    opt.traces = {.actuated = "swing leg length", .actuated_format = "%.3f m", .effort = "actuator force",
+                  .effort_format = "%.1f N"};
   } else {
     samples = gait_samples(a, n_frames);
   }
   if (samples.empty())
     throw std::runtime_error("the simulation gave no frames; " + a.out + " not written");
 
-  video::VideoOptions opt;
   opt.out = a.out;
   opt.width = size.width;
   opt.height = size.height;
@@ -185,8 +248,12 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
 
 void register_video(CLI::App& app) {
   auto a = std::make_shared<VideoArgs>();
-  CLI::App* cmd = app.add_subcommand("video", "render the gait (or the double pendulum) to MP4");
+  CLI::App* cmd =
+      app.add_subcommand("video", "render the gait (or the double pendulum, or the telescopic biped) to MP4");
+  const std::size_t before = cmd->get_options().size();
   add_model_options(*cmd, a->model);
+  const auto options = cmd->get_options();
+  a->model_options.assign(options.begin() + std::ptrdiff_t(before), options.end());
   cmd->add_option("--out", a->out, "output MP4 file")->required();
   auto* steps = cmd->add_option("--steps", a->steps, "number of steps to show")
                     ->check(CLI::PositiveNumber);
@@ -207,10 +274,13 @@ void register_video(CLI::App& app) {
   cmd->add_option("--view", a->view, "2d (Cairo side view) or 3d (OpenGL solids)")
       ->check(CLI::IsMember({"2d", "3d"}))
       ->capture_default_str();
-  cmd->add_option("--subject", a->subject, "gait, or pendulum (Section 4's double pendulum)")
-      ->check(CLI::IsMember({"gait", "pendulum"}))
+  cmd->add_option("--subject", a->subject,
+                  "gait, pendulum (Section 4's double pendulum) or telescopic (the biped of Fig. 3)")
+      ->check(CLI::IsMember({"gait", "pendulum", "telescopic"}))
       ->capture_default_str();
-  cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the paper's fixed point)");
+  cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the gait's fixed point)");
+  cmd->add_option("--spec", a->spec, "the telescopic gait's spec (names its parameter file)")
+      ->capture_default_str();
   cmd->callback([a, cmd] { run(*a, *cmd); });
 }
 

@@ -57,6 +57,25 @@ TEST(VideoCli, DoublePendulumClip) {
   expect_clip(out, 30, 30.0);
 }
 
+const std::string kTelescopic = std::string(" --subject telescopic --spec ") + KNEEWALK_TELESCOPIC_SPEC;
+
+TEST(VideoCli, TelescopicBipedClip) {
+  TempDir dir;
+  const std::string out = dir.file("telescopic.mp4");
+  const CliRun r = run("--seconds 1 --fps 30 --size 320x180 --out " + out + kTelescopic);
+  ASSERT_EQ(r.code, 0) << r.out;
+  expect_clip(out, 30, 30.0);
+}
+
+TEST(VideoCli, TelescopicStepsEndAtTheLastHeelStrike) {
+  TempDir dir;
+  const std::string out = dir.file("steps.mp4");
+  const CliRun r = run("--steps 2 --fps 30 --size 320x180 --out " + out + kTelescopic);
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Its gait's step lasts 0.619 s: frames at 0, 1/30, ... up to the second strike at 1.238 s.
+  EXPECT_EQ(probe(out).frames, 38);
+}
+
 TEST(VideoCli, WholeStepsEndAtTheLastHeelStrike) {
   TempDir dir;
   const std::string out = dir.file("steps.mp4");
@@ -89,6 +108,11 @@ TEST(VideoCli, BadInputIsAOneLineErrorNamingTheCulpritAndLeavesNoFile) {
       {"--out " + out + " --steps 2 --seconds 1", "--steps"},
       {"--out " + out + " --subject pendulum --steps 2", "--steps"},
       {"--out " + out + " --init 1,2" + quick, "--init"},
+      {"--out " + out + " --subject hopper" + quick, "--subject"},
+      {"--out " + out + " --view 3d" + quick + kTelescopic, "--view"},
+      {"--out " + out + " --Am 1.0" + quick + kTelescopic, "--Am"},
+      {"--out " + out + " --spec x.toml" + quick, "--spec"},
+      {"--out " + out + " --subject telescopic --spec " + dir.file("none.toml") + quick, "none.toml"},
   };
   for (const Case& c : cases) {
     const CliRun r = run(c.args);
