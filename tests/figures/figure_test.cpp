@@ -9,41 +9,16 @@
 #include <map>
 #include <set>
 
-#include <unistd.h>
-
-#include "figures/figure_data.hpp"
+#include "figure_test_data.hpp"
 #include "figures/claims.hpp"
 #include "figures/figure_render.hpp"
 #include "plot/image_compare.hpp"
 
 using namespace kneewalk;
+using namespace kneewalk::figures::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kSource = KNEEWALK_SOURCE_DIR;
-
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("kneewalk_figure_tests_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-// Computes a figure's data once per process.
-const fs::path& data_of(const std::string& id) {
-  static std::map<std::string, fs::path> done;
-  auto it = done.find(id);
-  if (it != done.end()) return it->second;
-  const figures::Spec spec = figures::Spec::load(kSource + "/paper/figures/" + id + ".toml");
-  figures::figure_data_registry().at(id)(spec, work_dir().string(), {});
-  return done[id] = work_dir() / (id + ".csv");
-}
-
-io::Dataset dataset(const std::string& id) { return io::read_csv(data_of(id).string()); }
-nlohmann::json sidecar(const std::string& id) { return io::read_sidecar(data_of(id).string()); }
 
 class FigureImage : public ::testing::TestWithParam<std::string> {};
 
@@ -51,7 +26,7 @@ class FigureImage : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FigureImage, MatchesGolden) {
   const std::string id = GetParam();
-  const figures::Spec spec = figures::Spec::load(kSource + "/paper/figures/" + id + ".toml");
+  const figures::Spec spec = paper_spec(id);
   data_of(id);
   figures::set_dpi_override(40);  // small goldens
   const fs::path out = work_dir() / id;
@@ -117,7 +92,9 @@ TEST(FigureClaims, FootClearsTheGroundInMidSwing) {
   const auto c = d.numbers("clearance"), k = d.numbers("knee_angle");
   // While the knee is bent the swing foot is above the ground.
   for (std::size_t i = 0; i < c.size(); ++i)
-    if (k[i] > 0.05) EXPECT_GT(c[i], 0.0) << "sample " << i;
+    if (k[i] > 0.05) {
+      EXPECT_GT(c[i], 0.0) << "sample " << i;
+    }
 }
 
 TEST(FigureClaims, KneeAnglePeaksAtTheAmplitude) {

@@ -8,39 +8,32 @@
 #include <fstream>
 #include <map>
 
-#include <unistd.h>
-
-#include "figures/figure_data.hpp"
+#include "figure_test_data.hpp"
 #include "figures/schematic.hpp"
 #include "model/kneed_biped.hpp"
 
 using namespace kneewalk;
+using namespace kneewalk::figures::testing;
 using figures::Mark;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kSource = KNEEWALK_SOURCE_DIR;
-
+// Data of a modified spec go to their own directory, away from the paper figures' cache.
 fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("kneewalk_schematic_tests_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
+  static const fs::path dir = work_dir() / "modified";
+  fs::create_directories(dir);
   return dir;
 }
 
-// Runs a figure's compute stage on `spec_path` and reads its schematic back.
-figures::Schematic schematic_of(const std::string& spec_path, nlohmann::json* sidecar = nullptr) {
+figures::Schematic schematic_of(const std::string& spec_path) {
   const figures::Spec spec = figures::Spec::load(spec_path);
   figures::figure_data_registry().at(spec.id())(spec, scratch().string(), {});
-  const std::string csv = (scratch() / (spec.id() + ".csv")).string();
-  if (sidecar) *sidecar = io::read_sidecar(csv);
-  return figures::Schematic::from_dataset(io::read_csv(csv));
+  return figures::Schematic::from_dataset(io::read_csv((scratch() / (spec.id() + ".csv")).string()));
 }
-figures::Schematic paper_schematic(const std::string& id, nlohmann::json* sidecar = nullptr) {
-  return schematic_of(kSource + "/paper/figures/" + id + ".toml", sidecar);
+figures::Schematic paper_schematic(const std::string& id, nlohmann::json* meta = nullptr) {
+  if (meta) *meta = sidecar(id);
+  return figures::Schematic::from_dataset(dataset(id));
 }
 
 double length(const figures::SchematicMark& m) { return std::hypot(m.b.x - m.a.x, m.b.z - m.a.z); }
@@ -183,7 +176,7 @@ TEST(Schematic, UnknownMarkOrPlaceNamesTheRow) {
 TEST(SchematicFigures, Fig01CarriesTableOneAndThePosture) {
   nlohmann::json meta;
   const figures::Schematic s = paper_schematic("fig01", &meta);
-  const figures::Spec spec = figures::Spec::load(kSource + "/paper/figures/fig01.toml");
+  const figures::Spec spec = paper_spec("fig01");
   expect_fig01_true_to(s, spec.biped(), spec.numbers("schematic.posture"));
 }
 
