@@ -1,3 +1,4 @@
+#include <span>
 #include <stdexcept>
 
 #include "figures/figure_render.hpp"
@@ -55,6 +56,17 @@ plot::LineStyle line_style(const Spec& spec, const std::string& name) {
   if (name == "dashdot") return plot::LineStyle::DashDot;
   if (name == "dotted") return plot::LineStyle::Dotted;
   throw std::runtime_error(spec.path() + ": unknown line style '" + name + "'");
+}
+
+void plot_by_step(plot::Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
+                  const std::vector<double>& step, plot::SeriesStyle style) {
+  std::size_t begin = 0;
+  for (std::size_t i = 1; i <= t.size(); ++i) {
+    if (i < t.size() && step[i] == step[begin]) continue;
+    ax.plot(std::span(t).subspan(begin, i - begin), std::span(y).subspan(begin, i - begin), style);
+    style.label.clear();
+    begin = i;
+  }
 }
 
 }  // namespace kneewalk::figures

@@ -7,22 +7,6 @@
 
 namespace kneewalk::figures {
 
-namespace {
-
-// y(t) one step at a time: the legs are exchanged at heel strike, so curves are not joined there.
-void plot_steps(plot::Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
-                const std::vector<double>& step, plot::SeriesStyle style) {
-  std::size_t begin = 0;
-  for (std::size_t i = 1; i <= t.size(); ++i) {
-    if (i < t.size() && step[i] == step[begin]) continue;
-    ax.plot(std::span(t).subspan(begin, i - begin), std::span(y).subspan(begin, i - begin), style);
-    style.label.clear();
-    begin = i;
-  }
-}
-
-}  // namespace
-
 void fig04_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
   const io::Dataset d = io::read_csv(path);
@@ -46,8 +30,8 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
 
   plot::Axes& a = panel(0, 0);
   const auto th1 = d.numbers("theta1"), th2 = d.numbers("theta2");
-  plot_steps(a, t, th1, step, black(plot::LineStyle::Solid, "θ<sub>1</sub>"));
-  plot_steps(a, t, th2, step, black(plot::LineStyle::Dashed, "θ<sub>2</sub>"));
+  plot_by_step(a, t, th1, step, black(plot::LineStyle::Solid, "θ<sub>1</sub>"));
+  plot_by_step(a, t, th2, step, black(plot::LineStyle::Dashed, "θ<sub>2</sub>"));
   // Room below the curves for the legend.
   const auto [lo, hi] = std::minmax({*std::min_element(th1.begin(), th1.end()), *std::min_element(th2.begin(), th2.end()),
                                      *std::max_element(th1.begin(), th1.end()), *std::max_element(th2.begin(), th2.end())});
@@ -75,11 +59,11 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
   z.set_title("Magnified: gain per step = heel-strike loss");
 
   plot::Axes& f = panel(2, 0);
-  plot_steps(f, t, d.numbers("force"), step, black(plot::LineStyle::Solid));
+  plot_by_step(f, t, d.numbers("force"), step, black(plot::LineStyle::Solid));
   f.set_ylabel("Actuator force <i>u</i> [N]");
 
   plot::Axes& g = panel(2, 1);
-  plot_steps(g, t, d.numbers("clearance"), step, black(plot::LineStyle::Solid));
+  plot_by_step(g, t, d.numbers("clearance"), step, black(plot::LineStyle::Solid));
   g.axhline(0.0, {.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::Dotted});
   g.set_ylabel("Foot clearance [m]");
 

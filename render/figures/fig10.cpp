@@ -7,22 +7,6 @@
 
 namespace kneewalk::figures {
 
-namespace {
-
-// Plots y(t) one step at a time, so the jumps at heel strike (legs exchanged) are not joined.
-void plot_by_step(plot::Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
-                  const std::vector<double>& step, plot::SeriesStyle style) {
-  std::size_t begin = 0;
-  for (std::size_t i = 1; i <= t.size(); ++i) {
-    if (i < t.size() && step[i] == step[begin]) continue;
-    ax.plot(std::span(t).subspan(begin, i - begin), std::span(y).subspan(begin, i - begin), style);
-    style.label.clear();  // one legend entry per series
-    begin = i;
-  }
-}
-
-}  // namespace
-
 void fig10_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
   const io::Dataset d = io::read_csv(path);

@@ -25,6 +25,10 @@ plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::j
 void save_all(const plot::Figure& fig, const std::string& out_base);
 // "solid", "dashed", "dashdot", "dotted"; throws naming the spec on anything else.
 plot::LineStyle line_style(const Spec& spec, const std::string& name);
+// Plots y(t) one step at a time (rows grouped by `step`): the legs are exchanged at heel strike,
+// so the curves must not be joined across it. The label goes to the legend once.
+void plot_by_step(plot::Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
+                  const std::vector<double>& step, plot::SeriesStyle style);
 
 void schematic_render(const Spec&, const std::string&, const std::string&);  // figs. 1, 3, 5, 16
 void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
