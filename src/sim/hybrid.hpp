@@ -4,6 +4,7 @@
 // and the loop that walks step after step.
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -37,6 +38,15 @@ struct SimOptions {
   bool measure_work = true;     // integrate the actuator's work; Newton's inner maps skip it
   Tolerances tol;
 };
+
+// What a swing-foot touchdown means, the same for every walker: ahead of the stance foot it ends
+// the step, walked unless it comes before T_set (the settling-time condition); behind it the foot
+// scuffs, which ends the step only when scuffing counts. nullopt: the step goes on.
+inline std::optional<Outcome> touchdown_outcome(bool ahead, double t, double Tset, const SimOptions& opt) {
+  if (ahead) return t < Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
+  if (opt.scuff_ends_step) return Outcome::Scuffed;
+  return std::nullopt;
+}
 
 // Receives samples every `dt` seconds of global time. SampleT has fields t and step.
 template <class SampleT>

@@ -53,16 +53,12 @@ TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foo
   auto on_event = [&](int which, double t, const State& y) {
     const double b2 = leg_reference(p_, ref_, t).b;
     switch (which) {
-      case kTouchdown:
-        if (telescopic_swing_lead(p_, {y[0], y[1]}, b2) > 0.0) {
-          r.outcome = t < ref_.Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
-          return true;
-        }
-        if (opt_.scuff_ends_step) {
-          r.outcome = Outcome::Scuffed;
-          return true;
-        }
-        return false;
+      case kTouchdown: {
+        const std::optional<Outcome> end =
+            touchdown_outcome(telescopic_swing_lead(p_, {y[0], y[1]}, b2) > 0.0, t, ref_.Tset, opt_);
+        if (end) r.outcome = *end;
+        return end.has_value();
+      }
       case kDip:
         r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2));
         return false;

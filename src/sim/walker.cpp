@@ -56,17 +56,13 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   auto on_event = [&](int which, double t, const State& y) {
     const JointState js = joint_state(ref_, y, t);
     switch (which) {
-      case kTouchdown:
-        if (swing_foot_lead(model_, js.th) > 0.0) {
-          r.outcome = t < ref_.Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
-          return true;
-        }
-        r.scuffed = true;
-        if (opt_.scuff_ends_step) {
-          r.outcome = Outcome::Scuffed;
-          return true;
-        }
-        return false;
+      case kTouchdown: {
+        const bool ahead = swing_foot_lead(model_, js.th) > 0.0;
+        r.scuffed = r.scuffed || !ahead;
+        const std::optional<Outcome> end = touchdown_outcome(ahead, t, ref_.Tset, opt_);
+        if (end) r.outcome = *end;
+        return end.has_value();
+      }
       case kPassing:
         if (!r.midswing_clearance) r.midswing_clearance = clearance(model_, js.th);
         return false;
