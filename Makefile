@@ -51,8 +51,8 @@ figures/data/%.csv: paper/figures/%.toml $(DATA_CODE)
 	@echo "data   $*"
 	@$(KW) figure-data $* --spec $< --out figures/data
 
-# Fig. 4 reads the telescopic biped's assumed parameters from the file its spec names.
-figures/data/fig04.csv: paper/telescopic.toml
+# Figs. 3 and 4 read the telescopic biped's assumed parameters from the file their specs name.
+figures/data/fig03.csv figures/data/fig04.csv: paper/telescopic.toml
 
 figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
 	@echo "render $*"
