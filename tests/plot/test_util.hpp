@@ -1,9 +1,7 @@
 #pragma once
 // Helpers for the plot tests: decoded PNG pixels and scratch directories.
 #include <cairo.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "plot/figure.hpp"
+#include "temp_dir.hpp"
 
 namespace kneewalk::plot::testing {
 
@@ -76,32 +75,7 @@ class Pixels {
 // Figure points -> PNG pixel coordinates.
 inline Point to_pixels(const Figure& f, Point pt) { return {pt.x * f.dpi() / 72.0, pt.y * f.dpi() / 72.0}; }
 
-// A fresh directory, removed with its contents at the end of the test.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> n{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("kneewalk_plot_tests_" + std::to_string(getpid()) + "_" + std::to_string(n++));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) names.push_back(e.path().filename().string());
-    return names;
-  }
-
- private:
-  std::filesystem::path path_;
-};
+using kneewalk::test_support::TempDir;  // scratch directories (tests/support/temp_dir.hpp)
 
 inline std::string read_file(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);

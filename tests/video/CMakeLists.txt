@@ -1,6 +1,6 @@
 add_executable(video_tests encoder_test.cpp render_test.cpp golden_test.cpp)
 target_link_libraries(video_tests PRIVATE kneewalk_video kneewalk_plot GTest::gtest_main)
-target_include_directories(video_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(video_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(video_tests PRIVATE
   KNEEWALK_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/video"
   KNEEWALK_VIDEO_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/output")
