@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/fixed_point.hpp"
 #include "analysis/gait.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
@@ -130,16 +129,10 @@ std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
 std::vector<AnimationSample> telescopic_samples(const VideoArgs& a, int n_frames) {
   const figures::Spec spec = figures::Spec::load(a.spec);
   const figures::TelescopicSetup setup = figures::telescopic_setup(spec);
-  sim::SimOptions opt;
-  opt.scuff_ends_step = false;  // point feet: the swing foot leaves the ground by shortening
-  opt.tol.abs = opt.tol.rel = analysis::kNewtonTolerance;
-  const sim::TelescopicWalker w(setup.params, setup.ref, opt);
+  const sim::TelescopicWalker w = figures::telescopic_walker(setup);
   Vec3 init;
   if (a.init.empty()) {
-    const std::vector<double> guess = spec.numbers("simulation.start");
-    if (guess.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
-    const auto fp = analysis::newton_fixed_point<3>([&](const Vec3& x) { return sim::telescopic_map(w, x); },
-                                                    Vec3{guess[0], guess[1], guess[2]});
+    const auto fp = figures::telescopic_gait(spec, w);
     if (!fp.converged)
       throw std::runtime_error("no telescopic gait near " + spec.path() + "'s simulation.start; " + a.out +
                                " not written");

@@ -1,26 +1,16 @@
 // Fig. 4: the telescopic-leg biped walking on level ground, its swing-leg mass pumped by eq. (2).
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
-#include "analysis/fixed_point.hpp"
-#include "analysis/gait.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/telescopic_spec.hpp"
 #include "io/dataset.hpp"
 #include "io/pose_table.hpp"
-#include "sim/telescopic_walker.hpp"
 
 namespace kneewalk::figures {
 
 namespace {
-
-nlohmann::json to_json(const TelescopicSetup& s) {
-  return {{"file", std::filesystem::path(s.path).filename().string()},
-          {"model", {{"m", s.params.m}, {"mH", s.params.mH}, {"l", s.params.l}, {"b1", s.params.b1}, {"g", s.params.g}}},
-          {"reference", {{"Am", s.ref.Am}, {"Tset", s.ref.Tset}}}};
-}
 
 // One row of the time series, from a state of step `step` at local time `t_local`.
 std::vector<std::string> row(const TelescopicSetup& s, double t, int step, double t_local, const sim::TelescopicState& st) {
@@ -38,17 +28,9 @@ std::vector<std::string> row(const TelescopicSetup& s, double t, int step, doubl
 
 void fig04_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const TelescopicSetup setup = telescopic_setup(spec);
-  sim::SimOptions opt;
-  // Point feet: the new swing foot starts on the ground and the shortening lifts it, so a
-  // touchdown behind the stance foot at lift-off is not a scuff that ends the step.
-  opt.scuff_ends_step = false;
-  opt.tol.abs = opt.tol.rel = analysis::kNewtonTolerance;
-  const sim::TelescopicWalker w(setup.params, setup.ref, opt);
-
+  const sim::TelescopicWalker w = telescopic_walker(setup);
   const auto start = spec.numbers("simulation.start");
-  if (start.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
-  const Eigen::Vector3d guess{start[0], start[1], start[2]};
-  const auto fp = analysis::newton_fixed_point<3>([&](const Eigen::Vector3d& x) { return sim::telescopic_map(w, x); }, guess);
+  const auto fp = telescopic_gait(spec, w);
   if (!fp.converged) throw std::runtime_error(spec.path() + ": no fixed point of the telescopic gait near simulation.start");
   const sim::TelescopicStep gait = w.step(sim::telescopic_from_section(fp.x));
 

@@ -111,13 +111,9 @@ void fig03_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.dimension(k.stance_mass, k.hip, -0.07, "<i>b</i><sub>1</sub>");
   s.dimension(k.swing_mass, k.hip, 0.07, "<i>b</i><sub>2</sub>");
 
-  write(spec, dir, s,
-        {{"parameters", setup.path},
-         {"model", {{"l", p.l}, {"m", p.m}, {"mH", p.mH}, {"b1", p.b1}, {"g", p.g}}},
-         {"reference", {{"Am", setup.ref.Am}, {"Tset", setup.ref.Tset}}},
-         {"posture", v},
-         {"time", t},
-         {"b2", b2}});
+  nlohmann::json meta = to_json(setup);
+  meta.update({{"posture", v}, {"time", t}, {"b2", b2}});
+  write(spec, dir, s, std::move(meta));
 }
 
 // Fig. 5: (a) Section 4's double pendulum, the swing leg hanging from a fixed pivot, with its

@@ -29,4 +29,24 @@ TelescopicSetup telescopic_setup(const Spec& spec) {
   return s;
 }
 
+nlohmann::json to_json(const TelescopicSetup& s) {
+  return {{"file", std::filesystem::path(s.path).filename().string()},
+          {"model", {{"m", s.params.m}, {"mH", s.params.mH}, {"l", s.params.l}, {"b1", s.params.b1}, {"g", s.params.g}}},
+          {"reference", {{"Am", s.ref.Am}, {"Tset", s.ref.Tset}}}};
+}
+
+sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double tolerance) {
+  sim::SimOptions opt;
+  opt.scuff_ends_step = false;
+  opt.tol.abs = opt.tol.rel = tolerance;
+  return sim::TelescopicWalker(s.params, s.ref, opt);
+}
+
+analysis::FixedPoint<3> telescopic_gait(const Spec& spec, const sim::TelescopicWalker& w) {
+  const auto start = spec.numbers("simulation.start");
+  if (start.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
+  return analysis::newton_fixed_point<3>([&](const Eigen::Vector3d& x) { return sim::telescopic_map(w, x); },
+                                         Eigen::Vector3d{start[0], start[1], start[2]});
+}
+
 }  // namespace kneewalk::figures

@@ -12,12 +12,9 @@ using namespace kneewalk;
 namespace {
 sim::TelescopicWalker walker(double tol = 1e-12) {
   // The assumed parameters, from the one file that sets them (named by Fig. 4's spec).
-  const figures::TelescopicSetup s =
-      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml"));
-  sim::SimOptions opt;
-  opt.scuff_ends_step = false;
-  opt.tol.abs = opt.tol.rel = tol;
-  return sim::TelescopicWalker(s.params, s.ref, opt);
+  return figures::telescopic_walker(
+      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml")),
+      tol);
 }
 const Eigen::Vector3d kGuess{-0.0674, 0.4138, 0.3426};
 }  // namespace
