@@ -9,34 +9,19 @@ namespace kneewalk::figures {
 namespace {
 
 // A labelled point: the label's `anchor` side sits at the point (Anchor::Right puts the label
-// to its left), pushed `gap` points further away by away().
+// to its left), held a few points clear of it.
 struct Mark {
   const char* name;
   double x, y;
   plot::Anchor anchor;
 };
 
-plot::Point away(plot::Anchor a, double gap) {
-  switch (a) {
-    case plot::Anchor::Right: return {-gap, 0};
-    case plot::Anchor::Left: return {gap, 0};
-    case plot::Anchor::Top: return {0, gap};
-    case plot::Anchor::Bottom: return {0, -gap};
-    case plot::Anchor::TopLeft: return {gap, gap};
-    case plot::Anchor::TopRight: return {-gap, gap};
-    case plot::Anchor::BottomLeft: return {gap, -gap};
-    case plot::Anchor::BottomRight: return {-gap, -gap};
-    case plot::Anchor::Center: break;
-  }
-  return {};
-}
-
 void mark_points(plot::Axes& ax, const std::vector<Mark>& marks) {
   std::vector<double> xs, ys;
   for (const Mark& m : marks) {
     xs.push_back(m.x);
     ys.push_back(m.y);
-    ax.text(m.x, m.y, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor, .offset = away(m.anchor, 2.5)});
+    ax.text(m.x, m.y, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor, .offset = plot::anchor_gap(m.anchor, 2.5)});
   }
   ax.scatter(xs, ys, {.color = plot::palette::black, .marker = plot::Marker::Circle, .marker_size = 3.0});
 }

@@ -3,6 +3,7 @@
 // schematic looks alike whatever its scale.
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "figures/figure_render.hpp"
 #include "figures/schematic.hpp"
@@ -24,21 +25,15 @@ struct Placement {
   plot::Point offset;  // [pt], y down
 };
 
-// A compass place as a text anchor and a gap away from the anchor point.
+// A compass place as a text anchor, held a gap clear of the anchor point.
 Placement placement(const std::string& place) {
-  struct Entry {
-    const char* name;
-    plot::Anchor anchor;
-    double dx, dy;  // unit direction, y up
+  static const std::pair<const char*, plot::Anchor> entries[] = {
+      {"e", plot::Anchor::Left},        {"ne", plot::Anchor::BottomLeft}, {"n", plot::Anchor::Bottom},
+      {"nw", plot::Anchor::BottomRight}, {"w", plot::Anchor::Right},       {"sw", plot::Anchor::TopRight},
+      {"s", plot::Anchor::Top},          {"se", plot::Anchor::TopLeft},
   };
-  static const Entry entries[] = {
-      {"e", plot::Anchor::Left, 1, 0},       {"ne", plot::Anchor::BottomLeft, 0.7, 0.7},
-      {"n", plot::Anchor::Bottom, 0, 1},     {"nw", plot::Anchor::BottomRight, -0.7, 0.7},
-      {"w", plot::Anchor::Right, -1, 0},     {"sw", plot::Anchor::TopRight, -0.7, -0.7},
-      {"s", plot::Anchor::Top, 0, -1},       {"se", plot::Anchor::TopLeft, 0.7, -0.7},
-  };
-  for (const Entry& e : entries)
-    if (place == e.name) return {e.anchor, {kGap * e.dx, -kGap * e.dy}};
+  for (const auto& [name, anchor] : entries)
+    if (place == name) return {anchor, plot::anchor_gap(anchor, kGap)};
   return {plot::Anchor::Center, {0, 0}};
 }
 

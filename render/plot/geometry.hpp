@@ -37,6 +37,24 @@ struct Range {
 // Where a text's bounding box is pinned to its position.
 enum class Anchor { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
 
+// The shift [pt, y down] that holds a text anchored at `a` `gap` points clear of its point, for
+// TextStyle::offset: Anchor::Right (the text left of the point) moves it left, BottomLeft (the
+// text above and right) moves it up and right, Center not at all.
+constexpr Point anchor_gap(Anchor a, double gap) {
+  switch (a) {
+    case Anchor::Right: return {-gap, 0};
+    case Anchor::Left: return {gap, 0};
+    case Anchor::Top: return {0, gap};
+    case Anchor::Bottom: return {0, -gap};
+    case Anchor::TopLeft: return {gap, gap};
+    case Anchor::TopRight: return {-gap, gap};
+    case Anchor::BottomLeft: return {gap, -gap};
+    case Anchor::BottomRight: return {-gap, -gap};
+    case Anchor::Center: break;
+  }
+  return {};
+}
+
 // Data coordinates -> figure coordinates [pt] for one panel's plotting area.
 // Custom draw callbacks get one, so stick diagrams and the like can place
 // Cairo paths in data units while keeping line widths in points.
