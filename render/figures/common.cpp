@@ -47,7 +47,8 @@ plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::j
 }
 
 void save_all(const plot::Figure& fig, const std::string& out_base) {
-  for (const char* ext : {".png", ".pdf", ".svg"}) fig.save(out_base + ext);
+  // One set, the PNG (the Makefile's target) renamed last: never half a set of images.
+  fig.save_together({out_base + ".pdf", out_base + ".svg", out_base + ".png"});
 }
 
 plot::LineStyle line_style(const Spec& spec, const std::string& name) {

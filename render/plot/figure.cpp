@@ -10,6 +10,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
 #include "plot/cairo_util.hpp"
 #include "plot/output.hpp"
 #include "plot/text.hpp"
@@ -298,9 +299,17 @@ std::string Figure::render(Format format) const {
   return pdf ? out : detail::svg_add_metadata(detail::svg_normalize(out), metadata_);
 }
 
-void Figure::save(const std::filesystem::path& path) const {
-  const Format format = format_for(path);  // before any work, and before touching the disk
-  write_file_atomic(path, render(format));
+void Figure::save(const std::filesystem::path& path) const { save_together({path}); }
+
+void Figure::save_together(const std::vector<std::filesystem::path>& paths) const {
+  std::vector<Format> formats;
+  for (const auto& p : paths) {
+    formats.push_back(format_for(p));  // before any work, and before touching the disk
+    io::check_replaceable(p.string());
+  }
+  io::FileSet set;
+  for (std::size_t i = 0; i < paths.size(); ++i) set.add(paths[i].string(), render(formats[i]));
+  set.commit();
 }
 
 }  // namespace kneewalk::plot

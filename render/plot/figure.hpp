@@ -84,10 +84,13 @@ class Figure {
   void draw(cairo_t* cr) const;
   // The bytes of a complete file; the same figure gives the same bytes.
   std::string render(Format format) const;
-  // Renders, then writes atomically (see write_file_atomic). Throws
+  // Renders, then writes atomically (io/atomic_file). Throws
   // std::invalid_argument for an unknown extension, std::runtime_error when
   // the file cannot be written; both name the path and leave no file.
   void save(const std::filesystem::path& path) const;
+  // Every format, committed as one set: all or none of the files are replaced, and the last
+  // path is renamed last (the one a Makefile rule names).
+  void save_together(const std::vector<std::filesystem::path>& paths) const;
 
  private:
   struct Panel {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
 #include "plot/cairo_util.hpp"
 #include "plot/output.hpp"
 
@@ -88,7 +89,7 @@ ImageDiff compare_png(const std::string& a, const std::string& b, int channel_th
   d.mean_abs_diff = pixels > 0 ? sum / (4.0 * pixels) : 0.0;
   if (diff) {
     cairo_surface_mark_dirty(diff.get());
-    write_file_atomic(diff_out, detail::encode_png(diff.get()));
+    io::write_file_atomic(diff_out, detail::encode_png(diff.get()));
   }
   return d;
 }

@@ -1,22 +1,12 @@
 #include "plot/output.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <cctype>
-#include <cerrno>
-#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <utility>
 
 namespace kneewalk::plot {
 namespace {
-
-[[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
-  throw std::runtime_error("kneewalk::plot: cannot write '" + path.string() + "': " + why);
-}
 
 std::string xml_escape(std::string_view s) {
   std::string out;
@@ -35,45 +25,6 @@ std::string xml_escape(std::string_view s) {
 }
 
 }  // namespace
-
-void write_file_atomic(const std::filesystem::path& path, std::string_view bytes) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  // Unique per process and call, so concurrent writers never share a temporary.
-  static std::atomic<unsigned> counter{0};
-  std::filesystem::path tmp;
-  int fd = -1;
-  while (fd < 0) {
-    std::string name(1, '.');  // hidden, and *.tmp, so stray ones are easy to spot and ignore
-    name += path.filename().string();
-    name += '.' + std::to_string(getpid()) + '.' + std::to_string(counter++) + ".tmp";
-    tmp = dir / name;
-    // 0666 so the umask, not the temporary's name, decides the final permissions.
-    fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) fail(path, std::strerror(errno));
-  }
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const std::string why = n < 0 ? std::strerror(errno) : "short write";
-      close(fd);
-      unlink(tmp.c_str());
-      fail(path, why);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (close(fd) != 0) {
-    const std::string why = std::strerror(errno);
-    unlink(tmp.c_str());
-    fail(path, why);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    unlink(tmp.c_str());
-    fail(path, why);
-  }
-}
 
 namespace detail {
 

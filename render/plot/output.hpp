@@ -1,6 +1,6 @@
 #pragma once
-// Writing figure bytes: atomic file replacement and the post-processing that
-// makes Cairo's PDF/SVG/PNG streams reproducible and self-describing.
+// Writing figure bytes: the post-processing that makes Cairo's PDF/SVG/PNG streams
+// reproducible and self-describing. Files are written by io/atomic_file.
 #include <cairo.h>
 
 #include <filesystem>
@@ -10,11 +10,6 @@
 #include "plot/png_meta.hpp"
 
 namespace kneewalk::plot {
-
-// Writes `bytes` to a fresh temporary file next to `path`, then renames it
-// over `path`: readers see the old file or the complete new one, and a failed
-// write leaves nothing behind. Throws std::runtime_error naming `path`.
-void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 namespace detail {
 

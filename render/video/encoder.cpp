@@ -2,6 +2,8 @@
 
 #include "libav_util.hpp"
 
+#include "io/atomic_file.hpp"
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -20,6 +22,7 @@ extern "C" {
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace kneewalk::video {
@@ -63,20 +66,11 @@ void validate(const std::string& path, int width, int height, double fps, const 
     bad("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
 }
 
-// Creates a unique empty file next to `path`; the muxer then writes into it.
-std::string make_temp_next_to(const std::string& path) {
-  std::string tmpl = path + ".XXXXXX.tmp";
-  const int fd = mkstemps(tmpl.data(), 4);
-  if (fd < 0) bad("cannot create a file next to '" + path + "' (" + std::strerror(errno) + ")");
-  fchmod(fd, 0644);  // mkstemps makes it 0600; the video should be as readable as any output
-  close(fd);
-  return tmpl;
-}
-
 }  // namespace
 
 struct VideoEncoder::Impl {
   std::string path, tmp, codec_name;
+  std::optional<io::TempFile> file;  // the muxer writes `tmp`; removed unless finished
   int width = 0, height = 0;
   AVFormatContext* fmt = nullptr;
   AVCodecContext* enc = nullptr;
@@ -89,7 +83,6 @@ struct VideoEncoder::Impl {
 
   ~Impl() {
     release();
-    if (state != State::Finished && !tmp.empty()) std::remove(tmp.c_str());
   }
 
   void release() {
@@ -125,7 +118,7 @@ struct VideoEncoder::Impl {
   void fail() {
     state = State::Failed;
     release();
-    std::remove(tmp.c_str());
+    file.reset();
   }
 
   void require_open(const char* call) const {
@@ -147,7 +140,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   m.path = path;
   m.width = width;
   m.height = height;
-  m.tmp = make_temp_next_to(path);  // from here on ~Impl removes it unless finished
+  m.file.emplace(path);  // from here on it is removed unless finished
+  m.tmp = m.file->path();
 
   // The temp name does not end in .mp4, so name the muxer explicitly.
   m.ok(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.tmp.c_str()),
@@ -257,9 +251,7 @@ void VideoEncoder::finish() {
     m.drain();
     m.ok(av_write_trailer(m.fmt), "writing the MP4 index");
     m.ok(avio_closep(&m.fmt->pb), "closing the output");
-    if (std::rename(m.tmp.c_str(), m.path.c_str()) != 0)
-      throw std::runtime_error(std::string(kWho) + ": cannot rename '" + m.tmp + "' to '" + m.path +
-                               "' (" + std::strerror(errno) + ")");
+    m.file->commit();
     m.state = Impl::State::Finished;
     m.release();
   } catch (...) {

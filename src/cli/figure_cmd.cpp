@@ -1,12 +1,12 @@
 // `kneewalk figure-data` and `kneewalk figure-render`: the two stages of the figure pipeline.
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/figure_render.hpp"
 #include "figures/report.hpp"
@@ -36,14 +36,10 @@ const typename Registry::mapped_type& lookup(const Registry& r, const std::strin
   return it->second;
 }
 
-// Wall time of each pipeline stage, for the report's provenance: <data_dir>/<id>.timing.json.
-void record_time(const std::string& data_dir, const std::string& id, const char* key, double seconds) {
-  const std::string path = data_dir + "/" + id + ".timing.json";
-  nlohmann::json j = nlohmann::json::object();
-  if (std::ifstream in(path); in) j = nlohmann::json::parse(in, nullptr, false);
-  if (!j.is_object()) j = nlohmann::json::object();
-  j[key] = seconds;
-  io::write_file_atomic(path, j.dump() + "\n");
+// Wall time of a pipeline stage, for the report's provenance, written beside that stage's
+// outputs (never into its inputs): <data_dir>/<id>.timing.json, <out_base>.timing.json.
+void record_time(const std::string& path, const char* key, double seconds) {
+  io::write_file_atomic(path, nlohmann::json{{key, seconds}}.dump() + "\n");
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -59,13 +55,13 @@ void register_figure(CLI::App& app) {
   data->add_option("--spec", a->spec, "spec file (default paper/figures/<id>.toml)");
   data->add_option("--out", a->out, "data directory")->required();
   data->add_option("-j,--threads", a->threads, "threads (default $KNEEWALK_THREADS or all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(in(Range::count(0, 1024)));
   data->callback([a] {
     const figures::Spec spec = load_spec(*a);
     std::filesystem::create_directories(a->out);
     const auto t0 = std::chrono::steady_clock::now();
     lookup(figures::figure_data_registry(), a->id, "data")(spec, a->out, {a->threads});
-    record_time(a->out, a->id, "data_s", seconds_since(t0));
+    record_time(a->out + "/" + a->id + ".timing.json", "data_s", seconds_since(t0));
   });
 
   auto r = std::make_shared<FigureArgs>();
@@ -74,13 +70,13 @@ void register_figure(CLI::App& app) {
   render->add_option("--spec", r->spec, "spec file (default paper/figures/<id>.toml)");
   render->add_option("--data", r->data, "data directory")->required();
   render->add_option("--out", r->out, "output path without extension, e.g. figures/fig10")->required();
-  render->add_option("--dpi", r->dpi, "PNG resolution, overriding the spec")->check(CLI::PositiveNumber);
+  render->add_option("--dpi", r->dpi, "PNG resolution, overriding the spec")->check(in({.lo = 0.0, .hi = 2400.0, .lo_open = true}));
   render->callback([r] {
     const figures::Spec spec = load_spec(*r);
     figures::set_dpi_override(r->dpi);
     const auto t0 = std::chrono::steady_clock::now();
     lookup(figures::figure_render_registry(), r->id, "render")(spec, r->data, r->out);
-    if (r->dpi == 0) record_time(r->data, r->id, "render_s", seconds_since(t0));
+    if (r->dpi == 0) record_time(r->out + ".timing.json", "render_s", seconds_since(t0));
   });
 
   auto rep = std::make_shared<figures::ReportInputs>();

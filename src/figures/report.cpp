@@ -94,7 +94,7 @@ ReportSummary write_report(const ReportInputs& in) {
       FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed")};
       f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
       f.data_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "data_s");
-      f.render_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "render_s");
+      f.render_s = read_seconds(fs::path(in.out_dir) / (f.id + ".timing.json"), "render_s");
       if (!f.present) sum.missing_figures.push_back(f.id);
       figs.push_back(f);
     }

@@ -1,40 +1,244 @@
 #include "io/atomic_file.hpp"
 
-#include <cstdio>
-#include <stdexcept>
-
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
 
 namespace kneewalk::io {
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp" + std::to_string(::getpid())) {
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + path_);
-  out_.precision(17);
+void fail_write(const std::string& path, const std::string& reason) {
+  throw std::runtime_error("cannot write " + path + ": " + reason);
 }
 
-AtomicFile::~AtomicFile() {
-  if (committed_) return;
-  out_.close();
-  std::remove(tmp_.c_str());
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string errno_text() { return std::strerror(errno); }
+
+std::string dir_of(const std::string& path) {
+  const fs::path p(path);
+  return p.has_parent_path() ? p.parent_path().string() : std::string(".");
+}
+
+// --- temporaries removed on SIGINT / SIGTERM / SIGHUP -------------------------------------
+// The handler may only call async-signal-safe functions, so the registry is a fixed table of
+// paths with atomic flags; a temporary that finds it full is still removed by its owner.
+struct Slot {
+  std::atomic<bool> taken{false};
+  std::atomic<bool> armed{false};
+  char path[PATH_MAX];
+};
+std::array<Slot, 256> g_slots;
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+struct sigaction g_previous[3];
+
+extern "C" void remove_temporaries(int sig) {
+  for (Slot& s : g_slots)
+    if (s.armed.load()) ::unlink(s.path);
+  for (int i = 0; i < 3; ++i)
+    if (kSignals[i] == sig) ::sigaction(sig, &g_previous[i], nullptr);
+  ::raise(sig);  // the previous disposition (by default: terminate with this signal)
+}
+
+void install_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int i = 0; i < 3; ++i) {
+      struct sigaction now {};
+      ::sigaction(kSignals[i], nullptr, &g_previous[i]);
+      if (g_previous[i].sa_handler == SIG_IGN) continue;  // e.g. nohup: the signal is not ours
+      now.sa_handler = remove_temporaries;
+      sigemptyset(&now.sa_mask);
+      ::sigaction(kSignals[i], &now, nullptr);
+    }
+  });
+}
+
+int arm(const std::string& path) {
+  install_handlers();
+  if (path.size() >= PATH_MAX) return -1;
+  for (std::size_t i = 0; i < g_slots.size(); ++i) {
+    bool expected = false;
+    if (!g_slots[i].taken.compare_exchange_strong(expected, true)) continue;
+    std::memcpy(g_slots[i].path, path.c_str(), path.size() + 1);
+    g_slots[i].armed.store(true);
+    return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void disarm(int slot) {
+  if (slot < 0) return;
+  g_slots[slot].armed.store(false);
+  g_slots[slot].taken.store(false);
+}
+
+// An exclusive lock on the directory for the duration of a commit.
+class DirLock {
+ public:
+  explicit DirLock(const std::string& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);  // best effort: a file system without locks still renames
+  }
+  ~DirLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+const char* kind_of(mode_t mode) {
+  if (S_ISLNK(mode)) return "a symbolic link";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+// The mode a replaced file keeps, or -1 for a new one (then the umask decides).
+int existing_mode(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT) return -1;
+    fail_write(path, errno_text());
+  }
+  if (!S_ISREG(st.st_mode)) fail_write(path, std::string("it is ") + kind_of(st.st_mode) + ", refusing to replace it");
+  return static_cast<int>(st.st_mode & 07777);
+}
+
+}  // namespace
+
+void check_replaceable(const std::string& path) {
+  if (path.empty()) fail_write("''", "empty path");
+  existing_mode(path);
+  const std::string dir = dir_of(path);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0) fail_write(path, "directory " + dir + ": " + errno_text());
+  if (!S_ISDIR(st.st_mode)) fail_write(path, dir + " is not a directory");
+}
+
+TempFile::TempFile(std::string target) : target_(std::move(target)) {
+  check_replaceable(target_);
+  const int mode = existing_mode(target_);
+  static std::atomic<unsigned> counter{0};
+  const fs::path dir = dir_of(target_);
+  // Hidden and *.tmp, unique per process and call: concurrent writers never share one.
+  while (fd_ < 0) {
+    const std::string name = "." + fs::path(target_).filename().string() + "." + std::to_string(::getpid()) + "." +
+                             std::to_string(counter++) + ".tmp";
+    tmp_ = (dir / name).string();
+    fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ < 0 && errno != EEXIST) fail_write(target_, errno_text());
+  }
+  slot_ = arm(tmp_);
+  if (mode >= 0 && ::fchmod(fd_, static_cast<mode_t>(mode)) != 0) {
+    const std::string why = errno_text();
+    ::close(fd_);
+    ::unlink(tmp_.c_str());
+    disarm(slot_);
+    fail_write(target_, why);
+  }
+}
+
+TempFile::TempFile(TempFile&& o) noexcept
+    : target_(std::move(o.target_)), tmp_(std::move(o.tmp_)), fd_(o.fd_), slot_(o.slot_), done_(o.done_) {
+  o.fd_ = -1;
+  o.slot_ = -1;
+  o.done_ = true;
+}
+
+TempFile::~TempFile() {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!done_) ::unlink(tmp_.c_str());
+  done_ = true;
+  disarm(slot_);
+  slot_ = -1;
+}
+
+void TempFile::write(std::string_view bytes) {
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail_write(target_, n < 0 ? errno_text() : "short write");
+    written += static_cast<std::size_t>(n);
+  }
+}
+
+void TempFile::close() {
+  if (fd_ < 0) fd_ = ::open(tmp_.c_str(), O_RDONLY | O_CLOEXEC);  // written by someone else (a muxer)
+  if (fd_ < 0) fail_write(target_, errno_text());
+  // fsync reports the ENOSPC or EIO that delayed allocation would otherwise hide until later.
+  const bool ok = ::fsync(fd_) == 0 || errno == EINVAL;  // EINVAL: a file system without sync
+  const std::string why = ok ? "" : errno_text();
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  if (!ok) fail_write(target_, why);
+  if (!closed) fail_write(target_, errno_text());
+}
+
+void TempFile::rename_over_target() {
+  existing_mode(target_);  // refuse a target that changed kind meanwhile
+  if (::rename(tmp_.c_str(), target_.c_str()) != 0) fail_write(target_, errno_text());
+  done_ = true;
+  disarm(slot_);
+  slot_ = -1;
+}
+
+void TempFile::commit() {
+  close();
+  const DirLock lock(dir_of(target_));
+  rename_over_target();
+}
+
+void FileSet::add(const std::string& target, std::string_view bytes) {
+  TempFile f(target);
+  f.write(bytes);
+  f.close();
+  files_.push_back(std::move(f));
+}
+
+void FileSet::commit() {
+  if (files_.empty()) return;
+  const DirLock lock(dir_of(files_.back().target()));
+  for (TempFile& f : files_) f.rename_over_target();
+  files_.clear();
+}
+
+AtomicFile::AtomicFile(std::string path) : tmp_(std::move(path)) {
+  out_.open(tmp_.path(), std::ios::binary | std::ios::trunc);
+  if (!out_) fail_write(tmp_.target(), errno_text());
+  out_.precision(17);
 }
 
 void AtomicFile::commit() {
   out_.flush();
   const bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error("cannot write " + path_);
-  }
-  committed_ = true;
+  if (!ok) fail_write(tmp_.target(), errno ? errno_text() : "write failed");
+  tmp_.commit();
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  AtomicFile f(path);
-  f.stream() << content;
-  f.commit();
+void write_file_atomic(const std::string& path, std::string_view content) {
+  FileSet set;
+  set.add(path, content);
+  set.commit();
 }
 
 }  // namespace kneewalk::io

@@ -1,6 +1,8 @@
 #include "io/dataset.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -105,22 +107,31 @@ void write_dataset(const std::string& path, const Dataset& data, nlohmann::json 
   }
   meta["provenance"] = provenance();
   meta["data"] = path.substr(path.find_last_of('/') + 1);
-  write_file_atomic(path, csv.str());
-  write_file_atomic(path + ".json", meta.dump(2) + "\n");
+  // One set, the CSV (the Makefile's target) renamed last: never a new CSV beside an old sidecar.
+  FileSet set;
+  set.add(path + ".json", meta.dump(2) + "\n");
+  set.add(path, csv.str());
+  set.commit();
 }
 
-Dataset read_csv(const std::string& path) {
+Dataset read_csv(const std::string& path, std::size_t min_rows) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
+  if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
   std::string line;
+  // Windows line ends are accepted: the \r would otherwise stick to the last column's name.
+  auto getline = [&](std::istream& is, std::string& l) -> std::istream& {
+    std::getline(is, l);
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    return is;
+  };
   auto split = [&](int n) {
     auto cells = split_csv(line);
     if (!cells) throw std::runtime_error(path + ":" + std::to_string(n) + ": unterminated quoted cell");
     return *cells;
   };
-  if (!std::getline(in, line) || line.empty()) throw std::runtime_error(path + ": empty file, no header");
+  if (!getline(in, line) || line.empty()) throw std::runtime_error(path + ": empty file, no header");
   Dataset d(split(1));
-  for (int n = 2; std::getline(in, line); ++n) {
+  for (int n = 2; getline(in, line); ++n) {
     if (line.empty()) continue;
     auto cells = split(n);
     if (cells.size() != d.columns().size())
@@ -128,12 +139,15 @@ Dataset read_csv(const std::string& path) {
                                " cells, expected " + std::to_string(d.columns().size()));
     d.add_row(std::move(cells));
   }
+  if (d.rows() < min_rows)
+    throw std::runtime_error(path + ": " + std::to_string(d.rows()) + " data rows, at least " +
+                             std::to_string(min_rows) + " needed");
   return d;
 }
 
 nlohmann::json read_sidecar(const std::string& data_path) {
   std::ifstream in(data_path + ".json");
-  if (!in) throw std::runtime_error("cannot read " + data_path + ".json");
+  if (!in) throw std::runtime_error("cannot read " + data_path + ".json: " + std::strerror(errno));
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {

@@ -35,8 +35,9 @@ std::string number(double v);  // shortest round-trip text: "%.17g", with -0 wri
 
 // Writes path (CSV) and path + ".json" (meta plus "provenance"), each atomically.
 void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta);
-// Throws std::runtime_error naming the file (and line) when unreadable or malformed.
-Dataset read_csv(const std::string& path);
+// Throws std::runtime_error naming the file (and line) when unreadable or malformed, or when
+// it holds fewer than `min_rows` data rows (renderers ask for what they index).
+Dataset read_csv(const std::string& path, std::size_t min_rows = 0);
 nlohmann::json read_sidecar(const std::string& data_path);
 
 nlohmann::json provenance();  // commit, version, compiler, library versions

@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include "demo_figure.hpp"
+#include "io/atomic_file.hpp"
 #include "plot/image_compare.hpp"
 #include "plot/output.hpp"
 #include "test_util.hpp"
@@ -25,7 +26,7 @@ std::string write_png(const std::filesystem::path& path, int w, int h, int side 
     cairo_fill(cr);
   }
   cairo_destroy(cr);
-  write_file_atomic(path, detail::encode_png(s));
+  io::write_file_atomic((path).string(), detail::encode_png(s));
   cairo_surface_destroy(s);
   return path.string();
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "demo_figure.hpp"
+#include "io/atomic_file.hpp"
 #include "plot/output.hpp"
 #include "plot/stick.hpp"
 #include "test_util.hpp"
@@ -135,7 +136,7 @@ TEST(Save, PicksFormatByExtension) {
 TEST(Save, ReplacesAnExistingFile) {
   TempDir dir;
   const auto path = dir.path() / "f.svg";
-  write_file_atomic(path, "old");
+  io::write_file_atomic((path).string(), "old");
   small_figure().save(path);
   EXPECT_EQ(read_file(path).rfind("<?xml", 0), 0u);
   EXPECT_EQ(dir.entries().size(), 1u);
@@ -160,7 +161,7 @@ TEST(Save, UnknownExtensionThrowsNamingThePath) {
 TEST(Save, UnwritablePathThrowsNamingThePathAndLeavesNothing) {
   TempDir dir;
   // A regular file where a directory should be: fails even for root.
-  write_file_atomic(dir.path() / "plain", "x");
+  io::write_file_atomic((dir.path() / "plain").string(), "x");
   const auto path = dir.path() / "plain" / "figure.png";
   try {
     small_figure().save(path);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "io/atomic_file.hpp"
 #include "plot/output.hpp"
 #include "plot/png_meta.hpp"
 #include "test_util.hpp"
@@ -41,7 +42,7 @@ TEST(PngMeta, RoundTripAsciiAndUtf8) {
 TEST(PngMeta, ReadsFromFile) {
   testing::TempDir dir;
   const auto path = dir.path() / "m.png";
-  write_file_atomic(path, png_add_text(tiny_png(), {{"commit", "abc123"}}));
+  io::write_file_atomic((path).string(), png_add_text(tiny_png(), {{"commit", "abc123"}}));
   EXPECT_EQ(read_png_text(path.string()).at("commit"), "abc123");
   EXPECT_THROW(read_png_text((dir.path() / "missing.png").string()), std::runtime_error);
 }
