@@ -1,6 +1,5 @@
 include(GoogleTest)
-foreach(part model sim analysis cli plot figures video sweep basin telescopic report)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+# Every suite, named: a missing directory is a configure error, not a silently dropped suite.
+foreach(part model sim analysis cli plot figures video sweep basin telescopic report robustness)
+  add_subdirectory(${part})
 endforeach()

@@ -9,7 +9,7 @@ namespace kneewalk::figures {
 
 void fig10_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
-  const io::Dataset d = io::read_csv(path);
+  const io::Dataset d = io::read_csv(path, 2);
   plot::Figure fig = make_figure(spec, 4, 2, io::read_sidecar(path));
   const auto t = d.numbers("t"), step = d.numbers("step");
   const plot::LineStyle styles[3] = {plot::LineStyle::Solid, plot::LineStyle::Dashed, plot::LineStyle::Dotted};
@@ -56,7 +56,7 @@ void fig10_render(const Spec& spec, const std::string& data_dir, const std::stri
 
 void fig11_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
-  const io::Dataset d = io::read_csv(path);
+  const io::Dataset d = io::read_csv(path, 1);
   plot::Figure fig = make_figure(spec, 1, 1, io::read_sidecar(path));
   fig.set_panel_labels(plot::PanelLabels::None);
   plot::Axes& ax = fig.add_panel(0, 0);

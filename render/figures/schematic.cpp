@@ -231,7 +231,7 @@ plot::DataBox extent(const std::vector<const SchematicMark*>& marks) {
 
 void schematic_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
-  const Schematic s = Schematic::from_dataset(io::read_csv(path));
+  const Schematic s = Schematic::from_dataset(io::read_csv(path, 1));
   const int panels = std::max(1, s.panels());
   plot::Figure fig = make_figure(spec, 1, panels, io::read_sidecar(path));
   fig.set_panel_labels(panels > 1 ? plot::PanelLabels::Caption : plot::PanelLabels::None);

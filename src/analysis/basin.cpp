@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "analysis/parallel.hpp"
+#include "model/fields.hpp"
 #include "io/progress.hpp"
 
 namespace kneewalk::analysis {
@@ -140,15 +141,20 @@ nlohmann::json BasinGrid::to_json() const {
 }
 
 namespace {
-void check_res(int res) {
-  if (res < 2) throw std::invalid_argument("--res " + std::to_string(res) + ": the resolution must be at least 2");
+// Refused before any work: a grid whose rows alone would not fit in memory.
+void check_res(int res, int dims) {
+  checked_count("basin resolution", res, Range::count(2, kMaxBasinRes));
+  const double points = std::pow(double(res), dims);
+  if (points > kMaxBasinPoints)
+    throw ParameterError("invalid parameter basin resolution = " + std::to_string(res) + ": a grid of " +
+                         format_number(points) + " points is over the limit of " + format_number(kMaxBasinPoints));
 }
 constexpr double kAngleMax = 0.4;  // support-leg angle magnitude range [rad]
 constexpr double kRateMax = 3.0;   // angular velocity range [rad/s]
 }  // namespace
 
 BasinGrid paper_slice(char name, const Vec3& fp, int res) {
-  check_res(res);
+  check_res(res, 2);
   BasinGrid g;
   g.name = std::string(1, name);
   g.base = fp;
@@ -163,7 +169,7 @@ BasinGrid paper_slice(char name, const Vec3& fp, int res) {
 }
 
 BasinGrid basin_volume(const Vec3& fp, int res) {
-  check_res(res);
+  check_res(res, 3);
   BasinGrid g;
   g.name = "volume";
   g.base = fp;
@@ -272,6 +278,29 @@ BasinSummary summarize(const io::Dataset& d, const std::string& grid) {
 }
 
 // ---------------------------------------------------------------------------------------------
+namespace {
+// A part's rows are checked like any input: indices and counts whole and non-negative,
+// coordinates finite, classes known.
+void check_basin_rows(const std::string& path, const io::Dataset& d) {
+  auto where = [&](std::size_t r, const std::string& col) { return path + ": row " + std::to_string(r + 1) + ", " + col; };
+  for (const char* col : {"i", "ix", "iy", "iz", "steps", "period"}) {
+    const auto v = d.numbers(col);
+    for (std::size_t r = 0; r < v.size(); ++r)
+      if (!Range::count(0, 9e15).contains(v[r]))
+        throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be a whole number >= 0");
+  }
+  for (const char* col : {"theta1", "dtheta1", "dtheta2"}) {
+    const auto v = d.numbers(col);
+    for (std::size_t r = 0; r < v.size(); ++r)
+      if (!std::isfinite(v[r])) throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be finite");
+  }
+  const auto classes = d.strings("class");
+  for (std::size_t r = 0; r < classes.size(); ++r)
+    if (!basin_class_from_string(classes[r]))
+      throw std::runtime_error(where(r, "class") + ": unknown class '" + classes[r] + "'");
+}
+}  // namespace
+
 MergedBasin merge_basin_parts(const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("basin-merge: no parts given");
   MergedBasin out;
@@ -308,6 +337,7 @@ MergedBasin merge_basin_parts(const std::vector<std::string>& paths) {
     const io::Dataset d = io::read_csv(path);
     if (d.columns() != basin_columns()) throw std::runtime_error(path + ": not a basin dataset (columns differ)");
     if (out.data.columns().empty()) out.data = io::Dataset(d.columns());
+    check_basin_rows(path, d);
     for (std::size_t r = 0; r < d.rows(); ++r) {
       std::vector<std::string> cells(d.columns().size());
       for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = d.cell(r, c);

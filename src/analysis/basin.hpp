@@ -147,6 +147,9 @@ struct BasinGrid {
 //  b: θ̇2 = θ̇2*, θ1 from 0 to −0.4 rad (x; plotted as its magnitude) × θ̇1 over [0, 3];
 //  c: θ̇1 = θ̇1*, θ1 from 0 to −0.4 rad (x) × θ̇2 over [0, 3].
 // Throws std::invalid_argument for another name or res < 2.
+// Both throw ParameterError for res outside [2, kMaxBasinRes] or more than kMaxBasinPoints points.
+inline constexpr int kMaxBasinRes = 100000;
+inline constexpr double kMaxBasinPoints = 2e7;
 BasinGrid paper_slice(char name, const Vec3& fixed_point, int res);
 // The box of the three slices, θ1 ∈ [0, −0.4] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3], res³ points.
 BasinGrid basin_volume(const Vec3& fixed_point, int res);

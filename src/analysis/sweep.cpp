@@ -8,6 +8,7 @@
 
 #include "analysis/parallel.hpp"
 #include "io/progress.hpp"
+#include "model/fields.hpp"
 
 namespace kneewalk::analysis {
 
@@ -47,7 +48,9 @@ void set_param(SweepParam p, double v, BipedParams& b, ReferenceParams& r) {
 std::vector<double> sweep_grid(double from, double to, double step) {
   if (!std::isfinite(step) || !(step > 0.0)) throw std::invalid_argument("sweep step must be positive and finite");
   if (!std::isfinite(from) || !std::isfinite(to)) throw std::invalid_argument("sweep range must be finite");
-  if (to < from) throw std::invalid_argument("sweep range is empty: --to is below --from");
+  if (to < from)
+    throw std::invalid_argument("sweep range is empty: it ends at " + format_number(to) + ", below its start " +
+                                format_number(from));
   const double n = std::floor((to - from) / step + 1e-3);
   if (n > 1e6) throw std::invalid_argument("sweep grid too large (more than a million values)");
   std::vector<double> g;

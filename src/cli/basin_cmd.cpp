@@ -134,20 +134,20 @@ void register_basin(CLI::App& app) {
   CLI::App* ball = app.add_subcommand("basin-ball", "largest ball around the fixed point inside the basin (paper: 5.38 %)");
   add_model_options(*ball, b->basin.model);
   ball->add_option("--directions", b->ball.directions, "directions on a Fibonacci sphere")
-      ->check(CLI::PositiveNumber)
+      ->check(in(Range::count(1, 1e6)))
       ->capture_default_str();
-  ball->add_option("--march", b->ball.march, "outward march step (relative)")->check(CLI::PositiveNumber)->capture_default_str();
+  ball->add_option("--march", b->ball.march, "outward march step (relative)")->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))->capture_default_str();
   ball->add_option("--max-radius", b->ball.max_radius, "largest radius tried (relative)")
-      ->check(CLI::PositiveNumber)
+      ->check(in({.lo = 0.0, .hi = 10.0, .lo_open = true}))
       ->capture_default_str();
   ball->add_option("--tolerance", b->ball.tolerance, "bisection tolerance (relative)")
-      ->check(CLI::PositiveNumber)
+      ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
       ->capture_default_str();
   ball->add_option("--slices", b->slices, "a basin dataset (e.g. figures/data/fig15.csv) to verify the radius on");
   ball->add_option("--csv", b->csv, "write each direction's first exit here");
-  ball->add_option("-j,--threads", b->basin.threads, "threads")->check(CLI::NonNegativeNumber);
+  ball->add_option("-j,--threads", b->basin.threads, "threads")->check(in(Range::count(0, 1024)));
   ball->add_option("--capture-tol", b->basin.rules.capture_tol, "relative capture radius")
-      ->check(CLI::PositiveNumber)
+      ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
       ->capture_default_str();
   ball->add_flag("--json", b->json, "print one JSON object");
   ball->callback([b] { run_ball(*b); });

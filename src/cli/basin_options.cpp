@@ -12,20 +12,21 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
       ->check(CLI::IsMember({"a", "b", "c", "all"}))
       ->capture_default_str();
   app.add_flag("--volume", a.volume, "the 3-D grid θ1 ∈ [−0.4, 0] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3] instead of slices");
-  app.add_option("--res", a.res, "points per axis (default 101 for slices, 41 for --volume)");
+  app.add_option("--res", a.res, "points per axis (default 101 for slices, 41 for --volume)")
+      ->check(in(Range::count(2, analysis::kMaxBasinRes)));
   if (with_shard)
     app.add_option("--shard", a.shard, "compute only shard I of N (0-based, points i with i mod N = I); merge with basin-merge");
   app.add_option("-j,--threads", a.threads, "threads (default $KNEEWALK_THREADS or all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(in(Range::count(0, 1024)));
   app.add_option("--csv", a.csv, "write the dataset here (plus a .json sidecar)");
   app.add_option("--max-steps", a.rules.max_steps, "steps a member must walk at most before converging")
-      ->check(CLI::PositiveNumber)
+      ->check(in(Range::count(1, 1e6)))
       ->capture_default_str();
   app.add_option("--capture-tol", a.rules.capture_tol, "relative distance to the fixed point that counts as converged")
-      ->check(CLI::PositiveNumber)
+      ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
       ->capture_default_str();
   app.add_option("--cycle-tol", a.rules.cycle_tol, "relative |x_n − x_(n−k)| that counts as a period-k gait (0: off)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(in(Range::between(0.0, 1.0)))
       ->capture_default_str();
   app.add_flag("--count-scuffing", a.count_scuffing, "a scuffing step fails (the paper ignores scuffing here)");
 }

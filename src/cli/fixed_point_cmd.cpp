@@ -78,7 +78,7 @@ void register_fixed_point(CLI::App& app) {
   add_model_options(*cmd, a->model);
   cmd->add_option("--guess", a->guess, "initial guess th1,dth1,dth2 (default: the paper's fixed point)");
   cmd->add_option("--settle", a->settle, "steps to walk before retrying Newton when it fails")
-      ->check(CLI::NonNegativeNumber);
+      ->check(in(Range::count(0, 1e6)));
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->callback([a] { run(*a); });
 }

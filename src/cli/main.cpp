@@ -4,11 +4,13 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
+#include "cli/options.hpp"
 #include "model/params.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"kneewalk: kneed biped walking by parametric excitation (Harata et al.)"};
   app.require_subcommand(1);
+  app.footer(kneewalk::cli::kExitFooter);
   app.set_version_flag("--version", std::string(KNEEWALK_VERSION) + " (" KNEEWALK_COMMIT ")");
   kneewalk::cli::register_fixed_point(app);
   kneewalk::cli::register_simulate(app);
@@ -22,7 +24,7 @@ int main(int argc, char** argv) {
     for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) known |= sub->get_name() == argv[1];
     if (!known) {
       std::cerr << "kneewalk: unknown command '" << argv[1] << "' (see kneewalk --help)\n";
-      return 2;
+      return kneewalk::cli::kExitUsage;
     }
   }
   try {
@@ -35,13 +37,16 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "kneewalk: " << e.what() << "\n";
-    return 2;
-  } catch (const kneewalk::ParameterError& e) {
+    return kneewalk::cli::kExitUsage;
+  } catch (const std::invalid_argument& e) {  // ParameterError among them: an impossible value
     std::cerr << "kneewalk: " << e.what() << "\n";
-    return 2;
+    return kneewalk::cli::kExitUsage;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kneewalk: out of memory\n";
+    return kneewalk::cli::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "kneewalk: " << e.what() << "\n";
-    return 1;
+    return kneewalk::cli::kExitFailure;
   }
   return 0;
 }

@@ -1,27 +1,29 @@
 #include "cli/options.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 namespace kneewalk::cli {
 
 void add_model_options(CLI::App& app, ModelOptions& m) {
-  auto& p = m.params;
-  auto& r = m.ref;
-  app.add_option("--Am", r.Am, "knee flexion amplitude A_m [rad]")->capture_default_str();
-  app.add_option("--Tset", r.Tset, "settling time T_set [s]")->capture_default_str();
-  app.add_option("--delta", r.delta, "bending delay δ [s]")->capture_default_str();
-  app.add_option("--R", p.R, "foot radius [m]")->capture_default_str();
-  app.add_option("--a2", p.a2, "thigh length [m]")->capture_default_str();
-  app.add_option("--a3", p.a3, "shank length [m]")->capture_default_str();
-  app.add_option("--r2", p.r2, "hip to thigh mass [m]")->capture_default_str();
-  app.add_option("--r3", p.r3, "knee to shank mass [m]")->capture_default_str();
-  app.add_option("--m2", p.m2, "thigh mass [kg]")->capture_default_str();
-  app.add_option("--m3", p.m3, "shank mass [kg]")->capture_default_str();
-  app.add_option("--mH", p.mH, "hip mass [kg]")->capture_default_str();
-  app.add_option("--l", p.l, "leg length, must equal a2 + a3 [m]")->capture_default_str();
-  app.add_option("--g", p.g, "gravity [m/s^2]")->capture_default_str();
+  for (const auto& f : reference_fields())
+    app.add_option(std::string("--") + f.name, m.ref.*f.member, f.help)->check(in(f.range))->capture_default_str();
+  for (const auto& f : biped_fields())
+    app.add_option(std::string("--") + f.name, m.params.*f.member, f.help)->check(in(f.range))->capture_default_str();
   app.add_flag("--ignore-scuffing", m.ignore_scuffing,
                "let the swing foot pass through the ground mid-swing (Sections 6.2-6.3)");
+}
+
+CLI::Validator in(const Range& r) {
+  return CLI::Validator(
+      [r](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
+        if (!r.contains(v)) return "value " + format_number(v) + " must be " + r.describe();
+        return "";
+      },
+      "");
 }
 
 Vec3 parse_triple(const std::string& text, const std::string& option) {
@@ -31,6 +33,7 @@ Vec3 parse_triple(const std::string& text, const std::string& option) {
   if (!(in >> v[0] >> sep) || sep != ',' || !(in >> v[1] >> sep) || sep != ',' || !(in >> v[2]) ||
       !(in >> std::ws).eof())
     throw CLI::ValidationError(option, "expected three comma-separated numbers, got '" + text + "'");
+  if (!v.allFinite()) throw CLI::ValidationError(option, "the numbers must be finite, got '" + text + "'");
   return v;
 }
 

@@ -2,6 +2,7 @@
 // Command-line options shared by the subcommands: model and reference parameters.
 #include <CLI/CLI.hpp>
 
+#include "model/fields.hpp"
 #include "model/params.hpp"
 #include "sim/walker.hpp"
 
@@ -18,8 +19,19 @@ struct ModelOptions {
   }
 };
 
-// Adds --Am --Tset --delta --R --a2 --a3 --r2 --r3 --m2 --m3 --mH --l --g --ignore-scuffing.
+// Adds a flag per field of the model's tables (--Am --Tset --delta, --m2 ... --g) and
+// --ignore-scuffing.
 void add_model_options(CLI::App& app, ModelOptions& m);
+
+// Checks an option's text against a Range (NaN and infinities are refused): the same words as
+// the model's own validation and the spec files'.
+CLI::Validator in(const Range& r);
+
+// Exit status, the same for every command: 0 done, 1 the work failed, 2 a usage error.
+inline constexpr int kExitFailure = 1, kExitUsage = 2;
+inline constexpr const char* kExitFooter =
+    "Exit status: 0 on success, 1 when the work fails (I/O, simulation), 2 for a usage error "
+    "(unknown option, impossible value).";
 
 // Parses "a,b,c" into three numbers (throws CLI::ValidationError naming the option).
 Vec3 parse_triple(const std::string& text, const std::string& option);

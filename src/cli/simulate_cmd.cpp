@@ -19,7 +19,16 @@ struct SimulateArgs {
   std::string csv;
 };
 
+// Rows a trajectory file may hold (about 2.5 GB of CSV). Refused before any work.
+constexpr double kMaxRows = 1e7;
+
 void run(const SimulateArgs& a) {
+  // Each step may last up to the walker's time limit, so that bounds the rows.
+  const double worst = a.steps * a.model.sim().max_step_time * a.rate;
+  if (worst > kMaxRows)
+    throw CLI::ValidationError("--steps " + std::to_string(a.steps) + " at --rate " + format_number(a.rate) +
+                               " may write up to " + format_number(worst) + " rows, over the limit of " +
+                               format_number(kMaxRows));
   const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
   const Vec3 init = a.init.empty() ? analysis::paper_fixed_point() : parse_triple(a.init, "--init");
   io::AtomicFile file(a.csv);
@@ -51,8 +60,8 @@ void register_simulate(CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "simulate N steps and write a sampled trajectory");
   add_model_options(*cmd, a->model);
-  cmd->add_option("--steps", a->steps, "number of steps")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--rate", a->rate, "samples per second")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--steps", a->steps, "number of steps")->check(in(Range::count(1, 1e6)))->capture_default_str();
+  cmd->add_option("--rate", a->rate, "samples per second")->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))->capture_default_str();
   cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the paper's fixed point)");
   cmd->add_option("--csv", a->csv, "output CSV file")->required();
   cmd->callback([a] { run(*a); });

@@ -51,7 +51,8 @@ void run(const SweepArgs& a) {
   const auto param = analysis::parse_sweep_param(a.param);
   if (!param) throw CLI::ValidationError("--param", "unknown parameter '" + a.param + "' (expected Am, delta or a2)");
   if (!std::isfinite(a.step) || !(a.step > 0.0)) throw CLI::ValidationError("--step", "must be positive");
-  if (!(a.to >= a.from)) throw CLI::ValidationError("--to", "must not be below --from");
+  if (!(a.to >= a.from))
+    throw CLI::ValidationError("--to " + format_number(a.to) + " is below --from " + format_number(a.from));
   analysis::SweepSpec spec;
   spec.param = *param;
   spec.from = a.from;
@@ -103,14 +104,14 @@ void register_sweep(CLI::App& app) {
   // --R here is a list of radii; the model's single --R is replaced.
   cmd->remove_option(cmd->get_option("--R"));
   cmd->add_option("--param", a->param, "swept parameter: Am, delta or a2")->required();
-  cmd->add_option("--from", a->from, "first value")->required();
-  cmd->add_option("--to", a->to, "last value")->required();
-  cmd->add_option("--step", a->step, "grid step")->capture_default_str();
+  cmd->add_option("--from", a->from, "first value")->required()->check(in({}));
+  cmd->add_option("--to", a->to, "last value")->required()->check(in({}));
+  cmd->add_option("--step", a->step, "grid step")->capture_default_str()->check(in(Range::positive()));
   cmd->add_option("--R", a->radii, "foot radii, comma-separated [m]")->capture_default_str();
   cmd->add_option("-j,--threads", a->threads, "threads (default: KNEEWALK_THREADS or all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(in(Range::count(0, 1024)));
   cmd->add_option("--max-steps", a->max_steps, "steps walked per value before giving up on settling")
-      ->check(CLI::PositiveNumber)
+      ->check(in(Range::count(1, 1e6)))
       ->capture_default_str();
   cmd->add_flag("--no-fixed-points", a->no_fixed_points, "skip the period-1 fixed points and multipliers");
   cmd->add_option("--csv", a->csv, "write the dataset (CSV + .json sidecar) here");

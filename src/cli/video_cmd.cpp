@@ -60,12 +60,24 @@ Size parse_size(const std::string& text) {
   return s;
 }
 
+// Frames a video may hold: 100 minutes at 60 fps. Refused before any work.
+constexpr double kMaxFrames = 360000;
+
 int frame_count(double seconds, double fps) {
   const double n = std::round(seconds * fps);
-  if (!(n >= 1.0 && n <= 1e7))
-    throw CLI::ValidationError("--seconds", std::to_string(seconds) + " s at " +
-                                                std::to_string(fps) + " fps is no whole frame");
+  if (!(n >= 1.0 && n <= kMaxFrames))
+    throw CLI::ValidationError("--seconds " + format_number(seconds) + " at --fps " + format_number(fps) + " gives " +
+                               format_number(n) + " frames; a video holds 1 to " + format_number(kMaxFrames));
   return int(n);
+}
+
+// --steps: each step may last up to the walker's time limit, so that bounds the frames.
+void check_step_frames(int steps, double fps, double max_step_time) {
+  const double worst = steps * max_step_time * fps;
+  if (worst > kMaxFrames)
+    throw CLI::ValidationError("--steps " + std::to_string(steps) + " at --fps " + format_number(fps) +
+                               " may need up to " + format_number(worst) + " frames, over the limit of " +
+                               format_number(kMaxFrames));
 }
 
 // A walk rendered as `steps` whole steps, or as the first n_frames frames of as many steps as that
@@ -205,6 +217,7 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
         throw CLI::ValidationError(o->get_name(), "is a kneed-biped option; the telescopic biped takes its "
                                                   "parameters from --spec");
   }
+  if (a.steps > 0) check_step_frames(a.steps, a.fps, a.model.sim().max_step_time);
   const int n_frames =
       a.steps > 0 ? 0
                   : frame_count(cmd.count("--seconds") ? a.seconds : VideoArgs::kDefaultSeconds,
@@ -249,19 +262,12 @@ void register_video(CLI::App& app) {
   a->model_options.assign(options.begin() + std::ptrdiff_t(before), options.end());
   cmd->add_option("--out", a->out, "output MP4 file")->required();
   auto* steps = cmd->add_option("--steps", a->steps, "number of steps to show")
-                    ->check(CLI::PositiveNumber);
+                    ->check(in(Range::count(1, 1e5)));
   cmd->add_option("--seconds", a->seconds, "length of the video [s] (default 10)")
-      ->check(CLI::PositiveNumber)
+      ->check(in({.lo = 0.0, .hi = 1e5, .lo_open = true}))
       ->excludes(steps);
   cmd->add_option("--fps", a->fps, "frames per second")
-      ->check(CLI::Validator(
-          [](std::string& v) -> std::string {
-            double x = 0.0;
-            if (!CLI::detail::lexical_cast(v, x) || !(x > 0.0 && x <= video::kMaxVideoFps))
-              return "fps " + v + " must be > 0 and <= " + std::to_string(int(video::kMaxVideoFps));
-            return "";
-          },
-          "(0, 240]"))
+      ->check(in({.lo = 0.0, .hi = video::kMaxVideoFps, .lo_open = true}))
       ->capture_default_str();
   cmd->add_option("--size", a->size, "frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
   cmd->add_option("--view", a->view, "2d (Cairo side view) or 3d (OpenGL solids)")

@@ -1,8 +1,135 @@
 #include "figures/spec.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
+#include "analysis/basin.hpp"
+#include "model/fields.hpp"
+
 namespace kneewalk::figures {
+
+namespace {
+
+// --- the schema: every key a spec may hold, its type and its valid values ---------------------
+enum class Kind { Number, Count, Text, Numbers, Texts };
+struct Key {
+  std::string name;
+  Kind kind;
+  Range range{};                     // numbers and each element of a number array
+  std::vector<std::string> choices{};  // texts: the allowed values (empty: any)
+};
+using Table = std::vector<Key>;
+
+const Range kAny{};
+const Range kPositive = Range::positive();
+Range up_to(double hi) { return {.lo = 0.0, .hi = hi, .lo_open = true}; }
+const std::vector<std::string> kLineStyles{"solid", "dashed", "dashdot", "dotted"};
+// Samples a compute stage may write per curve (t_end / dt, t_end × rate): beyond this the
+// dataset would not fit in memory.
+constexpr double kMaxSamples = 1e7;
+
+Table model_table() {
+  Table t;
+  for (const auto& f : biped_fields()) t.push_back({f.name, Kind::Number, f.range});
+  return t;
+}
+Table reference_table() {
+  Table t;
+  for (const auto& f : reference_fields()) t.push_back({f.name, Kind::Number, f.range});
+  return t;
+}
+
+const std::map<std::string, Table>& tables() {
+  static const std::map<std::string, Table> t{
+      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text}}},
+      {"model", model_table()},
+      {"reference", reference_table()},
+      {"plot",
+       {{"size_mm", Kind::Numbers, up_to(2000)},
+        {"dpi", Kind::Number, up_to(2400)},
+        {"margin", Kind::Number, Range::between(0.0, 0.5)},
+        {"legend", Kind::Text, {}, {"upper-left", "upper-right", "lower-left", "lower-right"}},
+        {"y", Kind::Texts, {}, {"T", "V", "mu", "clearance", "min_clearance"}},
+        {"samples", Kind::Count, Range::count(2, 1e6)},
+        {"t_end", Kind::Number, up_to(1e3)},
+        {"stick_shift", Kind::Number, kAny}}},
+      {"simulation",
+       {{"theta0", Kind::Number, Range::between(-M_PI, M_PI)},
+        {"t_end", Kind::Number, up_to(1e4)},
+        {"dt", Kind::Number, up_to(10)},
+        {"rate", Kind::Number, up_to(1e5)},
+        {"stick_interval", Kind::Number, up_to(1e3)},
+        {"tolerance", Kind::Number, up_to(1e-2)},
+        {"init", Kind::Numbers, kAny},
+        {"start", Kind::Numbers, kAny},
+        {"window", Kind::Numbers, Range::between(0.0, 1e4)},
+        {"far_start", Kind::Numbers, kAny},
+        {"far_steps", Kind::Count, Range::count(1, 1e6)},
+        {"steps", Kind::Count, Range::count(1, 1e5)}}},
+      {"sweep",
+       {{"param", Kind::Text, {}, {"Am", "delta", "a2"}},
+        {"from", Kind::Number, kAny},
+        {"to", Kind::Number, kAny},
+        {"step", Kind::Number, kPositive},
+        {"radii", Kind::Numbers, up_to(1e3)},
+        {"scuffing", Kind::Text, {}, {"ends-step", "ignored"}},
+        {"max_steps", Kind::Count, Range::count(1, 1e6)}}},
+      {"basin",
+       {{"res", Kind::Count, Range::count(2, analysis::kMaxBasinRes)},
+        {"max_steps", Kind::Count, Range::count(1, 1e6)},
+        {"capture_tol", Kind::Number, up_to(1.0)},
+        {"cycle_tol", Kind::Number, Range::between(0.0, 1.0)},
+        {"max_period", Kind::Count, Range::count(1, 1000)}}},
+      {"ball", {{"directions", Kind::Count, Range::count(1, 1e6)}}},
+      {"schematic",
+       {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
+        {"posture", Kind::Numbers, kAny}}},
+      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, Range::between(-M_PI, M_PI)}}},
+      {"curves",
+       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()},
+        {"styles", Kind::Texts, {}, kLineStyles}}},
+  };
+  return t;
+}
+
+// The tables each figure reads, besides the root keys and [plot]; "parameters" names the
+// telescopic biped's file (Figs. 3-4).
+const std::map<std::string, std::vector<std::string>>& figure_tables() {
+  static const std::map<std::string, std::vector<std::string>> f{
+      {"fig01", {"schematic", "model"}},  {"fig02", {"pendulum", "simulation", "model"}},
+      {"fig03", {"schematic", "parameters"}}, {"fig04", {"simulation", "parameters"}},
+      {"fig05", {"schematic", "model"}},  {"fig06", {"reference", "simulation", "model"}},
+      {"fig07", {"reference", "simulation", "model"}}, {"fig08", {"reference", "simulation", "model"}},
+      {"fig09", {"reference", "curves", "model"}},     {"fig10", {"reference", "simulation", "model"}},
+      {"fig11", {"reference", "simulation", "model"}}, {"fig12", {"reference", "sweep", "model"}},
+      {"fig13", {"reference", "sweep", "model"}},      {"fig14", {"reference", "sweep", "model"}},
+      {"fig15", {"reference", "basin", "ball", "model"}}, {"fig16", {"reference", "model"}},
+      {"basin3d", {"reference", "basin", "model"}},
+  };
+  return f;
+}
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Number: return "a number";
+    case Kind::Count: return "a whole number";
+    case Kind::Text: return "a string";
+    case Kind::Numbers: return "an array of numbers";
+    case Kind::Texts: return "an array of strings";
+  }
+  return "?";
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
 
 Spec Spec::load(const std::string& path) {
   Spec s;
@@ -10,11 +137,84 @@ Spec Spec::load(const std::string& path) {
   try {
     s.table_ = toml::parse_file(path);
   } catch (const toml::parse_error& e) {
-    throw std::runtime_error(path + ": " + std::string(e.description()));
+    const auto& where = e.source().begin;
+    throw std::runtime_error(path + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
   }
   s.id_ = s.text("id");
   if (s.id_.empty()) s.fail("id", "missing");
+  s.check_schema();
   return s;
+}
+
+void Spec::check_schema() const {
+  const auto figure = figure_tables().find(id_);
+  if (figure == figure_tables().end()) fail("id", "unknown figure '" + id_ + "'");
+  std::vector<std::string> allowed{"", "plot"};
+  allowed.insert(allowed.end(), figure->second.begin(), figure->second.end());
+  const bool may_name_parameters = std::count(allowed.begin(), allowed.end(), "parameters") > 0;
+
+  auto check_value = [&](const std::string& key, const Key& k, const toml::node& n) {
+    auto fail_type = [&] { fail(key, "must be " + std::string(kind_name(k.kind))); };
+    auto check_number = [&](const toml::node& v, const std::string& what) {
+      if (!v.is_number()) fail_type();
+      const double x = *v.value<double>();
+      if (!k.range.contains(x)) fail(key, what + format_number(x) + " must be " + k.range.describe());
+    };
+    auto check_text = [&](const toml::node& v) {
+      if (!v.is_string()) fail_type();
+      const std::string t = *v.value<std::string>();
+      if (!k.choices.empty() && std::find(k.choices.begin(), k.choices.end(), t) == k.choices.end())
+        fail(key, "'" + t + "' is not one of: " + join(k.choices));
+    };
+    switch (k.kind) {
+      case Kind::Number: check_number(n, ""); break;
+      case Kind::Count:
+        // An integer too large for int would wrap (4294967298 became 2): range-check the int64.
+        if (!n.is_integer()) fail_type();
+        check_number(n, "");
+        break;
+      case Kind::Text: check_text(n); break;
+      case Kind::Numbers:
+      case Kind::Texts: {
+        const toml::array* a = n.as_array();
+        if (!a) fail_type();
+        for (const auto& v : *a) k.kind == Kind::Numbers ? check_number(v, "element ") : check_text(v);
+      }
+    }
+  };
+
+  for (const auto& [name, node] : table_) {
+    const std::string top(name.str());
+    if (node.is_table()) {
+      if (std::find(allowed.begin() + 1, allowed.end(), top) == allowed.end() || !tables().count(top))
+        fail(top, "unknown table [" + top + "] for " + id_);
+      const Table& schema = tables().at(top);
+      for (const auto& [sub, value] : *node.as_table()) {
+        const std::string key = top + "." + std::string(sub.str());
+        const auto k = std::find_if(schema.begin(), schema.end(), [&](const Key& c) { return c.name == sub.str(); });
+        if (k == schema.end()) fail(key, "unknown key");
+        check_value(key, *k, value);
+      }
+      continue;
+    }
+    if (top == "parameters" && may_name_parameters) {
+      check_value(top, {top, Kind::Text}, node);
+      continue;
+    }
+    const Table& root = tables().at("");
+    const auto k = std::find_if(root.begin(), root.end(), [&](const Key& c) { return c.name == top; });
+    if (k == root.end()) fail(top, "unknown key");
+    check_value(top, *k, node);
+  }
+  // Work the values imply, refused before it starts.
+  const double t_end = number("simulation.t_end", 0.0);
+  for (const char* per : {"simulation.dt", "simulation.rate"}) {
+    if (!has(per) || t_end == 0.0) continue;
+    const double n = std::string(per) == "simulation.dt" ? t_end / number(per) : t_end * number(per);
+    if (n > kMaxSamples)
+      fail(per, "simulation.t_end and " + std::string(per) + " ask for " + format_number(n) +
+                    " samples, over the limit of " + format_number(kMaxSamples));
+  }
 }
 
 toml::node_view<const toml::node> Spec::at(const std::string& key) const {
@@ -40,7 +240,8 @@ double Spec::number(const std::string& key, double fallback) const {
 int Spec::integer(const std::string& key, int fallback) const {
   if (!has(key)) return fallback;
   const auto v = at(key).value<int64_t>();
-  if (!v) fail(key, "not an integer");
+  if (!v || !at(key).is_integer()) fail(key, "not an integer");
+  if (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max()) fail(key, "out of range");
   return static_cast<int>(*v);
 }
 
@@ -77,22 +278,25 @@ std::vector<std::string> Spec::texts(const std::string& key) const {
 
 BipedParams Spec::biped() const {
   BipedParams p;
-  const std::pair<const char*, double*> fields[] = {{"m2", &p.m2}, {"m3", &p.m3}, {"mH", &p.mH},
-                                                    {"a2", &p.a2}, {"a3", &p.a3}, {"r2", &p.r2},
-                                                    {"r3", &p.r3}, {"l", &p.l},   {"R", &p.R},
-                                                    {"g", &p.g}};
-  for (auto [name, field] : fields) *field = number(std::string("model.") + name, *field);
-  p.validate();
+  for (const auto& f : biped_fields()) p.*f.member = number(std::string("model.") + f.name, p.*f.member);
+  validated(p);
   return p;
 }
 
 ReferenceParams Spec::reference() const {
   ReferenceParams r;
-  r.Am = number("reference.Am", r.Am);
-  r.Tset = number("reference.Tset", r.Tset);
-  r.delta = number("reference.delta", r.delta);
-  r.validate();
+  for (const auto& f : reference_fields()) r.*f.member = number(std::string("reference.") + f.name, r.*f.member);
+  validated(r);
   return r;
+}
+
+template <class P>
+void Spec::validated(const P& p) const {
+  try {
+    p.validate();
+  } catch (const ParameterError& e) {
+    throw ParameterError(path_ + ": " + e.what());
+  }
 }
 
 }  // namespace kneewalk::figures

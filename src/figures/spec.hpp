@@ -12,7 +12,9 @@ namespace kneewalk::figures {
 
 class Spec {
  public:
-  static Spec load(const std::string& path);  // throws naming the file on parse errors
+  // Throws naming the file on parse errors, and naming the key for an unknown key or table, a
+  // value of the wrong type or outside its range (the same ranges as the command line's).
+  static Spec load(const std::string& path);
   const std::string& id() const { return id_; }
   const std::string& path() const { return path_; }
 
@@ -32,6 +34,9 @@ class Spec {
  private:
   toml::node_view<const toml::node> at(const std::string& key) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  void check_schema() const;
+  template <class P>
+  void validated(const P& p) const;
   std::string id_, path_;
   toml::table table_;
 };

@@ -1,5 +1,6 @@
 #include "figures/telescopic_spec.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -16,6 +17,17 @@ TelescopicSetup telescopic_setup(const Spec& spec) {
     t = toml::parse_file(s.path);
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(s.path + ": " + std::string(e.description()));
+  }
+  // Every value is required and nothing else is allowed: a misspelt key would silently be ignored.
+  const std::vector<std::string> known{"model.m", "model.mH", "model.l", "model.b1", "model.g", "reference.Am",
+                                       "reference.Tset"};
+  for (const auto& [table, node] : t) {
+    if (!node.is_table()) throw std::runtime_error(s.path + ": unknown key '" + std::string(table.str()) + "'");
+    for (const auto& [key, value] : *node.as_table()) {
+      const std::string name = std::string(table.str()) + "." + std::string(key.str());
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        throw std::runtime_error(s.path + ": unknown key '" + name + "'");
+    }
   }
   auto get = [&](const char* key) {
     const auto v = t.at_path(key).value<double>();

@@ -1,16 +1,17 @@
 #include "model/params.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "model/fields.hpp"
 
 namespace kneewalk {
 
 namespace {
+constexpr double kMinBendDuration = 1e-3;  // [s]
+
 void require(bool ok, const char* name, double value, const char* what) {
   if (ok) return;
-  std::ostringstream os;
-  os << "invalid parameter " << name << " = " << value << ": " << what;
-  throw ParameterError(os.str());
+  throw ParameterError("invalid parameter " + std::string(name) + " = " + format_number(value) + ": " + what);
 }
 }  // namespace
 
@@ -22,28 +23,21 @@ double BipedParams::I() const {
 }
 
 void BipedParams::validate() const {
-  auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
-  require(finite_pos(m2), "m2", m2, "must be positive");
-  require(finite_pos(m3), "m3", m3, "must be positive");
-  require(std::isfinite(mH) && mH >= 0.0, "mH", mH, "must be non-negative");
-  require(finite_pos(a2), "a2", a2, "must be positive");
-  require(finite_pos(a3), "a3", a3, "must be positive");
-  require(finite_pos(l), "l", l, "must be positive");
+  for (const auto& f : biped_fields()) checked(f.name, this->*f.member, f.range);
   require(std::abs(a2 + a3 - l) <= 1e-9 * l, "l", l, "must equal a2 + a3");
-  require(std::isfinite(r2) && r2 >= 0.0 && r2 <= a2, "r2", r2, "must lie on the thigh (0 <= r2 <= a2)");
-  require(std::isfinite(r3) && r3 >= 0.0 && r3 <= a3, "r3", r3, "must lie on the shank (0 <= r3 <= a3)");
-  require(finite_pos(R), "R", R, "must be positive");
+  require(r2 <= a2, "r2", r2, "must lie on the thigh (0 <= r2 <= a2)");
+  require(r3 <= a3, "r3", r3, "must lie on the shank (0 <= r3 <= a3)");
   // The foot centre lies on the leg below the hip; above the knee (R > a3) is allowed: Section
   // 6.1 pairs R = 0.55 m with a3 = 0.45 m, and every formula uses the signed a3 − R.
   require(R < l, "R", R, "the foot centre must lie below the hip (R < l)");
-  require(finite_pos(g), "g", g, "must be positive");
 }
 
 void ReferenceParams::validate() const {
-  require(std::isfinite(Am) && Am >= 0.0 && Am < M_PI, "Am", Am, "must be in [0, pi)");
-  require(std::isfinite(Tset) && Tset > 0.0, "Tset", Tset, "must be positive");
-  require(std::isfinite(delta) && delta >= 0.0 && delta < Tset, "delta", delta,
-          "must satisfy 0 <= delta < Tset");
+  for (const auto& f : reference_fields()) checked(f.name, this->*f.member, f.range);
+  // A bend squeezed into less than a millisecond asks for unbounded knee accelerations.
+  require(Am == 0.0 || delta <= Tset - kMinBendDuration, "delta", delta,
+          "must leave the knee at least 1 ms to bend (delta <= Tset - 0.001)");
+  require(delta < Tset, "delta", delta, "must satisfy 0 <= delta < Tset");
 }
 
 BipedParams with_thigh_length(BipedParams p, double a2) {

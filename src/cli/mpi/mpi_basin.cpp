@@ -58,14 +58,17 @@ std::vector<int> compute(const analysis::BasinClassifier& c, const std::vector<a
 int run(int argc, char** argv, int rank, int size) {
   CLI::App app{"kneewalk-mpi-basin: basin of attraction (Fig. 15) over MPI ranks"};
   cli::BasinArgs a;
+  app.footer(cli::kExitFooter);
   cli::add_basin_options(app, a, /*with_shard=*/false);
   int chunk = 64;
-  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")->check(cli::in(Range::count(1, 1e9)))->capture_default_str();
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return rank == 0 ? app.exit(e) : 0;
   } catch (const CLI::ParseError& e) {
-    if (rank == 0) return app.exit(e);
-    return e.get_exit_code();
+    if (rank == 0) std::cerr << "kneewalk-mpi-basin: " << e.what() << "\n";
+    return cli::kExitUsage;
   }
   const auto t0 = std::chrono::steady_clock::now();
   (void)cli::basin_grids(a, analysis::paper_fixed_point());  // bad --res: fail before any work
@@ -171,7 +174,7 @@ int main(int argc, char** argv) {
     rc = run(argc, argv, rank, size);
   } catch (const std::invalid_argument& e) {  // bad arguments: every rank sees the same, none waits
     if (rank == 0) std::cerr << "kneewalk-mpi-basin: " << e.what() << "\n";
-    rc = 2;
+    rc = cli::kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "kneewalk-mpi-basin (rank " << rank << "): " << e.what() << "\n";
     MPI_Abort(MPI_COMM_WORLD, 1);

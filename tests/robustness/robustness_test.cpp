@@ -1,0 +1,343 @@
+// Hostile but fair input, as a user would type it: every case asserts a one-line error naming
+// the culprit, the exit code (2: usage, 1: failure) and the file system afterwards.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "run_command.hpp"
+#include "temp_dir.hpp"
+
+namespace {
+
+using kneewalk::test_support::TempDir;
+using kneewalk::testing::CommandRun;
+
+constexpr int kUsage = 2, kFailure = 1;
+
+// Runs the CLI from the source tree, where the default spec paths resolve.
+CommandRun kw(const std::string& args) {
+  return kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR + " && " + KNEEWALK_BIN + " " + args);
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n + (!s.empty() && s.back() != '\n');
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The one-line error every bad input must give.
+void expect_error(const CommandRun& r, int code, const std::string& names) {
+  EXPECT_EQ(r.code, code) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find(names), std::string::npos) << "expected the message to name '" << names << "': " << r.out;
+  // Numbers in messages are printed with %g, never as a 17-digit dump.
+  EXPECT_FALSE(std::regex_search(r.out, std::regex("[0-9]{12,}"))) << r.out;
+}
+
+std::string spec_with(const TempDir& dir, const std::string& id, const std::string& from, const std::string& to) {
+  std::string text = slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/" + id + ".toml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  const std::string path = dir.file(id + "_edited.toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+// --- 1. empty datasets ---------------------------------------------------------------------
+class EmptyDataset : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EmptyDataset, RenderSaysWhichFileAndWritesNothing) {
+  const std::string id = GetParam();
+  TempDir data, out;
+  for (const std::string name : {id, id + "_sticks"}) {
+    std::ofstream(data.file(name + ".csv")) << "t,step\n";
+    std::ofstream(data.file(name + ".csv.json")) << "{}\n";
+  }
+  const auto before = data.entries();
+  const CommandRun r = kw("figure-render " + id + " --data " + data.path().string() + " --out " + out.file(id));
+  expect_error(r, kFailure, data.file(id));
+  EXPECT_NE(r.out.find("0 data rows"), std::string::npos) << r.out;
+  EXPECT_TRUE(out.entries().empty());
+  EXPECT_EQ(data.entries().size(), before.size());  // nothing written into the input folder
+}
+
+INSTANTIATE_TEST_SUITE_P(Figures, EmptyDataset,
+                         ::testing::Values("fig01", "fig02", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10",
+                                           "fig11", "fig12", "fig13", "fig14", "fig15", "fig16"));
+
+// --- 2. output paths ---------------------------------------------------------------------
+TEST(OutputPath, ACharacterDeviceIsRefusedAndStaysOne) {
+  const CommandRun r = kw("simulate --steps 1 --csv /dev/null");
+  expect_error(r, kFailure, "/dev/null: it is a character device");
+  struct stat st {};
+  ASSERT_EQ(lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+TEST(OutputPath, AFifoAndASymlinkAreRefusedAndKept) {
+  TempDir dir;
+  ASSERT_EQ(mkfifo(dir.file("fifo.csv").c_str(), 0644), 0);
+  ASSERT_EQ(symlink("target.csv", dir.file("link.csv").c_str()), 0);
+  expect_error(kw("simulate --steps 1 --csv " + dir.file("fifo.csv")), kFailure, "it is a FIFO");
+  expect_error(kw("simulate --steps 1 --csv " + dir.file("link.csv")), kFailure, "it is a symbolic link");
+  EXPECT_TRUE(std::filesystem::is_fifo(dir.file("fifo.csv")));
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.file("link.csv")));
+  EXPECT_EQ(dir.entries().size(), 2u);
+}
+
+TEST(OutputPath, AReadOnlyFileKeepsItsMode) {
+  TempDir dir;
+  const std::string path = dir.file("ro.csv");
+  std::ofstream(path) << "old\n";
+  ASSERT_EQ(chmod(path.c_str(), 0444), 0);
+  const CommandRun r = kw("simulate --steps 1 --csv " + path);
+  ASSERT_EQ(r.code, 0) << r.out;
+  struct stat st {};
+  ASSERT_EQ(stat(path.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0444u);
+  EXPECT_NE(slurp(path), "old\n");
+}
+
+TEST(OutputPath, AMissingDirectorySaysWhy) {
+  expect_error(kw("simulate --steps 1 --csv /nonexistent-kneewalk/sim.csv"), kFailure, "No such file or directory");
+}
+
+// --- 5, 6. spec files --------------------------------------------------------------------
+struct SpecCase {
+  const char *id, *from, *to, *names;
+};
+class BadSpec : public ::testing::TestWithParam<SpecCase> {};
+
+TEST_P(BadSpec, IsRefusedNamingFileAndKeyBeforeAnyWork) {
+  const SpecCase c = GetParam();
+  TempDir dir;
+  const std::string spec = spec_with(dir, c.id, c.from, c.to);
+  const CommandRun r = kw(std::string("figure-data ") + c.id + " --spec " + spec + " --out " + dir.file("data"));
+  expect_error(r, kFailure, c.names);
+  EXPECT_NE(r.out.find(spec), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("data")));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Specs, BadSpec,
+    ::testing::Values(SpecCase{"fig06", "[reference]", "[refernce]", "unknown table [refernce]"},
+                      SpecCase{"fig06", "Tset = 1.0", "Tsett = 1.0", "reference.Tsett': unknown key"},
+                      SpecCase{"fig12", "legend = \"upper-right\"", "legend = \"middle\"", "'middle' is not one of"},
+                      SpecCase{"fig12", "scuffing = \"ends-step\"", "scuffing = \"sometimes\"", "sweep.scuffing"},
+                      SpecCase{"fig15", "res = 101", "res = 4294967298", "basin.res"},
+                      SpecCase{"fig15", "capture_tol = 1e-4", "capture_tol = -1", "basin.capture_tol"},
+                      SpecCase{"fig15", "capture_tol = 1e-4", "capture_tol = nan", "basin.capture_tol"},
+                      SpecCase{"fig15", "res = 101", "res = 10.5", "basin.res"},
+                      SpecCase{"fig06", "dt = 0.002", "dt = 0", "simulation.dt"},
+                      SpecCase{"fig06", "dt = 0.002", "dt = -0.01", "simulation.dt"},
+                      SpecCase{"fig06", "t_end = 3.0", "t_end = inf", "simulation.t_end"},
+                      SpecCase{"fig06", "dt = 0.002", "dt = 1e-9", "samples, over the limit"},
+                      SpecCase{"fig06", "Am = 1.2", "Am = \"big\"", "reference.Am': must be a number"},
+                      SpecCase{"fig06", "Tset = 1.0", "Tset = 1.0\nm2 = -1", "unknown key"},
+                      SpecCase{"fig13", "step = 0.01", "step = 0.01\nbogus = 1", "sweep.bogus"}));
+
+TEST(BadSpec, ModelValuesUseTheParameterRanges) {
+  TempDir dir;
+  const std::string spec = spec_with(dir, "fig06", "[reference]", "[model]\nm2 = nan\n\n[reference]");
+  expect_error(kw("figure-data fig06 --spec " + spec + " --out " + dir.file("data")), kUsage,
+               "invalid parameter m2 = nan");
+}
+
+TEST(BadSpec, AMalformedFileNamesItsLine) {
+  TempDir dir;
+  std::ofstream(dir.file("bad.toml")) << "id = \"fig06\"\n[reference\nAm = 1\n";
+  expect_error(kw("figure-data fig06 --spec " + dir.file("bad.toml") + " --out " + dir.file("d")), kFailure,
+               dir.file("bad.toml") + ":2");
+}
+
+// --- 7. NaN and infinities on the command line ---------------------------------------------
+class BadFlag : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(BadFlag, IsAUsageErrorNamingTheOption) {
+  TempDir dir;
+  const auto [args, names] = GetParam();
+  expect_error(kw(std::string(args) + " --csv " + dir.file("out.csv")), kUsage, names);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Flags, BadFlag,
+    ::testing::Values(std::pair{"simulate --rate nan", "--rate"}, std::pair{"simulate --rate inf", "--rate"},
+                      std::pair{"basin a --capture-tol nan", "--capture-tol"},
+                      std::pair{"basin a --cycle-tol nan", "--cycle-tol"},
+                      std::pair{"basin a --res 100000", "over the limit"},
+                      std::pair{"basin a --res 1", "--res"},
+                      std::pair{"sweep --param Am --from nan --to 1", "--from"},
+                      std::pair{"sweep --param Am --from 1.2 --to 1.1", "--to 1.1 is below --from 1.2"},
+                      std::pair{"fixed-point --Am nan", "--Am"}, std::pair{"fixed-point --mH 5.5e40", "--mH"},
+                      std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
+                      std::pair{"fixed-point --delta 0.79999999", "delta"},
+                      std::pair{"simulate --rate 1e5 --steps 1000", "rows, over the limit"},
+                      std::pair{"simulate --init 1,nan,2", "--init"}, std::pair{"simulate --bogus", "--bogus"}));
+
+TEST(BadFlag, RenderDpi) {
+  TempDir dir;
+  expect_error(kw("figure-render fig06 --data " + dir.path().string() + " --out " + dir.file("f") + " --dpi nan"),
+               kUsage, "--dpi");
+}
+
+TEST(BadFlag, VideoFrameCountsAreBoundedAndBlameTheRightOption) {
+  TempDir dir;
+  const std::string out = " --out " + dir.file("v.mp4");
+  expect_error(kw("video --fps 1e-9" + out), kUsage, "--fps 1e-09");
+  expect_error(kw("video --steps 100000" + out), kUsage, "frames, over the limit");
+  expect_error(kw("video --steps 1e9" + out), kUsage, "--steps");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(ExitCodes, UsageIsTwoAndTheHelpSaysSo) {
+  EXPECT_EQ(kw("no-such-command").code, kUsage);
+  EXPECT_EQ(kw("fixed-point --no-such-option").code, kUsage);
+  const CommandRun help = kw("--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("Exit status"), std::string::npos) << help.out;
+}
+
+// --- basin-merge inputs --------------------------------------------------------------------
+class MergeInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const CommandRun r = kw("basin a --res 2 --max-steps 3 --shard 0/1 --csv " + part());
+    ASSERT_EQ(r.code, 0) << r.out;
+  }
+  std::string part() const { return dir.file("part.csv"); }
+  // Replaces one cell of the first data row.
+  void corrupt(const std::string& column, const std::string& value) {
+    std::istringstream in(slurp(part()));
+    std::string header, row, rest, line;
+    std::getline(in, header);
+    std::getline(in, row);
+    while (std::getline(in, line)) rest += line + "\n";
+    std::vector<std::string> names, cells;
+    for (std::stringstream h(header); std::getline(h, line, ',');) names.push_back(line);
+    for (std::stringstream c(row); std::getline(c, line, ',');) cells.push_back(line);
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == column) cells[i] = value;
+    std::string joined;
+    for (const auto& c : cells) joined += (joined.empty() ? "" : ",") + c;
+    std::ofstream(part()) << header << "\n" << joined << "\n" << rest;
+  }
+  CommandRun merge() { return kw("basin-merge " + part() + " --csv " + dir.file("merged.csv")); }
+  TempDir dir;
+};
+
+TEST_F(MergeInput, AcceptsAGoodPart) { EXPECT_EQ(merge().code, 0); }
+TEST_F(MergeInput, RefusesANaNCoordinate) {
+  corrupt("theta1", "nan");
+  expect_error(merge(), kFailure, "row 1, theta1 = nan");
+}
+TEST_F(MergeInput, RefusesAnUnknownClass) {
+  corrupt("class", "teleported");
+  expect_error(merge(), kFailure, "unknown class 'teleported'");
+}
+TEST_F(MergeInput, RefusesANegativeStepCount) {
+  corrupt("steps", "-3");
+  expect_error(merge(), kFailure, "row 1, steps = -3");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+}
+
+// --- 9. signals ----------------------------------------------------------------------------
+TEST(Signals, TermAndIntLeaveNoTemporary) {
+  for (int sig : {SIGTERM, SIGINT}) {
+    TempDir dir;
+    const std::string csv = dir.file("sim.csv");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ASSERT_EQ(chdir(KNEEWALK_SOURCE_DIR), 0);
+      execl(KNEEWALK_BIN, KNEEWALK_BIN, "simulate", "--steps", "20000", "--rate", "100", "--csv", csv.c_str(),
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // Wait until the temporary exists, so the signal arrives mid-write.
+    bool writing = false;
+    for (int i = 0; i < 500 && !writing; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      writing = !dir.entries().empty();
+    }
+    EXPECT_TRUE(writing) << "the temporary never appeared";
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "status " << status;
+    EXPECT_TRUE(dir.entries().empty()) << "left " << (dir.entries().empty() ? "" : dir.entries()[0]);
+  }
+}
+
+// --- 3, 4. a full disk ---------------------------------------------------------------------
+// A small tmpfs, filled up to `free_bytes`; skipped where the sandbox cannot mount one.
+class FullDisk : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (mount("tmpfs", dir.path().c_str(), "tmpfs", 0, "size=4m") != 0)
+      GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno) << "); full-disk cases skipped";
+    mounted = true;
+  }
+  void TearDown() override {
+    if (mounted) umount(dir.path().c_str());
+  }
+  void fill_leaving(std::size_t free_bytes) {
+    const std::string filler = dir.file("filler");
+    std::ofstream f(filler, std::ios::binary);
+    const std::string block(4096, 'x');
+    while (f.write(block.data(), block.size())) f.flush();
+    f.close();
+    // Give back what the test wants free (tmpfs counts whole pages).
+    const auto size = std::filesystem::file_size(filler);
+    std::filesystem::resize_file(filler, size > free_bytes ? size - free_bytes : 0);
+  }
+  TempDir dir;
+  bool mounted = false;
+};
+
+TEST_F(FullDisk, AFigureSetIsWholeOrAbsent) {
+  std::filesystem::create_directory(dir.file("data"));
+  ASSERT_EQ(kw("figure-data fig06 --out " + dir.file("data")).code, 0);
+  const auto data_before = std::filesystem::directory_iterator(dir.file("data"));
+  fill_leaving(40 * 1024);  // room for the PDF, not for all three files
+  const CommandRun r = kw("figure-render fig06 --data " + dir.file("data") + " --out " + dir.file("fig06"));
+  expect_error(r, kFailure, "No space left on device");
+  for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_FALSE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
+  std::vector<std::string> left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"data", "filler"}));
+  std::filesystem::remove(dir.file("filler"));
+  EXPECT_EQ(kw("figure-render fig06 --data " + dir.file("data") + " --out " + dir.file("fig06")).code, 0);
+  for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
+}
+
+TEST_F(FullDisk, AnOldDatasetPairSurvivesAFailedRewrite) {
+  ASSERT_EQ(kw("figure-data fig06 --out " + dir.path().string()).code, 0);
+  const std::string csv = slurp(dir.file("fig06.csv")), side = slurp(dir.file("fig06.csv.json"));
+  fill_leaving(8 * 1024);
+  TempDir spec_dir;
+  const std::string spec = spec_with(spec_dir, "fig06", "Am = 1.2", "Am = 1.1");
+  const CommandRun r = kw("figure-data fig06 --spec " + spec + " --out " + dir.path().string());
+  expect_error(r, kFailure, "No space left on device");
+  EXPECT_EQ(slurp(dir.file("fig06.csv")), csv);
+  EXPECT_EQ(slurp(dir.file("fig06.csv.json")), side);
+  for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".tmp"), std::string::npos) << e;
+}
+
+}  // namespace
