@@ -8,6 +8,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer; any undefined behaviour fails.
+option(KNEEWALK_SANITIZE "build with ASan + UBSan" OFF)
+if(KNEEWALK_SANITIZE)
+  set(KNEEWALK_SAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${KNEEWALK_SAN_FLAGS})
+  add_link_options(${KNEEWALK_SAN_FLAGS})
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g")
+endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Every dependency is a Debian package (see scripts/deps.sh); nothing is downloaded.

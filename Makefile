@@ -4,7 +4,7 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build test bench figures videos golden clean figures-all
+.PHONY: all deps build check test sanitize bench figures videos golden clean figures-all
 
 KW        := $(BUILD)/src/cli/kneewalk
 SPECS     := $(wildcard paper/figures/*.toml)
@@ -31,6 +31,25 @@ test: build
 	@scripts/deps.sh browser
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	@$(KW) report --check
+
+# The fast door for developers: the unit suites (model, simulator, analysis, plotting, command
+# line, hostile input), labelled `unit` in tests/*/CMakeLists.txt. No figure pipeline.
+check: build
+	@cd $(BUILD) && ctest -L unit --output-on-failure -j $(JOBS)
+
+# The unit suites once more under AddressSanitizer + UndefinedBehaviorSanitizer, in a build tree
+# of their own; CI runs this after `make test`. Leaks inside fontconfig, OSMesa's LLVM and
+# Open MPI's plugins are not ours and are suppressed (.ci/lsan.supp).
+SAN_BUILD ?= build-sanitize
+SAN_TARGETS := kneewalk model_tests sim_tests analysis_tests plot_tests telescopic_tests cli_tests robustness_tests
+sanitize: deps
+	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNEEWALK_SANITIZE=ON >/dev/null
+	@cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TARGETS)
+	@cd $(SAN_BUILD) && \
+	  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp:print_suppressions=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -L unit --output-on-failure -j $(JOBS)
 
 bench: build
 	@for b in $(BUILD)/bench/*/bench_*; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done
@@ -75,7 +94,8 @@ basin3d: build
 	@echo "render basin3d" && $(KW) figure-render basin3d --spec paper/extra/basin3d.toml --data figures/data --out figures/basin3d
 
 clean:
-	rm -rf $(BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/index.html figures/REPORT.md figures/data
+	rm -rf $(BUILD) $(SAN_BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/*.timing.json \
+	  figures/index.html figures/REPORT.md figures/data
 
 # Rewrites the golden images of the image tests; run on purpose, inspect the diff, commit.
 golden: build

@@ -60,7 +60,11 @@ void register_figure(CLI::App& app) {
     const figures::Spec spec = load_spec(*a);
     std::filesystem::create_directories(a->out);
     const auto t0 = std::chrono::steady_clock::now();
-    lookup(figures::figure_data_registry(), a->id, "data")(spec, a->out, {a->threads});
+    try {
+      lookup(figures::figure_data_registry(), a->id, "data")(spec, a->out, {a->threads});
+    } catch (const ParameterError& e) {  // a value the spec implies (e.g. a basin grid too large)
+      throw std::runtime_error(spec.path() + ": " + e.what());
+    }
     record_time(a->out + "/" + a->id + ".timing.json", "data_s", seconds_since(t0));
   });
 

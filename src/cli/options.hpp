@@ -30,8 +30,8 @@ CLI::Validator in(const Range& r);
 // Exit status, the same for every command: 0 done, 1 the work failed, 2 a usage error.
 inline constexpr int kExitFailure = 1, kExitUsage = 2;
 inline constexpr const char* kExitFooter =
-    "Exit status: 0 on success, 1 when the work fails (I/O, simulation), 2 for a usage error "
-    "(unknown option, impossible value).";
+    "Exit status: 0 on success; 2 for a usage error (unknown command or option, an impossible "
+    "option value); 1 when the work fails (a bad input file, I/O, a failed simulation).";
 
 // Parses "a,b,c" into three numbers (throws CLI::ValidationError naming the option).
 Vec3 parse_triple(const std::string& text, const std::string& option);

@@ -295,7 +295,7 @@ void Spec::validated(const P& p) const {
   try {
     p.validate();
   } catch (const ParameterError& e) {
-    throw ParameterError(path_ + ": " + e.what());
+    throw std::runtime_error(path_ + ": " + e.what());  // a bad file, not a bad command line
   }
 }
 

@@ -6,6 +6,8 @@
 
 #include <toml++/toml.h>
 
+#include "model/fields.hpp"
+
 namespace kneewalk::figures {
 
 TelescopicSetup telescopic_setup(const Spec& spec) {
@@ -19,8 +21,17 @@ TelescopicSetup telescopic_setup(const Spec& spec) {
     throw std::runtime_error(s.path + ": " + std::string(e.description()));
   }
   // Every value is required and nothing else is allowed: a misspelt key would silently be ignored.
-  const std::vector<std::string> known{"model.m", "model.mH", "model.l", "model.b1", "model.g", "reference.Am",
-                                       "reference.Tset"};
+  std::vector<std::string> known;
+  auto get = [&](const std::string& key, const Range& range) {
+    known.push_back(key);
+    const auto v = t.at_path(key).value<double>();
+    if (!v || !t.at_path(key).is_number()) throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");
+    if (!range.contains(*v))
+      throw std::runtime_error(s.path + ": key '" + key + "': " + format_number(*v) + " must be " + range.describe());
+    return *v;
+  };
+  for (const auto& f : telescopic_fields()) s.params.*f.member = get(std::string("model.") + f.name, f.range);
+  for (const auto& f : telescopic_reference_fields()) s.ref.*f.member = get(std::string("reference.") + f.name, f.range);
   for (const auto& [table, node] : t) {
     if (!node.is_table()) throw std::runtime_error(s.path + ": unknown key '" + std::string(table.str()) + "'");
     for (const auto& [key, value] : *node.as_table()) {
@@ -29,22 +40,23 @@ TelescopicSetup telescopic_setup(const Spec& spec) {
         throw std::runtime_error(s.path + ": unknown key '" + name + "'");
     }
   }
-  auto get = [&](const char* key) {
-    const auto v = t.at_path(key).value<double>();
-    if (!v) throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");
-    return *v;
-  };
-  s.params = {.m = get("model.m"), .mH = get("model.mH"), .l = get("model.l"), .b1 = get("model.b1"), .g = get("model.g")};
-  s.ref = {.Am = get("reference.Am"), .Tset = get("reference.Tset")};
-  s.params.validate();
-  s.ref.validate();
+  try {
+    s.params.validate();
+    s.ref.validate();
+  } catch (const ParameterError& e) {
+    throw std::runtime_error(s.path + ": " + e.what());
+  }
+  if (!(s.ref.Am < s.params.b1))
+    throw std::runtime_error(s.path + ": key 'reference.Am': " + format_number(s.ref.Am) +
+                             " must stay below model.b1 = " + format_number(s.params.b1) + " (the mass would pass the hip)");
   return s;
 }
 
 nlohmann::json to_json(const TelescopicSetup& s) {
-  return {{"file", std::filesystem::path(s.path).filename().string()},
-          {"model", {{"m", s.params.m}, {"mH", s.params.mH}, {"l", s.params.l}, {"b1", s.params.b1}, {"g", s.params.g}}},
-          {"reference", {{"Am", s.ref.Am}, {"Tset", s.ref.Tset}}}};
+  nlohmann::json model = nlohmann::json::object(), reference = nlohmann::json::object();
+  for (const auto& f : telescopic_fields()) model[f.name] = s.params.*f.member;
+  for (const auto& f : telescopic_reference_fields()) reference[f.name] = s.ref.*f.member;
+  return {{"file", std::filesystem::path(s.path).filename().string()}, {"model", model}, {"reference", reference}};
 }
 
 sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double tolerance) {

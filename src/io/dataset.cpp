@@ -13,6 +13,7 @@
 #include <boost/version.hpp>
 
 #include "io/atomic_file.hpp"
+#include "model/fields.hpp"
 
 namespace kneewalk::io {
 
@@ -165,13 +166,15 @@ nlohmann::json provenance() {
 }
 
 nlohmann::json to_json(const BipedParams& p) {
-  return {{"m2", p.m2}, {"m3", p.m3}, {"mH", p.mH}, {"a2", p.a2}, {"a3", p.a3}, {"r2", p.r2},
-          {"r3", p.r3}, {"l", p.l},   {"R", p.R},   {"g", p.g},   {"m1", p.m1()}, {"r1", p.r1()},
-          {"I", p.I()}};
+  nlohmann::json j{{"m1", p.m1()}, {"r1", p.r1()}, {"I", p.I()}};  // derived, recorded for readers
+  for (const auto& f : biped_fields()) j[f.name] = p.*f.member;
+  return j;
 }
 
 nlohmann::json to_json(const ReferenceParams& r) {
-  return {{"Am", r.Am}, {"Tset", r.Tset}, {"delta", r.delta}};
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : reference_fields()) j[f.name] = r.*f.member;
+  return j;
 }
 
 }  // namespace kneewalk::io

@@ -73,4 +73,24 @@ std::span<const Field<ReferenceParams>> reference_fields() {
   return fields;
 }
 
+std::span<const Field<TelescopicParams>> telescopic_fields() {
+  const Range mass{.lo = 0.0, .hi = kMaxMass, .lo_open = true}, length{.lo = 0.0, .hi = kMaxLength, .lo_open = true};
+  static const Field<TelescopicParams> fields[] = {
+      {"m", &TelescopicParams::m, "leg mass, one point per leg [kg]", mass},
+      {"mH", &TelescopicParams::mH, "hip mass [kg]", Range::between(0.0, kMaxMass)},
+      {"l", &TelescopicParams::l, "leg length [m]", length},
+      {"b1", &TelescopicParams::b1, "hip to leg mass, leg straight [m], below l", length},
+      {"g", &TelescopicParams::g, "gravity [m/s^2]", {.lo = 0.0, .hi = 1e3, .lo_open = true}},
+  };
+  return fields;
+}
+
+std::span<const Field<TelescopicReference>> telescopic_reference_fields() {
+  static const Field<TelescopicReference> fields[] = {
+      {"Am", &TelescopicReference::Am, "pumping amplitude of eq. (2) [m], below b1", Range::between(0.0, kMaxLength)},
+      {"Tset", &TelescopicReference::Tset, "settling time T_set [s]", {.lo = 0.0, .hi = 1e3, .lo_open = true}},
+  };
+  return fields;
+}
+
 }  // namespace kneewalk

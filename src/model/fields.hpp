@@ -9,6 +9,7 @@
 #include <string>
 
 #include "model/params.hpp"
+#include "model/telescopic_biped.hpp"
 
 namespace kneewalk {
 
@@ -45,5 +46,8 @@ struct Field {
 // Table I's parameters and eq. (4)'s, in the order flags and sidecars list them.
 std::span<const Field<BipedParams>> biped_fields();
 std::span<const Field<ReferenceParams>> reference_fields();
+// The telescopic-leg biped of Figs. 3-4 and its eq. (2) reference.
+std::span<const Field<TelescopicParams>> telescopic_fields();
+std::span<const Field<TelescopicReference>> telescopic_reference_fields();
 
 }  // namespace kneewalk

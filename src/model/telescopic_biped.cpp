@@ -15,16 +15,12 @@ void require(bool ok, const std::string& what) {
 }  // namespace
 
 void TelescopicParams::validate() const {
-  require(m > 0 && std::isfinite(m), "telescopic m must be positive");
-  require(mH >= 0 && std::isfinite(mH), "telescopic mH must be non-negative");
-  require(l > 0 && std::isfinite(l), "telescopic l must be positive");
-  require(b1 > 0 && b1 < l, "telescopic b1 must lie in (0, l)");
-  require(g > 0 && std::isfinite(g), "telescopic g must be positive");
+  for (const auto& f : telescopic_fields()) checked(f.name, this->*f.member, f.range);
+  require(b1 < l, "invalid parameter b1 = " + format_number(b1) + ": must lie below the hip, in (0, l)");
 }
 
 void TelescopicReference::validate() const {
-  require(Am >= 0 && std::isfinite(Am), "telescopic Am must be non-negative");
-  require(Tset > 0 && std::isfinite(Tset), "telescopic Tset must be positive");
+  for (const auto& f : telescopic_reference_fields()) checked(f.name, this->*f.member, f.range);
 }
 
 LegReference leg_reference(const TelescopicParams& p, const TelescopicReference& ref, double t) {

@@ -13,7 +13,7 @@ add_executable(plot_tests
   test_ticks.cpp)
 target_link_libraries(plot_tests PRIVATE kneewalk_plot_demo GTest::gtest_main)
 target_include_directories(plot_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
-gtest_discover_tests(plot_tests)
+gtest_discover_tests(plot_tests PROPERTIES LABELS unit)
 
 add_executable(plot_demo plot_demo.cpp)
 target_link_libraries(plot_demo PRIVATE kneewalk_plot_demo)

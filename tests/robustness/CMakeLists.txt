@@ -7,4 +7,4 @@ target_include_directories(robustness_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/su
 target_compile_definitions(robustness_tests PRIVATE KNEEWALK_BIN="$<TARGET_FILE:kneewalk>"
   KNEEWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(robustness_tests kneewalk)
-gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

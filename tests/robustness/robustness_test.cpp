@@ -6,7 +6,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -65,7 +67,7 @@ class EmptyDataset : public ::testing::TestWithParam<const char*> {};
 TEST_P(EmptyDataset, RenderSaysWhichFileAndWritesNothing) {
   const std::string id = GetParam();
   TempDir data, out;
-  for (const std::string name : {id, id + "_sticks"}) {
+  for (const std::string& name : {id, id + "_sticks"}) {
     std::ofstream(data.file(name + ".csv")) << "t,step\n";
     std::ofstream(data.file(name + ".csv.json")) << "{}\n";
   }
@@ -80,6 +82,21 @@ TEST_P(EmptyDataset, RenderSaysWhichFileAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(Figures, EmptyDataset,
                          ::testing::Values("fig01", "fig02", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10",
                                            "fig11", "fig12", "fig13", "fig14", "fig15", "fig16"));
+
+TEST(Render, WritesNothingIntoItsInputFolder) {
+  TempDir data, out;
+  ASSERT_EQ(kw("figure-data fig06 --out " + data.path().string()).code, 0);
+  auto before = data.entries();
+  const CommandRun r = kw("figure-render fig06 --dpi 30 --data " + data.path().string() + " --out " + out.file("fig06"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto after = data.entries();
+  std::sort(before.begin(), before.end());
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(after, before);
+  auto made = out.entries();
+  std::sort(made.begin(), made.end());
+  EXPECT_EQ(made, (std::vector<std::string>{"fig06.pdf", "fig06.png", "fig06.svg"}));
+}
 
 // --- 2. output paths ---------------------------------------------------------------------
 TEST(OutputPath, ACharacterDeviceIsRefusedAndStaysOne) {
@@ -155,8 +172,13 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(BadSpec, ModelValuesUseTheParameterRanges) {
   TempDir dir;
   const std::string spec = spec_with(dir, "fig06", "[reference]", "[model]\nm2 = nan\n\n[reference]");
-  expect_error(kw("figure-data fig06 --spec " + spec + " --out " + dir.file("data")), kUsage,
-               "invalid parameter m2 = nan");
+  expect_error(kw("figure-data fig06 --spec " + spec + " --out " + dir.file("data")), kFailure,
+               "key 'model.m2': nan must be a finite number in (0, 1e+06]");
+  // The same words as the command line's --m2.
+  expect_error(kw("fixed-point --m2 nan"), kUsage, "value nan must be a finite number in (0, 1e+06]");
+  const std::string cross = spec_with(dir, "fig06", "delta = 0.0", "delta = 1.5");
+  expect_error(kw("figure-data fig06 --spec " + cross + " --out " + dir.file("data")), kFailure,
+               cross + ": invalid parameter delta = 1.5");
 }
 
 TEST(BadSpec, AMalformedFileNamesItsLine) {
@@ -172,24 +194,26 @@ class BadFlag : public ::testing::TestWithParam<std::pair<const char*, const cha
 TEST_P(BadFlag, IsAUsageErrorNamingTheOption) {
   TempDir dir;
   const auto [args, names] = GetParam();
-  expect_error(kw(std::string(args) + " --csv " + dir.file("out.csv")), kUsage, names);
+  std::string command = args;  // "{out}" stands for an output file in a fresh directory
+  if (const auto at = command.find("{out}"); at != std::string::npos) command.replace(at, 5, dir.file("out.csv"));
+  expect_error(kw(command), kUsage, names);
   EXPECT_TRUE(dir.entries().empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Flags, BadFlag,
-    ::testing::Values(std::pair{"simulate --rate nan", "--rate"}, std::pair{"simulate --rate inf", "--rate"},
-                      std::pair{"basin a --capture-tol nan", "--capture-tol"},
-                      std::pair{"basin a --cycle-tol nan", "--cycle-tol"},
-                      std::pair{"basin a --res 100000", "over the limit"},
-                      std::pair{"basin a --res 1", "--res"},
+    ::testing::Values(std::pair{"simulate --rate nan --csv {out}", "--rate"}, std::pair{"simulate --rate inf --csv {out}", "--rate"},
+                      std::pair{"basin a --capture-tol nan --csv {out}", "--capture-tol"},
+                      std::pair{"basin a --cycle-tol nan --csv {out}", "--cycle-tol"},
+                      std::pair{"basin a --res 100000 --csv {out}", "over the limit"},
+                      std::pair{"basin a --res 1 --csv {out}", "--res"},
                       std::pair{"sweep --param Am --from nan --to 1", "--from"},
                       std::pair{"sweep --param Am --from 1.2 --to 1.1", "--to 1.1 is below --from 1.2"},
                       std::pair{"fixed-point --Am nan", "--Am"}, std::pair{"fixed-point --mH 5.5e40", "--mH"},
                       std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
                       std::pair{"fixed-point --delta 0.79999999", "delta"},
-                      std::pair{"simulate --rate 1e5 --steps 1000", "rows, over the limit"},
-                      std::pair{"simulate --init 1,nan,2", "--init"}, std::pair{"simulate --bogus", "--bogus"}));
+                      std::pair{"simulate --rate 1e5 --steps 1000 --csv {out}", "rows, over the limit"},
+                      std::pair{"simulate --init 1,nan,2 --csv {out}", "--init"}, std::pair{"simulate --bogus --csv {out}", "--bogus"}));
 
 TEST(BadFlag, RenderDpi) {
   TempDir dir;
