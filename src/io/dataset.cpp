@@ -151,9 +151,11 @@ nlohmann::json provenance() {
 }
 
 nlohmann::json to_json(const BipedParams& p) {
-  return {{"m2", p.m2}, {"m3", p.m3}, {"mH", p.mH}, {"a2", p.a2}, {"a3", p.a3}, {"r2", p.r2},
-          {"r3", p.r3}, {"l", p.l},   {"R", p.R},   {"g", p.g},   {"m1", p.m1()}, {"r1", p.r1()},
-          {"I", p.I()}};
+  nlohmann::json j{{"m2", p.m2}, {"m3", p.m3}, {"mH", p.mH}, {"a2", p.a2}, {"a3", p.a3}, {"r2", p.r2},
+                   {"r3", p.r3}, {"l", p.l},   {"R", p.R},   {"g", p.g},   {"m1", p.m1()}, {"r1", p.r1()},
+                   {"I", p.I()}};
+  if (p.stance_kept) j["stance_leg"] = "kept, not derived from the segments";
+  return j;
 }
 
 nlohmann::json to_json(const ReferenceParams& r) {

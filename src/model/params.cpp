@@ -15,7 +15,8 @@ void require(bool ok, const char* name, double value, const char* what) {
 }  // namespace
 
 double BipedParams::I() const {
-  const double r = r1();
+  if (stance_kept) return stance_kept->I;
+  const double r = segments_r1();
   const double d2 = (a3 + a2 - r2) - r;
   const double d3 = (a3 - r3) - r;
   return m2 * d2 * d2 + m3 * d3 * d3;
@@ -37,6 +38,12 @@ void BipedParams::validate() const {
   // 6.1 pairs R = 0.55 m with a3 = 0.45 m, and every formula uses the signed a3 − R.
   require(R < l, "R", R, "the foot centre must lie below the hip (R < l)");
   require(finite_pos(g), "g", g, "must be positive");
+  if (stance_kept) {
+    require(finite_pos(stance_kept->m1), "m1", stance_kept->m1, "must be positive");
+    require(std::isfinite(stance_kept->r1) && stance_kept->r1 >= 0.0 && stance_kept->r1 <= l, "r1", stance_kept->r1,
+            "must lie on the leg (0 <= r1 <= l)");
+    require(std::isfinite(stance_kept->I) && stance_kept->I >= 0.0, "I", stance_kept->I, "must be non-negative");
+  }
 }
 
 void ReferenceParams::validate() const {

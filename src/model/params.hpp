@@ -2,6 +2,7 @@
 // Physical and reference-trajectory parameters of the kneed biped (Table I, eq. 4).
 // Plain data: the stance leg's m1, r1, I are derived from the swing-leg segments so that
 // changing a segment keeps the two legs the same body.
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -24,10 +25,19 @@ struct BipedParams {
   double R = 0.50;   // foot radius; foot centre at R from the sole end [m]
   double g = 9.81;   // gravity [m/s^2]
 
+  // Section 6.1 changes "a2, a3, r2, r3" only. Unset (the consistent reading), the stance leg's
+  // m1, r1, I follow the segments; set, single support keeps these values (Table I's) while the
+  // segments change. The heel-strike map (Appendix B) always uses the segments.
+  struct StanceLeg {
+    double m1, r1, I;
+  };
+  std::optional<StanceLeg> stance_kept;
+
   // Stance leg as one rigid body (knee locked): mass, COM distance from the sole end, inertia.
-  double m1() const { return m2 + m3; }
-  double r1() const { return (m2 * (a3 + a2 - r2) + m3 * (a3 - r3)) / m1(); }
+  double m1() const { return stance_kept ? stance_kept->m1 : m2 + m3; }
+  double r1() const { return stance_kept ? stance_kept->r1 : segments_r1(); }
   double I() const;
+  double segments_r1() const { return (m2 * (a3 + a2 - r2) + m3 * (a3 - r3)) / (m2 + m3); }
   double total_mass() const { return 2.0 * m1() + mH; }  // M_g of eq. (14)
 
   // Throws ParameterError naming the first offending parameter.

@@ -46,7 +46,9 @@ TEST(Params, ImpossibleValuesAreRejectedByName) {
 
 TEST(Params, FootCentreMayLieAboveTheKnee) {
   // Section 6.1 shows R = 0.55 m with a2 = 0.55 m, a3 = 0.45 m.
-  EXPECT_NO_THROW(with_thigh_length(BipedParams{.R = 0.55}, 0.55).validate());
+  BipedParams p;
+  p.R = 0.55;
+  EXPECT_NO_THROW(with_thigh_length(p, 0.55).validate());
 }
 
 TEST(Params, ReferenceNeedsDelayBeforeSettlingTime) {
@@ -67,4 +69,20 @@ TEST(Params, ThighFamilyKeepsLegLength) {
   EXPECT_DOUBLE_EQ(p.r2, 0.225);
   EXPECT_DOUBLE_EQ(p.r3, 0.275);
   EXPECT_NO_THROW(p.validate());
+}
+
+// Section 6.1's other reading: the stance leg keeps Table I's m1, r1, I while the segments change.
+TEST(Params, StanceLegCanBeKeptWhileTheSegmentsChange) {
+  const BipedParams table1;
+  BipedParams kept = table1;
+  kept.stance_kept = BipedParams::StanceLeg{table1.m1(), table1.r1(), table1.I()};
+  const BipedParams derived = with_thigh_length(table1, 0.30);
+  BipedParams held = with_thigh_length(kept, 0.30);
+  EXPECT_NEAR(derived.r1(), 0.45, 1e-12);  // (m2 (l − r2) + m3 (a3 − r3)) / m1 = 0.6 − a2/2
+  EXPECT_NEAR(held.r1(), 0.40, 1e-12);
+  EXPECT_NEAR(held.I(), 0.20, 1e-12);
+  EXPECT_NE(derived.I(), held.I());
+  EXPECT_NO_THROW(held.validate());
+  held.stance_kept->r1 = -0.1;
+  expect_error_naming(held, "r1");
 }
