@@ -82,4 +82,34 @@ PumpingCycle optimal_pumping_cycle(const PumpingParams& p, double dt, const sim:
   return out;
 }
 
+double pumping_gain(const PumpingParams& p, double shorten_offset, double lengthen_offset, const sim::Tolerances& tol) {
+  p.validate();
+  // Integrates one length from y0 at t0 until witness(t, y) crosses zero upward.
+  auto run = [&](const State& y0, double t0, double length, auto witness) {
+    auto flow = [&](const State& y, State& dy, double) { dy = {y[1], -p.g / length * std::sin(y[0])}; };
+    auto on_event = [](int, double, const State&) { return true; };
+    auto observer = [](double, double, auto&) {};
+    const double t_limit = t0 + 100.0 * std::sqrt(length / p.g);
+    const auto end = sim::integrate_segment(flow, y0, t0, t_limit,
+                                            [&](double t, const State& y) { return std::array{witness(t, y)}; },
+                                            std::array{sim::Crossing::Up}, on_event, observer, tol);
+    if (end.event != 0) throw std::runtime_error("pumping: the arc did not reach its switch");
+    return end;
+  };
+  const double ratio = p.l_long / p.l_short;
+  const State a{-p.theta0, 0.0};
+  const double t_b = run(a, 0.0, p.l_long, [](double, const State& y) { return y[0]; }).t;
+  const double t_short = t_b + shorten_offset;
+  if (!(t_short > 0.0)) throw ParameterError("pumping: shortening before the release");
+  const auto s = run(a, 0.0, p.l_long, [&](double t, const State&) { return t - t_short; });
+  const State c{s.y[0], s.y[1] * ratio * ratio};
+  const double t_d = run(c, t_short, p.l_short, [](double, const State& y) { return -y[1]; }).t;
+  const double t_long = t_d + lengthen_offset;
+  if (!(t_long > t_short)) throw ParameterError("pumping: lengthening before the shortening");
+  const auto e = run(c, t_short, p.l_short, [&](double t, const State&) { return t - t_long; });
+  // Lengthening keeps the angular momentum m l² θ̇.
+  const State after{e.y[0], e.y[1] / (ratio * ratio)};
+  return pendulum_point_energy(p, p.l_long, after[0], after[1]) - pendulum_point_energy(p, p.l_long, a[0], a[1]);
+}
+
 }  // namespace kneewalk::analysis

@@ -41,6 +41,13 @@ double pendulum_point_energy(const PumpingParams& p, double length, double theta
 // Integrates θ̈ = −(g/l) sin θ on each arc; the arcs end at the events θ = 0 and θ̇ = 0.
 PumpingCycle optimal_pumping_cycle(const PumpingParams& p, double dt, const sim::Tolerances& tol = {});
 
+// The same half swing with the switches moved in time: shortened `shorten_offset` seconds after
+// the bottom B (before it when negative), lengthened `lengthen_offset` seconds after the rest
+// point D of the short arc. Returns the energy gained, E(after lengthening) − E(A). The optimal
+// cycle is (0, 0); Section 3 says it maximizes the gain.
+double pumping_gain(const PumpingParams& p, double shorten_offset, double lengthen_offset,
+                    const sim::Tolerances& tol = {});
+
 // Independent closed form from energy on the arcs and angular momentum at B -> C:
 // 1 − cos θD = (l_long / l_short)³ (1 − cos θ0).
 double pumped_amplitude(double l_long, double l_short, double theta0);

@@ -387,8 +387,17 @@ nlohmann::json summary_json(const SweepResult& r) {
   for (const RadiusSummary& s : r.summary) {
     nlohmann::json j{{"R", s.R}, {"any_convergent", s.any}};
     if (s.any) {
-      j["lower"] = {{"last_convergent", s.lower.last}, {"first_failing", s.lower.found ? nlohmann::json(s.lower.first_bad) : nlohmann::json(nullptr)}, {"why", s.lower.why}};
-      j["upper"] = {{"last_convergent", s.upper.last}, {"first_failing", s.upper.found ? nlohmann::json(s.upper.first_bad) : nlohmann::json(nullptr)}, {"why", s.upper.why}};
+      // range_end: the last convergent value when walking ended inside the grid; null when it
+      // ran to the grid's end (then the grid, not the gait, ended the range).
+      auto end = [](const RangeEnd& e) {
+        const nlohmann::json found = e.found ? nlohmann::json(e.last) : nlohmann::json(nullptr);
+        return nlohmann::json{{"last_convergent", e.last},
+                              {"range_end", found},
+                              {"first_failing", e.found ? nlohmann::json(e.first_bad) : nlohmann::json(nullptr)},
+                              {"why", e.why}};
+      };
+      j["lower"] = end(s.lower);
+      j["upper"] = end(s.upper);
       j["optimum"] = s.optimum;
       j["optimum_mu"] = s.optimum_mu;
       j["period_doublings"] = s.period_doublings;
