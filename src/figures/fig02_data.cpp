@@ -39,6 +39,21 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   }
   const auto& [A, B, C, D, E] = cycle.points;
   const double theta_d_closed = analysis::pumped_amplitude(p.l_long, p.l_short, p.theta0);
+  // Section 3: along A → E "the increase of total mechanical energy is maximized". The same half
+  // swing with either switch moved earlier or later by the spec's offsets (fractions of the
+  // A → B time) gains less.
+  const double t_ab = cycle.points[1].t;
+  const double optimal_gain = analysis::pumping_gain(p, 0.0, 0.0, tol);
+  nlohmann::json shifted = nlohmann::json::array();
+  bool maximal = true;
+  const std::vector<double> offsets = spec.has("switching.offsets") ? spec.numbers("switching.offsets") : std::vector<double>{};
+  for (double fs : offsets)
+    for (double fl : offsets) {
+      const bool optimal = fs == 0.0 && fl == 0.0;
+      const double gain = optimal ? optimal_gain : analysis::pumping_gain(p, fs * t_ab, fl * t_ab, tol);
+      maximal = maximal && (optimal || gain < optimal_gain);
+      shifted.push_back({{"shorten_offset", fs * t_ab}, {"lengthen_offset", fl * t_ab}, {"energy_gain", gain}});
+    }
   const nlohmann::json meta{{"figure", spec.id()},
                             {"model", io::to_json(bp)},
                             {"flexion", flexion},
@@ -54,6 +69,7 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
                             {"energy_rise_BC", C.energy - B.energy},
                             {"energy_change_DE", E.energy - D.energy},
                             {"energy_gain", E.energy - A.energy},
+                            {"switching", {{"optimal_gain", optimal_gain}, {"shifted", shifted}, {"optimal_is_largest", !offsets.empty() && maximal}}},
                             // Along each arc the energy is conserved: the integrator's drift.
                             {"arc_energy_drift", std::max(std::abs(B.energy - A.energy), std::abs(D.energy - C.energy))}};
   io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);

@@ -1,9 +1,32 @@
 // Figs. 6–8: energy pumping of Section 4's double pendulum.
+#include <algorithm>
+#include <cmath>
+
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
 #include "sim/double_pendulum.hpp"
 
 namespace kneewalk::figures {
+
+namespace {
+// End of the first half cycle: the virtual telescopic pendulum of Fig. 5 (pivot to the centre of
+// mass) comes to rest at the other extreme of its swing, its angle φ turning back from falling.
+// The thigh alone reverses earlier, pushed by the knee. The samples' spacing bounds the error.
+double half_cycle_time(const BipedParams& p, const sim::PendulumRun& run) {
+  auto phi = [&](const sim::PendulumSample& s) {
+    const double x = p.m2 * p.r2 * std::sin(s.th2) + p.m3 * (p.a2 * std::sin(s.th2) + p.r3 * std::sin(s.th3));
+    const double z = p.m2 * p.r2 * std::cos(s.th2) + p.m3 * (p.a2 * std::cos(s.th2) + p.r3 * std::cos(s.th3));
+    return std::atan2(x, z);
+  };
+  bool falling = false;
+  for (std::size_t i = 1; i < run.samples.size(); ++i) {
+    const double d = phi(run.samples[i]) - phi(run.samples[i - 1]);
+    if (d < 0.0) falling = true;
+    else if (falling) return run.samples[i - 1].t;
+  }
+  return INFINITY;
+}
+}  // namespace
 
 void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const KneedBiped model(spec.biped());
@@ -14,11 +37,26 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
   io::Dataset d({"t", "theta2", "theta3", "dtheta2", "dtheta3", "energy", "torque", "pivot_to_com", "flexion"});
   // Energy at the end of bending (peak flexion) separates the rise from the fall.
   const double t_peak = ref.delta + (ref.Tset - ref.delta) / 2;
-  double e_peak = run.energy_start;
+  double e_peak = run.energy_start, d_start = run.samples.front().pivot_to_com, d_peak = d_start;
   for (const auto& s : run.samples) {
     d.add_row({io::number(s.t), io::number(s.th2), io::number(s.th3), io::number(s.dth2), io::number(s.dth3),
                io::number(s.energy), io::number(s.torque), io::number(s.pivot_to_com), io::number(s.th3 - s.th2)});
-    if (s.t <= t_peak + 1e-12) e_peak = s.energy;
+    if (s.t <= t_peak + 1e-12) e_peak = s.energy, d_peak = s.pivot_to_com;
+  }
+  // "The joint is actuated during only the first half of cycle": does T_set come before the
+  // pendulum reaches the other extreme? And how the cycle's gain depends on the assumed T_set.
+  const double half = half_cycle_time(model.params(), run);
+  nlohmann::json sensitivity = nlohmann::json::array();
+  for (double tset : spec.has("sensitivity.Tset") ? spec.numbers("sensitivity.Tset") : std::vector<double>{}) {
+    ReferenceParams r = ref;
+    r.Tset = tset;
+    const sim::PendulumRun x = sim::simulate_double_pendulum(model, r, spec.number("simulation.theta0"),
+                                                             std::max(t_end, tset + 0.1), spec.number("simulation.dt"));
+    const double h = half_cycle_time(model.params(), x);
+    sensitivity.push_back({{"Tset", tset},
+                           {"energy_gain", x.energy_end - x.energy_start},
+                           {"half_cycle", h},
+                           {"within_first_half", tset <= h}});
   }
   const nlohmann::json meta{{"figure", spec.id()},
                             {"model", io::to_json(model.params())},
@@ -31,7 +69,11 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
                             {"energy_at_lock", run.energy_at_lock},
                             {"knee_lock_loss", run.knee_lock_loss},
                             {"energy_end", run.energy_end},
-                            {"energy_gain", run.energy_end - run.energy_start}};
+                            {"energy_gain", run.energy_end - run.energy_start},
+                            {"pivot_to_com_change_bending", d_peak - d_start},
+                            {"half_cycle_time", half},
+                            {"actuated_within_first_half", ref.Tset <= half},
+                            {"Tset_sensitivity", sensitivity}};
   io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
 }
 

@@ -38,6 +38,31 @@ Recording record(const sim::Walker& w, const Vec3& start, double t_from, double 
   return rec;
 }
 
+// Section 5.1's two statements about the reference, walked from the gait's fixed point x:
+// with T_set = 1.2 s and no delay "a collision at the ground may occur before straightening the
+// knee", and the delay δ restores more energy than none (one step each, T_set kept).
+nlohmann::json section51(const Spec& spec, const sim::Walker& w, const Vec3& x) {
+  const BipedParams& p = w.params();
+  const sim::JointState start = sim::from_section(x);
+  const sim::Walker slow(p, {w.reference().Am, spec.number("section51.Tset"), 0.0}, w.options());
+  const sim::WalkResult walk = sim::walk(slow, start, spec.integer("section51.steps", 20));
+  const sim::Outcome end = walk.outcome;
+  auto restored = [&](const sim::StepResult& r) {
+    return total_energy(w.model(), r.before_impact.th, r.before_impact.dth) - total_energy(w.model(), r.start.th, r.start.dth);
+  };
+  const sim::StepResult with_delay = w.step(start);
+  const sim::StepResult no_delay = sim::Walker(p, {w.reference().Am, w.reference().Tset, 0.0}, w.options()).step(start);
+  const bool walked = with_delay.outcome == sim::Outcome::Walked && no_delay.outcome == sim::Outcome::Walked;
+  return {{"long_Tset", spec.number("section51.Tset")},
+          {"long_Tset_steps_walked", static_cast<int>(walk.steps.size()) - (end == sim::Outcome::Walked ? 0 : 1)},
+          {"long_Tset_outcome", std::string(sim::to_string(end))},
+          {"long_Tset_strikes_before_knee_straight", end == sim::Outcome::SettlingTimeViolated},
+          {"restored_with_delay", restored(with_delay)},
+          {"restored_without_delay", restored(no_delay)},
+          {"no_delay_outcome", std::string(sim::to_string(no_delay.outcome))},
+          {"delay_restores_more", walked && restored(with_delay) > restored(no_delay)}};
+}
+
 nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording& rec) {
   const analysis::GaitFixedPoint g = analysis::find_gait(w, analysis::paper_fixed_point());
   double mean = 0.0;
@@ -46,7 +71,11 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
   std::vector<double> moduli;
   for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
   // Facts the figure shows, measured on the recording (the claims in paper/claims.toml read them).
-  double clearance_bent = 1e9, knee_max = 0.0, energy_rise = 1e9;
+  double clearance_bent = 1e9, knee_max = 0.0, energy_rise = 1e9, energy_stretch = -1e9;
+  // eq. (10)'s denominator K = −Nᵀ L⁻¹ M⁻¹ S = −Sᵀ M⁻¹ S (L⁻¹ = L, Nᵀ L = −Sᵀ): the singular
+  // posture of ref. [6] would be K = 0. Its largest value over the recording.
+  double knee_gain_max = -INFINITY;
+  const Vec3 S(0.0, -1.0, 1.0);
   // Each bending episode: energy at peak flexion minus energy when the knee starts to bend.
   double e_start = 0.0, ep_peak_knee = 0.0, ep_peak_energy = 0.0;
   // An episode already under way when the window opens is skipped: its start is not seen.
@@ -54,6 +83,7 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
   bool seen_start = false;
   for (const sim::Sample& s : rec.samples) {
     const double knee = s.state.th[2] - s.state.th[1];
+    knee_gain_max = std::max(knee_gain_max, -S.dot(dynamics(w.model(), s.state.th, s.state.dth).M.ldlt().solve(S)));
     if (knee > 0.05) clearance_bent = std::min(clearance_bent, s.clearance);
     knee_max = std::max(knee_max, knee);
     if (!bending && knee > 0.0) {
@@ -65,10 +95,15 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
     if (bending && knee == 0.0) {
       bending = false;
       if (seen_start) energy_rise = std::min(energy_rise, ep_peak_energy - e_start);
+      energy_stretch = std::max(energy_stretch, s.energy - ep_peak_energy);
     }
   }
   const analysis::GaitDescriptors d = analysis::describe(w.params(), g.step);
-  return {{"figure", spec.id()},
+  // Over the steady step, the energy the knee cycle restores (phase II conserves it) against
+  // the heel strike's loss.
+  const double restored = total_energy(w.model(), g.step.before_impact.th, g.step.before_impact.dth) -
+                          total_energy(w.model(), g.step.start.th, g.step.start.dth);
+  nlohmann::json meta{{"figure", spec.id()},
           {"fixed_point_state", {fp.th[0], fp.th[1], fp.th[2], fp.dth[0], fp.dth[1], fp.dth[2]}},
           {"multipliers", moduli},
           {"spectral_radius", g.fp.spectral_radius()},
@@ -89,7 +124,14 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
           {"steady_step_periods", rec.step_periods},
           {"steady_step_period", mean},
           {"fixed_point_period", g.fp.converged ? g.step.duration : 0.0},
-          {"fixed_point", {g.fp.x[0], g.fp.x[1], g.fp.x[2]}}};
+          {"steady_minus_fixed_point_period", mean - (g.fp.converged ? g.step.duration : 0.0)},
+          {"fixed_point", {g.fp.x[0], g.fp.x[1], g.fp.x[2]}},
+          {"energy_change_while_stretching", energy_stretch},
+          {"knee_gain_max", knee_gain_max},
+          {"restored_per_step", restored},
+          {"restoration_minus_impact_loss", restored - g.step.impact_loss}};
+  if (spec.has("section51")) meta["section51"] = section51(spec, w, g.fp.x);
+  return meta;
 }
 
 Vec3 start_of(const Spec& spec) {

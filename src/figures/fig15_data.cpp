@@ -1,4 +1,6 @@
 // Fig. 15: basin of attraction — the three slices of Section 6.3 in one dataset.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "analysis/basin.hpp"
@@ -8,6 +10,52 @@
 #include "io/progress.hpp"
 
 namespace kneewalk::figures {
+
+namespace {
+
+// One grid cell's diagonal in the relative metric: a fixed point whose nearest non-member on
+// the grid is farther than this sits inside a black region, not on its edge.
+double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m) {
+  double d2 = 0.0;
+  for (const auto& a : g.axes) {
+    const double step = std::abs(a.hi - a.lo) / (a.n - 1) / m.scale[a.coord];
+    d2 += step * step;
+  }
+  return std::sqrt(d2);
+}
+
+// "5.38 % in relative error" is not defined in the print: the ball's radius under each plain
+// reading, from the same first exits along the directions (for any norm N the largest ball is
+// min over rays of N(exit point − x*), since N scales along a ray).
+nlohmann::json ball_readings(const analysis::BallResult& ball, const analysis::RelativeMetric& m) {
+  struct Reading {
+    const char* name;
+    double (*norm)(const Vec3& y, const Vec3& dx, const Vec3& x);  // y: relative, dx: absolute deviation
+  };
+  static const Reading readings[] = {
+      {"component-wise relative, Euclidean norm (ours): sqrt(Σ(Δx_i/x*_i)²)", [](const Vec3& y, const Vec3&, const Vec3&) { return y.norm(); }},
+      {"component-wise relative, max-norm: max|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().maxCoeff(); }},
+      {"component-wise relative, 1-norm: Σ|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().sum(); }},
+      {"‖Δx‖/‖x*‖ on the 3-D section (θ1, θ̇1, θ̇2)", [](const Vec3&, const Vec3& dx, const Vec3& x) { return dx.norm() / x.norm(); }},
+      {"‖Δq‖/‖q*‖ in the 6-D state (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3)", [](const Vec3&, const Vec3& dx, const Vec3& x) {
+         // The 6-D state just after a heel strike: θ2 = θ3 = −θ1, θ̇3 = θ̇2.
+         auto n6 = [](const Vec3& v) { return std::sqrt(3 * v[0] * v[0] + v[1] * v[1] + 2 * v[2] * v[2]); };
+         return n6(dx) / n6(x);
+       }},
+  };
+  nlohmann::json rows = nlohmann::json::array();
+  for (const Reading& r : readings) {
+    double best = INFINITY;
+    for (const auto& d : ball.directions) {
+      const Vec3 y = d.exit * d.direction;
+      best = std::min(best, r.norm(y, y.cwiseProduct(m.scale), m.center));
+    }
+    rows.push_back({{"reading", r.name}, {"radius_percent", 100.0 * best}});
+  }
+  return rows;
+}
+
+}  // namespace
 
 void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
   const analysis::BasinSetup s = basin_setup(spec);
@@ -41,10 +89,14 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
     nlohmann::json shares = nlohmann::json::object();
     for (int k = 0; k < analysis::kBasinClassCount; ++k)
       if (sum.counts[k]) shares[std::string(analysis::to_string(static_cast<analysis::BasinClass>(k)))] = sum.share(static_cast<analysis::BasinClass>(k));
+    const double nearest = analysis::slice_ball_radius(d, m.classifier.metric(), g.name);
+    const double cell = cell_diagonal(g, m.classifier.metric());
     meta["summary"][g.name] = {{"points", sum.points},
                                {"shares", shares},
                                {"mean_steps", sum.mean_steps},
-                               {"nearest_non_member", analysis::slice_ball_radius(d, m.classifier.metric(), g.name)}};
+                               {"nearest_non_member", nearest},
+                               {"cell_diagonal", cell},
+                               {"contains_fixed_point", nearest > cell}};
   }
   // The paper's 5.38 % ball, by bisection along evenly spread directions (spec: ball.directions).
   analysis::BallOptions bo;
@@ -54,6 +106,11 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
                   {"directions", bo.directions},
                   {"worst_direction", {ball.worst_direction[0], ball.worst_direction[1], ball.worst_direction[2]}},
                   {"worst_class", std::string(analysis::to_string(ball.worst_class))}};
+  const nlohmann::json readings = ball_readings(ball, m.classifier.metric());
+  meta["ball"]["readings"] = readings;
+  std::vector<double> radii;
+  for (const auto& r : readings) radii.push_back(r["radius_percent"].get<double>());
+  meta["ball"]["radius_percent_by_reading"] = radii;
   io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
 }
 

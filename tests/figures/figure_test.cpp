@@ -130,6 +130,18 @@ TEST(FigureClaims, PumpedAmplitudeFollowsTheClosedForm) {
   EXPECT_NEAR(m["points"]["C"]["dtheta"].get<double>(), (L / S) * (L / S) * m["points"]["B"]["dtheta"].get<double>(), 1e-12);
 }
 
+// pumping_gain with no offset is the optimal cycle itself, and moving either switch loses energy.
+TEST(FigureClaims, SwitchingAtBAndDGainsTheMost) {
+  const nlohmann::json m = sidecar("fig02");
+  const nlohmann::json& s = m["switching"];
+  EXPECT_NEAR(s["optimal_gain"].get<double>(), m["energy_gain"].get<double>(), 1e-9);
+  ASSERT_EQ(s["shifted"].size(), 25u);
+  for (const auto& x : s["shifted"]) {
+    if (x["shorten_offset"].get<double>() == 0.0 && x["lengthen_offset"].get<double>() == 0.0) continue;
+    EXPECT_LT(x["energy_gain"].get<double>(), s["optimal_gain"].get<double>()) << x.dump();
+  }
+}
+
 TEST(FigureClaims, PumpingEnergyRisesAtTheBottomAndFallsLessAtRest) {
   const nlohmann::json p = sidecar("fig02")["points"];
   auto e = [&](const char* q) { return p[q]["energy"].get<double>(); };
