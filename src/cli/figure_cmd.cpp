@@ -93,10 +93,7 @@ void register_figure(CLI::App& app) {
   report->add_flag("--check", *check, "exit non-zero on a missing figure, a regressed or unexplained claim");
   report->callback([rep, check] {
     const figures::ReportSummary s = figures::write_report(*rep);
-    std::cout << "claims: " << s.count(figures::Verdict::Reproduced) << " reproduced, "
-              << s.count(figures::Verdict::DiffersExplained) << " differ (explained), "
-              << s.count(figures::Verdict::NotReproduced) << " not reproduced, "
-              << s.count(figures::Verdict::NotComputed) << " not computed (of " << s.results.size() << ")\n";
+    std::cout << "claims: " << s.totals() << "\n";
     const auto problems = s.problems();
     for (const auto& p : problems) std::cerr << "kneewalk: report: " << p << "\n";
     if (*check && !problems.empty()) throw std::runtime_error("report check failed: " + std::to_string(problems.size()) + " problem(s)");

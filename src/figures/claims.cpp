@@ -21,14 +21,6 @@ std::string to_string(Verdict v) {
   return "?";
 }
 
-namespace {
-
-Verdict verdict_named(const std::string& s, const std::string& where) {
-  for (Verdict v : {Verdict::Reproduced, Verdict::DiffersExplained, Verdict::NotReproduced, Verdict::NotComputed})
-    if (to_string(v) == s) return v;
-  throw std::runtime_error(where + ": unknown verdict '" + s + "'");
-}
-
 std::string format(const nlohmann::json& j) {
   std::ostringstream os;
   os.precision(5);
@@ -38,15 +30,72 @@ std::string format(const nlohmann::json& j) {
     os << "]";
   } else if (j.is_number()) {
     os << j.get<double>();
+  } else if (j.is_null()) {
+    os << "none";
   } else {
     os << j.dump();
   }
   return os.str();
 }
 
+namespace {
+
+Verdict verdict_named(const std::string& s, const std::string& where) {
+  for (Verdict v : {Verdict::Reproduced, Verdict::DiffersExplained, Verdict::NotReproduced, Verdict::NotComputed})
+    if (to_string(v) == s) return v;
+  throw std::runtime_error(where + ": unknown verdict '" + s + "'");
+}
+
+std::vector<std::string> strings(const toml::table& t, const char* key) {
+  std::vector<std::string> out;
+  if (const toml::array* a = t[key].as_array())
+    for (const auto& x : *a) out.push_back(x.value<std::string>().value_or(""));
+  return out;
+}
+
+Claim parse_claim(const toml::table& c, const std::string& path) {
+  Claim cl;
+  auto str = [&](const char* key, bool required) {
+    const auto v = c[key].value<std::string>();
+    if (!v && required) throw std::runtime_error(path + ": claim " + cl.id + ": missing '" + key + "'");
+    return v.value_or("");
+  };
+  cl.id = str("id", true);
+  cl.where = str("where", true);
+  cl.claim = str("claim", true);
+  cl.printed = str("printed", true);
+  cl.dataset = str("dataset", true);
+  cl.field = str("field", true);
+  cl.check = str("check", true);
+  cl.explanation = str("explanation", false);
+  cl.tolerance_basis = str("tolerance_basis", false);
+  const std::string kind = str("kind", false);
+  if (kind == "consistency") cl.kind = ClaimKind::Consistency;
+  else if (!kind.empty() && kind != "reproduction")
+    throw std::runtime_error(path + ": claim " + cl.id + ": kind must be reproduction or consistency, not '" + kind + "'");
+  cl.tolerance = c["tolerance"].value<double>().value_or(0.0);
+  if (const toml::array* v = c["value"].as_array()) {
+    for (const auto& x : *v) cl.value.push_back(x.value<double>().value_or(NAN));
+  } else if (const auto x = c["value"].value<double>()) {
+    cl.value = {*x};
+  }
+  const std::string expected = str("expected", false);
+  cl.expected = verdict_named(expected.empty() ? "reproduced" : expected, path + ": " + cl.id);
+  const bool numeric = cl.check == "close" || cl.check == "close-any" || cl.check == "less" || cl.check == "greater";
+  if (!numeric && cl.check != "true" && cl.check != "false")
+    throw std::runtime_error(path + ": claim " + cl.id + ": unknown check '" + cl.check + "'");
+  if (numeric && cl.value.empty()) throw std::runtime_error(path + ": claim " + cl.id + ": needs 'value'");
+  // A tolerance must say where it comes from (grid step, printed digits, a named ambiguity).
+  if (cl.check.starts_with("close") && (!(cl.tolerance > 0.0) || cl.tolerance_basis.empty()))
+    throw std::runtime_error(path + ": claim " + cl.id + ": a close check needs a positive tolerance and its tolerance_basis");
+  if (cl.expected != Verdict::Reproduced && cl.explanation.empty())
+    throw std::runtime_error(path + ": claim " + cl.id + ": an expected '" + expected + "' needs an explanation");
+  return cl;
+}
+
 }  // namespace
 
-std::vector<Claim> load_claims(const std::string& path) {
+ClaimsFile load_claims_file(const std::string& path) {
   toml::table t;
   try {
     t = toml::parse_file(path);
@@ -55,53 +104,42 @@ std::vector<Claim> load_claims(const std::string& path) {
   }
   const toml::array* arr = t["claims"].as_array();
   if (!arr) throw std::runtime_error(path + ": no [[claims]]");
-  std::vector<Claim> out;
+  ClaimsFile out;
   for (const auto& node : *arr) {
     const toml::table* c = node.as_table();
-    Claim cl;
-    auto str = [&](const char* key, bool required) {
-      const auto v = (*c)[key].value<std::string>();
-      if (!v && required) throw std::runtime_error(path + ": claim " + cl.id + ": missing '" + key + "'");
-      return v.value_or("");
-    };
-    cl.id = str("id", true);
-    cl.where = str("where", true);
-    cl.claim = str("claim", true);
-    cl.printed = str("printed", true);
-    cl.dataset = str("dataset", true);
-    cl.field = str("field", true);
-    cl.check = str("check", true);
-    cl.explanation = str("explanation", false);
-    cl.tolerance = (*c)["tolerance"].value<double>().value_or(0.0);
-    if (const toml::array* v = (*c)["value"].as_array()) {
-      for (const auto& x : *v) cl.value.push_back(x.value<double>().value_or(NAN));
-    } else if (const auto x = (*c)["value"].value<double>()) {
-      cl.value = {*x};
-    }
-    cl.expected = verdict_named(str("expected", false).empty() ? "reproduced" : str("expected", false), path + ": " + cl.id);
-    const bool numeric = cl.check == "close" || cl.check == "less" || cl.check == "greater";
-    if (!numeric && cl.check != "true" && cl.check != "false")
-      throw std::runtime_error(path + ": claim " + cl.id + ": unknown check '" + cl.check + "'");
-    if (numeric && cl.value.empty()) throw std::runtime_error(path + ": claim " + cl.id + ": needs 'value'");
-    out.push_back(std::move(cl));
+    if (!c) throw std::runtime_error(path + ": [[claims]] entries must be tables");
+    out.claims.push_back(parse_claim(*c, path));
   }
+  for (std::size_t i = 0; i < out.claims.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (out.claims[i].id == out.claims[j].id) throw std::runtime_error(path + ": claim id " + out.claims[i].id + " repeated");
+  if (const toml::array* tabs = t["tables"].as_array())
+    for (const auto& node : *tabs) {
+      const toml::table* x = node.as_table();
+      if (!x) throw std::runtime_error(path + ": [[tables]] entries must be tables");
+      ReportTable rt;
+      rt.id = (*x)["id"].value<std::string>().value_or("");
+      rt.title = (*x)["title"].value<std::string>().value_or("");
+      rt.note = (*x)["note"].value<std::string>().value_or("");
+      rt.dataset = (*x)["dataset"].value<std::string>().value_or("");
+      rt.field = (*x)["field"].value<std::string>().value_or("");
+      rt.columns = strings(*x, "columns");
+      rt.headers = strings(*x, "headers");
+      if (rt.id.empty() || rt.dataset.empty() || rt.field.empty() || rt.columns.empty() ||
+          rt.headers.size() != rt.columns.size())
+        throw std::runtime_error(path + ": table '" + rt.id + "' needs id, dataset, field and as many headers as columns");
+      out.tables.push_back(std::move(rt));
+    }
   return out;
 }
 
-ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
-  ClaimResult r{c, std::nullopt, "", "", Verdict::NotComputed};
-  const std::string data = data_dir + "/" + c.dataset + ".csv";
-  if (!std::filesystem::exists(data + ".json")) return r;
-  const nlohmann::json side = io::read_sidecar(data);
-  const nlohmann::json::json_pointer ptr(c.field);
-  if (!side.contains(ptr)) throw std::runtime_error(data + ".json: no field " + c.field + " (claim " + c.id + ")");
-  const nlohmann::json ours = side.at(ptr);
-  r.ours = ours;
-  r.ours_text = format(ours);
+std::vector<Claim> load_claims(const std::string& path) { return load_claims_file(path).claims; }
 
+ClaimResult judge(const Claim& c, const nlohmann::json& ours) {
+  ClaimResult r{c, ours, format(ours), "", Verdict::NotComputed};
   bool ok = false;
   if (ours.is_null()) {
-    r.ours_text = "none";  // e.g. no bifurcation found in the range
+    // e.g. no bifurcation found in the range, or the range ran to the end of our grid
   } else if (c.check == "true" || c.check == "false") {
     ok = ours.is_boolean() && ours.get<bool>() == (c.check == "true");
   } else {
@@ -110,7 +148,16 @@ ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
       for (const auto& x : ours) v.push_back(x.get<double>());
     else
       v.push_back(ours.get<double>());
-    if (c.check == "close") {
+    if (c.check == "close-any") {
+      // Several readings of one printed value: reproduced when one of them is within tolerance.
+      double best = INFINITY;
+      for (double x : v) best = std::min(best, std::abs(x - c.value[0]));
+      ok = best <= c.tolerance;
+      std::ostringstream os;
+      os.precision(2);
+      os << std::scientific << best << " (closest reading)";
+      r.difference = os.str();
+    } else if (c.check == "close") {
       if (v.size() != c.value.size())
         throw std::runtime_error("claim " + c.id + ": " + std::to_string(v.size()) + " values, printed " +
                                  std::to_string(c.value.size()));
@@ -129,6 +176,18 @@ ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
   }
   r.verdict = ok ? Verdict::Reproduced : (c.explanation.empty() ? Verdict::NotReproduced : Verdict::DiffersExplained);
   return r;
+}
+
+ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
+  const std::string data = data_dir + "/" + c.dataset + ".csv";
+  if (!std::filesystem::exists(data + ".json")) return ClaimResult{c, std::nullopt, "", "", Verdict::NotComputed};
+  const nlohmann::json side = io::read_sidecar(data);
+  const nlohmann::json::json_pointer ptr(c.field);
+  // An element past the end of an array (e.g. the first of no period doublings) is "none".
+  if (!side.contains(ptr) && side.contains(ptr.parent_pointer()) && side.at(ptr.parent_pointer()).is_array())
+    return judge(c, nullptr);
+  if (!side.contains(ptr)) throw std::runtime_error(data + ".json: no field " + c.field + " (claim " + c.id + ")");
+  return judge(c, side.at(ptr));
 }
 
 }  // namespace kneewalk::figures

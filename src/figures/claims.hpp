@@ -12,10 +12,17 @@ namespace kneewalk::figures {
 enum class Verdict { Reproduced, DiffersExplained, NotReproduced, NotComputed };
 std::string to_string(Verdict v);
 
+// A reproduction compares a printed statement with an independent computation; a consistency
+// check holds by construction (a quantity computed from the printed value itself, an identity
+// of the model) and shows only that the machinery is sound. The report counts them apart.
+enum class ClaimKind { Reproduction, Consistency };
+
 struct Claim {
   std::string id, where, claim, printed, dataset, field, check, explanation;
+  ClaimKind kind = ClaimKind::Reproduction;
   std::vector<double> value;  // printed value (close) or bound (less, greater)
   double tolerance = 0.0;
+  std::string tolerance_basis;  // why the tolerance is what it is (required for close)
   Verdict expected = Verdict::Reproduced;  // CI fails when a claim does worse than this
 };
 
@@ -26,10 +33,29 @@ struct ClaimResult {
   Verdict verdict = Verdict::NotComputed;
 };
 
+// A table the report shows beside the claims (e.g. the basin ball under each reading): the
+// rows are the objects of a JSON array in a dataset's sidecar, the columns their keys.
+struct ReportTable {
+  std::string id, title, note, dataset, field;
+  std::vector<std::string> columns, headers;
+};
+
+struct ClaimsFile {
+  std::vector<Claim> claims;
+  std::vector<ReportTable> tables;
+};
+
 // Throws std::runtime_error naming the file and claim on malformed entries.
+ClaimsFile load_claims_file(const std::string& path);
 std::vector<Claim> load_claims(const std::string& path);
+
+// The verdict on a given value of "ours" (the JSON the claim's field holds; null: none found).
+ClaimResult judge(const Claim& c, const nlohmann::json& ours);
 
 // Reads <data_dir>/<dataset>.csv.json and the field (a JSON pointer, e.g. /fixed_point_state).
 ClaimResult evaluate(const Claim& c, const std::string& data_dir);
+
+// Short text of a JSON value as the report prints it (numbers to 5 significant digits).
+std::string format(const nlohmann::json& j);
 
 }  // namespace kneewalk::figures

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <sys/utsname.h>
 
@@ -16,8 +17,24 @@ namespace kneewalk::figures {
 
 namespace fs = std::filesystem;
 
-int ReportSummary::count(Verdict v) const {
-  return static_cast<int>(std::count_if(results.begin(), results.end(), [v](const auto& r) { return r.verdict == v; }));
+int ReportSummary::count(Verdict v, ClaimKind k) const {
+  return static_cast<int>(std::count_if(results.begin(), results.end(),
+                                        [&](const auto& r) { return r.verdict == v && r.claim.kind == k; }));
+}
+
+int ReportSummary::total(ClaimKind k) const {
+  return static_cast<int>(std::count_if(results.begin(), results.end(), [k](const auto& r) { return r.claim.kind == k; }));
+}
+
+std::string ReportSummary::totals() const {
+  const ClaimKind c = ClaimKind::Consistency;
+  std::ostringstream os;
+  os << count(Verdict::Reproduced) << " reproduced, " << count(Verdict::DiffersExplained) << " differ (explained), "
+     << count(Verdict::NotReproduced) << " not reproduced, " << count(Verdict::NotComputed) << " not computed, of "
+     << total(ClaimKind::Reproduction) << " claims; consistency checks (not counted as reproductions): "
+     << count(Verdict::Reproduced, c) << " hold, " << total(c) - count(Verdict::Reproduced, c) - count(Verdict::NotComputed, c)
+     << " fail, " << count(Verdict::NotComputed, c) << " not computed, of " << total(c);
+  return os.str();
 }
 
 std::vector<std::string> ReportSummary::problems() const {
@@ -77,15 +94,68 @@ const char* kMisprints[] = {
     "(m2 r2 + m3 a2)(−(l − R) sin(θ1 − θ2) + R sin θ2) θ̇2.",
     "Appendix B, M̃34 is (m2(a2 − r2) + mH a2/2)(a3 − R) cos(θi1 − θi2).",
     "Eq. (23): “(a1 − R)” stands for (a3 − R).",
+    "Eq. (18) carries a stray leading minus: eqs. (16)–(17) give θ̇⁺ = (I − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹J) θ̇⁻ "
+    "(with the minus every velocity would reverse at the knee lock).",
     "g = 9.81 m/s² (9.8 moves θ̇1 of the fixed point from 1.0992 to 1.0975).",
     "Appendix B's (x_i, z_i) is the centre of foot i, θ_i1 its shank, θ_i2 its thigh; each leg carries half the hip mass.",
 };
+
+// One rendered table of the report: header cells and rows of cells (already text).
+struct TableView {
+  std::string id, title, note;
+  std::vector<std::string> headers;
+  std::vector<std::vector<std::string>> rows;
+  bool computed = false;
+};
+
+std::string cell(const nlohmann::json& j) { return j.is_string() ? j.get<std::string>() : format(j); }
+
+TableView table_view(const ReportTable& t, const std::string& data_dir) {
+  TableView v{t.id, t.title, t.note, t.headers, {}, false};
+  const std::string data = data_dir + "/" + t.dataset + ".csv";
+  if (!fs::exists(data + ".json")) return v;
+  const nlohmann::json side = io::read_sidecar(data);
+  const nlohmann::json::json_pointer ptr(t.field);
+  if (!side.contains(ptr) || !side.at(ptr).is_array())
+    throw std::runtime_error(data + ".json: table " + t.id + " needs an array at " + t.field);
+  for (const auto& row : side.at(ptr)) {
+    std::vector<std::string> cells;
+    for (const auto& c : t.columns) cells.push_back(row.contains(c) ? cell(row.at(c)) : "–");
+    v.rows.push_back(std::move(cells));
+  }
+  v.computed = true;
+  return v;
+}
+
+std::string css_class(Verdict v) {
+  std::string cls = to_string(v);
+  std::replace(cls.begin(), cls.end(), ' ', '-');
+  return cls;
+}
+
+std::string tolerance_text(const Claim& c) {
+  if (!c.check.starts_with("close")) return "";
+  return "±" + format(c.tolerance) + " (" + c.tolerance_basis + ")";
+}
+
+// A consistency check either holds or fails; its verdict names say so.
+std::string verdict_text(const ClaimResult& r) {
+  if (r.claim.kind == ClaimKind::Reproduction || r.verdict == Verdict::NotComputed) return to_string(r.verdict);
+  return r.verdict == Verdict::Reproduced ? "holds" : "fails";
+}
+
+bool shortfall(const ClaimResult& r) {
+  return r.claim.kind == ClaimKind::Reproduction && r.verdict != Verdict::Reproduced;
+}
 
 }  // namespace
 
 ReportSummary write_report(const ReportInputs& in) {
   ReportSummary sum;
-  for (const Claim& c : load_claims(in.claims)) sum.results.push_back(evaluate(c, in.data_dir));
+  const ClaimsFile file = load_claims_file(in.claims);
+  for (const Claim& c : file.claims) sum.results.push_back(evaluate(c, in.data_dir));
+  std::vector<TableView> tables;
+  for (const ReportTable& t : file.tables) tables.push_back(table_view(t, in.data_dir));
 
   std::vector<FigureEntry> figs;
   for (const auto& e : fs::directory_iterator(in.specs_dir))
@@ -103,10 +173,16 @@ ReportSummary write_report(const ReportInputs& in) {
   utsname un{};
   uname(&un);
   const nlohmann::json prov = io::provenance();
-  std::ostringstream totals;
-  totals << sum.count(Verdict::Reproduced) << " reproduced, " << sum.count(Verdict::DiffersExplained)
-         << " differ (explained), " << sum.count(Verdict::NotReproduced) << " not reproduced, "
-         << sum.count(Verdict::NotComputed) << " not computed, of " << sum.results.size() << " claims";
+  const std::string totals = sum.totals();
+  auto of_kind = [&](ClaimKind k) {
+    std::vector<const ClaimResult*> v;
+    for (const auto& r : sum.results)
+      if (r.claim.kind == k) v.push_back(&r);
+    return v;
+  };
+  std::vector<const ClaimResult*> short_of;
+  for (const auto& r : sum.results)
+    if (shortfall(r)) short_of.push_back(&r);
 
   // ---- HTML ----
   std::ostringstream h;
@@ -126,19 +202,55 @@ ReportSummary write_report(const ReportInputs& in) {
        "</head><body>\n<h1>Biped gait generation based on parametric excitation by knee-joint actuation — reproduction</h1>\n"
        "<p>Harata, Asano, Luo, Taji, Uno (<i>Robotica</i>). Every figure and number below was recomputed from source by "
        "<code>make figures</code>.</p>\n";
-  h << "<h2 id=\"claims\">Claims</h2>\n<p class=\"totals\">" << html_escape(totals.str()) << "</p>\n"
-    << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>claim</th><th>printed</th><th>ours</th>"
-       "<th>difference</th><th>verdict</th></tr></thead><tbody>\n";
-  for (const auto& r : sum.results) {
-    std::string cls = to_string(r.verdict);
-    std::replace(cls.begin(), cls.end(), ' ', '-');
-    h << "<tr class=\"claim " << cls << "\" id=\"claim-" << html_escape(r.claim.id) << "\"><td>" << html_escape(r.claim.id)
-      << "</td><td>" << html_escape(r.claim.where) << "</td><td>" << html_escape(r.claim.claim) << "</td><td>"
-      << html_escape(r.claim.printed) << "</td><td>" << html_escape(r.ours_text) << "</td><td>" << html_escape(r.difference)
-      << "</td><td class=\"verdict\">" << html_escape(to_string(r.verdict))
-      << (r.claim.explanation.empty() ? "" : "<br><small>" + html_escape(r.claim.explanation) + "</small>") << "</td></tr>\n";
+  auto html_claims = [&](const std::vector<const ClaimResult*>& rows, bool with_id) {
+    h << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>claim</th><th>printed</th><th>ours</th>"
+         "<th>difference</th><th>tolerance</th><th>verdict</th></tr></thead><tbody>\n";
+    for (const ClaimResult* r : rows) {
+      h << "<tr class=\"claim " << css_class(r->verdict) << "\"";
+      if (with_id) h << " id=\"claim-" << html_escape(r->claim.id) << "\"";
+      h << "><td>" << html_escape(r->claim.id) << "</td><td>" << html_escape(r->claim.where) << "</td><td>"
+        << html_escape(r->claim.claim) << "</td><td>" << html_escape(r->claim.printed) << "</td><td>"
+        << html_escape(r->ours_text) << "</td><td>" << html_escape(r->difference) << "</td><td>"
+        << html_escape(tolerance_text(r->claim)) << "</td><td class=\"verdict\">" << html_escape(verdict_text(*r))
+        << (r->claim.explanation.empty() ? "" : "<br><small>" + html_escape(r->claim.explanation) + "</small>")
+        << "</td></tr>\n";
+    }
+    h << "</tbody></table></div>\n";
+  };
+  h << "<h2 id=\"claims\">Claims</h2>\n<p class=\"totals\">" << html_escape(totals) << "</p>\n";
+  html_claims(of_kind(ClaimKind::Reproduction), true);
+  if (!short_of.empty()) {
+    h << "<h2 id=\"not-reproduced\">Not reproduced</h2>\n<p>Every claim above whose verdict is not “reproduced”, "
+         "with what we found instead.</p>\n<ul>\n";
+    for (const ClaimResult* r : short_of)
+      h << "<li><a href=\"#claim-" << html_escape(r->claim.id) << "\">" << html_escape(r->claim.id) << "</a> ("
+        << html_escape(r->claim.where) << ", " << html_escape(to_string(r->verdict)) << "): printed "
+        << html_escape(r->claim.printed) << ", ours " << html_escape(r->ours_text) << ". "
+        << html_escape(r->claim.explanation) << "</li>\n";
+    h << "</ul>\n";
   }
-  h << "</tbody></table></div>\n<h2 id=\"figures\">Figures</h2>\n";
+  h << "<h2 id=\"consistency\">Consistency checks</h2>\n<p>These hold by construction (a value computed from "
+       "the printed one, an identity of the model); they show the machinery is sound and are not counted as "
+       "reproductions.</p>\n";
+  html_claims(of_kind(ClaimKind::Consistency), true);
+  for (const TableView& t : tables) {
+    h << "<h2 id=\"table-" << html_escape(t.id) << "\">" << html_escape(t.title) << "</h2>\n";
+    if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
+    if (!t.computed) {
+      h << "<p><b>not computed</b></p>\n";
+      continue;
+    }
+    h << "<div class=\"table-wrap\"><table><thead><tr>";
+    for (const auto& x : t.headers) h << "<th>" << html_escape(x) << "</th>";
+    h << "</tr></thead><tbody>\n";
+    for (const auto& row : t.rows) {
+      h << "<tr>";
+      for (const auto& x : row) h << "<td>" << html_escape(x) << "</td>";
+      h << "</tr>\n";
+    }
+    h << "</tbody></table></div>\n";
+  }
+  h << "<h2 id=\"figures\">Figures</h2>\n";
   for (const auto& f : figs) {
     h << "<figure id=\"" << f.id << "\">";
     if (f.present)
@@ -167,12 +279,41 @@ ReportSummary write_report(const ReportInputs& in) {
 
   // ---- Markdown twin ----
   std::ostringstream m;
-  m << "# Reproduction report\n\n" << totals.str() << "\n\n## Claims\n\n| id | where | claim | printed | ours | difference | verdict |\n"
-    << "|---|---|---|---|---|---|---|\n";
-  for (const auto& r : sum.results)
-    m << "| " << md_escape(r.claim.id) << " | " << md_escape(r.claim.where) << " | " << md_escape(r.claim.claim) << " | "
-      << md_escape(r.claim.printed) << " | " << md_escape(r.ours_text) << " | " << md_escape(r.difference) << " | "
-      << to_string(r.verdict) << (r.claim.explanation.empty() ? "" : ": " + md_escape(r.claim.explanation)) << " |\n";
+  auto md_claims = [&](const std::vector<const ClaimResult*>& rows) {
+    m << "| id | where | claim | printed | ours | difference | tolerance | verdict |\n|---|---|---|---|---|---|---|---|\n";
+    for (const ClaimResult* r : rows)
+      m << "| " << md_escape(r->claim.id) << " | " << md_escape(r->claim.where) << " | " << md_escape(r->claim.claim) << " | "
+        << md_escape(r->claim.printed) << " | " << md_escape(r->ours_text) << " | " << md_escape(r->difference) << " | "
+        << md_escape(tolerance_text(r->claim)) << " | " << verdict_text(*r)
+        << (r->claim.explanation.empty() ? "" : ": " + md_escape(r->claim.explanation)) << " |\n";
+  };
+  m << "# Reproduction report\n\n" << totals << "\n\n## Claims\n\n";
+  md_claims(of_kind(ClaimKind::Reproduction));
+  if (!short_of.empty()) {
+    m << "\n## Not reproduced\n\n";
+    for (const ClaimResult* r : short_of)
+      m << "- **" << r->claim.id << "** (" << r->claim.where << ", " << to_string(r->verdict) << "): printed "
+        << r->claim.printed << ", ours " << r->ours_text << ". " << r->claim.explanation << "\n";
+  }
+  m << "\n## Consistency checks\n\nThese hold by construction and are not counted as reproductions.\n\n";
+  md_claims(of_kind(ClaimKind::Consistency));
+  for (const TableView& t : tables) {
+    m << "\n## " << t.title << "\n\n" << (t.note.empty() ? "" : t.note + "\n\n");
+    if (!t.computed) {
+      m << "**not computed**\n";
+      continue;
+    }
+    m << "|";
+    for (const auto& x : t.headers) m << " " << md_escape(x) << " |";
+    m << "\n|";
+    for (std::size_t i = 0; i < t.headers.size(); ++i) m << "---|";
+    m << "\n";
+    for (const auto& row : t.rows) {
+      m << "|";
+      for (const auto& x : row) m << " " << md_escape(x) << " |";
+      m << "\n";
+    }
+  }
   m << "\n## Figures\n\n";
   for (const auto& f : figs)
     m << "### " << f.id << ". " << f.title << "\n\n" << (f.present ? "![" + f.id + "](" + f.id + ".png)\n\n" : "**missing**\n\n")

@@ -19,7 +19,10 @@ struct ReportInputs {
 struct ReportSummary {
   std::vector<ClaimResult> results;
   std::vector<std::string> missing_figures;  // specs whose PNG is absent
-  int count(Verdict v) const;
+  int count(Verdict v, ClaimKind k = ClaimKind::Reproduction) const;
+  int total(ClaimKind k) const;
+  // "47 reproduced, ... of 60 reproductions; consistency checks: 9 hold, 0 fail (of 9)".
+  std::string totals() const;
   // Problems CI fails on: missing figures, claims worse than expected, unexplained failures.
   std::vector<std::string> problems() const;
 };
