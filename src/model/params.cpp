@@ -16,7 +16,8 @@ void require(bool ok, const char* name, double value, const char* what) {
 }  // namespace
 
 double BipedParams::I() const {
-  const double r = r1();
+  if (stance_kept) return stance_kept->I;
+  const double r = segments_r1();
   const double d2 = (a3 + a2 - r2) - r;
   const double d3 = (a3 - r3) - r;
   return m2 * d2 * d2 + m3 * d3 * d3;
@@ -30,6 +31,12 @@ void BipedParams::validate() const {
   // The foot centre lies on the leg below the hip; above the knee (R > a3) is allowed: Section
   // 6.1 pairs R = 0.55 m with a3 = 0.45 m, and every formula uses the signed a3 − R.
   require(R < l, "R", R, "the foot centre must lie below the hip (R < l)");
+  if (stance_kept) {
+    checked("m1", stance_kept->m1, {.lo = 0.0, .hi = 2e6, .lo_open = true});
+    checked("I", stance_kept->I, Range::between(0.0, 1e12));
+    require(std::isfinite(stance_kept->r1) && stance_kept->r1 >= 0.0 && stance_kept->r1 <= l, "r1", stance_kept->r1,
+            "must lie on the leg (0 <= r1 <= l)");
+  }
 }
 
 void ReferenceParams::validate() const {

@@ -365,3 +365,39 @@ TEST_F(FullDisk, AnOldDatasetPairSurvivesAFailedRewrite) {
 }
 
 }  // namespace
+
+namespace {
+
+// --- claims.toml -----------------------------------------------------------------------------
+class BadClaims : public ::testing::Test {
+ protected:
+  CommandRun report_with(const std::string& claims_text) {
+    std::ofstream(dir.file("claims.toml")) << claims_text;
+    return kw("report --claims " + dir.file("claims.toml") + " --out " + dir.file("out"));
+  }
+  std::string claims() { return slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/claims.toml"); }
+  TempDir dir;
+};
+
+TEST_F(BadClaims, AnUnknownKeyIsRefused) {
+  std::string text = claims();
+  text.replace(text.find("\nwhere ="), 8, "\nwehre =");
+  expect_error(report_with(text), kFailure, "unknown key 'wehre'");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+TEST_F(BadClaims, ARepeatedIdIsRefused) {
+  std::string text = claims();
+  const auto first = text.find("[[claims]]"), second = text.find("[[claims]]", first + 1);
+  text += "\n" + text.substr(first, second - first);
+  expect_error(report_with(text), kFailure, "repeated");
+}
+
+TEST_F(BadClaims, ANonNumericValueIsRefused) {
+  std::string text = claims();
+  const auto at = text.find("\nvalue = ");
+  text.replace(at, 9, "\nvalue = \"x\" #");
+  expect_error(report_with(text), kFailure, "'value' must hold numbers");
+}
+
+}  // namespace
