@@ -93,8 +93,9 @@ Claim parse_claim(const toml::table& c, const std::string& path) {
       if (!x.is_number()) throw std::runtime_error(path + ": claim " + cl.id + ": 'value' must hold numbers");
       cl.value.push_back(*x.value<double>());
     }
-  } else if (const auto x = c["value"].value<double>()) {
-    cl.value = {*x};
+  } else if (c.contains("value")) {
+    if (!c["value"].is_number()) throw std::runtime_error(path + ": claim " + cl.id + ": 'value' must hold numbers");
+    cl.value = {*c["value"].value<double>()};
   }
   const std::string expected = str("expected", false);
   cl.expected = verdict_named(expected.empty() ? "reproduced" : expected, path + ": " + cl.id);

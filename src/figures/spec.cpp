@@ -88,6 +88,19 @@ const std::map<std::string, Table>& tables() {
        {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
       {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, Range::between(-M_PI, M_PI)}}},
+      // Claims' inputs (issue 12): the text's ranges for trends, the readings of Section 6.1, the
+      // sensitivity to an assumed T_set, moved switching instants, the distance to Fig. 9's optimum.
+      {"trends", {{"from", Kind::Number, kAny}, {"to", Kind::Number, kAny}}},
+      {"readings",
+       {{"stance", Kind::Texts, {}, {"derived", "table1"}}, {"scuffing", Kind::Texts, {}, {"ends-step", "ignored"}}}},
+      {"sensitivity", {{"Tset", Kind::Numbers, up_to(1e3)}}},
+      {"switching", {{"offsets", Kind::Numbers, Range::between(-1.0, 1.0)}}},
+      {"distance",
+       {{"Tset", Kind::Number, up_to(1e3)},
+        {"delta_step", Kind::Number, up_to(1.0)},
+        {"delta_to", Kind::Number, Range::between(0.0, 1e3)},
+        {"cells", Kind::Count, Range::count(1, 1e7)}}},
+      {"section51", {{"Tset", Kind::Number, up_to(1e3)}, {"steps", Kind::Count, Range::count(1, 1e5)}}},
       {"curves",
        {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()},
         {"styles", Kind::Texts, {}, kLineStyles}}},
@@ -99,13 +112,15 @@ const std::map<std::string, Table>& tables() {
 // telescopic biped's file (Figs. 3-4).
 const std::map<std::string, std::vector<std::string>>& figure_tables() {
   static const std::map<std::string, std::vector<std::string>> f{
-      {"fig01", {"schematic", "model"}},  {"fig02", {"pendulum", "simulation", "model"}},
+      {"fig01", {"schematic", "model"}},  {"fig02", {"pendulum", "simulation", "switching", "model"}},
       {"fig03", {"schematic", "parameters"}}, {"fig04", {"simulation", "parameters"}},
-      {"fig05", {"schematic", "model"}},  {"fig06", {"reference", "simulation", "model"}},
+      {"fig05", {"schematic", "model"}},  {"fig06", {"reference", "simulation", "sensitivity", "model"}},
       {"fig07", {"reference", "simulation", "model"}}, {"fig08", {"reference", "simulation", "model"}},
-      {"fig09", {"reference", "curves", "model"}},     {"fig10", {"reference", "simulation", "model"}},
-      {"fig11", {"reference", "simulation", "model"}}, {"fig12", {"reference", "sweep", "model"}},
-      {"fig13", {"reference", "sweep", "model"}},      {"fig14", {"reference", "sweep", "model"}},
+      {"fig09", {"reference", "curves", "distance", "model"}},
+      {"fig10", {"reference", "simulation", "section51", "model"}},
+      {"fig11", {"reference", "simulation", "model"}}, {"fig12", {"reference", "sweep", "readings", "trends", "model"}},
+      {"fig13", {"reference", "sweep", "trends", "model"}},
+      {"fig14", {"reference", "sweep", "trends", "model"}},
       {"fig15", {"reference", "basin", "ball", "model"}}, {"fig16", {"reference", "model"}},
       {"basin3d", {"reference", "basin", "model"}},
   };
