@@ -11,6 +11,7 @@
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
 #include "temp_dir.hpp"
+#include "what_of.hpp"
 
 namespace kneewalk::io {
 namespace {
@@ -24,14 +25,7 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::what_of;
 
 TEST(AtomicFile, RefusesWhatIsNotARegularFile) {
   TempDir dir;
@@ -39,10 +33,10 @@ TEST(AtomicFile, RefusesWhatIsNotARegularFile) {
   ASSERT_EQ(symlink("elsewhere", link.c_str()), 0);
   ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
   std::filesystem::create_directory(sub);
-  EXPECT_NE(error_of([&] { write_file_atomic(link, "x"); }).find("symbolic link"), std::string::npos);
-  EXPECT_NE(error_of([&] { write_file_atomic(fifo, "x"); }).find("FIFO"), std::string::npos);
-  EXPECT_NE(error_of([&] { write_file_atomic(sub, "x"); }).find("directory"), std::string::npos);
-  EXPECT_NE(error_of([&] { write_file_atomic("/dev/null", "x"); }).find("character device"), std::string::npos);
+  EXPECT_NE(what_of([&] { write_file_atomic(link, "x"); }).find("symbolic link"), std::string::npos);
+  EXPECT_NE(what_of([&] { write_file_atomic(fifo, "x"); }).find("FIFO"), std::string::npos);
+  EXPECT_NE(what_of([&] { write_file_atomic(sub, "x"); }).find("directory"), std::string::npos);
+  EXPECT_NE(what_of([&] { write_file_atomic("/dev/null", "x"); }).find("character device"), std::string::npos);
   struct stat st {};
   ASSERT_EQ(lstat("/dev/null", &st), 0);
   EXPECT_TRUE(S_ISCHR(st.st_mode));
@@ -127,13 +121,13 @@ TEST(Dataset, ReadsWindowsLineEnds) {
 TEST(Dataset, TooFewRowsNameTheFile) {
   TempDir dir;
   std::ofstream(dir.file("empty.csv")) << "t,x\n";
-  const std::string what = error_of([&] { read_csv(dir.file("empty.csv"), 1); });
+  const std::string what = what_of([&] { read_csv(dir.file("empty.csv"), 1); });
   EXPECT_NE(what.find("empty.csv"), std::string::npos) << what;
   EXPECT_NE(what.find("0 data rows"), std::string::npos) << what;
 }
 
 TEST(Dataset, UnreadableFileSaysWhy) {
-  const std::string what = error_of([] { read_csv("/nonexistent-kneewalk/x.csv"); });
+  const std::string what = what_of([] { read_csv("/nonexistent-kneewalk/x.csv"); });
   EXPECT_NE(what.find("No such file or directory"), std::string::npos) << what;
 }
 

@@ -19,6 +19,7 @@
 #include "test_dir.hpp"
 #include "video/frame3d.hpp"
 #include "video/probe.hpp"
+#include "what_of.hpp"
 
 namespace kneewalk::video {
 namespace {
@@ -52,16 +53,7 @@ std::string slurp(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Message of the exception `f` throws, or "" if it throws none.
-template <class F>
-std::string what_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::what_of;
 
 TEST(VideoEncoder, OneSecondAt30FpsDecodesAsRequested) {
   TempDir dir;

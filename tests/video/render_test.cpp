@@ -17,6 +17,7 @@
 #include "video/probe.hpp"
 #include "video/track.hpp"
 #include "video/walk_video.hpp"
+#include "what_of.hpp"
 
 namespace kneewalk::video {
 namespace {
@@ -24,15 +25,7 @@ namespace {
 using testing::synthetic_walk;
 using testing::TempDir;
 
-template <class F>
-std::string what_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test_support::what_of;
 
 TEST(Track, FootprintsAreTheSupportContactAtEachNewStep) {
   const auto s = synthetic_walk(3.0, 30.0);
