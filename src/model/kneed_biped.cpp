@@ -36,44 +36,28 @@ KneedBiped::KneedBiped(const BipedParams& p) : p_(p) {
               {p.m2, {L, -p.r2, 0.0}},
               {p.m3, {L, -p.a2, -p.r3}}}};
   I_ = p.I();
+  sums_ = {};
+  for (const MassPoint& mp : masses_) {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) sums_.K[i][j] += mp.m * mp.c[i] * mp.c[j];
+      sums_.k[i] += mp.m * mp.c[i];
+    }
+    sums_.m += mp.m;
+  }
 }
 
 KneeReference knee_reference(const ReferenceParams& ref, double t) {
-  if (t < ref.delta || t > ref.Tset) return {};
-  const double w = M_PI / (ref.Tset - ref.delta);
-  const double s = std::sin(w * (t - ref.delta));
-  const double c = std::cos(w * (t - ref.delta));
-  return {ref.Am * s * s * s, 3.0 * ref.Am * w * s * s * c,
-          ref.Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
+  return knee_reference_t(ref.Am, ref.Tset, ref.delta, t);
 }
 
 Dynamics dynamics(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
-  const BipedParams& p = model.params();
-  const Trig tr(th);
-  // Plain scalars rather than Eigen element access: this is the simulator's inner loop.
-  double M[3][3] = {{model.stance_inertia(), 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double h[3] = {0, 0, 0}, g[3] = {0, 0, 0};
-  for (const auto& mp : model.mass_points()) {
-    double Jx[3], Jz[3];
-    double ax = 0.0, az = 0.0;  // velocity-product acceleration Σ_j c_j (−sin θ_j, −cos θ_j) θ̇_j²
-    for (int j = 0; j < 3; ++j) {
-      Jx[j] = mp.c[j] * tr.c[j];
-      Jz[j] = -mp.c[j] * tr.s[j];
-      const double w2 = dth[j] * dth[j];
-      ax += Jz[j] * w2;
-      az -= Jx[j] * w2;
-    }
-    Jx[0] += p.R;  // rolling of the stance foot
-    for (int i = 0; i < 3; ++i) {
-      for (int j = i; j < 3; ++j) M[i][j] += mp.m * (Jx[i] * Jx[j] + Jz[i] * Jz[j]);
-      h[i] += mp.m * (Jx[i] * ax + Jz[i] * az);
-      g[i] += p.g * mp.m * Jz[i];  // ∂(m g z)/∂θ_i
-    }
-  }
+  const double a[3] = {th[0], th[1], th[2]}, da[3] = {dth[0], dth[1], dth[2]};
+  const DynamicsT<double> t = dynamics_t(model, a, da);
   Dynamics d;
-  d.M << M[0][0], M[0][1], M[0][2], M[0][1], M[1][1], M[1][2], M[0][2], M[1][2], M[2][2];
-  d.h << h[0], h[1], h[2];
-  d.g << g[0], g[1], g[2];
+  d.M << t.M[0][0], t.M[0][1], t.M[0][2], t.M[1][0], t.M[1][1], t.M[1][2], t.M[2][0], t.M[2][1],
+      t.M[2][2];
+  d.h << t.h[0], t.h[1], t.h[2];
+  d.g << t.g[0], t.g[1], t.g[2];
   return d;
 }
 
@@ -111,19 +95,18 @@ Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot) {
 }
 
 double clearance(const KneedBiped& model, const Vec3& th) {
-  const BipedParams& p = model.params();
-  return (p.l - p.R) * std::cos(th[0]) - p.a2 * std::cos(th[1]) - (p.a3 - p.R) * std::cos(th[2]);
+  const double a[3] = {th[0], th[1], th[2]};
+  return clearance_t(model, a);
 }
 
 double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
-  const BipedParams& p = model.params();
-  return -(p.l - p.R) * std::sin(th[0]) * dth[0] + p.a2 * std::sin(th[1]) * dth[1] +
-         (p.a3 - p.R) * std::sin(th[2]) * dth[2];
+  const double a[3] = {th[0], th[1], th[2]}, da[3] = {dth[0], dth[1], dth[2]};
+  return clearance_rate_t(model, a, da);
 }
 
 double swing_foot_lead(const KneedBiped& model, const Vec3& th) {
-  const BipedParams& p = model.params();
-  return (p.l - p.R) * std::sin(th[0]) - p.a2 * std::sin(th[1]) - (p.a3 - p.R) * std::sin(th[2]);
+  const double a[3] = {th[0], th[1], th[2]};
+  return swing_foot_lead_t(model, a);
 }
 
 double hip_to_swing_com(const KneedBiped& model, const Vec3& th) {
@@ -153,24 +136,7 @@ double potential_energy(const KneedBiped& model, const Vec3& th) {
 
 ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
                                      double dth2, const KneeReference& f) {
-  const Vec3 th = full_angles(th1, th2, f.f);
-  const Vec3 dth{dth1, dth2, dth2 + f.df};
-  const Dynamics d = dynamics(model, th, dth);
-  // Project eq. (1) onto the directions the knee torque cannot act on: θ = T q + e3 f with
-  // T = [e1, e2 + e3]; T^T S = 0 removes u_K.
-  const double A11 = d.M(0, 0);
-  const double A12 = d.M(0, 1) + d.M(0, 2);
-  const double A22 = d.M(1, 1) + 2.0 * d.M(1, 2) + d.M(2, 2);
-  const double b1 = -(d.M(0, 2) * f.ddf + d.h[0] + d.g[0]);
-  const double b2 = -((d.M(1, 2) + d.M(2, 2)) * f.ddf + d.h[1] + d.h[2] + d.g[1] + d.g[2]);
-  const double det = A11 * A22 - A12 * A12;
-  ConstrainedMotion out;
-  out.ddth1 = (A22 * b1 - A12 * b2) / det;
-  out.ddth2 = (A11 * b2 - A12 * b1) / det;
-  // Third row of eq. (1) with S = [0 −1 1]^T: the torque that enforces the flexion.
-  out.u = d.M(2, 0) * out.ddth1 + d.M(2, 1) * out.ddth2 + d.M(2, 2) * (out.ddth2 + f.ddf) + d.h[2] +
-          d.g[2];
-  return out;
+  return constrained_motion_t(model, th1, th2, dth1, dth2, f);
 }
 
 Vec3 knee_impact(const KneedBiped& model, const Vec3& th, const Vec3& dth_minus) {

@@ -4,6 +4,7 @@
 // vector from its lower end toward the hip is e(θ) = (sin θ, cos θ). θ1: stance leg,
 // θ2: swing thigh, θ3: swing shank. Knee flexion is θ3 − θ2 ≥ 0 (the shank swings back).
 #include <array>
+#include <cmath>
 
 #include <Eigen/Dense>
 
@@ -15,10 +16,27 @@ namespace kneewalk {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
-// Knee flexion reference f(t) of eq. (4) and its first two time derivatives.
-struct KneeReference {
-  double f = 0.0, df = 0.0, ddf = 0.0;
+// Knee flexion reference f(t) of eq. (4) and its first two time derivatives. Generic in the
+// scalar so that forward-mode automatic differentiation (sim/variational.hpp) can carry
+// derivatives with respect to the state, time and (A_m, T_set, δ) through the same code.
+template <class S>
+struct KneeReferenceT {
+  S f = S(0.0), df = S(0.0), ddf = S(0.0);
 };
+using KneeReference = KneeReferenceT<double>;
+
+template <class S>
+KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, const S& t) {
+  using std::cos;
+  using std::sin;
+  // Outside [δ, T_set] f ≡ 0; f, ḟ, f̈ and their parameter derivatives all vanish at both ends,
+  // so the branch is continuous to first order in every argument.
+  if (t < delta || t > Tset) return {};
+  const S w = M_PI / (Tset - delta);
+  const S s = sin(w * (t - delta));
+  const S c = cos(w * (t - delta));
+  return {Am * s * s * s, 3.0 * Am * w * s * s * c, Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
+}
 KneeReference knee_reference(const ReferenceParams& ref, double t);
 
 // The model: parameters plus the constants derived from them once (the point-mass table).
@@ -37,11 +55,104 @@ class KneedBiped {
   const std::array<MassPoint, 4>& mass_points() const { return masses_; }
   double stance_inertia() const { return I_; }
 
+  // Sums over the mass points, from which M, h and g follow in closed form (dynamics_closed_t):
+  // K_ij = Σ m c_i c_j, k_j = Σ m c_j, m = Σ m.
+  struct MassSums {
+    double K[3][3];
+    double k[3];
+    double m;
+  };
+  const MassSums& mass_sums() const { return sums_; }
+
  private:
   BipedParams p_;
   std::array<MassPoint, 4> masses_;
   double I_;
+  MassSums sums_;
 };
+
+// M(θ), h = C(θ, θ̇) θ̇ and g(θ) of eq. (1) in plain arrays, generic in the scalar (see
+// knee_reference_t); dynamics() below is its double instance in Eigen form.
+template <class S>
+struct DynamicsT {
+  S M[3][3];  // symmetric
+  S h[3], g[3];
+};
+template <class S>
+DynamicsT<S> dynamics_t(const KneedBiped& model, const S th[3], const S dth[3]) {
+  using std::cos;
+  using std::sin;
+  const BipedParams& p = model.params();
+  S sn[3], cs[3];
+  for (int j = 0; j < 3; ++j) {
+    sn[j] = sin(th[j]);
+    cs[j] = cos(th[j]);
+  }
+  DynamicsT<S> d;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) d.M[i][j] = S(0.0);
+    d.h[i] = d.g[i] = S(0.0);
+  }
+  d.M[0][0] = S(model.stance_inertia());
+  for (const auto& mp : model.mass_points()) {
+    S Jx[3], Jz[3];
+    S ax(0.0), az(0.0);  // velocity-product acceleration Σ_j c_j (−sin θ_j, −cos θ_j) θ̇_j²
+    for (int j = 0; j < 3; ++j) {
+      Jx[j] = mp.c[j] * cs[j];
+      Jz[j] = -mp.c[j] * sn[j];
+      const S w2 = dth[j] * dth[j];
+      ax += Jz[j] * w2;
+      az -= Jx[j] * w2;
+    }
+    Jx[0] += p.R;  // rolling of the stance foot
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i; j < 3; ++j) d.M[i][j] += mp.m * (Jx[i] * Jx[j] + Jz[i] * Jz[j]);
+      d.h[i] += mp.m * (Jx[i] * ax + Jz[i] * az);
+      d.g[i] += p.g * mp.m * Jz[i];  // ∂(m g z)/∂θ_i
+    }
+  }
+  d.M[1][0] = d.M[0][1];
+  d.M[2][0] = d.M[0][2];
+  d.M[2][1] = d.M[1][2];
+  return d;
+}
+
+// The same M, h, g in closed form, the simulator's inner loop. With e(θ) = (sin θ, cos θ) and the
+// rolling term R in ∂x/∂θ1, the point-mass sums reduce to
+//   M_00 = I + K_00 + 2R k_0 cos θ1 + R² m,  M_0j = K_0j cos(θ1 − θ_j) + R k_j cos θ_j,
+//   M_ij = K_ij cos(θ_i − θ_j) (i, j ≥ 1),
+//   h_i = Σ_j K_ij sin(θ_i − θ_j) θ̇_j² − [i = 0] R Σ_j k_j sin θ_j θ̇_j²,  g_i = −g k_i sin θ_i,
+// with the differences from one sine and cosine per angle.
+template <class S>
+DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S dth[3]) {
+  using std::cos;
+  using std::sin;
+  const KneedBiped::MassSums& q = model.mass_sums();
+  const double R = model.params().R, grav = model.params().g;
+  S sn[3], cs[3], w[3];
+  for (int j = 0; j < 3; ++j) {
+    sn[j] = sin(th[j]);
+    cs[j] = cos(th[j]);
+    w[j] = dth[j] * dth[j];
+  }
+  DynamicsT<S> d;
+  for (int i = 0; i < 3; ++i) d.h[i] = S(0.0);
+  for (int i = 0; i < 3; ++i) {
+    d.M[i][i] = S(q.K[i][i]);
+    for (int j = i + 1; j < 3; ++j) {
+      const S cij = cs[i] * cs[j] + sn[i] * sn[j];  // cos(θ_i − θ_j)
+      const S sij = sn[i] * cs[j] - cs[i] * sn[j];  // sin(θ_i − θ_j)
+      d.M[i][j] = d.M[j][i] = q.K[i][j] * cij;
+      d.h[i] += q.K[i][j] * sij * w[j];
+      d.h[j] -= q.K[i][j] * sij * w[i];
+    }
+    d.g[i] = -grav * q.k[i] * sn[i];
+  }
+  d.M[0][0] += model.stance_inertia() + 2.0 * R * q.k[0] * cs[0] + R * R * q.m;
+  for (int j = 1; j < 3; ++j) d.M[0][j] = d.M[j][0] = d.M[0][j] + R * q.k[j] * cs[j];
+  d.h[0] -= R * (q.k[0] * sn[0] * w[0] + q.k[1] * sn[1] * w[1] + q.k[2] * sn[2] * w[2]);
+  return d;
+}
 
 // M(θ), the velocity-product vector h = C(θ, θ̇) θ̇, and the gravity vector g(θ) of eq. (1).
 struct Dynamics {
@@ -68,10 +179,29 @@ struct Kinematics {
 Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot = 0.0);
 
 // Height of the lowest point of the swing foot's arc above the ground.
+template <class S>
+S clearance_t(const KneedBiped& model, const S th[3]) {
+  using std::cos;
+  const BipedParams& p = model.params();
+  return (p.l - p.R) * cos(th[0]) - p.a2 * cos(th[1]) - (p.a3 - p.R) * cos(th[2]);
+}
 double clearance(const KneedBiped& model, const Vec3& th);
 // Rate of change of clearance.
+template <class S>
+S clearance_rate_t(const KneedBiped& model, const S th[3], const S dth[3]) {
+  using std::sin;
+  const BipedParams& p = model.params();
+  return -(p.l - p.R) * sin(th[0]) * dth[0] + p.a2 * sin(th[1]) * dth[1] +
+         (p.a3 - p.R) * sin(th[2]) * dth[2];
+}
 double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth);
 // Horizontal offset of the swing-foot centre ahead of the stance-foot centre.
+template <class S>
+S swing_foot_lead_t(const KneedBiped& model, const S th[3]) {
+  using std::sin;
+  const BipedParams& p = model.params();
+  return (p.l - p.R) * sin(th[0]) - p.a2 * sin(th[1]) - (p.a3 - p.R) * sin(th[2]);
+}
 double swing_foot_lead(const KneedBiped& model, const Vec3& th);
 // Distance between the hip and the centre of mass of the swing leg (Fig. 10(f)).
 double hip_to_swing_com(const KneedBiped& model, const Vec3& th);
@@ -84,10 +214,35 @@ inline double total_energy(const KneedBiped& model, const Vec3& th, const Vec3& 
 
 // The knee is actuated so that θ3 − θ2 = f(t) exactly (eqs. 5–13): the swing leg keeps two
 // degrees of freedom q = (θ1, θ2). Returns the accelerations and the knee torque u_K of eq. (10).
-struct ConstrainedMotion {
-  double ddth1 = 0.0, ddth2 = 0.0;
-  double u = 0.0;
+template <class S>
+struct ConstrainedMotionT {
+  S ddth1 = S(0.0), ddth2 = S(0.0);
+  S u = S(0.0);
 };
+using ConstrainedMotion = ConstrainedMotionT<double>;
+
+template <class S>
+ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1, const S& th2,
+                                           const S& dth1, const S& dth2, const KneeReferenceT<S>& f) {
+  const S th[3] = {th1, th2, th2 + f.f};
+  const S dth[3] = {dth1, dth2, dth2 + f.df};
+  const DynamicsT<S> d = dynamics_closed_t(model, th, dth);
+  // Project eq. (1) onto the directions the knee torque cannot act on: θ = T q + e3 f with
+  // T = [e1, e2 + e3]; T^T S = 0 removes u_K. The 2 × 2 system is solved in closed form.
+  const S A11 = d.M[0][0];
+  const S A12 = d.M[0][1] + d.M[0][2];
+  const S A22 = d.M[1][1] + 2.0 * d.M[1][2] + d.M[2][2];
+  const S b1 = -(d.M[0][2] * f.ddf + d.h[0] + d.g[0]);
+  const S b2 = -((d.M[1][2] + d.M[2][2]) * f.ddf + d.h[1] + d.h[2] + d.g[1] + d.g[2]);
+  const S det = A11 * A22 - A12 * A12;
+  ConstrainedMotionT<S> out;
+  out.ddth1 = (A22 * b1 - A12 * b2) / det;
+  out.ddth2 = (A11 * b2 - A12 * b1) / det;
+  // Third row of eq. (1) with S = [0 −1 1]^T: the torque that enforces the flexion.
+  out.u = d.M[2][0] * out.ddth1 + d.M[2][1] * out.ddth2 + d.M[2][2] * (out.ddth2 + f.ddf) + d.h[2] +
+          d.g[2];
+  return out;
+}
 ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
                                      double dth2, const KneeReference& f);
 

@@ -178,6 +178,29 @@ TEST(Model, ConstrainedMotionSatisfiesEquationOfMotion) {
   }
 }
 
+TEST(Model, ClosedFormDynamicsEqualsThePointMassSums) {
+  // The simulator's closed-form M, h, g against the sums over the point masses they were reduced
+  // from, for Table I and a reshaped biped (foot centre above the knee, heavier thigh).
+  BipedParams other = with_thigh_length(BipedParams{}, 0.55);
+  other.R = 0.5;
+  other.m2 = 3.0;
+  other.mH = 1.0;
+  for (const BipedParams& p : {BipedParams{}, other}) {
+    const KneedBiped model(p);
+    RandomStates rs;
+    for (int i = 0; i < 100; ++i) {
+      const Vec3 a = rs.angles(), v = rs.rates();
+      const double th[3] = {a[0], a[1], a[2]}, dth[3] = {v[0], v[1], v[2]};
+      const DynamicsT<double> pm = dynamics_t(model, th, dth), cf = dynamics_closed_t(model, th, dth);
+      for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(cf.M[r][c], pm.M[r][c], 1e-13) << r << c;
+        EXPECT_NEAR(cf.h[r], pm.h[r], 1e-12) << r;
+        EXPECT_NEAR(cf.g[r], pm.g[r], 1e-12) << r;
+      }
+    }
+  }
+}
+
 TEST(Model, KneeImpactLocksTheKneeAndLosesEnergy) {
   const KneedBiped model(BipedParams{});
   const Vec3 th{0.2, -0.1, 0.3}, dth{1.0, -0.5, 1.5};
