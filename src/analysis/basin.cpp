@@ -33,7 +33,9 @@ BasinClass basin_class_of(sim::Outcome failure) {
     case sim::Outcome::SteppedBack: return BasinClass::SteppedBack;
     case sim::Outcome::SettlingTimeViolated: return BasinClass::SettlingTimeViolated;
     case sim::Outcome::Scuffed: return BasinClass::Scuffed;
-    case sim::Outcome::NoHeelStrike: return BasinClass::NoHeelStrike;
+    case sim::Outcome::NoHeelStrike:
+    case sim::Outcome::IntegrationStalled:  // no heel strike within the bounded work
+      return BasinClass::NoHeelStrike;
     case sim::Outcome::Walked: break;
   }
   throw std::logic_error("basin_class_of: a walked step is no failure");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace kneewalk::sim {
 
@@ -39,9 +40,11 @@ PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferencePar
     y[1] = after[1];
   };
   const std::array<double, 3> breaks{std::min(ref.delta, t_end), std::min(ref.Tset, t_end), t_end};
-  const State y = integrate_piecewise(flow, y0, breaks, no_witness, std::array<Crossing, 0>{},
-                                      [](int, double, const State&) { return false; }, observer,
-                                      knee_lock, tol).y;
+  const SegmentEnd<State> end =
+      integrate_piecewise(flow, y0, breaks, no_witness, std::array<Crossing, 0>{},
+                          [](int, double, const State&) { return false; }, observer, knee_lock, tol);
+  if (end.stalled) throw std::runtime_error("double pendulum: integration stalled");
+  const State& y = end.y;
   run.energy_end = pendulum_energy(model, y[0], y[1], knee_reference(ref, t_end));
   return run;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// Model-agnostic machinery for hybrid systems: integrate a smooth flow with Boost.Odeint's
-// dense-output Dormand–Prince stepper, watch witness functions, and locate their zero
+// Model-agnostic machinery for hybrid systems: integrate a smooth flow with a Boost.Odeint
+// dense-output stepper, watch witness functions, and locate their zero
 // crossings on the dense output (not at step granularity) by bracketing root finding.
 #include <algorithm>
 #include <array>
@@ -9,24 +9,37 @@
 
 #include <boost/numeric/odeint.hpp>
 
+#include "sim/dop853.hpp"
+
 namespace kneewalk::sim {
 
+// The dense-output stepper: Dormand–Prince 8(5,3) (sim/dop853.hpp), or Odeint's own
+// Dormand–Prince 5(4), the integrator of earlier versions, kept for comparison.
+enum class Method { Dop853, Dopri5 };
+
 struct Tolerances {
+  Method method = Method::Dop853;
   double abs = 1e-10;  // walking and recording; Newton's maps tighten these
   double rel = 1e-10;
   double max_dt = 0.02;        // keeps double crossings of a witness within one step unlikely
   double initial_dt = 1e-3;
   double event_time = 1e-13;   // root-finding tolerance on the event time [s]
+  // Bounded work: a segment that needs more accepted steps than this, or whose step size cannot
+  // be found (Odeint gives up after 500 rejections in a row), or whose state stops being finite,
+  // ends as stalled instead of running on. A walking step needs a few hundred at 1e-12.
+  int max_steps = 20000;
 };
 
 enum class Crossing { Down, Up };
 
-// Outcome of integrate_segment: either t1 was reached, or witness `event` fired at time t.
+// Outcome of integrate_segment: t1 was reached, or witness `event` fired at time t, or the
+// integration stalled at t (see Tolerances::max_steps).
 template <class State>
 struct SegmentEnd {
-  int event = -1;  // -1: reached the end of the segment
+  int event = -1;  // -1: reached the end of the segment (or stalled)
   double t = 0.0;
   State y{};
+  bool stalled = false;
 };
 
 // Illinois variant of regula falsi: keeps a bracket, converges superlinearly.
@@ -57,48 +70,78 @@ double find_root(F&& g, double a, double b, double ga, double gb, double tol) {
 // in direction dirs[i] is reported to on_event(i, t, y), which returns true to stop the segment
 // there. observer(t_from, t_to, interp) sees every accepted piece of trajectory up to the stop,
 // with interp(t, y_out) evaluating the dense output on it.
-template <class State, class System, std::size_t NW, class Witness, class OnEvent, class Observer>
-SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, double t1,
-                                    Witness&& witness, const std::array<Crossing, NW>& dirs,
-                                    OnEvent&& on_event, Observer&& observer, const Tolerances& tol) {
+template <class State, class Stepper, class System, std::size_t NW, class Witness, class OnEvent,
+          class Observer>
+SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const State& y0, double t0,
+                                         double t1, Witness&& witness,
+                                         const std::array<Crossing, NW>& dirs, OnEvent&& on_event,
+                                         Observer&& observer, const Tolerances& tol) {
   namespace odeint = boost::numeric::odeint;
-  auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt,
-                                           odeint::runge_kutta_dopri5<State>());
   stepper.initialize(y0, t0, std::min(tol.initial_dt, t1 - t0));
+  if constexpr (requires { stepper.set_time_limit(t1); }) stepper.set_time_limit(t1);
   auto interp = [&stepper](double t, State& out) { stepper.calc_state(t, out); };
 
   std::array<double, NW> w_old = witness(t0, y0);
   double t_old = t0;
   State y = y0;
-  while (t_old < t1) {
-    const auto [ta, tb] = stepper.do_step(sys);
+  for (int steps = 0; t_old < t1; ++steps) {
+    if (steps == tol.max_steps) return {-1, t_old, y, true};
+    double tb = 0.0;
+    try {
+      tb = stepper.do_step(sys).second;
+    } catch (const odeint::step_adjustment_error&) {
+      return {-1, t_old, y, true};
+    }
     const double t_new = std::min(tb, t1);
     State y_new;
-    interp(t_new, y_new);
+    if (t_new == tb)
+      y_new = stepper.current_state();
+    else
+      interp(t_new, y_new);
+    if (!std::all_of(y_new.begin(), y_new.end(), [](double v) { return std::isfinite(v); }))
+      return {-1, t_old, y, true};
     const std::array<double, NW> w_new = witness(t_new, y_new);
 
     // Earliest crossing in this step; non-terminal events are passed on and the search resumes.
     double t_from = t_old, t_seen = t_old;
     std::array<double, NW> w_from = w_old;
-    for (;;) {
+    // The earliest crossing between (ta, wa) and (tb, wb), witness `skip` aside: (index, time).
+    auto earliest = [&](double ta, const std::array<double, NW>& wa, double tb,
+                        const std::array<double, NW>& wb, int skip) {
       int first = -1;
-      double t_hit = t_new;
+      double t_hit = tb;
       for (std::size_t i = 0; i < NW; ++i) {
-        const bool crossed = dirs[i] == Crossing::Down ? (w_from[i] > 0.0 && w_new[i] <= 0.0)
-                                                       : (w_from[i] < 0.0 && w_new[i] >= 0.0);
+        if (static_cast<int>(i) == skip) continue;
+        const bool crossed = dirs[i] == Crossing::Down ? (wa[i] > 0.0 && wb[i] <= 0.0)
+                                                       : (wa[i] < 0.0 && wb[i] >= 0.0);
         if (!crossed) continue;
         auto gi = [&](double t) {
           State s;
           interp(t, s);
           return witness(t, s)[i];
         };
-        const double tr = find_root(gi, t_from, t_new, w_from[i], w_new[i], tol.event_time);
+        const double tr = find_root(gi, ta, tb, wa[i], wb[i], tol.event_time);
         if (first < 0 || tr < t_hit) {
           first = static_cast<int>(i);
           t_hit = tr;
         }
       }
+      return std::pair<int, double>{first, t_hit};
+    };
+    for (;;) {
+      auto [first, t_hit] = earliest(t_from, w_from, t_new, w_new, -1);
       if (first < 0) break;
+      // A witness that crosses and crosses back within one step shows no change over it, but
+      // does at an event between (a scuff is caught at the clearance's minimum, the dip event):
+      // look again before each event found until none comes earlier.
+      for (std::size_t k = 0; k < NW; ++k) {
+        State y_hit;
+        interp(t_hit, y_hit);
+        const auto [e, te] = earliest(t_from, w_from, t_hit, witness(t_hit, y_hit), first);
+        if (e < 0 || !(te < t_hit)) break;
+        first = e;
+        t_hit = te;
+      }
       State y_hit;
       interp(t_hit, y_hit);
       observer(t_seen, t_hit, interp);
@@ -113,7 +156,6 @@ SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, do
                                                      : std::max(w_from[first], 0.0);
     }
     observer(t_seen, t_new, interp);
-    (void)ta;
     t_old = t_new;
     w_old = w_new;
     y = y_new;
@@ -121,9 +163,23 @@ SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, do
   return {-1, t1, y};
 }
 
+template <class State, class System, std::size_t NW, class Witness, class OnEvent, class Observer>
+SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, double t1,
+                                    Witness&& witness, const std::array<Crossing, NW>& dirs,
+                                    OnEvent&& on_event, Observer&& observer, const Tolerances& tol) {
+  namespace odeint = boost::numeric::odeint;
+  if (tol.method == Method::Dop853) {
+    Dop853DenseOutput<State> stepper(tol.abs, tol.rel, tol.max_dt);
+    return integrate_segment_with(stepper, sys, y0, t0, t1, witness, dirs, on_event, observer, tol);
+  }
+  auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt,
+                                           odeint::runge_kutta_dopri5<State>());
+  return integrate_segment_with(stepper, sys, y0, t0, t1, witness, dirs, on_event, observer, tol);
+}
+
 // Integrates from (0, y0) in pieces ending at `breaks` (ascending, the last one the time limit),
 // so that no stepper step straddles a kink in the flow's time dependence, and stops at the first
-// terminal event (as integrate_segment). at_break(t, y) sees the state at each break reached
+// terminal event or stall (as integrate_segment). at_break(t, y) sees the state at each break reached
 // without one and may reset it there (an interior impact such as the knee lock). Event -1: the
 // last break was reached.
 template <class State, class Flow, class Breaks, std::size_t NW, class Witness, class OnEvent,
@@ -136,7 +192,7 @@ SegmentEnd<State> integrate_piecewise(Flow&& flow, const State& y0, const Breaks
   for (const double t_end : breaks) {
     if (t_end <= end.t) continue;
     end = integrate_segment(flow, end.y, end.t, t_end, witness, dirs, on_event, observer, tol);
-    if (end.event >= 0) break;
+    if (end.event >= 0 || end.stalled) break;
     at_break(t_end, end.y);
   }
   return end;

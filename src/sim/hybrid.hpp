@@ -19,6 +19,7 @@ enum class Outcome {
   SettlingTimeViolated,  // swing foot reached the ground ahead before T_set
   Scuffed,               // swing foot went below the ground mid-swing (when that ends a step)
   NoHeelStrike,          // no heel strike within the time limit
+  IntegrationStalled,    // the integrator hit its work bound (Tolerances::max_steps) first
 };
 constexpr std::string_view to_string(Outcome o) {
   switch (o) {
@@ -28,6 +29,7 @@ constexpr std::string_view to_string(Outcome o) {
     case Outcome::SettlingTimeViolated: return "settling-time-violated";
     case Outcome::Scuffed: return "scuffed";
     case Outcome::NoHeelStrike: return "no-heel-strike";
+    case Outcome::IntegrationStalled: return "integration-stalled";
   }
   return "unknown";
 }

@@ -98,7 +98,10 @@ TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foo
                                                     [](double, State&) {}, opt_.tol);
   const double t = end.t;
   const State& y = end.y;
-  if (end.event < 0) r.outcome = Outcome::NoHeelStrike;
+  if (end.stalled)
+    r.outcome = Outcome::IntegrationStalled;
+  else if (end.event < 0)
+    r.outcome = Outcome::NoHeelStrike;
   r.duration = t;
   r.before_impact = joint(y);
   r.pumping_work = y[4];

@@ -1,5 +1,6 @@
 #include "sim/walker.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -13,37 +14,146 @@ Walker::Walker(const BipedParams& p, const ReferenceParams& ref, const SimOption
 
 namespace {
 
-// Reduced state (θ1, θ2, θ̇1, θ̇2, W): θ3 follows the reference; W accumulates |u_K ḟ|.
-using State = std::array<double, 5>;
+// Reduced state (θ1, θ2, θ̇1, θ̇2, W): θ3 follows the reference; W accumulates |u_K ḟ|. With
+// K > 0 columns the state carries its sensitivity Φ (kRows × K) after it, column after column.
+constexpr int kRows = 5;
+template <int K>
+using StateK = std::array<double, kRows * (1 + K)>;
+using State = StateK<0>;
+
+template <int K>
+double& phi(StateK<K>& y, int row, int col) {
+  return y[kRows * (1 + col) + row];
+}
+template <int K>
+double phi(const StateK<K>& y, int row, int col) {
+  return y[kRows * (1 + col) + row];
+}
 
 enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kWitnessCount };
 
+// The reference, its parameter derivatives seeded in columns [3, 6) when there are 6 columns.
+template <int K>
+KneeReferenceT<Ad<K>> reference_ad(const ReferenceParams& ref, double t) {
+  const bool seeded = K > kSectionColumns;  // an index out of range makes a constant
+  return knee_reference_t(ad_variable<K>(ref.Am, seeded ? kSectionColumns : K),
+                          ad_variable<K>(ref.Tset, seeded ? kSectionColumns + 1 : K),
+                          ad_variable<K>(ref.delta, seeded ? kSectionColumns + 2 : K), Ad<K>(t));
+}
+
+template <int K>
 struct Flow {
   const KneedBiped& model;
   const ReferenceParams& ref;
   bool measure_work;
-  void operator()(const State& y, State& dy, double t) const {
-    const KneeReference f = knee_reference(ref, t);
-    const ConstrainedMotion m = constrained_motion(model, y[0], y[1], y[2], y[3], f);
-    dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+  void operator()(const StateK<K>& y, StateK<K>& dy, double t) const {
+    if constexpr (K == 0) {
+      const KneeReference f = knee_reference(ref, t);
+      const ConstrainedMotion m = constrained_motion(model, y[0], y[1], y[2], y[3], f);
+      dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+    } else {
+      // Variational equations: the same right-hand side in dual numbers seeded with Φ's rows.
+      using A = Ad<K>;
+      A x[4];
+      for (int r = 0; r < 4; ++r) {
+        typename A::DerType d;
+        for (int k = 0; k < K; ++k) d[k] = phi<K>(y, r, k);
+        x[r] = A(y[r], d);
+      }
+      const KneeReferenceT<A> f = reference_ad<K>(ref, t);
+      const ConstrainedMotionT<A> m = constrained_motion_t(model, x[0], x[1], x[2], x[3], f);
+      const A power = m.u * f.df;
+      // d|P| = sign(P) dP; the kinks of |P| are isolated in time, so W stays differentiable.
+      const double v = power.value();
+      const double sign = !measure_work ? 0.0 : v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0;
+      dy[0] = y[2];
+      dy[1] = y[3];
+      dy[2] = m.ddth1.value();
+      dy[3] = m.ddth2.value();
+      dy[4] = sign * v;
+      for (int k = 0; k < K; ++k) {
+        phi<K>(dy, 0, k) = phi<K>(y, 2, k);
+        phi<K>(dy, 1, k) = phi<K>(y, 3, k);
+        phi<K>(dy, 2, k) = m.ddth1.derivatives()[k];
+        phi<K>(dy, 3, k) = m.ddth2.derivatives()[k];
+        phi<K>(dy, 4, k) = sign * power.derivatives()[k];
+      }
+    }
   }
 };
 
-JointState joint_state(const ReferenceParams& ref, const State& y, double t) {
+template <class StateT>
+JointState joint_state(const ReferenceParams& ref, const StateT& y, double t) {
   const KneeReference f = knee_reference(ref, t);
   return {full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
 }
 
+// The step's sensitivity at an event: its quantities as functions of (θ1, θ2, θ̇1, θ̇2, t, A_m,
+// T_set, δ) with their gradients (Grad), Φ and F there, and the derivative along the columns of
+// a quantity q taken where a witness w vanishes (sim/variational.hpp).
+template <int K>
+struct EventSensitivity {
+  using Row = Eigen::Matrix<double, 1, K>;
+  Grad x[4];
+  KneeReferenceT<Grad> f;
+  Grad th[3], dth[3];
+  Eigen::Matrix<double, kRows, K> phi;   // Φ at the event
+  Eigen::Matrix<double, kRows, 1> rate;  // F at the event
+  Eigen::Matrix<double, kParamColumns, K> dp = Eigen::Matrix<double, kParamColumns, K>::Zero();
+
+  EventSensitivity(const Flow<K>& flow, const StateK<K>& y, double t) {
+    for (int r = 0; r < 4; ++r) x[r] = ad_variable<kGradVars>(y[r], r);
+    f = knee_reference_t(ad_variable<kGradVars>(flow.ref.Am, 5), ad_variable<kGradVars>(flow.ref.Tset, 6),
+                         ad_variable<kGradVars>(flow.ref.delta, 7), ad_variable<kGradVars>(t, 4));
+    th[0] = x[0];
+    th[1] = x[1];
+    th[2] = x[1] + f.f;
+    dth[0] = x[2];
+    dth[1] = x[3];
+    dth[2] = x[3] + f.df;
+    for (int r = 0; r < kRows; ++r)
+      for (int k = 0; k < K; ++k) phi(r, k) = sim::phi<K>(y, r, k);
+    State y0, dy0;
+    std::copy_n(y.begin(), kRows, y0.begin());
+    Flow<0>{flow.model, flow.ref, flow.measure_work}(y0, dy0, t);
+    for (int r = 0; r < kRows; ++r) rate[r] = dy0[r];
+    if constexpr (K > kSectionColumns) dp.template rightCols<kParamColumns>().setIdentity();
+  }
+  Row directional(const Grad& q) const {
+    return q.derivatives().template head<4>().transpose() * phi.template topRows<4>() +
+           q.derivatives().template tail<kParamColumns>().transpose() * dp;
+  }
+  double rate_of(const Grad& q) const {
+    return q.derivatives().template head<4>().dot(rate.template head<4>()) + q.derivatives()[4];
+  }
+  Row event_time(const Grad& w) const { return -directional(w) / rate_of(w); }  // ∂τ
+  Row at_event(const Grad& q, const Grad& w) const { return directional(q) + rate_of(q) * event_time(w); }
+};
+
 }  // namespace
 
 StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler) const {
+  return run_step<0>(start, x_foot, t0, sampler, nullptr);
+}
+
+StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const {
+  if (parameters)
+    return run_step<kSectionColumns + kParamColumns>(from_section(s), 0.0, 0.0, nullptr, &sens);
+  return run_step<kSectionColumns>(from_section(s), 0.0, 0.0, nullptr, &sens);
+}
+
+template <int K>
+StepResult Walker::run_step(const JointState& start, double x_foot, double t0, Sampler* sampler,
+                            StepSensitivity* sens) const {
+  using StateT = StateK<K>;
   StepResult r;
   r.start = start;
   r.before_impact = start;
   r.min_clearance = std::numeric_limits<double>::infinity();
-  const Flow flow{model_, ref_, opt_.measure_work};
+  const Flow<K> flow{model_, ref_, opt_.measure_work};
+  Eigen::RowVectorXd d_midswing, d_min;
 
-  auto witness = [this](double t, const State& y) {
+  auto witness = [this](double t, const StateT& y) {
     const JointState js = joint_state(ref_, y, t);
     return std::array<double, kWitnessCount>{clearance(model_, js.th), swing_foot_lead(model_, js.th),
                                              y[2], M_PI / 2 - std::abs(y[0]),
@@ -53,7 +163,7 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Up, Crossing::Down,
                                                  Crossing::Down, Crossing::Up};
 
-  auto on_event = [&](int which, double t, const State& y) {
+  auto on_event = [&](int which, double t, const StateT& y) {
     const JointState js = joint_state(ref_, y, t);
     switch (which) {
       case kTouchdown: {
@@ -64,11 +174,26 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
         return end.has_value();
       }
       case kPassing:
-        if (!r.midswing_clearance) r.midswing_clearance = clearance(model_, js.th);
+        if (!r.midswing_clearance) {
+          r.midswing_clearance = clearance(model_, js.th);
+          if constexpr (K > 0) {
+            const EventSensitivity<K> e(flow, y, t);
+            d_midswing = e.at_event(clearance_t(model_, e.th), swing_foot_lead_t(model_, e.th));
+          }
+        }
         return false;
-      case kDip:
-        r.min_clearance = std::min(r.min_clearance, clearance(model_, js.th));
+      case kDip: {
+        const double c = clearance(model_, js.th);
+        if (c < r.min_clearance) {
+          if constexpr (K > 0) {
+            // At a dip the clearance is stationary in time: dτ drops out (envelope).
+            const EventSensitivity<K> e(flow, y, t);
+            d_min = e.at_event(clearance_t(model_, e.th), clearance_rate_t(model_, e.th, e.dth));
+          }
+        }
+        r.min_clearance = std::min(r.min_clearance, c);
         return false;
+      }
       case kTurnBack:
         r.outcome = Outcome::SteppedBack;
         return true;
@@ -80,7 +205,7 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
 
   auto observer = [&](double ta, double tb, auto& interp) {
     sample_piece(sampler, t0, ta, tb, [&](double t) {
-      State s;
+      StateT s;
       interp(t, s);
       const KneeReference f = knee_reference(ref_, t);
       Sample smp;
@@ -110,22 +235,36 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   // Pieces end at the kinks of f''' at δ and T_set; the knee locks at T_set.
   const double t_max = opt_.max_step_time;
   const std::array<double, 3> breaks{std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
-  auto knee_lock = [&](double t, State& y) {
+  auto knee_lock = [&](double t, StateT& y) {
     if (t != ref_.Tset) return;
     // Eq. (18). The reference arrives with zero relative velocity, so this is the identity up
-    // to rounding; the loss is recorded to show it.
+    // to rounding; the loss is recorded to show it. Φ passes unchanged (variational.hpp).
     const JointState js = joint_state(ref_, y, t);
     const Vec3 after = knee_impact(model_, js.th, js.dth);
     r.knee_lock_loss = kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
     y[2] = after[0];
     y[3] = after[1];
   };
-  const State y0{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0};
-  const SegmentEnd<State> end =
+  StateT y0{};
+  y0[0] = start.th[0];
+  y0[1] = start.th[1];
+  y0[2] = start.dth[0];
+  y0[3] = start.dth[1];
+  if constexpr (K > 0) {
+    // Φ(0) = ∂x0/∂s on the section, where θ2 = −θ1.
+    phi<K>(y0, 0, 0) = 1.0;
+    phi<K>(y0, 1, 0) = -1.0;
+    phi<K>(y0, 2, 1) = 1.0;
+    phi<K>(y0, 3, 2) = 1.0;
+  }
+  const SegmentEnd<StateT> end =
       integrate_piecewise(flow, y0, breaks, witness, dirs, on_event, observer, knee_lock, opt_.tol);
   const double t = end.t;
-  const State& y = end.y;
-  if (end.event < 0) r.outcome = Outcome::NoHeelStrike;
+  const StateT& y = end.y;
+  if (end.stalled)
+    r.outcome = Outcome::IntegrationStalled;
+  else if (end.event < 0)
+    r.outcome = Outcome::NoHeelStrike;
   r.duration = t;
   r.knee_work = y[4];
   r.before_impact = joint_state(ref_, y, t);
@@ -140,6 +279,45 @@ StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampl
   r.x_foot_next = hs.x_foot;
   r.impact_loss = extended_kinetic_energy(model_, hs.before.q, hs.before.dq) -
                   extended_kinetic_energy(model_, hs.after.q, hs.after.dq);
+
+  if constexpr (K > 0) {
+    const EventSensitivity<K> e(flow, y, t);
+    const Grad w = clearance_t(model_, e.th);
+    const Eigen::Matrix<double, 1, K> dtau = e.event_time(w);
+    const Eigen::Matrix<double, 4, K> before =
+        e.phi.template topRows<4>() + e.rate.template head<4>() * dtau;
+    const std::array<Grad, 4> post = reduced_heel_strike(model_, e.x, e.f);
+    Eigen::Matrix4d Dx;
+    Eigen::Vector4d Dt;
+    Eigen::Matrix<double, 4, kParamColumns> Dp;
+    for (int i = 0; i < 4; ++i) {
+      Dx.row(i) = post[i].derivatives().head<4>().transpose();
+      Dt[i] = post[i].derivatives()[4];
+      Dp.row(i) = post[i].derivatives().tail<kParamColumns>().transpose();
+    }
+    const Eigen::Matrix<double, 4, K> after = Dx * before + Dt * dtau + Dp * e.dp;
+    sens->columns = K;
+    sens->next.resize(3, K);
+    sens->next << after.row(0), after.row(2), after.row(3);
+    sens->duration = dtau;
+    sens->knee_work = e.phi.row(4) + e.rate[4] * dtau;
+    const BipedParams& p = model_.params();
+    const double L = p.l - p.R;
+    Eigen::Matrix<double, 1, K> d_start = Eigen::Matrix<double, 1, K>::Zero();
+    d_start[0] = p.R + L * std::cos(start.th[0]);  // the hip's x at the start moves with θ1(0)
+    sens->hip_advance = (p.R + L * std::cos(y[0])) * before.row(0) - d_start;
+    sens->midswing_clearance = d_midswing;
+    sens->min_clearance = d_min;
+    // Saltation matrix; the flow after the strike is the next step's at its time 0.
+    State x_post{}, f_post;
+    for (int i = 0; i < 4; ++i) x_post[i] = post[i].value();
+    Flow<0>{model_, ref_, false}(x_post, f_post, 0.0);
+    const Eigen::Vector4d Fm = e.rate.template head<4>();
+    const Eigen::Vector4d Fp(f_post[0], f_post[1], f_post[2], f_post[3]);
+    const Eigen::RowVector4d wx = w.derivatives().head<4>().transpose();
+    sens->impact_jacobian = Dx;
+    sens->saltation = Dx + (Fp - Dx * Fm - Dt) * wx / e.rate_of(w);
+  }
   return r;
 }
 

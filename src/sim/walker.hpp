@@ -7,6 +7,7 @@
 #include "model/impact.hpp"
 #include "model/kneed_biped.hpp"
 #include "sim/hybrid.hpp"
+#include "sim/variational.hpp"
 
 namespace kneewalk::sim {
 
@@ -55,12 +56,22 @@ class Walker {
   StepResult step(const JointState& start, double x_foot = 0.0, double t0 = 0.0,
                   Sampler* sampler = nullptr) const;
 
+  // The same step from the section state s, with its exact derivatives with respect to s and,
+  // when `parameters`, to (A_m, T_set, δ) (sim/variational.hpp); `sens` is filled when the step
+  // was walked. The variational equations share the stepper's error control, so the step's
+  // values agree with step()'s to the integration tolerance, not to the last bit.
+  StepResult step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const;
+
   const KneedBiped& model() const { return model_; }
   const BipedParams& params() const { return model_.params(); }
   const ReferenceParams& reference() const { return ref_; }
   const SimOptions& options() const { return opt_; }
 
  private:
+  template <int K>
+  StepResult run_step(const JointState& start, double x_foot, double t0, Sampler* sampler,
+                      StepSensitivity* sens) const;
+
   KneedBiped model_;
   ReferenceParams ref_;
   SimOptions opt_;
