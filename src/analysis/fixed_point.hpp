@@ -1,6 +1,7 @@
 #pragma once
-// Fixed points of a Poincaré map by Newton's method with a central-difference Jacobian, and
-// their Floquet multipliers. Generic in the map: any callable Vec -> optional<Vec>.
+// Fixed points of a Poincaré map by Newton's method, and their Floquet multipliers. Generic in
+// the map: a callable Vec -> optional<MapValue> that gives the map with its Jacobian (exact, from
+// variational equations), or Vec -> optional<Vec> with a central-difference Jacobian.
 #include <algorithm>
 #include <complex>
 #include <optional>
@@ -13,7 +14,7 @@ namespace kneewalk::analysis {
 struct NewtonOptions {
   int max_iterations = 20;
   double tolerance = 1e-11;    // on |P(x) − x|
-  double fd_step = 4e-4;       // Richardson-extrapolated central differences (see jacobian())
+  double fd_step = 4e-4;       // maps without a Jacobian: Richardson-extrapolated central differences (jacobian())
   double max_update = 0.2;     // damping: largest Newton step norm
 };
 
@@ -67,32 +68,51 @@ std::vector<std::complex<double>> multipliers_of(const Eigen::Matrix<double, N, 
   return mu;
 }
 
-// Newton iteration on F(x) = P(x) − x.
-template <int N, class Map>
-FixedPoint<N> newton_fixed_point(Map&& P, Eigen::Matrix<double, N, 1> x, const NewtonOptions& opt = {}) {
+template <int N>
+struct MapValue {
+  Eigen::Matrix<double, N, 1> value;
+  Eigen::Matrix<double, N, N> jacobian;
+};
+
+// Newton iteration on F(x) = P(x) − x; PJ(x) returns P(x) with its Jacobian, or nullopt.
+template <int N, class MapWithJacobian>
+FixedPoint<N> newton_fixed_point_exact(MapWithJacobian&& PJ, Eigen::Matrix<double, N, 1> x,
+                                       const NewtonOptions& opt = {}) {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   FixedPoint<N> fp;
   for (int it = 0; it < opt.max_iterations; ++it) {
     fp.iterations = it + 1;
-    const std::optional<Vec> px = P(x);
+    const std::optional<MapValue<N>> px = PJ(x);
     if (!px) return fp;
-    const Vec F = *px - x;
+    const Vec F = px->value - x;
     fp.residual = F.norm();
-    const auto J = jacobian<N>(P, x, opt.fd_step);
-    if (!J) return fp;
     fp.x = x;
-    fp.jacobian = *J;
+    fp.jacobian = px->jacobian;
     if (fp.residual < opt.tolerance) {
       fp.converged = true;
       break;
     }
-    Vec dx = (*J - Mat::Identity()).fullPivLu().solve(-F);
+    Vec dx = (px->jacobian - Mat::Identity()).fullPivLu().solve(-F);
     if (dx.norm() > opt.max_update) dx *= opt.max_update / dx.norm();
     x += dx;
   }
   if (fp.converged) fp.multipliers = multipliers_of<N>(fp.jacobian);
   return fp;
+}
+
+// The same with the map alone; its Jacobian by jacobian() at opt.fd_step.
+template <int N, class Map>
+FixedPoint<N> newton_fixed_point(Map&& P, Eigen::Matrix<double, N, 1> x, const NewtonOptions& opt = {}) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  auto PJ = [&](const Vec& at) -> std::optional<MapValue<N>> {
+    const std::optional<Vec> px = P(at);
+    if (!px) return std::nullopt;
+    const auto J = jacobian<N>(P, at, opt.fd_step);
+    if (!J) return std::nullopt;
+    return MapValue<N>{*px, *J};
+  };
+  return newton_fixed_point_exact<N>(PJ, x, opt);
 }
 
 }  // namespace kneewalk::analysis

@@ -11,6 +11,14 @@ MapStep poincare_map(const sim::Walker& w, const Vec3& section_state) {
   return m;
 }
 
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state,
+                                             bool parameters) {
+  MapSensitivity m;
+  m.map.step = w.step_with_sensitivity(section_state, parameters, m.d);
+  if (m.map.step.outcome == sim::Outcome::Walked) m.map.next = sim::to_section(m.map.step.next);
+  return m;
+}
+
 GaitDescriptors describe(const BipedParams& p, const sim::StepResult& s) {
   GaitDescriptors d;
   d.step_period = s.duration;
@@ -32,14 +40,18 @@ GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOp
   precise_opt.tol.abs = precise_opt.tol.rel = kNewtonTolerance;
   precise_opt.measure_work = false;
   const sim::Walker precise(w.params(), w.reference(), precise_opt);
-  auto P = [&precise](const Vec3& x) { return poincare_map(precise, x).next; };
+  auto PJ = [&precise](const Vec3& x) -> std::optional<MapValue<3>> {
+    const MapSensitivity m = poincare_map_with_sensitivity(precise, x, false);
+    if (!m.map.next) return std::nullopt;
+    return MapValue<3>{*m.map.next, m.d.next};
+  };
   const MapStep first = poincare_map(w, guess);
   if (!first.next) {
     g.failure = first.step.outcome;
     g.step = first.step;
     return g;
   }
-  g.fp = newton_fixed_point<3>(P, guess, opt);
+  g.fp = newton_fixed_point_exact<3>(PJ, guess, opt);
   if (!g.fp.converged) {
     g.failure = poincare_map(precise, g.fp.x).step.outcome;
     return g;
@@ -48,6 +60,33 @@ GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOp
   measured.measure_work = true;
   g.step = sim::Walker(w.params(), w.reference(), measured).step(sim::from_section(g.fp.x));
   return g;
+}
+
+std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const GaitFixedPoint& g) {
+  if (!g.fp.converged) return std::nullopt;
+  sim::SimOptions opt = w.options();
+  opt.tol.abs = opt.tol.rel = kNewtonTolerance;
+  opt.measure_work = true;
+  const MapSensitivity m =
+      poincare_map_with_sensitivity(sim::Walker(w.params(), w.reference(), opt), g.fp.x, true);
+  if (!m.map.next) return std::nullopt;
+  const sim::StepSensitivity& d = m.d;
+  const Eigen::Matrix3d Ps = d.next.leftCols<3>(), Pp = d.next.rightCols<3>();
+  GaitSensitivities out;
+  out.fixed_point = (Eigen::Matrix3d::Identity() - Ps).fullPivLu().solve(Pp);
+  auto along = [&](const Eigen::RowVectorXd& dq) -> Eigen::RowVector3d {
+    return dq.tail<3>() + dq.head<3>() * out.fixed_point;
+  };
+  const sim::StepResult& s = m.map.step;
+  const double T = s.duration, L = s.hip_advance, W = s.knee_work;
+  const double weight = w.params().total_mass() * w.params().g;
+  const double V = L / T, mu = W / (weight * L);  // describe(): μ = (W/T) / (M_g g V̄)
+  out.step_period = along(d.duration);
+  out.step_length = along(d.hip_advance);
+  out.speed = (out.step_length - V * out.step_period) / T;
+  out.specific_resistance = along(d.knee_work) / (weight * L) - mu * out.step_length / L;
+  out.clearance = along(s.midswing_clearance ? d.midswing_clearance : d.min_clearance);
+  return out;
 }
 
 GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,

@@ -14,6 +14,15 @@ struct MapStep {
 };
 MapStep poincare_map(const sim::Walker& w, const Vec3& section_state);
 
+// The map with its exact derivatives (sim::Walker::step_with_sensitivity); `d` is filled when
+// the step was walked.
+struct MapSensitivity {
+  MapStep map;
+  sim::StepSensitivity d;
+};
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state,
+                                             bool parameters);
+
 // The printed fixed point of Section 6.3 (A_m = 1.2, T_set = 0.8, δ = 0.2, Table I).
 inline Vec3 paper_fixed_point() { return {-0.2548, 1.0992, 0.9299}; }
 
@@ -35,12 +44,27 @@ struct GaitFixedPoint {
   sim::StepResult step;  // the step from the fixed point (when converged)
   sim::Outcome failure = sim::Outcome::Walked;  // what stopped the search, if it failed
 };
-// Integration tolerance of the maps inside Newton: tight, so that finite differences of the map
-// give a Jacobian good to ~1e-8.
+// Integration tolerance of the maps inside Newton: tight, so that the fixed point is good to
+// Newton's residual (1e-11) and its exact Jacobian to ~1e-11.
 constexpr double kNewtonTolerance = 1e-12;
 
-// Newton from `guess`; when the map fails at the guess, the failing outcome is reported.
+// Newton from `guess` on the exact Jacobian; when the map fails at the guess, the failing
+// outcome is reported. The multipliers are the eigenvalues of the exact Jacobian.
 GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOptions& opt = {});
+
+// How the gait moves with the reference parameters p = (A_m, T_set, δ): the fixed point by the
+// implicit-function theorem, ds*/dp = (I − ∂P/∂s)⁻¹ ∂P/∂p, and the descriptors q(s, p) along
+// it, dq/dp = ∂q/∂p + ∂q/∂s ds*/dp. Columns: A_m [rad], T_set [s], δ [s].
+struct GaitSensitivities {
+  Eigen::Matrix3d fixed_point = Eigen::Matrix3d::Zero();  // rows θ1, θ̇1, θ̇2
+  Eigen::RowVector3d step_period = Eigen::RowVector3d::Zero();
+  Eigen::RowVector3d step_length = Eigen::RowVector3d::Zero();
+  Eigen::RowVector3d speed = Eigen::RowVector3d::Zero();
+  Eigen::RowVector3d specific_resistance = Eigen::RowVector3d::Zero();
+  Eigen::RowVector3d clearance = Eigen::RowVector3d::Zero();  // as GaitDescriptors::clearance
+};
+// nullopt when the gait is not converged or its step fails.
+std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const GaitFixedPoint& g);
 
 // Settles a gait by walking from `start` up to `steps` steps, then polishes it with Newton.
 GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,
