@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@ struct FixedPointArgs {
   std::string guess;
   int settle = 200;
   bool json = false;
+  bool sensitivities = false;
 };
 
 void run(const FixedPointArgs& a) {
@@ -36,6 +38,12 @@ void run(const FixedPointArgs& a) {
   const analysis::GaitDescriptors d = analysis::describe(a.model.params, g.step);
   std::vector<double> moduli;
   for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
+  std::optional<analysis::GaitSensitivities> sens;
+  if (a.sensitivities) {
+    sens = analysis::gait_sensitivities(w, g);
+    if (!sens) throw std::runtime_error("the step from the fixed point failed when differentiated");
+  }
+  auto row = [](const Eigen::RowVector3d& r) { return std::vector<double>{r[0], r[1], r[2]}; };
 
   if (a.json) {
     nlohmann::json j;
@@ -56,6 +64,19 @@ void run(const FixedPointArgs& a) {
     j["impact_loss"] = d.impact_loss;
     j["newton_iterations"] = g.fp.iterations;
     j["residual"] = g.fp.residual;
+    if (sens) {
+      // d/d(Am, Tset, delta) along the gait; the fixed point's rows are th1, dth1, dth2.
+      nlohmann::json js;
+      js["parameters"] = {"Am", "Tset", "delta"};
+      js["fixed_point"] = {row(sens->fixed_point.row(0)), row(sens->fixed_point.row(1)),
+                           row(sens->fixed_point.row(2))};
+      js["step_period"] = row(sens->step_period);
+      js["step_length"] = row(sens->step_length);
+      js["speed"] = row(sens->speed);
+      js["specific_resistance"] = row(sens->specific_resistance);
+      js["clearance"] = row(sens->clearance);
+      j["sensitivities"] = js;
+    }
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -68,6 +89,19 @@ void run(const FixedPointArgs& a) {
               d.step_length, d.speed);
   std::printf("specific resistance mu = %.5f, mid-swing clearance = %.4f m%s\n",
               d.specific_resistance, d.clearance, d.scuffed ? " (scuffs)" : "");
+  if (!sens) return;
+  std::printf("sensitivities d/d(Am [rad], Tset [s], delta [s]):\n");
+  auto print = [](const char* name, const Eigen::RowVector3d& r) {
+    std::printf("  %-20s % .6g % .6g % .6g\n", name, r[0], r[1], r[2]);
+  };
+  print("th1*", sens->fixed_point.row(0));
+  print("dth1*", sens->fixed_point.row(1));
+  print("dth2*", sens->fixed_point.row(2));
+  print("step period", sens->step_period);
+  print("step length", sens->step_length);
+  print("speed", sens->speed);
+  print("specific resistance", sens->specific_resistance);
+  print("clearance", sens->clearance);
 }
 
 }  // namespace
@@ -80,6 +114,9 @@ void register_fixed_point(CLI::App& app) {
   cmd->add_option("--settle", a->settle, "steps to walk before retrying Newton when it fails")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", a->json, "print one JSON object");
+  cmd->add_flag("--sensitivities", a->sensitivities,
+                "also the derivatives of the fixed point and of T, step length, speed, mu and "
+                "clearance with respect to Am, Tset, delta (implicit-function theorem)");
   cmd->callback([a] { run(*a); });
 }
 
