@@ -192,6 +192,14 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
           }
         }
         r.min_clearance = std::min(r.min_clearance, c);
+        // A dip below the ground is a scuff whose two crossings fell within one step.
+        if (c < 0.0 && swing_foot_lead(model_, js.th) <= 0.0) {
+          r.scuffed = true;
+          if (opt_.scuff_ends_step) {
+            r.outcome = Outcome::Scuffed;
+            return true;
+          }
+        }
         return false;
       }
       case kTurnBack:

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -95,4 +96,27 @@ TEST(Cli, FailedWalkLeavesNoPartialFile) {
   const CliRun r = run("simulate --steps 3 --init -0.2548,0.3,0.9 --csv " + csv);  // stance leg turns back
   EXPECT_NE(r.code, 0);
   EXPECT_FALSE(std::filesystem::exists(csv));
+}
+
+TEST(Cli, FixedPointSensitivitiesHaveAColumnPerParameter) {
+  const CliRun r = run("fixed-point --json --sensitivities");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out)["sensitivities"];
+  EXPECT_EQ(j["parameters"], nlohmann::json({"Am", "Tset", "delta"}));
+  ASSERT_EQ(j["fixed_point"].size(), 3u);
+  for (const char* key : {"step_period", "step_length", "speed", "specific_resistance", "clearance"})
+    ASSERT_EQ(j[key].size(), 3u) << key;
+  // A later settling time lengthens the step.
+  EXPECT_GT(j["step_period"][1].get<double>(), 0.0);
+}
+
+TEST(Cli, HostileParametersEndPromptlyWithAOneLineError) {
+  // These used to hang (an abrupt knee flexion) or run on absurd scales; each ends in bounded work.
+  for (const char* args : {"fixed-point --delta 0.79999999", "fixed-point --mH 5.5e40",
+                           "fixed-point --a2 0.4e20 --a3 0.6e20 --l 1e20 --r2 0.2e20 --r3 0.3e20 --R 0.5e20"}) {
+    const CliRun r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.out.find("no gait"), std::string::npos) << args << ": " << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
+  }
 }

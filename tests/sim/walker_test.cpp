@@ -159,3 +159,36 @@ TEST(Walker, RejectsImpossibleParameters) {
   p.R = -1;
   EXPECT_THROW(Walker(p, ReferenceParams{}), ParameterError);
 }
+
+TEST(Walker, StepCapEndsTheStepAsIntegrationStalled) {
+  // Bounded work: a segment that needs more steps than the cap ends, typed, where it got to.
+  SimOptions opt;
+  opt.tol.max_steps = 5;  // a walking step needs ~50 at the default tolerance
+  const Walker w(BipedParams{}, ReferenceParams{}, opt);
+  const StepResult r = w.step(from_section(kFixed));
+  EXPECT_EQ(r.outcome, Outcome::IntegrationStalled);
+  EXPECT_EQ(to_string(r.outcome), "integration-stalled");
+  EXPECT_GT(r.duration, 0.0);
+  EXPECT_LT(r.duration, ReferenceParams{}.delta);  // stopped in the first phase
+  EXPECT_EQ(Walker(BipedParams{}, ReferenceParams{}).step(from_section(kFixed)).outcome, Outcome::Walked);
+}
+
+TEST(Walker, NonFiniteStateStallsInsteadOfRunningOn) {
+  const Walker w(BipedParams{}, ReferenceParams{});
+  const Vec3 start{std::nan(""), 1.0992, 0.9299};
+  EXPECT_EQ(w.step(from_section(start)).outcome, Outcome::IntegrationStalled);
+}
+
+TEST(Walker, AbruptKneeFlexionEndsPromptlyWithEitherStepper) {
+  // δ a hair below T_set bends the knee 1.2 rad in 1e-8 s (f̈ ~ 1e16): this used to reject
+  // steps without end. Now it ends in a typed outcome, whichever stepper integrates it.
+  ReferenceParams ref;
+  ref.delta = ref.Tset - 1e-8;
+  for (const Method m : {Method::Dop853, Method::Dopri5}) {
+    SimOptions opt;
+    opt.tol.method = m;
+    const Walker w(BipedParams{}, ref, opt);
+    const WalkResult r = walk(w, from_section(kFixed), 50);
+    EXPECT_NE(r.outcome, Outcome::Walked);
+  }
+}
