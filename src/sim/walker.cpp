@@ -30,7 +30,7 @@ double phi(const StateK<K>& y, int row, int col) {
   return y[kRows * (1 + col) + row];
 }
 
-enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kWitnessCount };
+enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kSlowest, kWitnessCount };
 
 // The reference, its parameter derivatives seeded in columns [3, 6) when there are 6 columns.
 template <int K>
@@ -154,14 +154,18 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
   Eigen::RowVectorXd d_midswing, d_min;
 
   auto witness = [this](double t, const StateT& y) {
-    const JointState js = joint_state(ref_, y, t);
+    const KneeReference f = knee_reference(ref_, t);
+    const JointState js{full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
     return std::array<double, kWitnessCount>{clearance(model_, js.th), swing_foot_lead(model_, js.th),
                                              y[2], M_PI / 2 - std::abs(y[0]),
-                                             clearance_rate(model_, js.th, js.dth)};
+                                             clearance_rate(model_, js.th, js.dth),
+                                             constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1};
   };
-  // kDip: the clearance rate turning positive marks a local minimum of the swing-foot height.
+  // kDip: the clearance rate turning positive marks a local minimum of the swing-foot height;
+  // kSlowest: θ̈1 turning positive, a local minimum of θ̇1. Both are sentinels: a scuff or a
+  // turn-back that begins and ends within one step is found at its minimum (integrate_segment).
   const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Up, Crossing::Down,
-                                                 Crossing::Down, Crossing::Up};
+                                                 Crossing::Down, Crossing::Up, Crossing::Up};
 
   auto on_event = [&](int which, double t, const StateT& y) {
     const JointState js = joint_state(ref_, y, t);
@@ -202,6 +206,8 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
         }
         return false;
       }
+      case kSlowest:
+        return false;
       case kTurnBack:
         r.outcome = Outcome::SteppedBack;
         return true;

@@ -192,3 +192,19 @@ TEST(Walker, AbruptKneeFlexionEndsPromptlyWithEitherStepper) {
     EXPECT_NE(r.outcome, Outcome::Walked);
   }
 }
+
+TEST(Walker, BriefTurnBackWithinOneStepIsStillSteppedBack) {
+  // From here θ̇1 dips below zero for a few milliseconds near mid-swing and recovers: the stance
+  // leg turned back. Both crossings can fall within one stepper step; the minimum of θ̇1 (a
+  // sentinel event) still finds the turn-back, whichever stepper integrates it.
+  for (const Method m : {Method::Dop853, Method::Dopri5}) {
+    SimOptions opt;
+    opt.scuff_ends_step = false;
+    opt.measure_work = false;  // as the basin maps: nothing else keeps the steps short
+    opt.tol.method = m;
+    const Walker w(BipedParams{}, ReferenceParams{}, opt);
+    const StepResult r = w.step(from_section({-0.2548, 1.26, 1.8}));
+    EXPECT_EQ(r.outcome, Outcome::SteppedBack);
+    EXPECT_NEAR(r.duration, 0.4326, 1e-3);
+  }
+}
