@@ -1,7 +1,7 @@
 #pragma once
 // Model-agnostic machinery for hybrid systems: integrate a smooth flow with a Boost.Odeint
-// dense-output stepper, watch witness functions, and locate their zero
-// crossings on the dense output (not at step granularity) by bracketing root finding.
+// dense-output stepper, watch witness functions, and locate their zero crossings on the dense
+// output (not at step granularity) by bracketing root finding.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -25,8 +25,8 @@ struct Tolerances {
   double initial_dt = 1e-3;
   double event_time = 1e-13;   // root-finding tolerance on the event time [s]
   // Bounded work: a segment that needs more accepted steps than this, or whose step size cannot
-  // be found (Odeint gives up after 500 rejections in a row), or whose state stops being finite,
-  // ends as stalled instead of running on. A walking step needs a few hundred at 1e-12.
+  // be found (the steppers give up after 500 rejections in a row), or whose state stops being
+  // finite, ends as stalled instead of running on. A walking step takes about 50 at 1e-10.
   int max_steps = 20000;
 };
 
