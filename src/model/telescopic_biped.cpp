@@ -1,5 +1,7 @@
 #include "model/telescopic_biped.hpp"
 
+#include "model/fields.hpp"
+
 #include <cmath>
 #include <string>
 
