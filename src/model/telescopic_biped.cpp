@@ -5,20 +5,19 @@
 #include <cmath>
 #include <string>
 
+#include "model/fields.hpp"
+
 namespace kneewalk {
 
 namespace {
 Vec2d e(double th) { return {std::sin(th), std::cos(th)}; }
 Vec2d de(double th) { return {std::cos(th), -std::sin(th)}; }
 Vec2 to2(const Vec2d& v) { return {v.x(), v.y()}; }
-void require(bool ok, const std::string& what) {
-  if (!ok) throw ParameterError(what);
-}
 }  // namespace
 
 void TelescopicParams::validate() const {
   for (const auto& f : telescopic_fields()) checked(f.name, this->*f.member, f.range);
-  require(b1 < l, "invalid parameter b1 = " + format_number(b1) + ": must lie below the hip, in (0, l)");
+  if (!(b1 < l)) throw ParameterError("invalid parameter b1 = " + format_number(b1) + ": must lie below the hip, in (0, l)");
 }
 
 void TelescopicReference::validate() const {
