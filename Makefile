@@ -4,7 +4,7 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build check test sanitize bench figures videos golden clean figures-all
+.PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all
 
 KW        := $(BUILD)/src/cli/kneewalk
 SPECS     := $(wildcard paper/figures/*.toml)
@@ -23,6 +23,10 @@ $(BUILD)/CMakeCache.txt: | deps
 
 build: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS)
+
+# The Python module alone (build/python/kneewalk*.so; `make build` builds it too).
+python: $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) --target kneewalk_python
 
 # The tests, and the artifact itself: CI rebuilds every figure and the report, runs the test
 # suites (the report's browser test among them) and fails when a claim regresses.

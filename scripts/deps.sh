@@ -6,7 +6,8 @@ core=(cmake g++ make pkg-config git
       libeigen3-dev libboost-dev libcairo2-dev libpango1.0-dev fonts-dejavu-core
       libosmesa6-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
-      openmpi-bin libopenmpi-dev)
+      openmpi-bin libopenmpi-dev
+      pybind11-dev python3-dev python3-numpy python3-pytest)
 browser=(chromium)
 want=("${core[@]}")
 [ "${1:-core}" = browser ] && want=("${browser[@]}")

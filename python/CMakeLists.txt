@@ -1,0 +1,28 @@
+# The `kneewalk` Python module (pybind11): the library's own functions, called as the CLI calls
+# them, so every number is the CLI's. Built with the project (`make python`), importable from
+# build/python, installed with `cmake --install build --prefix P --component python`.
+
+# Debian's interpreter by default, not whichever python3 is first on PATH (pyenv, venv): the
+# module's ABI and the NumPy it imports must be python3-numpy's. Override with -DPython_EXECUTABLE.
+if(EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "interpreter the Python module is built for")
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+# The module is a shared object; the archives it links must be position-independent.
+set_target_properties(kneewalk_core kneewalk_figdata PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB KNEEWALK_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# NO_EXTRAS: no LTO or stripping, the project's own flags; hidden visibility as pybind11 advises.
+pybind11_add_module(kneewalk_python NO_EXTRAS ${KNEEWALK_PY_SOURCES})
+set_target_properties(kneewalk_python PROPERTIES OUTPUT_NAME kneewalk CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(kneewalk_python PRIVATE kneewalk_core kneewalk_figdata)
+# GCC 12 false positive inside pybind11's Eigen caster (a fixed-size vector built as Type(3, 1)).
+target_compile_options(kneewalk_python PRIVATE -Wno-maybe-uninitialized)
+
+set(KNEEWALK_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages
+  CACHE STRING "where `cmake --install` puts the module, relative to the prefix")
+install(TARGETS kneewalk_python LIBRARY DESTINATION ${KNEEWALK_PYTHON_INSTALL_DIR} COMPONENT python)

@@ -1,0 +1,303 @@
+// The kneed biped's gait: fixed point, Poincaré map, walk and sampled trajectory, set up as
+// `kneewalk fixed-point` and `kneewalk simulate` set them up (src/cli/*_cmd.cpp).
+#include <cmath>
+#include <optional>
+
+#include "analysis/gait.hpp"
+#include "bindings.hpp"
+#include "model/fields.hpp"
+
+namespace kneewalk::python {
+
+namespace {
+
+struct Model {
+  BipedParams params;
+  ReferenceParams ref;
+  bool ignore_scuffing = false;
+  sim::SimOptions sim() const {
+    sim::SimOptions o;
+    o.scuff_ends_step = !ignore_scuffing;
+    return o;
+  }
+};
+Model model(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing) {
+  return {p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), ignore_scuffing};
+}
+
+// The keyword arguments every kneed-biped function takes, with their documentation.
+#define MODEL_ARGS                                                              \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("ignore_scuffing") = false
+constexpr const char* kModelArgsDoc =
+    "params: BipedParams (default Table I); reference: ReferenceParams (default Am = 1.2, Tset = 0.8,\n"
+    "delta = 0.2); ignore_scuffing: let the swing foot pass through the ground mid-swing (Sections\n"
+    "6.2-6.3), as the CLI's --ignore-scuffing.";
+
+py::array_t<double> state6(const sim::JointState& s) {
+  return to_numpy(std::vector<double>{s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]});
+}
+
+struct Step {
+  sim::StepResult step;
+  analysis::GaitDescriptors descriptors;
+};
+Step describe_step(const BipedParams& p, const sim::StepResult& s) { return {s, analysis::describe(p, s)}; }
+
+struct Gait {
+  analysis::GaitFixedPoint g;
+  analysis::GaitDescriptors descriptors;
+};
+
+// The dictionary `kneewalk fixed-point --json` prints, key for key.
+py::dict cli_json(const Gait& r) {
+  const auto& fp = r.g.fp;
+  const auto& d = r.descriptors;
+  const sim::JointState s = sim::from_section(fp.x);
+  py::list moduli, complex_pairs;
+  for (auto m : fp.multipliers) {
+    moduli.append(std::abs(m));
+    complex_pairs.append(py::list(py::make_tuple(m.real(), m.imag())));
+  }
+  py::dict j;
+  j["state"] = py::list(state6(s));
+  j["multipliers"] = moduli;
+  j["multipliers_complex"] = complex_pairs;
+  j["stable"] = fp.stable();
+  j["step_period"] = d.step_period;
+  j["step_length"] = d.step_length;
+  j["speed"] = d.speed;
+  j["specific_resistance"] = d.specific_resistance;
+  j["clearance"] = d.clearance;
+  j["min_clearance"] = d.min_clearance;
+  j["scuffed"] = d.scuffed;
+  j["knee_work"] = d.knee_work;
+  j["impact_loss"] = d.impact_loss;
+  j["newton_iterations"] = fp.iterations;
+  j["residual"] = fp.residual;
+  return j;
+}
+
+// Rows a trajectory may hold: the limit of `kneewalk simulate`, refused before any work.
+constexpr double kMaxRows = 1e7;
+
+py::dict simulate(int steps, double rate, const std::optional<Vec3>& init, const Model& mdl) {
+  checked_count("steps", steps, Range::count(1, 1e6));
+  checked("rate", rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
+  const double worst = steps * mdl.sim().max_step_time * rate;
+  if (worst > kMaxRows)
+    throw std::invalid_argument("steps = " + std::to_string(steps) + " at rate = " + format_number(rate) +
+                                " may give up to " + format_number(worst) + " rows, over the limit of " +
+                                format_number(kMaxRows));
+  const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
+  const Vec3 start = init.value_or(analysis::paper_fixed_point());
+  std::vector<double> t, th[3], dth[3], energy, torque, clearance, knee, hip_x, hip_z, swing_com;
+  std::vector<std::int64_t> step, phase;
+  const KneedBiped& model = w.model();
+  sim::Sampler sampler;
+  sampler.dt = 1.0 / rate;
+  sampler.emit = [&](const sim::Sample& s) {
+    const Kinematics k = kinematics(model, s.state.th, s.x_foot);
+    t.push_back(s.t);
+    step.push_back(s.step);
+    phase.push_back(s.phase);
+    for (int i = 0; i < 3; ++i) th[i].push_back(s.state.th[i]), dth[i].push_back(s.state.dth[i]);
+    energy.push_back(s.energy);
+    torque.push_back(s.torque);
+    clearance.push_back(s.clearance);
+    knee.push_back(s.state.th[2] - s.state.th[1]);
+    hip_x.push_back(k.hip.x);
+    hip_z.push_back(k.hip.z);
+    swing_com.push_back(hip_to_swing_com(model, s.state.th));
+  };
+  sim::WalkResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = sim::walk(w, sim::from_section(start), steps, &sampler);
+  }
+  if (r.outcome != sim::Outcome::Walked)
+    throw WalkFailure("the walk ended at step " + std::to_string(r.steps.size()) + ": " +
+                          std::string(sim::to_string(r.outcome)),
+                      r.outcome);
+  py::dict out;
+  out["t"] = to_numpy(std::move(t));
+  out["step"] = to_numpy(std::move(step));
+  out["phase"] = to_numpy(std::move(phase));
+  for (int i = 0; i < 3; ++i) out[py::str("theta" + std::to_string(i + 1))] = to_numpy(std::move(th[i]));
+  for (int i = 0; i < 3; ++i) out[py::str("dtheta" + std::to_string(i + 1))] = to_numpy(std::move(dth[i]));
+  out["energy"] = to_numpy(std::move(energy));
+  out["torque"] = to_numpy(std::move(torque));
+  out["clearance"] = to_numpy(std::move(clearance));
+  out["knee_angle"] = to_numpy(std::move(knee));
+  out["hip_x"] = to_numpy(std::move(hip_x));
+  out["hip_z"] = to_numpy(std::move(hip_z));
+  out["hip_swing_com"] = to_numpy(std::move(swing_com));
+  return out;
+}
+
+}  // namespace
+
+void bind_gait(py::module_& m) {
+  using analysis::GaitDescriptors;
+  py::class_<GaitDescriptors>(m, "GaitDescriptors", "Descriptors of one step (Sections 5-6).")
+      .def_readonly("step_period", &GaitDescriptors::step_period, "T [s]")
+      .def_readonly("step_length", &GaitDescriptors::step_length, "hip advance per step, rolling included [m]")
+      .def_readonly("speed", &GaitDescriptors::speed, "V = step length / T [m/s]")
+      .def_readonly("specific_resistance", &GaitDescriptors::specific_resistance, "mu of eq. (14)")
+      .def_readonly("clearance", &GaitDescriptors::clearance,
+                    "swing-foot height when it passes the stance foot [m]")
+      .def_readonly("min_clearance", &GaitDescriptors::min_clearance, "lowest mid-swing dip of the swing foot [m]")
+      .def_readonly("knee_work", &GaitDescriptors::knee_work, "integral of |u_K (dtheta2 - dtheta3)| dt [J]")
+      .def_readonly("impact_loss", &GaitDescriptors::impact_loss, "kinetic energy lost at heel strike [J]")
+      .def_readonly("scuffed", &GaitDescriptors::scuffed, "the swing foot went below the ground mid-swing")
+      .def(
+          "as_dict",
+          [](const GaitDescriptors& d) {
+            return py::dict(py::arg("step_period") = d.step_period, py::arg("step_length") = d.step_length,
+                            py::arg("speed") = d.speed, py::arg("specific_resistance") = d.specific_resistance,
+                            py::arg("clearance") = d.clearance, py::arg("min_clearance") = d.min_clearance,
+                            py::arg("knee_work") = d.knee_work, py::arg("impact_loss") = d.impact_loss,
+                            py::arg("scuffed") = d.scuffed);
+          },
+          "{name: value} of every descriptor.")
+      .def("__repr__", [](const GaitDescriptors& d) {
+        return "GaitDescriptors(step_period=" + format_number(d.step_period) + ", step_length=" +
+               format_number(d.step_length) + ", speed=" + format_number(d.speed) +
+               ", specific_resistance=" + format_number(d.specific_resistance) + ", ...)";
+      });
+
+  py::class_<Step>(m, "StepResult", "One step of the hybrid simulator from a post-impact state.")
+      .def_property_readonly("outcome", [](const Step& s) { return s.step.outcome; }, "Outcome of the step")
+      .def_property_readonly("duration", [](const Step& s) { return s.step.duration; },
+                             "step period T for a walked step; the time of failure otherwise [s]")
+      .def_property_readonly("start", [](const Step& s) { return state6(s.step.start); },
+                             "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after the previous heel strike")
+      .def_property_readonly("before_impact", [](const Step& s) { return state6(s.step.before_impact); },
+                             "the state just before this step's heel strike (or at the failure)")
+      .def_property_readonly(
+          "next",
+          [](const Step& s) -> std::optional<Vec3> {
+            if (s.step.outcome != sim::Outcome::Walked) return std::nullopt;
+            return sim::to_section(s.step.next);
+          },
+          "post-impact section state (theta1, dtheta1, dtheta2) after the step; None unless walked")
+      .def_property_readonly("knee_lock_loss", [](const Step& s) { return s.step.knee_lock_loss; },
+                             "kinetic energy lost at the knee lock [J]")
+      .def_property_readonly("descriptors", [](const Step& s) { return s.descriptors; }, "GaitDescriptors")
+      .def("__repr__", [](const Step& s) {
+        return "StepResult(outcome=" + std::string(sim::to_string(s.step.outcome)) +
+               ", duration=" + format_number(s.step.duration) + ")";
+      });
+
+  py::class_<Gait>(m, "GaitFixedPoint",
+                   "The period-1 gait on the post-impact section (theta1, dtheta1, dtheta2).")
+      .def_property_readonly("section", [](const Gait& r) -> Vec3 { return r.g.fp.x; },
+                             "the fixed point (theta1, dtheta1, dtheta2)")
+      .def_property_readonly("state", [](const Gait& r) { return state6(sim::from_section(r.g.fp.x)); },
+                             "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after heel strike")
+      .def_property_readonly(
+          "multipliers",
+          [](const Gait& r) { return to_numpy(std::vector<std::complex<double>>(r.g.fp.multipliers)); },
+          "Floquet multipliers (complex), largest modulus first")
+      .def_property_readonly("jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.g.fp.jacobian; },
+                             "Jacobian of the Poincare map at the fixed point: the sensitivities of the next "
+                             "post-impact state to this one (Richardson-extrapolated central differences)")
+      .def_property_readonly("spectral_radius", [](const Gait& r) { return r.g.fp.spectral_radius(); },
+                             "largest |multiplier|")
+      .def_property_readonly("stable", [](const Gait& r) { return r.g.fp.stable(); }, "spectral radius below 1")
+      .def_property_readonly("iterations", [](const Gait& r) { return r.g.fp.iterations; }, "Newton iterations")
+      .def_property_readonly("residual", [](const Gait& r) { return r.g.fp.residual; }, "|P(x) - x|")
+      .def_property_readonly("descriptors", [](const Gait& r) { return r.descriptors; },
+                             "GaitDescriptors of the step from the fixed point")
+      .def("to_dict", &cli_json, "The object `kneewalk fixed-point --json` prints, with the same keys and values.")
+      .def("__repr__", [](const Gait& r) {
+        const Vec3& x = r.g.fp.x;
+        return "GaitFixedPoint(section=[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " +
+               format_number(x[2]) + "], spectral_radius=" + format_number(r.g.fp.spectral_radius()) +
+               ", step_period=" + format_number(r.descriptors.step_period) + ")";
+      });
+
+  m.def("paper_fixed_point", [] { return analysis::paper_fixed_point(); },
+        "The printed fixed point of Section 6.3 on the section (theta1, dtheta1, dtheta2).");
+
+  m.def(
+      "fixed_point",
+      [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing,
+         const std::optional<Vec3>& guess, int settle) {
+        const Model mdl = model(p, r, ignore_scuffing);
+        checked_count("settle", settle, Range::count(0, 1e6));
+        Gait out;
+        {
+          py::gil_scoped_release unlocked;
+          const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
+          const Vec3 x0 = guess.value_or(analysis::paper_fixed_point());
+          out.g = analysis::find_gait(w, x0);
+          if (!out.g.fp.converged) out.g = analysis::settle_and_find_gait(w, x0, settle);
+          if (out.g.fp.converged) out.descriptors = analysis::describe(mdl.params, out.g.step);
+        }
+        if (!out.g.fp.converged)
+          throw WalkFailure("no gait for these parameters: " +
+                                std::string(out.g.failure == sim::Outcome::Walked ? "Newton did not converge"
+                                                                                  : sim::to_string(out.g.failure)),
+                            out.g.failure);
+        return out;
+      },
+      MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = 200,
+      (std::string("The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
+                   "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`.\n\n") +
+       kModelArgsDoc + "\n\nReturns GaitFixedPoint; raises WalkError when there is no gait.")
+          .c_str());
+
+  m.def(
+      "poincare_map",
+      [](const Vec3& x, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
+         bool ignore_scuffing) {
+        const Model mdl = model(p, r, ignore_scuffing);
+        const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
+        py::gil_scoped_release unlocked;
+        return describe_step(mdl.params, analysis::poincare_map(w, x).step);
+      },
+      py::arg("x"), MODEL_ARGS,
+      (std::string("One step from the post-impact section state x = (theta1, dtheta1, dtheta2).\n\n") +
+       kModelArgsDoc + "\n\nReturns StepResult; its `next` is the map's value (None unless walked).")
+          .c_str());
+
+  m.def(
+      "walk",
+      [](const Vec3& x, int steps, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
+         bool ignore_scuffing) {
+        checked_count("steps", steps, Range::count(1, 1e6));
+        const Model mdl = model(p, r, ignore_scuffing);
+        const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
+        sim::WalkResult res;
+        {
+          py::gil_scoped_release unlocked;
+          res = sim::walk(w, sim::from_section(x), steps);
+        }
+        std::vector<Step> out;
+        for (const auto& s : res.steps) out.push_back(describe_step(mdl.params, s));
+        return out;
+      },
+      py::arg("x"), py::arg("steps"), MODEL_ARGS,
+      (std::string("Walks up to `steps` steps from the post-impact section state x; stops at the first\n"
+                   "failed step, which is the last in the list (check its outcome).\n\n") +
+       kModelArgsDoc + "\n\nReturns a list of StepResult.")
+          .c_str());
+
+  m.def(
+      "simulate",
+      [](int steps, double rate, const std::optional<Vec3>& init, const std::optional<BipedParams>& p,
+         const std::optional<ReferenceParams>& r, bool ignore_scuffing) {
+        return simulate(steps, rate, init, model(p, r, ignore_scuffing));
+      },
+      py::arg("steps") = 10, py::arg("rate") = 100.0, py::arg("init") = py::none(), MODEL_ARGS,
+      (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"
+                   "`kneewalk simulate --steps N --rate HZ --init th1,dth1,dth2` (init default: the paper's\n"
+                   "fixed point).\n\n") +
+       kModelArgsDoc +
+       "\n\nReturns {column: 1-D array} with the CLI's columns: t, step, phase, theta1..3, dtheta1..3,\n"
+       "energy, torque, clearance, knee_angle, hip_x, hip_z, hip_swing_com. The arrays own the\n"
+       "simulator's buffers (no copy). Raises WalkError when a step fails, as the CLI does.")
+          .c_str());
+}
+
+}  // namespace kneewalk::python

@@ -1,0 +1,150 @@
+// The `kneewalk` Python module: enums, the exception, the dataset conversion and the module's
+// documentation; the parts are bound in params.cpp, gait.cpp, studies.cpp, other_models.cpp.
+#include <cmath>
+#include <cstdlib>
+#include <string_view>
+
+#include "bindings.hpp"
+
+namespace kneewalk::python {
+
+namespace {
+
+py::object& outcome_type() {
+  static py::object t;
+  return t;
+}
+py::object& basin_class_type() {
+  static py::object t;
+  return t;
+}
+
+// A real enum.IntEnum (iteration, Outcome["FELL"], Outcome(1)) whose str() is the library's label,
+// the word the CLI and the datasets print ("stepped-back").
+template <class E>
+py::object make_enum(py::module_& m, const char* name, const char* doc,
+                     std::initializer_list<std::pair<const char*, E>> members) {
+  py::list items;
+  for (const auto& [n, e] : members) items.append(py::make_tuple(n, static_cast<int>(e)));
+  py::object cls = py::module_::import("enum").attr("IntEnum")(name, items, py::arg("module") = m.attr("__name__"));
+  cls.attr("__doc__") = doc;
+  cls.attr("__str__") = py::cpp_function(
+      [](py::object self) { return std::string(to_string(static_cast<E>(self.attr("value").cast<int>()))); },
+      py::is_method(cls), "The library's label, as the CLI and the datasets write it.");
+  m.attr(name) = cls;
+  return cls;
+}
+
+}  // namespace
+
+py::handle outcome_enum() { return outcome_type(); }
+py::handle basin_class_enum() { return basin_class_type(); }
+
+py::dict dataset_to_dict(const io::Dataset& d) {
+  py::dict out;
+  for (std::size_t c = 0; c < d.columns().size(); ++c) {
+    std::vector<double> numbers(d.rows());
+    bool numeric = true;
+    for (std::size_t r = 0; r < d.rows() && numeric; ++r) {
+      const std::string& s = d.cell(r, c);
+      char* end = nullptr;
+      numbers[r] = s.empty() ? NAN : std::strtod(s.c_str(), &end);
+      numeric = s.empty() || *end == '\0';
+    }
+    if (numeric) {
+      out[py::str(d.columns()[c])] = to_numpy(std::move(numbers));
+      continue;
+    }
+    py::list text;
+    for (std::size_t r = 0; r < d.rows(); ++r) text.append(d.cell(r, c));
+    out[py::str(d.columns()[c])] = py::module_::import("numpy").attr("array")(text, py::arg("dtype") = "str");
+  }
+  return out;
+}
+
+}  // namespace kneewalk::python
+
+PYBIND11_MODULE(kneewalk, m) {
+  using namespace kneewalk;
+  using namespace kneewalk::python;
+  m.doc() = R"doc(Kneed biped walking by parametric excitation (Harata, Asano et al., Robotica).
+
+The C++ library behind the `kneewalk` command line, called exactly as the command line calls it,
+so every number here is the command line's to the last bit.
+
+Parameters (validated on construction; a bad value raises ValueError naming the parameter):
+    BipedParams          Table I: masses, segment lengths, foot radius R, g
+    ReferenceParams      eq. (4): knee flexion amplitude Am, settling time Tset, delay delta
+    TelescopicParams, TelescopicReference   the telescopic-leg biped of Figs. 3-4
+
+The gait (Sections 5-6):
+    paper_fixed_point()  the printed post-impact state (theta1, dtheta1, dtheta2)
+    fixed_point(...)     the period-1 gait: state, Floquet multipliers, Jacobian, descriptors
+    poincare_map(x, ...) one step from a post-impact state -> StepResult (outcome, next, ...)
+    walk(x, steps, ...)  several steps -> list of StepResult
+    simulate(...)        sampled trajectory: dict of NumPy arrays, the columns of `kneewalk simulate`
+
+Studies (threads; the GIL is released while they run):
+    sweep(param, start, stop, step, ...)   Figs. 12-14: continuation and fixed points per radius
+    basin(slice, res, ...)                 Fig. 15: basin slices a, b, c or the volume
+    basin_points(points, ...)              classify any (n, 3) array of post-impact states
+
+Other models:
+    telescopic_fixed_point(...), telescopic_simulate(...), telescopic_spec(path)
+    double_pendulum(...)   Section 4's double pendulum (Figs. 6-8)
+
+Enums: Outcome (how a step ended), BasinClass (what became of an initial condition).
+Errors: ValueError for impossible parameters or options; WalkError (a RuntimeError) when a walk
+or a gait search ends in a failed step, with the Outcome in its `outcome` attribute.
+)doc";
+  m.attr("__version__") = KNEEWALK_VERSION;
+  m.attr("commit") = KNEEWALK_COMMIT;
+
+  outcome_type() = make_enum<sim::Outcome>(
+      m, "Outcome",
+      "How a step ended (sim::Outcome). str() gives the label the CLI and datasets print.\n\n"
+      "WALKED: heel strike after Tset with the swing foot ahead; FELL: stance leg past horizontal;\n"
+      "STEPPED_BACK: the stance leg stopped and turned back; SETTLING_TIME_VIOLATED: the swing foot\n"
+      "reached the ground ahead before Tset; SCUFFED: the swing foot went below the ground mid-swing\n"
+      "(when that ends a step); NO_HEEL_STRIKE: no heel strike within the time limit.",
+      {{"WALKED", sim::Outcome::Walked},
+       {"FELL", sim::Outcome::Fell},
+       {"STEPPED_BACK", sim::Outcome::SteppedBack},
+       {"SETTLING_TIME_VIOLATED", sim::Outcome::SettlingTimeViolated},
+       {"SCUFFED", sim::Outcome::Scuffed},
+       {"NO_HEEL_STRIKE", sim::Outcome::NoHeelStrike}});
+  using analysis::BasinClass;
+  basin_class_type() = make_enum<BasinClass>(
+      m, "BasinClass",
+      "What became of an initial condition in the basin study (analysis::BasinClass): BASIN\n"
+      "converged to the fixed point; the failures of Outcome; OTHER_GAIT another periodic gait;\n"
+      "NOT_CONVERGED walked max_steps steps without settling. str() gives the dataset's label.",
+      {{"BASIN", BasinClass::Basin},
+       {"FELL", BasinClass::Fell},
+       {"STEPPED_BACK", BasinClass::SteppedBack},
+       {"SETTLING_TIME_VIOLATED", BasinClass::SettlingTimeViolated},
+       {"SCUFFED", BasinClass::Scuffed},
+       {"NO_HEEL_STRIKE", BasinClass::NoHeelStrike},
+       {"OTHER_GAIT", BasinClass::OtherGait},
+       {"NOT_CONVERGED", BasinClass::NotConverged}});
+
+  static py::exception<WalkFailure> walk_error(m, "WalkError", PyExc_RuntimeError);
+  walk_error.doc() =
+      "A walk or a gait search ended in a failed step; `outcome` is the Outcome (WALKED when the\n"
+      "steps were walked but Newton's method did not converge).";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const WalkFailure& e) {
+      // py::exception's own operator() only sets the error; calling the class makes an instance.
+      py::object err = py::handle(walk_error.ptr())(e.what());
+      err.attr("outcome") = e.outcome;
+      PyErr_SetObject(walk_error.ptr(), err.ptr());
+    }
+  });
+
+  bind_params(m);
+  bind_gait(m);
+  bind_studies(m);
+  bind_other_models(m);
+}

@@ -1,0 +1,131 @@
+// Parameter objects from the field tables (model/fields.hpp): each parameter is named, described
+// and range-checked there once; here they become keyword arguments and read-only attributes.
+// Objects are immutable and always valid: replace(**kw) returns a validated copy.
+#include <span>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "model/fields.hpp"
+#include "model/params.hpp"
+#include "model/telescopic_biped.hpp"
+
+namespace kneewalk::python {
+
+namespace {
+
+template <class P>
+void assign(P& p, const py::kwargs& kw, std::span<const Field<P>> fields, const char* cls) {
+  for (const auto& [key, value] : kw) {
+    const std::string name = py::str(key);
+    const Field<P>* f = nullptr;
+    for (const auto& candidate : fields)
+      if (name == candidate.name) f = &candidate;
+    if (!f) throw py::type_error(std::string(cls) + "() got an unexpected keyword argument '" + name + "'");
+    if (py::isinstance<py::bool_>(value) || !PyNumber_Check(value.ptr()))
+      throw py::type_error(std::string(cls) + ": parameter " + name + " must be a number, not " +
+                           std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+    p.*(f->member) = value.template cast<double>();
+  }
+  p.validate();  // ParameterError is a std::invalid_argument: ValueError naming the parameter
+}
+
+template <class P>
+std::string field_list(std::span<const Field<P>> fields) {
+  std::ostringstream s;
+  for (const auto& f : fields) {
+    const P defaults;
+    s << "    " << f.name << " = " << format_number(defaults.*f.member) << ": " << f.help << "; "
+      << f.range.describe() << "\n";
+  }
+  return s.str();
+}
+
+template <class P>
+py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& what, std::span<const Field<P>> fields) {
+  const std::string doc = what + "\n\nKeyword construction; unnamed parameters keep their defaults:\n" +
+                          field_list(fields) +
+                          "\nInvalid values raise ValueError naming the parameter. Immutable: use replace().";
+  py::class_<P> c(m, cls, doc.c_str());
+  c.def(py::init([fields, cls](const py::kwargs& kw) {
+          P p;
+          assign(p, kw, fields, cls);
+          return p;
+        }),
+        "Keyword arguments only, each a parameter listed in the class documentation.");
+  for (const auto& f : fields) {
+    const std::string help = std::string(f.help) + "; " + f.range.describe();
+    c.def_property_readonly(
+        f.name, [member = f.member](const P& p) { return p.*member; }, help.c_str());
+  }
+  c.def(
+      "replace",
+      [fields, cls](const P& self, const py::kwargs& kw) {
+        P p = self;
+        assign(p, kw, fields, cls);
+        return p;
+      },
+      "A copy with the named parameters changed (validated).");
+  c.def(
+      "as_dict",
+      [fields](const P& p) {
+        py::dict d;
+        for (const auto& f : fields) d[f.name] = p.*f.member;
+        return d;
+      },
+      "{name: value} of every parameter, in the field table's order.");
+  c.def("__repr__", [fields, cls](const P& p) {
+    std::string s = std::string(cls) + "(";
+    for (const auto& f : fields)
+      s += std::string(&f == fields.data() ? "" : ", ") + f.name + "=" + std::string(py::repr(py::float_(p.*f.member)));
+    return s + ")";
+  });
+  auto values = [fields](const P& p) {
+    py::list v;
+    for (const auto& f : fields) v.append(p.*f.member);
+    return py::tuple(v);
+  };
+  c.def("__eq__", [values](const P& a, const P& b) { return values(a).equal(values(b)); }, py::is_operator());
+  c.def("__hash__", [values](const P& p) { return py::hash(values(p)); });
+  c.def(py::pickle([values](const P& p) { return values(p); },
+                   [fields, cls](const py::tuple& t) {
+                     py::kwargs kw;
+                     for (std::size_t i = 0; i < fields.size(); ++i) kw[fields[i].name] = t[i];
+                     P p;
+                     assign(p, kw, fields, cls);
+                     return p;
+                   }));
+  return c;
+}
+
+}  // namespace
+
+void bind_params(py::module_& m) {
+  bind_fields<BipedParams>(m, "BipedParams",
+                    "Physical parameters of the kneed biped (Table I). The stance leg is one rigid body whose\n"
+                    "m1, r1, I are derived from the swing leg's segments.",
+                    biped_fields())
+      .def_property_readonly("m1", &BipedParams::m1, "stance leg mass m2 + m3 [kg] (derived)")
+      .def_property_readonly("r1", &BipedParams::r1, "stance leg centre of mass from the sole end [m] (derived)")
+      .def_property_readonly("I", &BipedParams::I, "stance leg inertia about its centre of mass [kg m^2] (derived)")
+      .def_property_readonly("total_mass", &BipedParams::total_mass, "M_g = 2 m1 + mH of eq. (14) [kg]")
+      .def(
+          "with_thigh_length",
+          [](const BipedParams& p, double a2) {
+            BipedParams q = with_thigh_length(p, a2);
+            q.validate();
+            return q;
+          },
+          py::arg("a2"),
+           "The Section 6.1 family: thigh length a2 with a2 + a3 = l, r2 = a2/2, r3 = a3/2.");
+  bind_fields<ReferenceParams>(m, "ReferenceParams",
+                        "The knee flexion reference of eq. (4): bending from delta to Tset, amplitude Am.",
+                        reference_fields());
+  bind_fields<TelescopicParams>(m, "TelescopicParams",
+                         "The telescopic-leg biped of Fig. 3 (point masses, point feet). The paper does not print\n"
+                         "its parameters: paper/telescopic.toml holds the assumed ones (see telescopic_spec()).",
+                         telescopic_fields());
+  bind_fields<TelescopicReference>(m, "TelescopicReference", "The swing-leg mass reference of eq. (2).",
+                            telescopic_reference_fields());
+}
+
+}  // namespace kneewalk::python
