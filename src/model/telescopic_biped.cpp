@@ -1,7 +1,5 @@
 #include "model/telescopic_biped.hpp"
 
-#include "model/fields.hpp"
-
 #include <cmath>
 #include <string>
 
