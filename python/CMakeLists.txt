@@ -26,3 +26,10 @@ target_compile_options(kneewalk_python PRIVATE -Wno-maybe-uninitialized)
 set(KNEEWALK_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages
   CACHE STRING "where `cmake --install` puts the module, relative to the prefix")
 install(TARGETS kneewalk_python LIBRARY DESTINATION ${KNEEWALK_PYTHON_INSTALL_DIR} COMPONENT python)
+
+# pytest against the build tree and the CLI beside it. Not labelled `unit`: the sanitizer build
+# runs those, and an ASan-instrumented module cannot be loaded into an uninstrumented python3.
+add_test(NAME python_tests
+  COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+set_tests_properties(python_tests PROPERTIES LABELS python
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};KNEEWALK_CLI=$<TARGET_FILE:kneewalk>")
