@@ -32,8 +32,8 @@ void assign(P& p, const py::kwargs& kw, std::span<const Field<P>> fields, const 
 template <class P>
 std::string field_list(std::span<const Field<P>> fields) {
   std::ostringstream s;
+  const P defaults;
   for (const auto& f : fields) {
-    const P defaults;
     s << "    " << f.name << " = " << format_number(defaults.*f.member) << ": " << f.help << "; "
       << f.range.describe() << "\n";
   }
