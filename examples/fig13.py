@@ -7,7 +7,8 @@ matplotlib when it is installed (the check runs either way). From the repository
 
     PYTHONPATH=build/python /usr/bin/python3 examples/fig13.py [--out fig13.png] [--no-plot]
 
-Exit status: 0 when the numbers agree, 1 when they differ, 2 when the dataset is missing.
+Exit status: 0 when the numbers agree, 1 when they differ, 77 when the dataset is missing
+(which CTest reports as skipped).
 """
 import argparse
 import csv
@@ -26,6 +27,13 @@ ap.add_argument("--no-plot", action="store_true", help="only check the numbers")
 ap.add_argument("-j", "--threads", type=int, default=0)
 args = ap.parse_args()
 
+try:
+    with open(args.data, newline="") as f:
+        header, *rows = list(csv.reader(f))
+except FileNotFoundError:
+    print(f"fig13.py: {args.data} not found (run `make figures` first)", file=sys.stderr)
+    sys.exit(77)
+
 # The study as the spec states it.
 with open(args.spec, "rb") as f:
     spec = tomllib.load(f)
@@ -37,12 +45,6 @@ result = kw.sweep(s["param"], s["from"], s["to"], s.get("step", 0.01), radii=s["
 table = result.table
 
 # Every cell of the dataset, compared exactly: the file holds %.17g, which parses back to the doubles.
-try:
-    with open(args.data, newline="") as f:
-        header, *rows = list(csv.reader(f))
-except FileNotFoundError:
-    print(f"fig13.py: {args.data} not found (run `make figures` first)", file=sys.stderr)
-    sys.exit(2)
 differs = [] if header == list(table) else [f"the columns ({header} against {list(table)})"]
 for j, name in enumerate(header):
     if name not in table:

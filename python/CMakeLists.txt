@@ -34,10 +34,10 @@ add_test(NAME python_tests
 set_tests_properties(python_tests PROPERTIES LABELS python
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};KNEEWALK_CLI=$<TARGET_FILE:kneewalk>")
 
-# The example of examples/fig13.py against the dataset `make figures` wrote (`make test` computes
-# the figures before CTest runs; without the dataset the test is not run and CTest says so).
+# examples/fig13.py against the dataset `make figures` wrote (`make test` computes the figures
+# before CTest runs); without the dataset it exits 77, which CTest reports as skipped.
 add_test(NAME python_example_fig13
   COMMAND ${Python_EXECUTABLE} examples/fig13.py --no-plot --data figures/data/fig13.csv
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(python_example_fig13 PROPERTIES LABELS python
-  REQUIRED_FILES ${CMAKE_SOURCE_DIR}/figures/data/fig13.csv ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(python_example_fig13 PROPERTIES LABELS python SKIP_RETURN_CODE 77
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
