@@ -46,7 +46,10 @@ Step describe_step(const BipedParams& p, const sim::StepResult& s) { return {s, 
 struct Gait {
   analysis::GaitFixedPoint g;
   analysis::GaitDescriptors descriptors;
+  std::optional<analysis::GaitSensitivities> sensitivities;  // when asked for
 };
+
+std::vector<double> row3(const Eigen::RowVector3d& r) { return {r[0], r[1], r[2]}; }
 
 // The dictionary `kneewalk fixed-point --json` prints, key for key.
 py::dict cli_json(const Gait& r) {
@@ -74,6 +77,19 @@ py::dict cli_json(const Gait& r) {
   j["impact_loss"] = d.impact_loss;
   j["newton_iterations"] = fp.iterations;
   j["residual"] = fp.residual;
+  if (const auto& sv = r.sensitivities) {
+    py::dict js;
+    js["parameters"] = py::cast(std::vector<std::string>{"Am", "Tset", "delta"});
+    py::list rows;
+    for (int i = 0; i < 3; ++i) rows.append(py::cast(row3(sv->fixed_point.row(i))));
+    js["fixed_point"] = rows;
+    js["step_period"] = row3(sv->step_period);
+    js["step_length"] = row3(sv->step_length);
+    js["speed"] = row3(sv->speed);
+    js["specific_resistance"] = row3(sv->specific_resistance);
+    js["clearance"] = row3(sv->clearance);
+    j["sensitivities"] = js;
+  }
   return j;
 }
 
@@ -200,7 +216,24 @@ void bind_gait(py::module_& m) {
           "Floquet multipliers (complex), largest modulus first")
       .def_property_readonly("jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.g.fp.jacobian; },
                              "Jacobian of the Poincare map at the fixed point: the sensitivities of the next "
-                             "post-impact state to this one (Richardson-extrapolated central differences)")
+                             "post-impact state to this one (exact: variational equations with saltation)")
+      .def_property_readonly(
+          "sensitivities",
+          [](const Gait& r) -> py::object {
+            if (!r.sensitivities) return py::none();
+            const auto& sv = *r.sensitivities;
+            py::dict d;
+            d["parameters"] = py::make_tuple("Am", "Tset", "delta");
+            d["fixed_point"] = Eigen::Matrix3d(sv.fixed_point);
+            for (auto [name, rowv] : {std::pair{"step_period", &sv.step_period}, {"step_length", &sv.step_length},
+                                      {"speed", &sv.speed}, {"specific_resistance", &sv.specific_resistance},
+                                      {"clearance", &sv.clearance}})
+              d[name] = Eigen::Vector3d(rowv->transpose());
+            return std::move(d);
+          },
+          "With fixed_point(sensitivities=True): a dict of derivatives in parameters (Am, Tset, delta):\n"
+          "fixed_point (3x3, rows theta1, dtheta1, dtheta2) and step_period, step_length, speed,\n"
+          "specific_resistance, clearance (3 each); None otherwise")
       .def_property_readonly("spectral_radius", [](const Gait& r) { return r.g.fp.spectral_radius(); },
                              "largest |multiplier|")
       .def_property_readonly("stable", [](const Gait& r) { return r.g.fp.stable(); }, "spectral radius below 1")
@@ -222,7 +255,7 @@ void bind_gait(py::module_& m) {
   m.def(
       "fixed_point",
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing,
-         const std::optional<Vec3>& guess, int settle) {
+         const std::optional<Vec3>& guess, int settle, bool sensitivities) {
         const Model mdl = model(p, r, ignore_scuffing);
         checked_count("settle", settle, Range::count(0, 1e6));
         Gait out;
@@ -233,7 +266,10 @@ void bind_gait(py::module_& m) {
           out.g = analysis::find_gait(w, x0);
           if (!out.g.fp.converged) out.g = analysis::settle_and_find_gait(w, x0, settle);
           if (out.g.fp.converged) out.descriptors = analysis::describe(mdl.params, out.g.step);
+          if (out.g.fp.converged && sensitivities) out.sensitivities = analysis::gait_sensitivities(w, out.g);
         }
+        if (out.g.fp.converged && sensitivities && !out.sensitivities)
+          throw std::runtime_error("the step from the fixed point failed when differentiated");
         if (!out.g.fp.converged)
           throw WalkFailure("no gait for these parameters: " +
                                 std::string(out.g.failure == sim::Outcome::Walked ? "Newton did not converge"
@@ -242,8 +278,12 @@ void bind_gait(py::module_& m) {
         return out;
       },
       MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = 200,
+      py::arg("sensitivities") = false,
       (std::string("The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
-                   "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`.\n\n") +
+                   "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`; with\n"
+                   "sensitivities=True also the derivatives in (Am, Tset, delta) of the fixed point and of T,\n"
+                   "step length, speed, mu and clearance (exact, by the implicit-function theorem), as\n"
+                   "`kneewalk fixed-point --sensitivities`.\n\n") +
        kModelArgsDoc + "\n\nReturns GaitFixedPoint; raises WalkError when there is no gait.")
           .c_str());
 

@@ -22,6 +22,17 @@ def test_fixed_point_equals_cli_json_to_the_last_bit(cli, kwargs, flags):
     assert [float(x).hex() for x in got["state"]] == [float(x).hex() for x in expected["state"]]
 
 
+def test_sensitivities_equal_the_cli_and_finite_differences(cli):
+    got = kw.fixed_point(sensitivities=True)
+    assert got.to_dict() == cli.json("fixed-point", "--json", "--sensitivities")
+    assert kw.fixed_point().sensitivities is None
+    # d(fixed point)/d(Am) against a central difference of two Newton solves.
+    h = 1e-5
+    plus = kw.fixed_point(reference=kw.ReferenceParams(Am=1.2 + h)).section
+    minus = kw.fixed_point(reference=kw.ReferenceParams(Am=1.2 - h)).section
+    assert np.allclose(got.sensitivities["fixed_point"][:, 0], (plus - minus) / (2 * h), atol=1e-5)
+
+
 def test_fixed_point_object():
     g = kw.fixed_point()
     d = g.to_dict()

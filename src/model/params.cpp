@@ -7,8 +7,6 @@
 namespace kneewalk {
 
 namespace {
-constexpr double kMinBendDuration = 1e-3;  // [s]
-
 void require(bool ok, const char* name, double value, const char* what) {
   if (ok) return;
   throw ParameterError("invalid parameter " + std::string(name) + " = " + format_number(value) + ": " + what);
@@ -41,9 +39,6 @@ void BipedParams::validate() const {
 
 void ReferenceParams::validate() const {
   for (const auto& f : reference_fields()) checked(f.name, this->*f.member, f.range);
-  // A bend squeezed into less than a millisecond asks for unbounded knee accelerations.
-  require(Am == 0.0 || delta <= Tset - kMinBendDuration, "delta", delta,
-          "must leave the knee at least 1 ms to bend (delta <= Tset - 0.001)");
   require(delta < Tset, "delta", delta, "must satisfy 0 <= delta < Tset");
 }
 

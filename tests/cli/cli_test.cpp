@@ -110,13 +110,3 @@ TEST(Cli, FixedPointSensitivitiesHaveAColumnPerParameter) {
   EXPECT_GT(j["step_period"][1].get<double>(), 0.0);
 }
 
-TEST(Cli, HostileParametersEndPromptlyWithAOneLineError) {
-  // These used to hang (an abrupt knee flexion) or run on absurd scales; each ends in bounded work.
-  for (const char* args : {"fixed-point --delta 0.79999999", "fixed-point --mH 5.5e40",
-                           "fixed-point --a2 0.4e20 --a3 0.6e20 --l 1e20 --r2 0.2e20 --r3 0.3e20 --R 0.5e20"}) {
-    const CliRun r = run(args);
-    EXPECT_NE(r.code, 0) << args;
-    EXPECT_NE(r.out.find("no gait"), std::string::npos) << args << ": " << r.out;
-    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;
-  }
-}

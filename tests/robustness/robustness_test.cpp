@@ -211,9 +211,16 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"sweep --param Am --from 1.2 --to 1.1", "--to 1.1 is below --from 1.2"},
                       std::pair{"fixed-point --Am nan", "--Am"}, std::pair{"fixed-point --mH 5.5e40", "--mH"},
                       std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
-                      std::pair{"fixed-point --delta 0.79999999", "delta"},
                       std::pair{"simulate --rate 1e5 --steps 1000 --csv {out}", "rows, over the limit"},
                       std::pair{"simulate --init 1,nan,2 --csv {out}", "--init"}, std::pair{"simulate --bogus --csv {out}", "--bogus"}));
+
+// An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
+// bounded now and the physics answers: the kick throws the stance leg back.
+TEST(BoundedWork, AnAbruptFlexionEndsPromptlyWithItsOutcome) {
+  const auto t0 = std::chrono::steady_clock::now();
+  expect_error(kw("fixed-point --delta 0.79999999"), kFailure, "no gait for these parameters: stepped-back");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+}
 
 TEST(BadFlag, RenderDpi) {
   TempDir dir;
