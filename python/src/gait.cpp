@@ -49,48 +49,11 @@ struct Gait {
   std::optional<analysis::GaitSensitivities> sensitivities;  // when asked for
 };
 
-std::vector<double> row3(const Eigen::RowVector3d& r) { return {r[0], r[1], r[2]}; }
 
-// The dictionary `kneewalk fixed-point --json` prints, key for key.
+// The dictionary `kneewalk fixed-point --json` prints: the library's one JSON form of a gait.
 py::dict cli_json(const Gait& r) {
-  const auto& fp = r.g.fp;
-  const auto& d = r.descriptors;
-  const sim::JointState s = sim::from_section(fp.x);
-  py::list moduli, complex_pairs;
-  for (auto m : fp.multipliers) {
-    moduli.append(std::abs(m));
-    complex_pairs.append(py::list(py::make_tuple(m.real(), m.imag())));
-  }
-  py::dict j;
-  j["state"] = py::list(state6(s));
-  j["multipliers"] = moduli;
-  j["multipliers_complex"] = complex_pairs;
-  j["stable"] = fp.stable();
-  j["step_period"] = d.step_period;
-  j["step_length"] = d.step_length;
-  j["speed"] = d.speed;
-  j["specific_resistance"] = d.specific_resistance;
-  j["clearance"] = d.clearance;
-  j["min_clearance"] = d.min_clearance;
-  j["scuffed"] = d.scuffed;
-  j["knee_work"] = d.knee_work;
-  j["impact_loss"] = d.impact_loss;
-  j["newton_iterations"] = fp.iterations;
-  j["residual"] = fp.residual;
-  if (const auto& sv = r.sensitivities) {
-    py::dict js;
-    js["parameters"] = py::cast(std::vector<std::string>{"Am", "Tset", "delta"});
-    py::list rows;
-    for (int i = 0; i < 3; ++i) rows.append(py::cast(row3(sv->fixed_point.row(i))));
-    js["fixed_point"] = rows;
-    js["step_period"] = row3(sv->step_period);
-    js["step_length"] = row3(sv->step_length);
-    js["speed"] = row3(sv->speed);
-    js["specific_resistance"] = row3(sv->specific_resistance);
-    js["clearance"] = row3(sv->clearance);
-    j["sensitivities"] = js;
-  }
-  return j;
+  const nlohmann::json j = analysis::gait_json(r.g, r.descriptors, r.sensitivities ? &*r.sensitivities : nullptr);
+  return py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>();
 }
 
 // Rows a trajectory may hold: the limit of `kneewalk simulate`, refused before any work.
@@ -229,7 +192,7 @@ void bind_gait(py::module_& m) {
                                       {"speed", &sv.speed}, {"specific_resistance", &sv.specific_resistance},
                                       {"clearance", &sv.clearance}})
               d[name] = Eigen::Vector3d(rowv->transpose());
-            return std::move(d);
+            return d;
           },
           "With fixed_point(sensitivities=True): a dict of derivatives in parameters (Am, Tset, delta):\n"
           "fixed_point (3x3, rows theta1, dtheta1, dtheta2) and step_period, step_length, speed,\n"

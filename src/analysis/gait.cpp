@@ -105,4 +105,43 @@ GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int
   return find_gait(w, x, opt);
 }
 
+nlohmann::json gait_json(const GaitFixedPoint& g, const GaitDescriptors& d, const GaitSensitivities* sens) {
+  const sim::JointState s = sim::from_section(g.fp.x);
+  nlohmann::json j;
+  j["state"] = {s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]};
+  nlohmann::json moduli = nlohmann::json::array(), complex = nlohmann::json::array();
+  for (auto m : g.fp.multipliers) {
+    moduli.push_back(std::abs(m));
+    complex.push_back({m.real(), m.imag()});
+  }
+  j["multipliers"] = moduli;
+  j["multipliers_complex"] = complex;
+  j["stable"] = g.fp.stable();
+  j["step_period"] = d.step_period;
+  j["step_length"] = d.step_length;
+  j["speed"] = d.speed;
+  j["specific_resistance"] = d.specific_resistance;
+  j["clearance"] = d.clearance;
+  j["min_clearance"] = d.min_clearance;
+  j["scuffed"] = d.scuffed;
+  j["knee_work"] = d.knee_work;
+  j["impact_loss"] = d.impact_loss;
+  j["newton_iterations"] = g.fp.iterations;
+  j["residual"] = g.fp.residual;
+  if (sens) {
+    auto row = [](const Eigen::RowVector3d& r) { return std::vector<double>{r[0], r[1], r[2]}; };
+    // d/d(Am, Tset, delta) along the gait; the fixed point's rows are th1, dth1, dth2.
+    nlohmann::json js;
+    js["parameters"] = {"Am", "Tset", "delta"};
+    js["fixed_point"] = {row(sens->fixed_point.row(0)), row(sens->fixed_point.row(1)), row(sens->fixed_point.row(2))};
+    js["step_period"] = row(sens->step_period);
+    js["step_length"] = row(sens->step_length);
+    js["speed"] = row(sens->speed);
+    js["specific_resistance"] = row(sens->specific_resistance);
+    js["clearance"] = row(sens->clearance);
+    j["sensitivities"] = js;
+  }
+  return j;
+}
+
 }  // namespace kneewalk::analysis

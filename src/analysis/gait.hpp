@@ -3,6 +3,8 @@
 // and the gait descriptors of Sections 5–6.
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/fixed_point.hpp"
 #include "sim/walker.hpp"
 
@@ -65,6 +67,11 @@ struct GaitSensitivities {
 };
 // nullopt when the gait is not converged or its step fails.
 std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const GaitFixedPoint& g);
+
+// The gait as `kneewalk fixed-point --json` prints it and Python's GaitFixedPoint.to_dict()
+// returns it: the state, multipliers, descriptors, Newton's record and, when given, the
+// sensitivities in (Am, Tset, delta).
+nlohmann::json gait_json(const GaitFixedPoint& g, const GaitDescriptors& d, const GaitSensitivities* sens = nullptr);
 
 // Settles a gait by walking from `start` up to `steps` steps, then polishes it with Newton.
 GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,

@@ -43,40 +43,9 @@ void run(const FixedPointArgs& a) {
     sens = analysis::gait_sensitivities(w, g);
     if (!sens) throw std::runtime_error("the step from the fixed point failed when differentiated");
   }
-  auto row = [](const Eigen::RowVector3d& r) { return std::vector<double>{r[0], r[1], r[2]}; };
 
   if (a.json) {
-    nlohmann::json j;
-    j["state"] = {s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]};
-    j["multipliers"] = moduli;
-    nlohmann::json mc = nlohmann::json::array();
-    for (auto m : g.fp.multipliers) mc.push_back({m.real(), m.imag()});
-    j["multipliers_complex"] = mc;
-    j["stable"] = g.fp.stable();
-    j["step_period"] = d.step_period;
-    j["step_length"] = d.step_length;
-    j["speed"] = d.speed;
-    j["specific_resistance"] = d.specific_resistance;
-    j["clearance"] = d.clearance;
-    j["min_clearance"] = d.min_clearance;
-    j["scuffed"] = d.scuffed;
-    j["knee_work"] = d.knee_work;
-    j["impact_loss"] = d.impact_loss;
-    j["newton_iterations"] = g.fp.iterations;
-    j["residual"] = g.fp.residual;
-    if (sens) {
-      // d/d(Am, Tset, delta) along the gait; the fixed point's rows are th1, dth1, dth2.
-      nlohmann::json js;
-      js["parameters"] = {"Am", "Tset", "delta"};
-      js["fixed_point"] = {row(sens->fixed_point.row(0)), row(sens->fixed_point.row(1)),
-                           row(sens->fixed_point.row(2))};
-      js["step_period"] = row(sens->step_period);
-      js["step_length"] = row(sens->step_length);
-      js["speed"] = row(sens->speed);
-      js["specific_resistance"] = row(sens->specific_resistance);
-      js["clearance"] = row(sens->clearance);
-      j["sensitivities"] = js;
-    }
+    const nlohmann::json j = analysis::gait_json(g, d, sens ? &*sens : nullptr);
     std::cout << j.dump(2) << "\n";
     return;
   }
