@@ -140,8 +140,12 @@ TempFile::TempFile(std::string target) : target_(std::move(target)) {
   // Hidden and *.tmp, unique per process and call: concurrent writers never share one.
   while (fd_ < 0) {
     std::string name(1, '.');  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + std::string
-    name += fs::path(target_).filename().string();
-    name += "." + std::to_string(::getpid()) + "." + std::to_string(counter++) + ".tmp";
+    for (const std::string& part : {fs::path(target_).filename().string(), std::to_string(::getpid()),
+                                    std::to_string(counter++)}) {
+      name += part;
+      name += '.';
+    }
+    name += "tmp";
     tmp_ = (dir / name).string();
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ < 0 && errno != EEXIST) fail_write(target_, errno_text());
