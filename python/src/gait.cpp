@@ -11,16 +11,7 @@ namespace kneewalk::python {
 
 namespace {
 
-struct Model {
-  BipedParams params;
-  ReferenceParams ref;
-  bool ignore_scuffing = false;
-  sim::SimOptions sim() const {
-    sim::SimOptions o;
-    o.scuff_ends_step = !ignore_scuffing;
-    return o;
-  }
-};
+using Model = sim::WalkerInputs;
 Model model(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing) {
   return {p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), ignore_scuffing};
 }

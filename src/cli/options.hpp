@@ -8,16 +8,7 @@
 
 namespace kneewalk::cli {
 
-struct ModelOptions {
-  BipedParams params;
-  ReferenceParams ref;
-  bool ignore_scuffing = false;
-  sim::SimOptions sim() const {
-    sim::SimOptions o;
-    o.scuff_ends_step = !ignore_scuffing;
-    return o;
-  }
-};
+using ModelOptions = sim::WalkerInputs;
 
 // Adds a flag per field of the model's tables (--Am --Tset --delta, --m2 ... --g) and
 // --ignore-scuffing.

@@ -46,6 +46,19 @@ struct StepResult {
   double impact_loss = 0.0;     // kinetic energy lost at the heel strike [J]
 };
 
+// The walker's inputs as a user states them (command line, Python): the robot, the reference and
+// whether a scuffing step ends walking.
+struct WalkerInputs {
+  BipedParams params;
+  ReferenceParams ref;
+  bool ignore_scuffing = false;
+  SimOptions sim() const {
+    SimOptions o;
+    o.scuff_ends_step = !ignore_scuffing;
+    return o;
+  }
+};
+
 class Walker {
  public:
   // Throws ParameterError for impossible parameters.
