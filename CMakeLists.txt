@@ -32,12 +32,17 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo pangocairo)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
-# Provenance compiled into every output: the commit the binaries were built from.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE KNEEWALK_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT KNEEWALK_COMMIT)
-  set(KNEEWALK_COMMIT unknown)
+# Provenance compiled into every output: the commit the binaries were built from. A fixed
+# -DKNEEWALK_COMMIT=... pins it, so two builds can be compared byte for byte (the refactor check).
+set(KNEEWALK_COMMIT "" CACHE STRING "commit recorded in provenance (empty: git describe)")
+set(KNEEWALK_BUILD_COMMIT ${KNEEWALK_COMMIT})
+if(NOT KNEEWALK_BUILD_COMMIT)
+  execute_process(COMMAND git describe --always --dirty --abbrev=12
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE KNEEWALK_BUILD_COMMIT
+    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+if(NOT KNEEWALK_BUILD_COMMIT)
+  set(KNEEWALK_BUILD_COMMIT unknown)
 endif()
 
 enable_testing()

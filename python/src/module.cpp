@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "bindings.hpp"
+#include "io/build_info.hpp"
 
 namespace kneewalk::python {
 
@@ -97,8 +98,8 @@ Enums: Outcome (how a step ended), BasinClass (what became of an initial conditi
 Errors: ValueError for impossible parameters or options; WalkError (a RuntimeError) when a walk
 or a gait search ends in a failed step, with the Outcome in its `outcome` attribute.
 )doc";
-  m.attr("__version__") = KNEEWALK_VERSION;
-  m.attr("commit") = KNEEWALK_COMMIT;
+  m.attr("__version__") = kneewalk::build::version();
+  m.attr("commit") = kneewalk::build::commit();
 
   outcome_type() = make_enum<sim::Outcome>(
       m, "Outcome",

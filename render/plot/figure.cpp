@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
+#include "io/build_info.hpp"
 #include "plot/cairo_util.hpp"
 #include "plot/output.hpp"
 #include "plot/text.hpp"
@@ -68,8 +69,8 @@ Figure::Figure(PhysicalSize size, int rows, int cols)
   if (!(std::isfinite(size.width_pt) && size.width_pt > 0 && std::isfinite(size.height_pt) && size.height_pt > 0))
     throw std::invalid_argument("kneewalk::plot: figure size must be positive");
   if (rows < 1 || cols < 1) throw std::invalid_argument("kneewalk::plot: figure grid needs rows, cols >= 1");
-  metadata_[meta::commit] = KNEEWALK_COMMIT;
-  metadata_[meta::versions] = std::string("kneewalk ") + KNEEWALK_VERSION + ", cairo " + cairo_version_string() +
+  metadata_[meta::commit] = build::commit();
+  metadata_[meta::versions] = std::string("kneewalk ") + build::version() + ", cairo " + cairo_version_string() +
                               ", pango " + pango_version_string();
 }
 
@@ -282,7 +283,7 @@ std::string Figure::render(Format format) const {
     set(CAIRO_PDF_METADATA_SUBJECT, get(meta::parameters));
     set(CAIRO_PDF_METADATA_KEYWORDS, keywords);
     // No parentheses: Cairo would then store the string as UTF-16 hex, unreadable to grep.
-    set(CAIRO_PDF_METADATA_CREATOR, std::string("kneewalk ") + KNEEWALK_VERSION + ", commit " + get(meta::commit));
+    set(CAIRO_PDF_METADATA_CREATOR, std::string("kneewalk ") + build::version() + ", commit " + get(meta::commit));
     // Without these Cairo stamps the current time, and no two renders would match.
     set(CAIRO_PDF_METADATA_CREATE_DATE, date_);
     set(CAIRO_PDF_METADATA_MOD_DATE, date_);

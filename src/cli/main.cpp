@@ -5,13 +5,14 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "io/build_info.hpp"
 #include "model/params.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"kneewalk: kneed biped walking by parametric excitation (Harata et al.)"};
   app.require_subcommand(1);
   app.footer(kneewalk::cli::kExitFooter);
-  app.set_version_flag("--version", std::string(KNEEWALK_VERSION) + " (" KNEEWALK_COMMIT ")");
+  app.set_version_flag("--version", std::string(kneewalk::build::version()) + " (" + kneewalk::build::commit() + ")");
   kneewalk::cli::register_fixed_point(app);
   kneewalk::cli::register_simulate(app);
   kneewalk::cli::register_figure(app);

@@ -1,5 +1,7 @@
 #include "io/dataset.hpp"
 
+#include "io/build_info.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -157,8 +159,8 @@ nlohmann::json read_sidecar(const std::string& data_path) {
 }
 
 nlohmann::json provenance() {
-  return {{"commit", KNEEWALK_COMMIT},
-          {"version", KNEEWALK_VERSION},
+  return {{"commit", build::commit()},
+          {"version", build::version()},
           {"compiler", std::string("g++ ") + __VERSION__},
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                         std::to_string(EIGEN_MINOR_VERSION)},

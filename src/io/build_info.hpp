@@ -1,0 +1,7 @@
+#pragma once
+// What a build records in every output's provenance. Defined in one generated file
+// (build_info.cpp.in), so a new commit recompiles that file alone, not every translation unit.
+namespace kneewalk::build {
+const char* commit();   // `git describe` at configure time, or -DKNEEWALK_COMMIT=... to pin it
+const char* version();  // the project's version
+}  // namespace kneewalk::build
