@@ -16,7 +16,7 @@ add_library(kneewalk_plot STATIC
   style.cpp
   text.cpp
   ticks.cpp)
-# Headers are included as "plot/figure.hpp", next to "model/pose.hpp" from kneewalk_core.
+# Headers are included as "plot/figure.hpp", next to "geometry/pose.hpp" from kneewalk_core.
 target_include_directories(kneewalk_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(kneewalk_plot
   PUBLIC PkgConfig::CAIRO kneewalk_core

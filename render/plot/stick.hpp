@@ -2,7 +2,7 @@
 // Stick diagrams of walker postures (as in the paper's Fig. 11) inside an Axes.
 #include <span>
 
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 #include "plot/axes.hpp"
 #include "plot/style.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "frame_renderer.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 #include "track.hpp"
 
 namespace kneewalk::video {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk::video {
 

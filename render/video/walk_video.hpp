@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "encoder.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk::video {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/dataset.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk::figures {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "io/dataset.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk::io {
 

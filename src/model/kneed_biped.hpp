@@ -9,7 +9,7 @@
 #include <Eigen/Dense>
 
 #include "model/params.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk {
 

@@ -11,7 +11,7 @@
 #include <Eigen/Dense>
 
 #include "model/params.hpp"
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk {
 

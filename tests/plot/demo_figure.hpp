@@ -3,7 +3,7 @@
 // tests, the benchmark and the plot_demo tool.
 #include <vector>
 
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 #include "plot/figure.hpp"
 
 namespace kneewalk::plot::demo {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "model/pose.hpp"
+#include "geometry/pose.hpp"
 
 namespace kneewalk::video::testing {
 

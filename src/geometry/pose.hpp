@@ -1,5 +1,6 @@
 #pragma once
-// Plain geometric snapshot of a walker, model-agnostic: what renderers draw.
+// Plain geometric snapshot of a walker, model-agnostic: what renderers draw. Header-only and
+// below every layer, so renderers read poses without linking the model.
 // Produced by a model's kinematics; renderers never see model equations.
 #include <array>
 #include <string>
