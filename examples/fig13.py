@@ -41,7 +41,7 @@ s = spec["sweep"]
 result = kw.sweep(s["param"], s["from"], s["to"], s.get("step", 0.01), radii=s["radii"],
                   params=kw.BipedParams(**spec.get("model", {})),
                   reference=kw.ReferenceParams(**spec.get("reference", {})),
-                  ignore_scuffing=s.get("scuffing") == "ignored", threads=args.threads)
+                  scuffing=s.get("scuffing", "ends-step"), threads=args.threads)
 table = result.table
 
 # Every cell of the dataset, compared exactly: the file holds %.17g, which parses back to the doubles.

@@ -13,11 +13,11 @@ SweepSpec study(int which) {
   s.progress = false;
   s.step = 0.01;
   if (which == 0) {  // Fig. 12
-    s.param = SweepParam::A2, s.from = 0.30, s.to = 0.55, s.continuation.scuffing_ends_step = true;
+    s.param = SweepParam::A2, s.from = 0.30, s.to = 0.55, s.continuation.scuffing = kneewalk::sim::Scuffing::EndsStep;
   } else if (which == 1) {  // Fig. 13
-    s.param = SweepParam::Am, s.from = 1.0, s.to = 1.5, s.continuation.scuffing_ends_step = false;
+    s.param = SweepParam::Am, s.from = 1.0, s.to = 1.5, s.continuation.scuffing = kneewalk::sim::Scuffing::Ignored;
   } else {  // Fig. 14
-    s.param = SweepParam::Delta, s.from = 0.05, s.to = 0.40, s.continuation.scuffing_ends_step = false;
+    s.param = SweepParam::Delta, s.from = 0.05, s.to = 0.40, s.continuation.scuffing = kneewalk::sim::Scuffing::Ignored;
   }
   return s;
 }

@@ -41,6 +41,13 @@ struct WalkFailure : std::runtime_error {
   sim::Outcome outcome;
 };
 
+// The `scuffing` keyword, spelled as the CLI's --scuffing: 'ends-step' or 'ignored'.
+inline sim::Scuffing scuffing_arg(const std::string& text) {
+  const auto s = sim::scuffing_from_string(text);
+  if (!s) throw std::invalid_argument("scuffing = '" + text + "': expected 'ends-step' or 'ignored'");
+  return *s;
+}
+
 void bind_params(py::module_& m);
 void bind_gait(py::module_& m);
 void bind_studies(py::module_& m);

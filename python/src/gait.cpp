@@ -12,17 +12,17 @@ namespace kneewalk::python {
 namespace {
 
 using Model = sim::WalkerInputs;
-Model model(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing) {
-  return {p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), ignore_scuffing};
+Model model(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing) {
+  return {p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), scuffing_arg(scuffing)};
 }
 
 // The keyword arguments every kneed-biped function takes, with their documentation.
 #define MODEL_ARGS                                                              \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("ignore_scuffing") = false
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step"
 constexpr const char* kModelArgsDoc =
     "params: BipedParams (default Table I); reference: ReferenceParams (default Am = 1.2, Tset = 0.8,\n"
-    "delta = 0.2); ignore_scuffing: let the swing foot pass through the ground mid-swing (Sections\n"
-    "6.2-6.3), as the CLI's --ignore-scuffing.";
+    "delta = 0.2); scuffing: 'ends-step' (a swing foot below the ground mid-swing ends the step) or\n"
+    "'ignored' (Sections 6.2-6.3), as the CLI's --scuffing.";
 
 py::array_t<double> state6(const sim::JointState& s) {
   return to_numpy(std::vector<double>{s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]});
@@ -208,9 +208,9 @@ void bind_gait(py::module_& m) {
 
   m.def(
       "fixed_point",
-      [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing,
+      [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          const std::optional<Vec3>& guess, int settle, bool sensitivities) {
-        const Model mdl = model(p, r, ignore_scuffing);
+        const Model mdl = model(p, r, scuffing);
         checked_count("settle", settle, Range::count(0, 1e6));
         Gait out;
         {
@@ -244,8 +244,8 @@ void bind_gait(py::module_& m) {
   m.def(
       "poincare_map",
       [](const Vec3& x, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-         bool ignore_scuffing) {
-        const Model mdl = model(p, r, ignore_scuffing);
+         const std::string& scuffing) {
+        const Model mdl = model(p, r, scuffing);
         const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
         py::gil_scoped_release unlocked;
         return describe_step(mdl.params, analysis::poincare_map(w, x).step);
@@ -258,9 +258,9 @@ void bind_gait(py::module_& m) {
   m.def(
       "walk",
       [](const Vec3& x, int steps, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-         bool ignore_scuffing) {
+         const std::string& scuffing) {
         checked_count("steps", steps, Range::count(1, 1e6));
-        const Model mdl = model(p, r, ignore_scuffing);
+        const Model mdl = model(p, r, scuffing);
         const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
         sim::WalkResult res;
         {
@@ -280,8 +280,8 @@ void bind_gait(py::module_& m) {
   m.def(
       "simulate",
       [](int steps, double rate, const std::optional<Vec3>& init, const std::optional<BipedParams>& p,
-         const std::optional<ReferenceParams>& r, bool ignore_scuffing) {
-        return simulate(steps, rate, init, model(p, r, ignore_scuffing));
+         const std::optional<ReferenceParams>& r, const std::string& scuffing) {
+        return simulate(steps, rate, init, model(p, r, scuffing));
       },
       py::arg("steps") = 10, py::arg("rate") = 100.0, py::arg("init") = py::none(), MODEL_ARGS,
       (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"

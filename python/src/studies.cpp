@@ -25,11 +25,11 @@ py::object json_to_python(const nlohmann::json& j) {
 unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, Range::count(0, 1024))); }
 
 analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-                                 bool count_scuffing, int max_steps, double capture_tol, double cycle_tol) {
+                                 const std::string& scuffing, int max_steps, double capture_tol, double cycle_tol) {
   analysis::BasinSetup s;
   if (p) s.params = *p;
   if (r) s.ref = *r;
-  s.sim.scuff_ends_step = count_scuffing;
+  s.sim.scuffing = scuffing_arg(scuffing);
   s.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
   s.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
   s.basin.cycle_tol = checked("cycle_tol", cycle_tol, Range::between(0.0, 1.0));
@@ -37,13 +37,13 @@ analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std:
 }
 
 #define BASIN_ARGS                                                                                       \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("count_scuffing") = false,   \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",   \
   py::arg("max_steps") = analysis::BasinOptions{}.max_steps,                                            \
   py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,                                        \
   py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol, py::arg("threads") = 0
 constexpr const char* kBasinArgsDoc =
-    "params, reference: the model (default Table I and the Section 6.3 reference); count_scuffing:\n"
-    "a scuffing step fails (the paper ignores scuffing here); max_steps, capture_tol, cycle_tol: the\n"
+    "params, reference: the model (default Table I and the Section 6.3 reference); scuffing:\n"
+    "'ignored' (the paper's choice here) or 'ends-step'; max_steps, capture_tol, cycle_tol: the\n"
     "membership rules of analysis/basin.hpp (as the CLI's --max-steps --capture-tol --cycle-tol);\n"
     "threads: 0 for KNEEWALK_THREADS or all cores. The fixed point is found first by Newton from\n"
     "the printed one.";
@@ -64,7 +64,7 @@ void bind_studies(py::module_& m) {
   m.def(
       "sweep",
       [](const std::string& param, double start, double stop, double step, const std::vector<double>& radii,
-         const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, bool ignore_scuffing,
+         const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          int max_steps, bool fixed_points, int threads) {
         analysis::SweepSpec spec;
         const auto which = analysis::parse_sweep_param(param);
@@ -79,7 +79,7 @@ void bind_studies(py::module_& m) {
         spec.radii = radii;
         if (p) spec.base = *p;
         if (r) spec.ref = *r;
-        spec.continuation.scuffing_ends_step = !ignore_scuffing;
+        spec.continuation.scuffing = scuffing_arg(scuffing);
         spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
@@ -95,23 +95,23 @@ void bind_studies(py::module_& m) {
       },
       py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = 0.01,
       py::arg("radii") = std::vector<double>{0.45, 0.50, 0.55}, py::arg("params") = py::none(),
-      py::arg("reference") = py::none(), py::arg("ignore_scuffing") = false,
+      py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",
       py::arg("max_steps") = analysis::ContinuationOptions{}.max_steps, py::arg("fixed_points") = true,
       py::arg("threads") = 0,
       "Parameter study along param ('Am', 'delta' or 'a2', the Section 6.1 family) from start to stop\n"
       "by step, for each foot radius in radii, as `kneewalk sweep`: continuation from the base model's\n"
       "value outward, and the period-1 fixed point with its multipliers at every value.\n\n"
-      "params, reference: the base model (R and the swept parameter replaced); ignore_scuffing: as\n"
-      "Figs. 13-14; max_steps: steps walked per value before giving up on settling; fixed_points:\n"
+      "params, reference: the base model (R and the swept parameter replaced); scuffing: 'ends-step' or\n"
+      "'ignored' (Figs. 13-14); max_steps: steps walked per value before giving up on settling; fixed_points:\n"
       "False skips Newton; threads: 0 for KNEEWALK_THREADS or all cores.\n\n"
-      "Returns SweepResult (table, summary, grid). Fig. 13 is sweep('Am', 1.0, 1.5, ignore_scuffing=True).");
+      "Returns SweepResult (table, summary, grid). Fig. 13 is sweep('Am', 1.0, 1.5, scuffing='ignored').");
 
   m.def(
       "basin",
       [](const std::string& slice, int res, const std::optional<BipedParams>& p,
-         const std::optional<ReferenceParams>& r, bool count_scuffing, int max_steps, double capture_tol,
+         const std::optional<ReferenceParams>& r, const std::string& scuffing, int max_steps, double capture_tol,
          double cycle_tol, int threads) {
-        const analysis::BasinSetup s = basin_setup(p, r, count_scuffing, max_steps, capture_tol, cycle_tol);
+        const analysis::BasinSetup s = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
         const unsigned n = threads_of(threads);
         if (slice != "a" && slice != "b" && slice != "c" && slice != "volume")
           throw std::invalid_argument("slice = '" + slice + "': expected 'a', 'b', 'c' or 'volume'");
@@ -145,11 +145,11 @@ void bind_studies(py::module_& m) {
   m.def(
       "basin_points",
       [](const py::array_t<double>& points, const std::optional<BipedParams>& p,
-         const std::optional<ReferenceParams>& r, bool count_scuffing, int max_steps, double capture_tol,
+         const std::optional<ReferenceParams>& r, const std::string& scuffing, int max_steps, double capture_tol,
          double cycle_tol, int threads) {
         if (points.ndim() != 2 || points.shape(1) != 3)
           throw std::invalid_argument("points: expected an (n, 3) array of (theta1, dtheta1, dtheta2)");
-        const analysis::BasinSetup s = basin_setup(p, r, count_scuffing, max_steps, capture_tol, cycle_tol);
+        const analysis::BasinSetup s = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
         const unsigned n = threads_of(threads);
         const auto x = points.unchecked<2>();  // reads the caller's buffer in place, any strides
         const std::size_t count = static_cast<std::size_t>(points.shape(0));

@@ -59,9 +59,9 @@ def read_csv(path):
     [
         ({"steps": 2, "rate": 100.0}, ["--steps", "2", "--rate", "100"]),
         (
-            {"steps": 1, "rate": 250.0, "init": np.array([-0.25, 1.1, 0.93]), "ignore_scuffing": True,
+            {"steps": 1, "rate": 250.0, "init": np.array([-0.25, 1.1, 0.93]), "scuffing": "ignored",
              "params": kw.BipedParams(R=0.55)},
-            ["--steps", "1", "--rate", "250", "--init", "-0.25,1.1,0.93", "--ignore-scuffing", "--R", "0.55"],
+            ["--steps", "1", "--rate", "250", "--init", "-0.25,1.1,0.93", "--scuffing", "ignored", "--R", "0.55"],
         ),
     ],
 )

@@ -66,8 +66,8 @@ def test_basin_points_reads_any_layout_and_classifies_as_the_grid(basin_1_thread
 def test_sweep_equals_the_cli_dataset(cli, tmp_path):
     out = tmp_path / "sweep.csv"
     cli("sweep", "--param", "delta", "--from", "0.19", "--to", "0.21", "--step", "0.01", "--R", "0.5",
-        "--ignore-scuffing", "-j", "2", "-q", "--csv", out)
-    r = kw.sweep("delta", 0.19, 0.21, 0.01, radii=[0.5], ignore_scuffing=True, threads=1)
+        "--scuffing", "ignored", "-j", "2", "-q", "--csv", out)
+    r = kw.sweep("delta", 0.19, 0.21, 0.01, radii=[0.5], scuffing="ignored", threads=1)
     assert_table_equals_csv(r.table, out)
     assert np.allclose(r.grid, [0.19, 0.20, 0.21])
     assert r.summary[0]["R"] == 0.5

@@ -99,7 +99,7 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
 
 // ---------------------------------------------------------------------------------------------
 BasinSetup::BasinSetup() {
-  sim.scuff_ends_step = false;
+  sim.scuffing = sim::Scuffing::Ignored;
   sim.measure_work = false;
 }
 
@@ -249,7 +249,7 @@ nlohmann::json basin_meta(const BasinSetup& s, const BasinModel& m, const std::v
   return {{"grids", g},
           {"model", io::to_json(s.params)},
           {"reference", io::to_json(s.ref)},
-          {"scuffing_ends_step", s.sim.scuff_ends_step},
+          {"scuffing", sim::to_string(s.sim.scuffing)},
           {"integrator", {{"abs", s.sim.tol.abs}, {"rel", s.sim.tol.rel}}},
           {"fixed_point", {{"section", {x[0], x[1], x[2]}},
                            {"state", {j.th[0], j.th[1], j.th[2], j.dth[0], j.dth[1], j.dth[2]}},

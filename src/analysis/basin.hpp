@@ -111,7 +111,7 @@ class BasinClassifier {
 struct BasinSetup {
   BipedParams params;
   ReferenceParams ref;
-  sim::SimOptions sim;  // scuff_ends_step = false, measure_work = false by default
+  sim::SimOptions sim;  // scuffing ignored, measure_work = false by default
   BasinOptions basin;
   BasinSetup();
 };

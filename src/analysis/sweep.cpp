@@ -65,7 +65,7 @@ namespace {
 
 sim::SimOptions sim_options(const ContinuationOptions& opt) {
   sim::SimOptions so;
-  so.scuff_ends_step = opt.scuffing_ends_step;
+  so.scuffing = opt.scuffing;
   so.measure_work = true;
   return so;
 }

@@ -36,7 +36,7 @@ void set_param(SweepParam p, double v, BipedParams& b, ReferenceParams& r);
 std::vector<double> sweep_grid(double from, double to, double step);
 
 struct ContinuationOptions {
-  bool scuffing_ends_step = true;  // Fig. 12: scuffing ends walking; Figs. 13–14: ignored
+  sim::Scuffing scuffing = sim::Scuffing::EndsStep;  // Fig. 12: ends a step; Figs. 13–14: ignored
   int max_steps = 3000;            // per value: steps walked before giving up on settling
   int max_period = 8;              // longest periodic orbit recognised
   double settle_tolerance = 1e-8;  // |x_n − x_{n−p}|∞ over a whole period on the section

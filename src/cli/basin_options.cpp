@@ -28,14 +28,13 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
   app.add_option("--cycle-tol", a.rules.cycle_tol, "relative |x_n − x_(n−k)| that counts as a period-k gait (0: off)")
       ->check(in(Range::between(0.0, 1.0)))
       ->capture_default_str();
-  app.add_flag("--count-scuffing", a.count_scuffing, "a scuffing step fails (the paper ignores scuffing here)");
 }
 
 analysis::BasinSetup basin_setup(const BasinArgs& a) {
   analysis::BasinSetup s;
   s.params = a.model.params;
   s.ref = a.model.ref;
-  s.sim.scuff_ends_step = a.count_scuffing;
+  s.sim.scuffing = a.model.scuffing;
   s.basin = a.rules;
   return s;
 }

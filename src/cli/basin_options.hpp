@@ -13,8 +13,7 @@
 namespace kneewalk::cli {
 
 struct BasinArgs {
-  ModelOptions model;
-  bool count_scuffing = false;  // default: scuffing ignored, as Section 6.3
+  ModelOptions model{.scuffing = sim::Scuffing::Ignored};  // as Section 6.3
   std::string slice = "all";    // a, b, c or all (the three of Fig. 15)
   bool volume = false;
   std::optional<int> res;       // default 101 for slices, kDefaultVolumeRes for the volume
@@ -27,7 +26,7 @@ inline constexpr int kDefaultSliceRes = 101;
 inline constexpr int kDefaultVolumeRes = 41;  // as paper/extra/basin3d.toml
 
 // Adds the positional slice and --volume --res --shard -j --csv --max-steps --capture-tol
-// --cycle-tol --count-scuffing and the model options. `with_shard` false leaves out --shard.
+// --cycle-tol and the model options (--scuffing among them). `with_shard` false leaves out --shard.
 void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard = true);
 
 analysis::BasinSetup basin_setup(const BasinArgs& a);

@@ -1,6 +1,7 @@
 #include "cli/options.hpp"
 
 #include <cstdlib>
+#include <map>
 #include <sstream>
 
 namespace kneewalk::cli {
@@ -10,8 +11,17 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
     app.add_option(std::string("--") + f.name, m.ref.*f.member, f.help)->check(in(f.range))->capture_default_str();
   for (const auto& f : biped_fields())
     app.add_option(std::string("--") + f.name, m.params.*f.member, f.help)->check(in(f.range))->capture_default_str();
-  app.add_flag("--ignore-scuffing", m.ignore_scuffing,
-               "let the swing foot pass through the ground mid-swing (Sections 6.2-6.3)");
+  add_scuffing_option(app, m.scuffing);
+}
+
+void add_scuffing_option(CLI::App& app, sim::Scuffing& s) {
+  const std::map<std::string, sim::Scuffing> words{{"ends-step", sim::Scuffing::EndsStep},
+                                                   {"ignored", sim::Scuffing::Ignored}};
+  app.add_option("--scuffing", s,
+                 "ends-step: a swing foot below the ground mid-swing ends the step; ignored: it passes "
+                 "through (Sections 6.2-6.3)")
+      ->transform(CLI::CheckedTransformer(words))
+      ->default_str(std::string(sim::to_string(s)));
 }
 
 CLI::Validator in(const Range& r) {

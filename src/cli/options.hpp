@@ -11,8 +11,10 @@ namespace kneewalk::cli {
 using ModelOptions = sim::WalkerInputs;
 
 // Adds a flag per field of the model's tables (--Am --Tset --delta, --m2 ... --g) and
-// --ignore-scuffing.
+// --scuffing (its default: m.scuffing as given).
 void add_model_options(CLI::App& app, ModelOptions& m);
+// --scuffing ends-step|ignored, the one spelling of the switch on every command.
+void add_scuffing_option(CLI::App& app, sim::Scuffing& s);
 
 // Checks an option's text against a Range (NaN and infinities are refused): the same words as
 // the model's own validation and the spec files'.

@@ -61,7 +61,7 @@ void run(const SweepArgs& a) {
   spec.radii = parse_list(a.radii, "--R");
   spec.base = a.model.params;
   spec.ref = a.model.ref;
-  spec.continuation.scuffing_ends_step = !a.model.ignore_scuffing;
+  spec.continuation.scuffing = a.model.scuffing;
   spec.continuation.max_steps = a.max_steps;
   spec.continuation.fixed_points = !a.no_fixed_points;
   spec.threads = a.threads;
@@ -75,7 +75,7 @@ void run(const SweepArgs& a) {
                       {"radii", spec.radii},
                       {"model", io::to_json(spec.base)},
                       {"reference", io::to_json(spec.ref)},
-                      {"scuffing_ends_step", spec.continuation.scuffing_ends_step},
+                      {"scuffing", sim::to_string(spec.continuation.scuffing)},
                       {"max_steps", spec.continuation.max_steps},
                       {"settle_tolerance", spec.continuation.settle_tolerance},
                       {"continuation_start", r.grid[r.start_index]},

@@ -148,10 +148,7 @@ analysis::SweepSpec sweep_spec(const Spec& spec, const DataOptions& opt) {
   s.radii = spec.has("sweep.radii") ? spec.numbers("sweep.radii") : std::vector<double>{0.45, 0.50, 0.55};
   s.base = spec.biped();
   s.ref = spec.reference();
-  const std::string scuffing = spec.text("sweep.scuffing", "ends-step");
-  if (scuffing != "ends-step" && scuffing != "ignored")
-    throw std::runtime_error(spec.path() + ": sweep.scuffing must be \"ends-step\" or \"ignored\"");
-  s.continuation.scuffing_ends_step = scuffing == "ends-step";
+  s.continuation.scuffing = *sim::scuffing_from_string(spec.text("sweep.scuffing", "ends-step"));
   s.continuation.max_steps = spec.integer("sweep.max_steps", s.continuation.max_steps);
   s.threads = opt.threads;
   return s;
@@ -168,13 +165,11 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
     for (const std::string& scuffing : spec.texts("readings.scuffing")) {
       if (stance != "derived" && stance != "table1")
         throw std::runtime_error(spec.path() + ": readings.stance must be \"derived\" or \"table1\"");
-      if (scuffing != "ends-step" && scuffing != "ignored")
-        throw std::runtime_error(spec.path() + ": readings.scuffing must be \"ends-step\" or \"ignored\"");
       analysis::SweepSpec s = base;
       if (stance == "table1") s.base.stance_kept = BipedParams::StanceLeg{table1.m1(), table1.r1(), table1.I()};
-      s.continuation.scuffing_ends_step = scuffing == "ends-step";
+      s.continuation.scuffing = *sim::scuffing_from_string(scuffing);
       const bool same = s.base.stance_kept.has_value() == base.base.stance_kept.has_value() &&
-                        s.continuation.scuffing_ends_step == base.continuation.scuffing_ends_step;
+                        s.continuation.scuffing == base.continuation.scuffing;
       const nlohmann::json sum = analysis::summary_json(same ? main : analysis::run_sweep(s));
       for (const auto& x : sum) {
         auto end = [&](const char* side) {
@@ -209,7 +204,7 @@ void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptio
                       {"radii", s.radii},
                       {"model", io::to_json(s.base)},
                       {"reference", io::to_json(s.ref)},
-                      {"scuffing_ends_step", s.continuation.scuffing_ends_step},
+                      {"scuffing", sim::to_string(s.continuation.scuffing)},
                       {"max_steps", s.continuation.max_steps},
                       {"settle_tolerance", s.continuation.settle_tolerance},
                       {"continuation_start", r.grid[r.start_index]},

@@ -61,7 +61,7 @@ nlohmann::json to_json(const TelescopicSetup& s) {
 
 sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double tolerance) {
   sim::SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   opt.tol.abs = opt.tol.rel = tolerance;
   return sim::TelescopicWalker(s.params, s.ref, opt);
 }

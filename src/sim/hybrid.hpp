@@ -34,8 +34,20 @@ constexpr std::string_view to_string(Outcome o) {
   return "unknown";
 }
 
+// Whether a swing foot that dips below the ground mid-swing ends the step. One name everywhere:
+// the command line's --scuffing, the specs' `scuffing` key and the sidecars' "scuffing" field all
+// spell it "ends-step" or "ignored" (Sections 6.2–6.3 ignore scuffing).
+enum class Scuffing { EndsStep, Ignored };
+constexpr std::string_view to_string(Scuffing s) { return s == Scuffing::EndsStep ? "ends-step" : "ignored"; }
+// nullopt for any other word.
+constexpr std::optional<Scuffing> scuffing_from_string(std::string_view text) {
+  if (text == "ends-step") return Scuffing::EndsStep;
+  if (text == "ignored") return Scuffing::Ignored;
+  return std::nullopt;
+}
+
 struct SimOptions {
-  bool scuff_ends_step = true;  // Sections 6.2–6.3 ignore scuffing: set false there
+  Scuffing scuffing = Scuffing::EndsStep;
   double max_step_time = 4.0;   // [s]
   bool measure_work = true;     // integrate the actuator's work; Newton's inner maps skip it
   Tolerances tol;
@@ -46,7 +58,7 @@ struct SimOptions {
 // scuffs, which ends the step only when scuffing counts. nullopt: the step goes on.
 inline std::optional<Outcome> touchdown_outcome(bool ahead, double t, double Tset, const SimOptions& opt) {
   if (ahead) return t < Tset ? Outcome::SettlingTimeViolated : Outcome::Walked;
-  if (opt.scuff_ends_step) return Outcome::Scuffed;
+  if (opt.scuffing == Scuffing::EndsStep) return Outcome::Scuffed;
   return std::nullopt;
 }
 

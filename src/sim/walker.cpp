@@ -199,7 +199,7 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
         // A dip below the ground is a scuff whose two crossings fell within one step.
         if (c < 0.0 && swing_foot_lead(model_, js.th) <= 0.0) {
           r.scuffed = true;
-          if (opt_.scuff_ends_step) {
+          if (opt_.scuffing == Scuffing::EndsStep) {
             r.outcome = Outcome::Scuffed;
             return true;
           }
@@ -240,7 +240,7 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
   // A trailing foot that cannot rise scuffs at once (its witness starts at zero).
   if (clearance_rate(model_, start.th, start.dth) < 0.0 && clearance(model_, start.th) <= 1e-12) {
     r.scuffed = true;
-    if (opt_.scuff_ends_step) {
+    if (opt_.scuffing == Scuffing::EndsStep) {
       r.outcome = Outcome::Scuffed;
       return r;
     }

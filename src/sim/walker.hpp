@@ -51,10 +51,10 @@ struct StepResult {
 struct WalkerInputs {
   BipedParams params;
   ReferenceParams ref;
-  bool ignore_scuffing = false;
+  Scuffing scuffing = Scuffing::EndsStep;
   SimOptions sim() const {
     SimOptions o;
-    o.scuff_ends_step = !ignore_scuffing;
+    o.scuffing = scuffing;
     return o;
   }
 };

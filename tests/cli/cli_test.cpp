@@ -110,3 +110,32 @@ TEST(Cli, FixedPointSensitivitiesHaveAColumnPerParameter) {
   EXPECT_GT(j["step_period"][1].get<double>(), 0.0);
 }
 
+
+// One switch, one spelling: every command that walks takes --scuffing ends-step|ignored (and no
+// other scuffing flag), rejects any other word naming the option, and records the choice in its
+// sidecar under the same word.
+TEST(Cli, ScuffingIsOneOptionSpelledTheSameEverywhere) {
+  for (const char* cmd : {"fixed-point", "simulate", "sweep", "basin", "video"}) {
+    const CliRun help = run(std::string(cmd) + " --help");
+    ASSERT_EQ(help.code, 0) << cmd;
+    EXPECT_NE(help.out.find("--scuffing"), std::string::npos) << cmd;
+    for (const char* old : {"--ignore-scuffing", "--count-scuffing"})
+      EXPECT_EQ(help.out.find(old), std::string::npos) << cmd << " still offers " << old;
+  }
+  const CliRun bad = run("fixed-point --scuffing sometimes");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("--scuffing"), std::string::npos) << bad.out;
+
+  const std::string sweep_csv = temp_path("scuffing_sweep.csv"), basin_csv = temp_path("scuffing_basin.csv");
+  ASSERT_EQ(run("sweep --param Am --from 1.2 --to 1.2 --R 0.5 --no-fixed-points -q --scuffing ignored --csv " +
+                sweep_csv).code, 0);
+  ASSERT_EQ(run("basin b --res 2 --scuffing ends-step --csv " + basin_csv).code, 0);
+  for (const auto& [csv, word] : {std::pair{sweep_csv, "ignored"}, std::pair{basin_csv, "ends-step"}}) {
+    std::ifstream in(csv + ".json");
+    const auto meta = nlohmann::json::parse(in);
+    EXPECT_EQ(meta.value("scuffing", ""), word) << csv;
+    EXPECT_FALSE(meta.contains("scuffing_ends_step")) << csv;
+    std::filesystem::remove(csv);
+    std::filesystem::remove(csv + ".json");
+  }
+}

@@ -43,7 +43,7 @@ TEST(Walker, PassiveFlowWithLockedKneeConservesEnergy) {
   ReferenceParams ref;
   ref.Am = 0.0;  // no flexion: the knee torque only holds the knee straight, doing no work
   SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   const Walker w(BipedParams{}, ref, opt);
   const auto s = record(w, kFixed, 1, 1e-3);
   ASSERT_GT(s.size(), 100u);
@@ -94,7 +94,7 @@ TEST(Walker, OutcomeSettlingTimeViolatedWhenFootLandsBeforeTset) {
   ref.Tset = 2.0;  // far longer than a step
   ref.delta = 0.2;
   SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   const Walker w(BipedParams{}, ref, opt);
   EXPECT_EQ(w.step(from_section(kFixed)).outcome, Outcome::SettlingTimeViolated);
 }
@@ -108,7 +108,7 @@ TEST(Walker, OutcomeScuffedWithoutKneeBendOnlyWhenScuffingEndsTheStep) {
   EXPECT_EQ(a.outcome, Outcome::Scuffed);
   EXPECT_TRUE(a.scuffed);
   SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   const Walker lenient(BipedParams{}, ref, opt);
   const StepResult b = lenient.step(from_section(slow_swing));
   EXPECT_NE(b.outcome, Outcome::Scuffed);
@@ -117,7 +117,7 @@ TEST(Walker, OutcomeScuffedWithoutKneeBendOnlyWhenScuffingEndsTheStep) {
 
 TEST(Walker, OutcomeFellWhenStanceLegPassesHorizontal) {
   SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   ReferenceParams ref;
   ref.Tset = 3.5;  // keeps the knee bent so no heel strike ends the fall first
   ref.delta = 0.0;
@@ -140,7 +140,7 @@ TEST(Walker, OutcomeNoHeelStrikeWithinTimeLimit) {
 
 TEST(Walker, NeverProducesNaNOverAWideRangeOfStarts) {
   SimOptions opt;
-  opt.scuff_ends_step = false;
+  opt.scuffing = sim::Scuffing::Ignored;
   const Walker w(BipedParams{}, ReferenceParams{}, opt);
   for (double a = -0.6; a <= 0.01; a += 0.1)
     for (double v1 = 0.0; v1 <= 4.0; v1 += 1.0)
@@ -199,7 +199,7 @@ TEST(Walker, BriefTurnBackWithinOneStepIsStillSteppedBack) {
   // sentinel event) still finds the turn-back, whichever stepper integrates it.
   for (const Method m : {Method::Dop853, Method::Dopri5}) {
     SimOptions opt;
-    opt.scuff_ends_step = false;
+    opt.scuffing = sim::Scuffing::Ignored;
     opt.measure_work = false;  // as the basin maps: nothing else keeps the steps short
     opt.tol.method = m;
     const Walker w(BipedParams{}, ReferenceParams{}, opt);

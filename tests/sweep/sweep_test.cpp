@@ -28,7 +28,7 @@ SweepSpec spec_for(SweepParam p, double from, double to, double step, bool scuff
   s.to = to;
   s.step = step;
   s.radii.assign(kRadii.begin(), kRadii.end());
-  s.continuation.scuffing_ends_step = scuffing;
+  s.continuation.scuffing = scuffing ? sim::Scuffing::EndsStep : sim::Scuffing::Ignored;
   s.continuation.max_steps = 2000;
   s.progress = false;
   s.threads = 2;
