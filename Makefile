@@ -6,12 +6,12 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
 .PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all
 
-KW        := $(BUILD)/src/cli/kneewalk
+KW        := $(BUILD)/bin/kneewalk
 SPECS     := $(wildcard paper/figures/*.toml)
 FIG_IDS   := $(basename $(notdir $(SPECS)))
 FIG_PNGS  := $(FIG_IDS:%=figures/%.png)
-# Data depend on the compute code only, so a style change re-renders without re-simulating.
-DATA_CODE := $(BUILD)/src/libkneewalk_core.a $(BUILD)/src/figures/libkneewalk_figdata.a
+# Data depend on the compute layers only, so a style or report change re-renders without re-simulating.
+DATA_CODE := $(foreach l,model sim analysis io spec study figures,$(BUILD)/src/libkneewalk_$(l).a)
 
 all: build
 
@@ -38,14 +38,17 @@ test: build
 
 # The fast door for developers: the unit suites (model, simulator, analysis, plotting, command
 # line, hostile input), labelled `unit` in tests/*/CMakeLists.txt. No figure pipeline.
-check: build
+# It builds only what those suites run (not the renderers' figure tests, Python or benchmarks).
+UNIT_TARGETS := kneewalk model_tests sim_tests analysis_tests plot_tests telescopic_tests cli_tests robustness_tests
+check: $(BUILD)/CMakeCache.txt
+	@cmake --build $(BUILD) -j $(JOBS) --target $(UNIT_TARGETS)
 	@cd $(BUILD) && ctest -L unit --output-on-failure -j $(JOBS)
 
 # The unit suites once more under AddressSanitizer + UndefinedBehaviorSanitizer, in a build tree
 # of their own; CI runs this after `make test`. Leaks inside fontconfig, OSMesa's LLVM and
 # Open MPI's plugins are not ours and are suppressed (.ci/lsan.supp).
 SAN_BUILD ?= build-sanitize
-SAN_TARGETS := kneewalk model_tests sim_tests analysis_tests plot_tests telescopic_tests cli_tests robustness_tests
+SAN_TARGETS := $(UNIT_TARGETS)
 sanitize: deps
 	@cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKNEEWALK_SANITIZE=ON >/dev/null
 	@cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TARGETS)

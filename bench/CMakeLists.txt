@@ -1,5 +1,4 @@
+include_directories(${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/tests/support)
 foreach(part core plot video sweep basin)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

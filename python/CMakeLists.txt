@@ -12,14 +12,16 @@ find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 REQUIRED CONFIG)
 
 # The module is a shared object; the archives it links must be position-independent.
-set_target_properties(kneewalk_core kneewalk_figdata PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(kneewalk_model kneewalk_sim kneewalk_analysis kneewalk_io kneewalk_spec kneewalk_study
+  kneewalk_figures PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB KNEEWALK_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # NO_EXTRAS: no LTO or stripping, the project's own flags; hidden visibility as pybind11 advises.
 pybind11_add_module(kneewalk_python NO_EXTRAS ${KNEEWALK_PY_SOURCES})
 set_target_properties(kneewalk_python PROPERTIES OUTPUT_NAME kneewalk CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(kneewalk_python PRIVATE kneewalk_core kneewalk_figdata)
+target_include_directories(kneewalk_python PRIVATE ${KW_ALL_INCLUDES})
+target_link_libraries(kneewalk_python PRIVATE kneewalk_figures kneewalk_base)
 # GCC 12 false positive inside pybind11's Eigen caster (a fixed-size vector built as Type(3, 1)).
 target_compile_options(kneewalk_python PRIVATE -Wno-maybe-uninitialized)
 

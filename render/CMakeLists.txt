@@ -1,6 +1,4 @@
-# Each renderer family owns a subdirectory with its own library target.
-foreach(part plot figures video)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# The renderers read datasets and poses; they never see the simulator or the analyses.
+add_subdirectory(plot)
+add_subdirectory(video)
+add_subdirectory(figures)

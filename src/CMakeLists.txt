@@ -1,17 +1,23 @@
-# The kneewalk core: model (pure functions), sim (hybrid simulator), analysis (maps, sweeps),
-# io (atomic file output, provenance).
-file(GLOB KNEEWALK_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
-set(KNEEWALK_COMMIT_TEXT ${KNEEWALK_BUILD_COMMIT})
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/io/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
-add_library(kneewalk_core STATIC ${KNEEWALK_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp ${CMAKE_CURRENT_SOURCE_DIR}/geometry/pose.hpp)
-set_target_properties(kneewalk_core PROPERTIES LINKER_LANGUAGE CXX)
-target_include_directories(kneewalk_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(kneewalk_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads
+# The library's layers (see cmake/layers.cmake for the directions). Header-only third-party
+# libraries every layer may use travel with kneewalk_base.
+add_library(kneewalk_base INTERFACE)
+target_link_libraries(kneewalk_base INTERFACE Eigen3::Eigen Boost::headers Threads::Threads
   nlohmann_json::nlohmann_json)
 
+set(KNEEWALK_COMMIT_TEXT ${KNEEWALK_BUILD_COMMIT})
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/io/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
 
-add_subdirectory(figures)
+kw_layer(geometry)
+kw_layer(model    SEES geometry                              LINKS kneewalk_base)
+kw_layer(sim      SEES geometry model                        LINKS kneewalk_base)
+kw_layer(analysis SEES geometry model sim                    LINKS kneewalk_base)
+kw_layer(io       SEES geometry                              LINKS kneewalk_base
+                  SOURCES ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+kw_layer(spec     SEES geometry model io                     LINKS kneewalk_base tomlplusplus::tomlplusplus)
+kw_layer(study    SEES geometry model sim analysis io        LINKS kneewalk_base)
+# The compute stage of the figure pipeline: specs -> datasets. The Makefile's data rules depend
+# on this library and the layers below it only, so a renderer's or the report's change never
+# recomputes a dataset.
+kw_layer(figures  SEES geometry model sim analysis io spec study LINKS kneewalk_base)
+# The report (HTML/CSS) and the claims check: reads specs, claims and datasets.
+kw_layer(report   SEES geometry model io spec               LINKS kneewalk_base tomlplusplus::tomlplusplus)

@@ -1,2 +1,2 @@
 add_executable(bench_core bench_core.cpp)
-target_link_libraries(bench_core PRIVATE kneewalk_core benchmark::benchmark)
+target_link_libraries(bench_core PRIVATE kneewalk_analysis benchmark::benchmark)

@@ -10,7 +10,6 @@ using namespace kneewalk::analysis;
 namespace {
 SweepSpec study(int which) {
   SweepSpec s;
-  s.progress = false;
   s.step = 0.01;
   if (which == 0) {  // Fig. 12
     s.param = SweepParam::A2, s.from = 0.30, s.to = 0.55, s.continuation.scuffing = kneewalk::sim::Scuffing::EndsStep;

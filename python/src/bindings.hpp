@@ -12,6 +12,7 @@
 #include <pybind11/stl.h>
 
 #include "analysis/basin.hpp"
+#include "study/basin.hpp"
 #include "io/dataset.hpp"
 #include "sim/hybrid.hpp"
 

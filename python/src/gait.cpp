@@ -1,9 +1,11 @@
 // The kneed biped's gait: fixed point, Poincaré map, walk and sampled trajectory, set up as
-// `kneewalk fixed-point` and `kneewalk simulate` set them up (src/cli/*_cmd.cpp).
+// `kneewalk fixed-point` and `kneewalk simulate` set them up: through the studies (src/study).
 #include <cmath>
 #include <optional>
 
 #include "analysis/gait.hpp"
+#include "study/gait.hpp"
+#include "study/trajectory.hpp"
 #include "bindings.hpp"
 #include "model/fields.hpp"
 
@@ -34,73 +36,39 @@ struct Step {
 };
 Step describe_step(const BipedParams& p, const sim::StepResult& s) { return {s, analysis::describe(p, s)}; }
 
-struct Gait {
-  analysis::GaitFixedPoint g;
-  analysis::GaitDescriptors descriptors;
-  std::optional<analysis::GaitSensitivities> sensitivities;  // when asked for
-};
-
+using Gait = study::gait::Result;
 
 // The dictionary `kneewalk fixed-point --json` prints: the library's one JSON form of a gait.
 py::dict cli_json(const Gait& r) {
-  const nlohmann::json j = analysis::gait_json(r.g, r.descriptors, r.sensitivities ? &*r.sensitivities : nullptr);
+  const nlohmann::json j = study::gait::to_json(r);
   return py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>();
 }
 
-// Rows a trajectory may hold: the limit of `kneewalk simulate`, refused before any work.
-constexpr double kMaxRows = 1e7;
-
-py::dict simulate(int steps, double rate, const std::optional<Vec3>& init, const Model& mdl) {
-  checked_count("steps", steps, Range::count(1, 1e6));
-  checked("rate", rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
-  const double worst = steps * mdl.sim().max_step_time * rate;
-  if (worst > kMaxRows)
-    throw std::invalid_argument("steps = " + std::to_string(steps) + " at rate = " + format_number(rate) +
+py::dict simulate(const study::trajectory::Config& c) {
+  checked_count("steps", c.steps, Range::count(1, 1e6));
+  checked("rate", c.rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
+  const double worst = study::trajectory::worst_rows(c);
+  if (worst > study::trajectory::kMaxRows)
+    throw std::invalid_argument("steps = " + std::to_string(c.steps) + " at rate = " + format_number(c.rate) +
                                 " may give up to " + format_number(worst) + " rows, over the limit of " +
-                                format_number(kMaxRows));
-  const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
-  const Vec3 start = init.value_or(analysis::paper_fixed_point());
-  std::vector<double> t, th[3], dth[3], energy, torque, clearance, knee, hip_x, hip_z, swing_com;
-  std::vector<std::int64_t> step, phase;
-  const KneedBiped& model = w.model();
-  sim::Sampler sampler;
-  sampler.dt = 1.0 / rate;
-  sampler.emit = [&](const sim::Sample& s) {
-    const Kinematics k = kinematics(model, s.state.th, s.x_foot);
-    t.push_back(s.t);
-    step.push_back(s.step);
-    phase.push_back(s.phase);
-    for (int i = 0; i < 3; ++i) th[i].push_back(s.state.th[i]), dth[i].push_back(s.state.dth[i]);
-    energy.push_back(s.energy);
-    torque.push_back(s.torque);
-    clearance.push_back(s.clearance);
-    knee.push_back(s.state.th[2] - s.state.th[1]);
-    hip_x.push_back(k.hip.x);
-    hip_z.push_back(k.hip.z);
-    swing_com.push_back(hip_to_swing_com(model, s.state.th));
-  };
-  sim::WalkResult r;
-  {
+                                format_number(study::trajectory::kMaxRows));
+  const auto& names = study::trajectory::kColumns;
+  std::vector<std::vector<double>> cols(names.size());
+  try {
     py::gil_scoped_release unlocked;
-    r = sim::walk(w, sim::from_section(start), steps, &sampler);
+    study::trajectory::run(c, [&](std::span<const double> row) {
+      for (std::size_t k = 0; k < row.size(); ++k) cols[k].push_back(row[k]);
+    });
+  } catch (const study::trajectory::WalkEnded& e) {
+    throw WalkFailure(e.what(), e.outcome);
   }
-  if (r.outcome != sim::Outcome::Walked)
-    throw WalkFailure("the walk ended at step " + std::to_string(r.steps.size()) + ": " +
-                          std::string(sim::to_string(r.outcome)),
-                      r.outcome);
   py::dict out;
-  out["t"] = to_numpy(std::move(t));
-  out["step"] = to_numpy(std::move(step));
-  out["phase"] = to_numpy(std::move(phase));
-  for (int i = 0; i < 3; ++i) out[py::str("theta" + std::to_string(i + 1))] = to_numpy(std::move(th[i]));
-  for (int i = 0; i < 3; ++i) out[py::str("dtheta" + std::to_string(i + 1))] = to_numpy(std::move(dth[i]));
-  out["energy"] = to_numpy(std::move(energy));
-  out["torque"] = to_numpy(std::move(torque));
-  out["clearance"] = to_numpy(std::move(clearance));
-  out["knee_angle"] = to_numpy(std::move(knee));
-  out["hip_x"] = to_numpy(std::move(hip_x));
-  out["hip_z"] = to_numpy(std::move(hip_z));
-  out["hip_swing_com"] = to_numpy(std::move(swing_com));
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == "step" || names[k] == "phase")
+      out[py::str(names[k])] = to_numpy(std::vector<std::int64_t>(cols[k].begin(), cols[k].end()));
+    else
+      out[py::str(names[k])] = to_numpy(std::move(cols[k]));
+  }
   return out;
 }
 
@@ -160,15 +128,15 @@ void bind_gait(py::module_& m) {
 
   py::class_<Gait>(m, "GaitFixedPoint",
                    "The period-1 gait on the post-impact section (theta1, dtheta1, dtheta2).")
-      .def_property_readonly("section", [](const Gait& r) -> Vec3 { return r.g.fp.x; },
+      .def_property_readonly("section", [](const Gait& r) -> Vec3 { return r.gait.fp.x; },
                              "the fixed point (theta1, dtheta1, dtheta2)")
-      .def_property_readonly("state", [](const Gait& r) { return state6(sim::from_section(r.g.fp.x)); },
+      .def_property_readonly("state", [](const Gait& r) { return state6(sim::from_section(r.gait.fp.x)); },
                              "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after heel strike")
       .def_property_readonly(
           "multipliers",
-          [](const Gait& r) { return to_numpy(std::vector<std::complex<double>>(r.g.fp.multipliers)); },
+          [](const Gait& r) { return to_numpy(std::vector<std::complex<double>>(r.gait.fp.multipliers)); },
           "Floquet multipliers (complex), largest modulus first")
-      .def_property_readonly("jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.g.fp.jacobian; },
+      .def_property_readonly("jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.gait.fp.jacobian; },
                              "Jacobian of the Poincare map at the fixed point: the sensitivities of the next "
                              "post-impact state to this one (exact: variational equations with saltation)")
       .def_property_readonly(
@@ -188,18 +156,18 @@ void bind_gait(py::module_& m) {
           "With fixed_point(sensitivities=True): a dict of derivatives in parameters (Am, Tset, delta):\n"
           "fixed_point (3x3, rows theta1, dtheta1, dtheta2) and step_period, step_length, speed,\n"
           "specific_resistance, clearance (3 each); None otherwise")
-      .def_property_readonly("spectral_radius", [](const Gait& r) { return r.g.fp.spectral_radius(); },
+      .def_property_readonly("spectral_radius", [](const Gait& r) { return r.gait.fp.spectral_radius(); },
                              "largest |multiplier|")
-      .def_property_readonly("stable", [](const Gait& r) { return r.g.fp.stable(); }, "spectral radius below 1")
-      .def_property_readonly("iterations", [](const Gait& r) { return r.g.fp.iterations; }, "Newton iterations")
-      .def_property_readonly("residual", [](const Gait& r) { return r.g.fp.residual; }, "|P(x) - x|")
+      .def_property_readonly("stable", [](const Gait& r) { return r.gait.fp.stable(); }, "spectral radius below 1")
+      .def_property_readonly("iterations", [](const Gait& r) { return r.gait.fp.iterations; }, "Newton iterations")
+      .def_property_readonly("residual", [](const Gait& r) { return r.gait.fp.residual; }, "|P(x) - x|")
       .def_property_readonly("descriptors", [](const Gait& r) { return r.descriptors; },
                              "GaitDescriptors of the step from the fixed point")
       .def("to_dict", &cli_json, "The object `kneewalk fixed-point --json` prints, with the same keys and values.")
       .def("__repr__", [](const Gait& r) {
-        const Vec3& x = r.g.fp.x;
+        const Vec3& x = r.gait.fp.x;
         return "GaitFixedPoint(section=[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " +
-               format_number(x[2]) + "], spectral_radius=" + format_number(r.g.fp.spectral_radius()) +
+               format_number(x[2]) + "], spectral_radius=" + format_number(r.gait.fp.spectral_radius()) +
                ", step_period=" + format_number(r.descriptors.step_period) + ")";
       });
 
@@ -210,28 +178,18 @@ void bind_gait(py::module_& m) {
       "fixed_point",
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          const std::optional<Vec3>& guess, int settle, bool sensitivities) {
-        const Model mdl = model(p, r, scuffing);
-        checked_count("settle", settle, Range::count(0, 1e6));
-        Gait out;
-        {
+        const study::gait::Config c{.model = model(p, r, scuffing),
+                                    .guess = guess,
+                                    .settle = static_cast<int>(checked_count("settle", settle, Range::count(0, 1e6))),
+                                    .sensitivities = sensitivities};
+        try {
           py::gil_scoped_release unlocked;
-          const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
-          const Vec3 x0 = guess.value_or(analysis::paper_fixed_point());
-          out.g = analysis::find_gait(w, x0);
-          if (!out.g.fp.converged) out.g = analysis::settle_and_find_gait(w, x0, settle);
-          if (out.g.fp.converged) out.descriptors = analysis::describe(mdl.params, out.g.step);
-          if (out.g.fp.converged && sensitivities) out.sensitivities = analysis::gait_sensitivities(w, out.g);
+          return study::gait::run(c);
+        } catch (const study::gait::NoGait& e) {
+          throw WalkFailure(e.what(), e.outcome);
         }
-        if (out.g.fp.converged && sensitivities && !out.sensitivities)
-          throw std::runtime_error("the step from the fixed point failed when differentiated");
-        if (!out.g.fp.converged)
-          throw WalkFailure("no gait for these parameters: " +
-                                std::string(out.g.failure == sim::Outcome::Walked ? "Newton did not converge"
-                                                                                  : sim::to_string(out.g.failure)),
-                            out.g.failure);
-        return out;
       },
-      MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = 200,
+      MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = study::gait::Config{}.settle,
       py::arg("sensitivities") = false,
       (std::string("The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
                    "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`; with\n"
@@ -281,9 +239,9 @@ void bind_gait(py::module_& m) {
       "simulate",
       [](int steps, double rate, const std::optional<Vec3>& init, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r, const std::string& scuffing) {
-        return simulate(steps, rate, init, model(p, r, scuffing));
+        return simulate({.model = model(p, r, scuffing), .steps = steps, .rate = rate, .init = init});
       },
-      py::arg("steps") = 10, py::arg("rate") = 100.0, py::arg("init") = py::none(), MODEL_ARGS,
+      py::arg("steps") = study::trajectory::Config{}.steps, py::arg("rate") = study::trajectory::Config{}.rate, py::arg("init") = py::none(), MODEL_ARGS,
       (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"
                    "`kneewalk simulate --steps N --rate HZ --init th1,dth1,dth2` (init default: the paper's\n"
                    "fixed point).\n\n") +

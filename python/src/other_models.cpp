@@ -5,7 +5,7 @@
 
 #include "analysis/fixed_point.hpp"
 #include "bindings.hpp"
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 #include "figures/telescopic_spec.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"

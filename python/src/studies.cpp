@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "analysis/parallel.hpp"
-#include "analysis/sweep.hpp"
+#include "study/sweep.hpp"
 #include "bindings.hpp"
 #include "model/fields.hpp"
 
@@ -83,18 +83,17 @@ void bind_studies(py::module_& m) {
         spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
-        spec.progress = false;
         analysis::SweepResult res;
         {
           py::gil_scoped_release unlocked;
-          res = analysis::run_sweep(spec);
+          res = study::sweep::run(spec, /*quiet=*/true);
         }
         std::vector<double> grid = res.grid;
-        return Sweep{dataset_to_dict(analysis::to_dataset(res)), json_to_python(analysis::summary_json(res)),
+        return Sweep{dataset_to_dict(study::sweep::to_dataset(res)), json_to_python(study::sweep::summary_json(res)),
                      to_numpy(std::move(grid))};
       },
-      py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = 0.01,
-      py::arg("radii") = std::vector<double>{0.45, 0.50, 0.55}, py::arg("params") = py::none(),
+      py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = study::sweep::Config{}.step,
+      py::arg("radii") = study::sweep::Config{}.radii, py::arg("params") = py::none(),
       py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",
       py::arg("max_steps") = analysis::ContinuationOptions{}.max_steps, py::arg("fixed_points") = true,
       py::arg("threads") = 0,
@@ -111,29 +110,24 @@ void bind_studies(py::module_& m) {
       [](const std::string& slice, int res, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r, const std::string& scuffing, int max_steps, double capture_tol,
          double cycle_tol, int threads) {
-        const analysis::BasinSetup s = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
-        const unsigned n = threads_of(threads);
         if (slice != "a" && slice != "b" && slice != "c" && slice != "volume")
           throw std::invalid_argument("slice = '" + slice + "': expected 'a', 'b', 'c' or 'volume'");
-        auto grid_of = [&](const Vec3& fp) {
-          return slice == "volume" ? analysis::basin_volume(fp, res) : analysis::paper_slice(slice[0], fp, res);
-        };
-        (void)grid_of(analysis::paper_fixed_point());  // a bad resolution fails before the fixed point
-        io::Dataset d(analysis::basin_columns());
-        Vec3 fp;
+        study::basin::Config c;
+        c.setup = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
+        c.volume = slice == "volume";
+        if (!c.volume) c.slices = slice;
+        c.res = res;
+        c.threads = static_cast<int>(threads_of(threads));
+        std::optional<study::basin::Result> run;
         {
           py::gil_scoped_release unlocked;
-          const analysis::BasinModel model = analysis::make_basin_model(s);
-          fp = model.gait.fp.x;
-          const analysis::BasinGrid g = grid_of(fp);
-          const auto idx = analysis::shard_indices(g.size(), {});
-          analysis::append_rows(d, g, idx, analysis::classify_points(model.classifier, g, idx, n));
+          run = study::basin::run(c, /*quiet=*/true);
         }
-        py::dict out = dataset_to_dict(d);
-        out["fixed_point"] = fp;
+        py::dict out = dataset_to_dict(run->data);
+        out["fixed_point"] = run->model.gait.fp.x;
         return out;
       },
-      py::arg("slice") = "a", py::arg("res") = 101, BASIN_ARGS,
+      py::arg("slice") = "a", py::arg("res") = study::basin::kDefaultSliceRes, BASIN_ARGS,
       (std::string("The basin of attraction on one of the paper's slices of Fig. 15 ('a': dtheta1 x dtheta2,\n"
                    "'b': |theta1| x dtheta1, 'c': |theta1| x dtheta2) or the 3-D 'volume', res points per axis,\n"
                    "as `kneewalk basin SLICE --res N` (or --volume).\n\n") +

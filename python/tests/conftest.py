@@ -21,7 +21,7 @@ def root():
 @pytest.fixture(scope="session")
 def cli():
     """Runs `kneewalk ARGS...`; returns its stdout (fails the test on a non-zero exit)."""
-    exe = os.environ.get("KNEEWALK_CLI", str(ROOT / "build/src/cli/kneewalk"))
+    exe = os.environ.get("KNEEWALK_CLI", str(ROOT / "build/bin/kneewalk"))
     if not os.access(exe, os.X_OK):
         pytest.fail(f"the kneewalk CLI is not built at {exe} (set KNEEWALK_CLI)")
 

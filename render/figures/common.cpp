@@ -5,27 +5,6 @@
 
 namespace kneewalk::figures {
 
-const std::map<std::string, RenderFn>& figure_render_registry() {
-  static const std::map<std::string, RenderFn> registry{
-      {"fig01", schematic_render},
-      {"fig03", schematic_render},
-      {"fig05", schematic_render},
-      {"fig16", schematic_render},
-      {"fig02", fig02_render},
-      {"fig04", fig04_render},
-      {"fig06", double_pendulum_render},
-      {"fig07", double_pendulum_render},
-      {"fig08", double_pendulum_render},
-      {"fig09", fig09_render},
-      {"fig15", fig15_render},
-      {"basin3d", basin3d_render},  // paper/extra/basin3d.toml, make basin3d
-      {"fig10", fig10_render},
-      {"fig11", fig11_render},
-      {"fig12", fig12_render}, {"fig13", fig13_render}, {"fig14", fig14_render},
-  };
-  return registry;
-}
-
 namespace {
 double g_dpi_override = 0.0;
 }

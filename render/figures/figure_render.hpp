@@ -5,15 +5,13 @@
 #include <map>
 #include <string>
 
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 #include "io/dataset.hpp"
 #include "plot/figure.hpp"
 
 namespace kneewalk::figures {
 
 using RenderFn = std::function<void(const Spec&, const std::string& data_dir, const std::string& out_base)>;
-
-const std::map<std::string, RenderFn>& figure_render_registry();
 
 // PNG resolution for every figure from now on, overriding the specs' plot.dpi (0: use the spec).
 // For thumbnails and image tests.

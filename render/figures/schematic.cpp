@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "figures/figure_render.hpp"
-#include "figures/schematic.hpp"
+#include "spec/schematic.hpp"
 #include "plot/cairo_util.hpp"
 
 namespace kneewalk::figures {

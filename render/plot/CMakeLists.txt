@@ -16,10 +16,9 @@ add_library(kneewalk_plot STATIC
   style.cpp
   text.cpp
   ticks.cpp)
-# Headers are included as "plot/figure.hpp", next to "geometry/pose.hpp" from kneewalk_core.
-target_include_directories(kneewalk_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+kw_sees(kneewalk_plot plot geometry io)
 target_link_libraries(kneewalk_plot
-  PUBLIC PkgConfig::CAIRO kneewalk_core
-  PRIVATE PkgConfig::PLOT_FONTS)
+  PUBLIC PkgConfig::CAIRO kneewalk_base
+  PRIVATE kneewalk_io PkgConfig::PLOT_FONTS)
 target_compile_definitions(kneewalk_plot PRIVATE
   KNEEWALK_PLOT_FONT_DIR="${KNEEWALK_PLOT_FONT_DIR}")

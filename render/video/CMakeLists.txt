@@ -1,7 +1,7 @@
 # Headless MP4 walking animations: Cairo (2-D) and OSMesa (3-D) frames encoded with libav.
 add_library(kneewalk_video STATIC
   encoder.cpp probe.cpp track.cpp frame2d.cpp frame3d.cpp walk_video.cpp)
-target_include_directories(kneewalk_video PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+kw_sees(kneewalk_video video plot geometry io)
 target_link_libraries(kneewalk_video
-  PUBLIC kneewalk_core
-  PRIVATE PkgConfig::LIBAV PkgConfig::OSMESA PkgConfig::CAIRO Threads::Threads)
+  PUBLIC kneewalk_base
+  PRIVATE kneewalk_plot kneewalk_io PkgConfig::LIBAV PkgConfig::OSMESA PkgConfig::CAIRO Threads::Threads)

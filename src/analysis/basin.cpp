@@ -10,7 +10,6 @@
 
 #include "analysis/parallel.hpp"
 #include "model/fields.hpp"
-#include "io/progress.hpp"
 
 namespace kneewalk::analysis {
 
@@ -105,8 +104,7 @@ BasinSetup::BasinSetup() {
 
 BasinModel make_basin_model(const BasinSetup& s) {
   const sim::Walker w(s.params, s.ref, s.sim);
-  GaitFixedPoint g = find_gait(w, paper_fixed_point());
-  if (!g.fp.converged) g = settle_and_find_gait(w, paper_fixed_point(), 200);
+  const GaitFixedPoint g = locate_gait(w, paper_fixed_point(), 200);
   if (!g.fp.converged || !g.fp.stable())
     throw std::runtime_error("basin: no stable period-1 gait near the printed fixed point for these parameters");
   return {g, BasinClassifier(w, g.fp.x, s.basin)};
@@ -180,26 +178,6 @@ BasinGrid basin_volume(const Vec3& fp, int res) {
 }
 
 // ---------------------------------------------------------------------------------------------
-Shard parse_shard(const std::string& text) {
-  const auto fail = [&](const std::string& why) -> Shard {
-    throw std::invalid_argument("--shard " + text + ": " + why);
-  };
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) return fail("expected I/N, e.g. 0/4");
-  Shard s;
-  const auto parse = [](std::string_view v, int& out) {
-    const auto r = std::from_chars(v.data(), v.data() + v.size(), out);
-    return r.ec == std::errc{} && r.ptr == v.data() + v.size() && !v.empty();
-  };
-  const std::string_view t(text);
-  if (!parse(t.substr(0, slash), s.index) || !parse(t.substr(slash + 1), s.count))
-    return fail("expected two integers I/N, e.g. 0/4");
-  if (s.count < 1) return fail("the shard count N must be at least 1");
-  if (s.index < 0 || s.index >= s.count)
-    return fail("the shard index I must lie in 0.." + std::to_string(s.count - 1) + " (0-based)");
-  return s;
-}
-
 std::vector<std::size_t> shard_indices(std::size_t n, const Shard& shard) {
   std::vector<std::size_t> idx;
   idx.reserve(n / static_cast<std::size_t>(shard.count) + 1);
@@ -210,162 +188,12 @@ std::vector<std::size_t> shard_indices(std::size_t n, const Shard& shard) {
 
 std::vector<BasinPoint> classify_points(const BasinClassifier& c, const BasinGrid& g,
                                         const std::vector<std::size_t>& indices, unsigned threads,
-                                        io::Progress* progress) {
+                                        const ProgressFn& progress) {
   std::vector<BasinPoint> out(indices.size());
   parallel_for(indices.size(), threads, [&](std::size_t k) {
     out[k] = c.classify(g.point(indices[k]));
-    if (progress) progress->advance();
+    if (progress) progress();
   });
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------
-std::vector<std::string> basin_columns() {
-  return {"grid", "i", "ix", "iy", "iz", "theta1", "dtheta1", "dtheta2", "class", "steps", "period"};
-}
-
-void append_rows(io::Dataset& d, const BasinGrid& g, const std::vector<std::size_t>& indices,
-                 const std::vector<BasinPoint>& points) {
-  if (indices.size() != points.size()) throw std::invalid_argument("append_rows: one result per index");
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    const std::size_t i = indices[k];
-    const auto idx = g.indices(i);
-    const Vec3 x = g.point(i);
-    const BasinPoint& p = points[k];
-    d.add_row({g.name, std::to_string(i), std::to_string(idx[0]), std::to_string(idx[1]), std::to_string(idx[2]),
-               io::number(x[0]), io::number(x[1]), io::number(x[2]), std::string(to_string(p.cls)),
-               std::to_string(p.steps), std::to_string(p.period)});
-  }
-}
-
-nlohmann::json basin_meta(const BasinSetup& s, const BasinModel& m, const std::vector<BasinGrid>& grids) {
-  nlohmann::json g = nlohmann::json::array();
-  for (const auto& grid : grids) g.push_back(grid.to_json());
-  const Vec3& x = m.gait.fp.x;
-  const sim::JointState j = sim::from_section(x);
-  std::vector<double> mods;
-  for (auto mu : m.gait.fp.multipliers) mods.push_back(std::abs(mu));
-  const BasinOptions& o = s.basin;
-  return {{"grids", g},
-          {"model", io::to_json(s.params)},
-          {"reference", io::to_json(s.ref)},
-          {"scuffing", sim::to_string(s.sim.scuffing)},
-          {"integrator", {{"abs", s.sim.tol.abs}, {"rel", s.sim.tol.rel}}},
-          {"fixed_point", {{"section", {x[0], x[1], x[2]}},
-                           {"state", {j.th[0], j.th[1], j.th[2], j.dth[0], j.dth[1], j.dth[2]}},
-                           {"multipliers", mods}}},
-          {"metric", "relative: sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) over (theta1, dtheta1, dtheta2)"},
-          {"rules", {{"max_steps", o.max_steps},
-                     {"capture_tol", o.capture_tol},
-                     {"cycle_tol", o.cycle_tol},
-                     {"cycle_confirm", o.cycle_confirm},
-                     {"max_period", o.max_period}}}};
-}
-
-BasinSummary summarize(const io::Dataset& d, const std::string& grid) {
-  BasinSummary s;
-  const auto grids = d.strings("grid"), classes = d.strings("class");
-  const auto steps = d.numbers("steps");
-  double total = 0.0;
-  for (std::size_t r = 0; r < d.rows(); ++r) {
-    if (!grid.empty() && grids[r] != grid) continue;
-    const auto c = basin_class_from_string(classes[r]);
-    if (!c) throw std::runtime_error("basin data: unknown class '" + classes[r] + "'");
-    ++s.points;
-    ++s.counts[static_cast<int>(*c)];
-    total += steps[r];
-  }
-  s.mean_steps = s.points ? total / s.points : 0.0;
-  return s;
-}
-
-// ---------------------------------------------------------------------------------------------
-namespace {
-// A part's rows are checked like any input: indices and counts whole and non-negative,
-// coordinates finite, classes known.
-void check_basin_rows(const std::string& path, const io::Dataset& d) {
-  auto where = [&](std::size_t r, const std::string& col) { return path + ": row " + std::to_string(r + 1) + ", " + col; };
-  for (const char* col : {"i", "ix", "iy", "iz", "steps", "period"}) {
-    const auto v = d.numbers(col);
-    for (std::size_t r = 0; r < v.size(); ++r)
-      if (!Range::count(0, 9e15).contains(v[r]))
-        throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be a whole number >= 0");
-  }
-  for (const char* col : {"theta1", "dtheta1", "dtheta2"}) {
-    const auto v = d.numbers(col);
-    for (std::size_t r = 0; r < v.size(); ++r)
-      if (!std::isfinite(v[r])) throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be finite");
-  }
-  const auto classes = d.strings("class");
-  for (std::size_t r = 0; r < classes.size(); ++r)
-    if (!basin_class_from_string(classes[r]))
-      throw std::runtime_error(where(r, "class") + ": unknown class '" + classes[r] + "'");
-}
-}  // namespace
-
-MergedBasin merge_basin_parts(const std::vector<std::string>& paths) {
-  if (paths.empty()) throw std::runtime_error("basin-merge: no parts given");
-  MergedBasin out;
-  nlohmann::json run;  // the meta every part must share
-  int count = 0;
-  std::vector<std::string> seen;
-  std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;
-  std::size_t expected = 0;
-  for (const auto& path : paths) {
-    nlohmann::json meta = io::read_sidecar(path);
-    if (!meta.contains("shard") || !meta["shard"].contains("index") || !meta["shard"].contains("count"))
-      throw std::runtime_error(path + ": not a basin shard (its sidecar has no \"shard\")");
-    const int index = meta["shard"]["index"].get<int>(), n = meta["shard"]["count"].get<int>();
-    meta.erase("shard");
-    meta.erase("provenance");
-    meta.erase("data");
-    if (run.is_null()) {
-      run = meta;
-      count = n;
-      seen.assign(static_cast<std::size_t>(n), "");
-      for (const auto& g : meta.at("grids")) {
-        std::size_t size = 1;
-        for (const auto& a : g.at("axes")) size *= a.at("n").get<std::size_t>();
-        expected += size;
-      }
-    } else if (meta != run || n != count) {
-      throw std::runtime_error(path + ": from a different run than " + paths.front() + " (parameters or shard count differ)");
-    }
-    if (index < 0 || index >= count) throw std::runtime_error(path + ": shard index out of range");
-    if (!seen[static_cast<std::size_t>(index)].empty())
-      throw std::runtime_error(path + ": shard " + std::to_string(index) + " given twice (also " +
-                               seen[static_cast<std::size_t>(index)] + ")");
-    seen[static_cast<std::size_t>(index)] = path;
-    const io::Dataset d = io::read_csv(path);
-    if (d.columns() != basin_columns()) throw std::runtime_error(path + ": not a basin dataset (columns differ)");
-    if (out.data.columns().empty()) out.data = io::Dataset(d.columns());
-    check_basin_rows(path, d);
-    for (std::size_t r = 0; r < d.rows(); ++r) {
-      std::vector<std::string> cells(d.columns().size());
-      for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = d.cell(r, c);
-      rows.emplace_back(r, std::move(cells));
-    }
-  }
-  for (int k = 0; k < count; ++k)
-    if (seen[static_cast<std::size_t>(k)].empty())
-      throw std::runtime_error("basin-merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
-  // Canonical order: grids in the order the meta lists them, then point index.
-  std::map<std::string, std::size_t> grid_order;
-  for (const auto& g : run.at("grids")) grid_order.emplace(g.at("name").get<std::string>(), grid_order.size());
-  auto key = [&](const std::vector<std::string>& cells) {
-    const auto it = grid_order.find(cells[0]);
-    if (it == grid_order.end()) throw std::runtime_error("basin-merge: row of unknown grid '" + cells[0] + "'");
-    return std::make_pair(it->second, std::stoull(cells[1]));
-  };
-  std::sort(rows.begin(), rows.end(), [&](const auto& a, const auto& b) { return key(a.second) < key(b.second); });
-  for (std::size_t r = 1; r < rows.size(); ++r)
-    if (key(rows[r].second) == key(rows[r - 1].second))
-      throw std::runtime_error("basin-merge: point " + rows[r].second[0] + "/" + rows[r].second[1] + " appears twice");
-  if (rows.size() != expected)
-    throw std::runtime_error("basin-merge: " + std::to_string(rows.size()) + " points, the grids hold " +
-                             std::to_string(expected));
-  for (auto& r : rows) out.data.add_row(std::move(r.second));
-  out.meta = run;
   return out;
 }
 
@@ -381,7 +209,7 @@ std::vector<Vec3> fibonacci_sphere(int n) {
   return u;
 }
 
-BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, io::Progress* progress) {
+BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, const ProgressFn& progress) {
   if (opt.directions < 1) throw std::invalid_argument("basin-ball: at least one direction");
   if (!(opt.march > 0.0) || !(opt.tolerance > 0.0) || !(opt.max_radius > opt.march))
     throw std::invalid_argument("basin-ball: march, tolerance and max_radius must be positive, max_radius > march");
@@ -420,7 +248,7 @@ BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned
       b.exit = 0.5 * (in + out);
       b.exit_class = out_class;
     }
-    if (progress) progress->advance();
+    if (progress) progress();
   });
   res.radius = opt.max_radius;
   for (const auto& b : res.directions)
@@ -430,17 +258,6 @@ BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned
       res.worst_class = b.exit_class;
     }
   return res;
-}
-
-double slice_ball_radius(const io::Dataset& d, const RelativeMetric& m, const std::string& grid) {
-  const auto grids = d.strings("grid"), classes = d.strings("class");
-  const auto t1 = d.numbers("theta1"), w1 = d.numbers("dtheta1"), w2 = d.numbers("dtheta2");
-  double r = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < d.rows(); ++k) {
-    if (grids[k] != grid || classes[k] == "basin") continue;
-    r = std::min(r, m.from_center(Vec3(t1[k], w1[k], w2[k])));
-  }
-  return r;
 }
 
 }  // namespace kneewalk::analysis

@@ -23,11 +23,8 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/gait.hpp"
-#include "io/dataset.hpp"
-
-namespace kneewalk::io {
-class Progress;
-}
+#include "analysis/progress.hpp"
+#include "model/fields.hpp"
 
 namespace kneewalk::analysis {
 
@@ -147,9 +144,8 @@ struct BasinGrid {
 //  b: θ̇2 = θ̇2*, θ1 from 0 to −0.4 rad (x; plotted as its magnitude) × θ̇1 over [0, 3];
 //  c: θ̇1 = θ̇1*, θ1 from 0 to −0.4 rad (x) × θ̇2 over [0, 3].
 // Throws std::invalid_argument for another name or res < 2.
-// Both throw ParameterError for res outside [2, kMaxBasinRes] or more than kMaxBasinPoints points.
-inline constexpr int kMaxBasinRes = 100000;
-inline constexpr double kMaxBasinPoints = 2e7;
+// Both throw ParameterError for res outside [2, kMaxBasinRes] or more than kMaxBasinPoints points
+// (model/fields.hpp).
 BasinGrid paper_slice(char name, const Vec3& fixed_point, int res);
 // The box of the three slices, θ1 ∈ [0, −0.4] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3], res³ points.
 BasinGrid basin_volume(const Vec3& fixed_point, int res);
@@ -161,41 +157,13 @@ struct Shard {
   int count = 1;
   bool contains(std::size_t i) const { return i % static_cast<std::size_t>(count) == static_cast<std::size_t>(index); }
 };
-// Parses "I/N"; throws std::invalid_argument with a one-line message ("--shard 3/2: ...").
-Shard parse_shard(const std::string& text);
 std::vector<std::size_t> shard_indices(std::size_t n, const Shard& shard);
 
 // Classifies grid points `indices` on `threads` threads (parallel_for); result k is point
-// indices[k]. `progress` (optional) advances once per point.
+// indices[k]. `progress` (optional) is called once per point.
 std::vector<BasinPoint> classify_points(const BasinClassifier& c, const BasinGrid& g,
                                         const std::vector<std::size_t>& indices, unsigned threads,
-                                        io::Progress* progress = nullptr);
-
-// The dataset of a grid (or a shard of it): one row per point, in index order, columns
-//   grid,i,ix,iy,iz,theta1,dtheta1,dtheta2,class,steps,period
-std::vector<std::string> basin_columns();
-void append_rows(io::Dataset& d, const BasinGrid& g, const std::vector<std::size_t>& indices,
-                 const std::vector<BasinPoint>& points);
-// The sidecar's description of a run: grids, model, reference, options, fixed point.
-nlohmann::json basin_meta(const BasinSetup& s, const BasinModel& m, const std::vector<BasinGrid>& grids);
-
-// Share of each class in a dataset's rows (optionally only those of one grid).
-struct BasinSummary {
-  std::size_t points = 0;
-  std::array<std::size_t, kBasinClassCount> counts{};
-  double mean_steps = 0.0;
-  double share(BasinClass c) const { return points ? double(counts[static_cast<int>(c)]) / points : 0.0; }
-};
-BasinSummary summarize(const io::Dataset& d, const std::string& grid = "");
-
-// Reassembles shard datasets (files written with meta["shard"] = {index, count}) into the
-// dataset and meta of a single run. Throws std::runtime_error naming the file when parts are
-// missing, repeated, from different runs, or incomplete.
-struct MergedBasin {
-  io::Dataset data;
-  nlohmann::json meta;
-};
-MergedBasin merge_basin_parts(const std::vector<std::string>& part_paths);
+                                        const ProgressFn& progress = {});
 
 // Evenly spread unit vectors (Fibonacci sphere).
 std::vector<Vec3> fibonacci_sphere(int n);
@@ -221,11 +189,6 @@ struct BallResult {
   std::vector<BallDirection> directions;
 };
 BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads,
-                      io::Progress* progress = nullptr);
-
-// The largest ball (relative metric) around the fixed point that a slice's data allow: the
-// smallest distance from the fixed point to a non-member point of that grid. Verifies the ball
-// on the slices: it must be ≥ the ball radius (up to the grid spacing).
-double slice_ball_radius(const io::Dataset& d, const RelativeMetric& m, const std::string& grid);
+                      const ProgressFn& progress = {});
 
 }  // namespace kneewalk::analysis

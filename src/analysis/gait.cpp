@@ -105,6 +105,12 @@ GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int
   return find_gait(w, x, opt);
 }
 
+GaitFixedPoint locate_gait(const sim::Walker& w, const Vec3& guess, int settle) {
+  GaitFixedPoint g = find_gait(w, guess);
+  if (!g.fp.converged) g = settle_and_find_gait(w, guess, settle);
+  return g;
+}
+
 nlohmann::json gait_json(const GaitFixedPoint& g, const GaitDescriptors& d, const GaitSensitivities* sens) {
   const sim::JointState s = sim::from_section(g.fp.x);
   nlohmann::json j;

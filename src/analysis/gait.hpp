@@ -77,4 +77,8 @@ nlohmann::json gait_json(const GaitFixedPoint& g, const GaitDescriptors& d, cons
 GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,
                                     const NewtonOptions& opt = {});
 
+// The one recipe every front end uses to find a gait: Newton from `guess`, and when it does not
+// converge there, Newton again after walking `settle` steps from the guess.
+GaitFixedPoint locate_gait(const sim::Walker& w, const Vec3& guess, int settle);
+
 }  // namespace kneewalk::analysis

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "analysis/gait.hpp"
-#include "io/dataset.hpp"
+#include "analysis/progress.hpp"
 
 namespace kneewalk::analysis {
 
@@ -96,7 +96,6 @@ struct SweepSpec {
   ReferenceParams ref;
   ContinuationOptions continuation;
   int threads = 0;   // 0: KNEEWALK_THREADS or all cores
-  bool progress = true;
 };
 
 // Summary of one radius.
@@ -127,7 +126,8 @@ struct SweepResult {
   std::vector<RadiusSummary> summary;           // [radius]
 };
 
-SweepResult run_sweep(const SweepSpec& spec);
+// `progress` (optional) is called once per (radius, value) walked: radii.size() × grid size.
+SweepResult run_sweep(const SweepSpec& spec, const ProgressFn& progress = {});
 
 // Summary of one radius's values (on the grid); used by run_sweep.
 RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t start_index,
@@ -137,12 +137,5 @@ RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t s
 // interpolation of the most negative real multiplier; nullopt when not bracketed.
 std::optional<double> crossing_minus_one(double a, const std::vector<std::complex<double>>& ma,
                                          double b, const std::vector<std::complex<double>>& mb);
-
-// CSV rows: one per branch point of every value (one row with empty gait columns for values
-// that did not converge). Columns: R, <param>, branch, period, T, V, mu, clearance,
-// min_clearance, scuffed, steps, outcome, settled, fp_T, fp_V, fp_mu, fp_clearance, mult1_re,
-// mult1_im, mult2_re, mult2_im, mult3_re, mult3_im, mult_max_abs.
-io::Dataset to_dataset(const SweepResult& r);
-nlohmann::json summary_json(const SweepResult& r);
 
 }  // namespace kneewalk::analysis

@@ -1,7 +1,7 @@
 #pragma once
 // The [basin] table of a spec as a basin setup: shared by Fig. 15 and the 3-D volume.
 #include "analysis/basin.hpp"
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 
 namespace kneewalk::figures {
 

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/params_json.hpp"
 #include "analysis/pumping.hpp"
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
@@ -55,7 +56,7 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
       shifted.push_back({{"shorten_offset", fs * t_ab}, {"lengthen_offset", fl * t_ab}, {"energy_gain", gain}});
     }
   const nlohmann::json meta{{"figure", spec.id()},
-                            {"model", io::to_json(bp)},
+                            {"model", study::to_json(bp)},
                             {"flexion", flexion},
                             {"mass", p.mass},
                             {"l_long", p.l_long},

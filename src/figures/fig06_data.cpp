@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "study/params_json.hpp"
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
 #include "sim/double_pendulum.hpp"
@@ -59,8 +60,8 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
                            {"within_first_half", tset <= h}});
   }
   const nlohmann::json meta{{"figure", spec.id()},
-                            {"model", io::to_json(model.params())},
-                            {"reference", io::to_json(ref)},
+                            {"model", study::to_json(model.params())},
+                            {"reference", study::to_json(ref)},
                             {"theta0", spec.number("simulation.theta0")},
                             {"energy_start", run.energy_start},
                             {"energy_peak_flexion", e_peak},

@@ -1,6 +1,7 @@
 // Fig. 9: knee-flexion references of eq. (4) beside the optimal pumping trajectory of Fig. 2.
 #include <cmath>
 
+#include "study/params_json.hpp"
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
 #include "model/kneed_biped.hpp"
@@ -78,7 +79,7 @@ void fig09_data(const Spec& spec, const std::string& dir, const DataOptions&) {
                                {"l1", per_curve.back().l1}});
   }
   nlohmann::json meta{{"figure", spec.id()},
-                      {"model", io::to_json(p)},
+                      {"model", study::to_json(p)},
                       {"Am", Am},
                       {"curves", {{"delta", deltas}, {"Tset", tsets}}},
                       {"optimal_switch_times", {half / 2, half}},

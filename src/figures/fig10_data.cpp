@@ -1,6 +1,7 @@
 // Figs. 10 and 11: the steady gait, recorded on the dense output after a long transient.
 #include <cmath>
 
+#include "study/params_json.hpp"
 #include "analysis/gait.hpp"
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
@@ -116,8 +117,8 @@ nlohmann::json gait_meta(const Spec& spec, const sim::Walker& w, const Recording
           {"min_clearance_knee_bent", clearance_bent},
           {"knee_angle_max", knee_max},
           {"energy_rise_while_bending", energy_rise},
-          {"model", io::to_json(w.params())},
-          {"reference", io::to_json(w.reference())},
+          {"model", study::to_json(w.params())},
+          {"reference", study::to_json(w.reference())},
           {"init", spec.numbers("simulation.init")},
           {"window", spec.numbers("simulation.window")},
           {"rate", spec.number("simulation.rate")},

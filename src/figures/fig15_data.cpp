@@ -4,10 +4,9 @@
 #include <filesystem>
 
 #include "analysis/basin.hpp"
-#include "analysis/parallel.hpp"
+#include "study/basin.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/basin_spec.hpp"
-#include "io/progress.hpp"
 
 namespace kneewalk::figures {
 
@@ -58,38 +57,23 @@ nlohmann::json ball_readings(const analysis::BallResult& ball, const analysis::R
 }  // namespace
 
 void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  const analysis::BasinSetup s = basin_setup(spec);
-  const int res = spec.integer("basin.res", 101);
-  const analysis::BasinModel m = analysis::make_basin_model(s);
-  std::vector<analysis::BasinGrid> grids;
-  for (char c : {'a', 'b', 'c'}) grids.push_back(analysis::paper_slice(c, m.gait.fp.x, res));
-
-  // All three slices in one parallel loop, so the threads stay busy to the end.
-  std::vector<std::pair<std::size_t, std::size_t>> work;
-  for (std::size_t g = 0; g < grids.size(); ++g)
-    for (std::size_t i = 0; i < grids[g].size(); ++i) work.emplace_back(g, i);
-  std::vector<analysis::BasinPoint> pts(work.size());
-  io::Progress progress("fig15 basin", work.size());
-  analysis::parallel_for(work.size(), analysis::thread_count(opt.threads), [&](std::size_t k) {
-    pts[k] = m.classifier.classify(grids[work[k].first].point(work[k].second));
-    progress.advance();
-  });
-
-  io::Dataset d(analysis::basin_columns());
-  std::size_t pos = 0;
-  for (const auto& g : grids) {
-    const auto idx = analysis::shard_indices(g.size(), {});
-    analysis::append_rows(d, g, idx, {pts.begin() + pos, pts.begin() + pos + g.size()});
-    pos += g.size();
-  }
-  nlohmann::json meta = analysis::basin_meta(s, m, grids);
+  study::basin::Config c;
+  c.setup = basin_setup(spec);
+  c.res = spec.integer("basin.res", study::basin::kDefaultSliceRes);
+  c.threads = opt.threads;
+  const study::basin::Result r = study::basin::run(c);
+  const analysis::BasinSetup& s = c.setup;
+  const analysis::BasinModel& m = r.model;
+  const std::vector<analysis::BasinGrid>& grids = r.grids;
+  const io::Dataset& d = r.data;
+  nlohmann::json meta = study::basin::meta(s, m, grids);
   meta["figure"] = spec.id();
   for (const auto& g : grids) {
-    const analysis::BasinSummary sum = analysis::summarize(d, g.name);
+    const study::basin::Summary sum = study::basin::summarize(d, g.name);
     nlohmann::json shares = nlohmann::json::object();
     for (int k = 0; k < analysis::kBasinClassCount; ++k)
       if (sum.counts[k]) shares[std::string(analysis::to_string(static_cast<analysis::BasinClass>(k)))] = sum.share(static_cast<analysis::BasinClass>(k));
-    const double nearest = analysis::slice_ball_radius(d, m.classifier.metric(), g.name);
+    const double nearest = study::basin::slice_ball_radius(d, m.classifier.metric(), g.name);
     const double cell = cell_diagonal(g, m.classifier.metric());
     meta["summary"][g.name] = {{"points", sum.points},
                                {"shares", shares},
@@ -101,7 +85,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   // The paper's 5.38 % ball, by bisection along evenly spread directions (spec: ball.directions).
   analysis::BallOptions bo;
   bo.directions = spec.integer("ball.directions", bo.directions);
-  const analysis::BallResult ball = analysis::basin_ball(m.classifier, bo, analysis::thread_count(opt.threads));
+  const analysis::BallResult ball = study::basin::ball(m, bo, opt.threads);
   meta["ball"] = {{"radius_percent", 100.0 * ball.radius},
                   {"directions", bo.directions},
                   {"worst_direction", {ball.worst_direction[0], ball.worst_direction[1], ball.worst_direction[2]}},

@@ -5,7 +5,7 @@
 #include <map>
 #include <string>
 
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 
 namespace kneewalk::figures {
 
@@ -14,9 +14,6 @@ struct DataOptions {
 };
 
 using DataFn = std::function<void(const Spec&, const std::string& data_dir, const DataOptions&)>;
-
-// Every figure with a compute stage, by id (fig09, fig10, ...).
-const std::map<std::string, DataFn>& figure_data_registry();
 
 // Per-figure compute functions (one source file each).
 // Figs. 6, 7, 8 share the double-pendulum computation; each spec picks its window.

@@ -4,9 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "study/params_json.hpp"
 #include "analysis/gait.hpp"
 #include "figures/figure_data.hpp"
-#include "figures/schematic.hpp"
+#include "spec/schematic.hpp"
 #include "figures/telescopic_spec.hpp"
 #include "model/double_pendulum.hpp"
 #include "model/impact.hpp"
@@ -80,7 +81,7 @@ void fig01_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.add(Mark::Arrow, origin, {origin.x + 0.2, origin.z}, 0.0, "<i>x</i>");
   s.add(Mark::Arrow, origin, {origin.x, origin.z + 0.2}, 0.0, "<i>z</i>");
 
-  write(spec, dir, s, {{"model", io::to_json(p)}, {"posture", {th[0], th[1], th[2]}}});
+  write(spec, dir, s, {{"model", study::to_json(p)}, {"posture", {th[0], th[1], th[2]}}});
 }
 
 // Fig. 3: the telescopic-leg biped of Fig. 4's parameters, its swing-leg mass pumped toward the
@@ -157,7 +158,7 @@ void fig05_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.dimension(pivot, com, 0.06, "<i>r</i>(<i>t</i>)");
 
   write(spec, dir, s,
-        {{"model", io::to_json(p)},
+        {{"model", study::to_json(p)},
          {"theta2", th2},
          {"flexion", flexion},
          {"pivot_to_com", length},
@@ -215,8 +216,8 @@ void fig16_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.add(Mark::Label, along(b.centre, b.shank, -0.2), {}, 0.0, "leg 2", "e");
 
   write(spec, dir, s,
-        {{"model", io::to_json(p)},
-         {"reference", io::to_json(walker.reference())},
+        {{"model", study::to_json(p)},
+         {"reference", study::to_json(walker.reference())},
          {"extended_q", {e.q[0], e.q[1], e.q[2], e.q[3], e.q[4], e.q[5], e.q[6], e.q[7]}},
          {"hip_from_leg1", {legs[0].hip.x, legs[0].hip.z}},
          {"hip_from_leg2", {legs[1].hip.x, legs[1].hip.z}},

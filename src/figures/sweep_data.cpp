@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "analysis/sweep.hpp"
+#include "study/sweep.hpp"
 #include "io/dataset.hpp"
 
 namespace kneewalk::figures {
@@ -144,8 +145,8 @@ analysis::SweepSpec sweep_spec(const Spec& spec, const DataOptions& opt) {
   s.param = *param;
   s.from = spec.number("sweep.from");
   s.to = spec.number("sweep.to");
-  s.step = spec.number("sweep.step", 0.01);
-  s.radii = spec.has("sweep.radii") ? spec.numbers("sweep.radii") : std::vector<double>{0.45, 0.50, 0.55};
+  s.step = spec.number("sweep.step", s.step);
+  if (spec.has("sweep.radii")) s.radii = spec.numbers("sweep.radii");
   s.base = spec.biped();
   s.ref = spec.reference();
   s.continuation.scuffing = *sim::scuffing_from_string(spec.text("sweep.scuffing", "ends-step"));
@@ -170,7 +171,7 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
       s.continuation.scuffing = *sim::scuffing_from_string(scuffing);
       const bool same = s.base.stance_kept.has_value() == base.base.stance_kept.has_value() &&
                         s.continuation.scuffing == base.continuation.scuffing;
-      const nlohmann::json sum = analysis::summary_json(same ? main : analysis::run_sweep(s));
+      const nlohmann::json sum = study::sweep::summary_json(same ? main : study::sweep::run(s));
       for (const auto& x : sum) {
         auto end = [&](const char* side) {
           if (!x.value("any_convergent", false)) return std::string("no gait");
@@ -195,22 +196,11 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
 void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
   const analysis::SweepSpec s = sweep_spec(spec, opt);
   const std::string name(analysis::to_string(s.param));
-  const analysis::SweepResult r = analysis::run_sweep(s);
-  nlohmann::json meta{{"figure", spec.id()},
-                      {"study", name},
-                      {"from", s.from},
-                      {"to", s.to},
-                      {"step", s.step},
-                      {"radii", s.radii},
-                      {"model", io::to_json(s.base)},
-                      {"reference", io::to_json(s.ref)},
-                      {"scuffing", sim::to_string(s.continuation.scuffing)},
-                      {"max_steps", s.continuation.max_steps},
-                      {"settle_tolerance", s.continuation.settle_tolerance},
-                      {"continuation_start", r.grid[r.start_index]},
-                      {"summary", analysis::summary_json(r)},
-                      {"trends", trends(spec, r)}};
-  const io::Dataset table = analysis::to_dataset(r);
+  const analysis::SweepResult r = study::sweep::run(s);
+  nlohmann::json meta = study::sweep::meta(r);
+  meta["figure"] = spec.id();
+  meta["trends"] = trends(spec, r);
+  const io::Dataset table = study::sweep::to_dataset(r);
   // Where convergent walking starts to scuff, per radius (the paper: δ above about 0.33 s).
   const auto R = table.numbers("R"), value = table.numbers(name), scuffed = table.numbers("scuffed");
   const auto outcome = table.strings("outcome");

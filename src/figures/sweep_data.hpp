@@ -1,6 +1,6 @@
 #pragma once
 // Shared compute stage of the parameter-study figures (Figs. 12–14): the spec's [sweep] table
-// -> analysis::run_sweep -> <dir>/<id>.csv (+ sidecar with the per-radius summary).
+// -> study::sweep -> <dir>/<id>.csv (+ sidecar with the per-radius summary).
 #include <string>
 
 #include "figures/figure_data.hpp"

@@ -8,7 +8,7 @@
 
 #include "analysis/fixed_point.hpp"
 #include "analysis/gait.hpp"
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 #include "model/telescopic_biped.hpp"
 #include "sim/telescopic_walker.hpp"
 

@@ -219,6 +219,11 @@ void FileSet::add(const std::string& target, std::string_view bytes) {
   files_.push_back(std::move(f));
 }
 
+void FileSet::add(TempFile&& written) {
+  written.close();
+  files_.push_back(std::move(written));
+}
+
 void FileSet::commit() {
   if (files_.empty()) return;
   const DirLock lock(dir_of(files_.back().target()));

@@ -15,7 +15,6 @@
 #include <boost/version.hpp>
 
 #include "io/atomic_file.hpp"
-#include "model/fields.hpp"
 
 namespace kneewalk::io {
 
@@ -117,6 +116,34 @@ void write_dataset(const std::string& path, const Dataset& data, nlohmann::json 
   set.commit();
 }
 
+DatasetWriter::DatasetWriter(const std::string& path, const std::vector<std::string>& columns)
+    : path_(path), width_(columns.size()), csv_(path) {
+  for (std::size_t i = 0; i < columns.size(); ++i) buffer_ += (i ? "," : "") + csv_cell(columns[i]);
+  buffer_ += '\n';
+}
+
+void DatasetWriter::add_row(std::span<const double> values) {
+  if (values.size() != width_) throw std::invalid_argument("add_row: one value per column");
+  for (std::size_t i = 0; i < values.size(); ++i) buffer_ += (i ? "," : "") + number(values[i]);
+  buffer_ += '\n';
+  if (buffer_.size() > (1u << 20)) flush();
+}
+
+void DatasetWriter::flush() {
+  csv_.write(buffer_);
+  buffer_.clear();
+}
+
+void DatasetWriter::commit(nlohmann::json meta) {
+  flush();
+  meta["provenance"] = provenance();
+  meta["data"] = path_.substr(path_.find_last_of('/') + 1);
+  FileSet set;
+  set.add(path_ + ".json", meta.dump(2) + "\n");
+  set.add(std::move(csv_));
+  set.commit();
+}
+
 Dataset read_csv(const std::string& path, std::size_t min_rows) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path + ": " + std::strerror(errno));
@@ -165,19 +192,6 @@ nlohmann::json provenance() {
           {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
                         std::to_string(EIGEN_MINOR_VERSION)},
           {"boost", std::to_string(BOOST_VERSION / 100000) + "." + std::to_string(BOOST_VERSION / 100 % 1000)}};
-}
-
-nlohmann::json to_json(const BipedParams& p) {
-  nlohmann::json j{{"m1", p.m1()}, {"r1", p.r1()}, {"I", p.I()}};  // derived, recorded for readers
-  for (const auto& f : biped_fields()) j[f.name] = p.*f.member;
-  if (p.stance_kept) j["stance_leg"] = "kept, not derived from the segments";
-  return j;
-}
-
-nlohmann::json to_json(const ReferenceParams& r) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& f : reference_fields()) j[f.name] = r.*f.member;
-  return j;
 }
 
 }  // namespace kneewalk::io

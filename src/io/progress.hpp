@@ -2,6 +2,7 @@
 // A progress bar with ETA on a terminal; silent when stderr is not a terminal (CI, pipes).
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -12,6 +13,8 @@ class Progress {
   Progress(std::string label, std::size_t total);
   ~Progress();  // finishes the line
   void advance(std::size_t n = 1);  // thread-safe
+  // advance() as the callback an analysis reports to (analysis/progress.hpp); the bar outlives it.
+  std::function<void()> callback() { return [this] { advance(); }; }
   bool enabled() const { return enabled_; }
 
  private:

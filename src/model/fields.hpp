@@ -13,6 +13,11 @@
 
 namespace kneewalk {
 
+// The largest basin grids (points per axis, points in all) a spec, a flag or a call may ask for:
+// beyond them a run would take days, so the request is refused up front with these numbers.
+inline constexpr int kMaxBasinRes = 100000;
+inline constexpr double kMaxBasinPoints = 2e7;
+
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();

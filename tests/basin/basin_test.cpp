@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "analysis/basin.hpp"
+#include "study/basin.hpp"
 
 using namespace kneewalk;
 using namespace kneewalk::analysis;
@@ -173,12 +174,12 @@ TEST(BasinGridTest, SlicesFollowThePaper) {
 }
 
 TEST(BasinShard, ParsesAndRejects) {
-  const Shard s = parse_shard("2/5");
+  const Shard s = study::basin::parse_shard("2/5");
   EXPECT_EQ(s.index, 2);
   EXPECT_EQ(s.count, 5);
   EXPECT_EQ(shard_indices(12, s), (std::vector<std::size_t>{2, 7}));
   for (const char* bad : {"3/2", "2/2", "-1/2", "1/0", "a/b", "1", "1/2/3", ""})
-    EXPECT_THROW(parse_shard(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(study::basin::parse_shard(bad), std::invalid_argument) << bad;
 }
 
 TEST(BasinParallel, IdenticalForAnyThreadCount) {

@@ -10,7 +10,7 @@
 #include <set>
 
 #include "figure_test_data.hpp"
-#include "figures/claims.hpp"
+#include "report/claims.hpp"
 #include "figures/figure_render.hpp"
 #include "plot/image_compare.hpp"
 
@@ -30,7 +30,7 @@ TEST_P(FigureImage, MatchesGolden) {
   data_of(id);
   figures::set_dpi_override(40);  // small goldens
   const fs::path out = work_dir() / id;
-  figures::figure_render_registry().at(id)(spec, work_dir().string(), out.string());
+  pipeline::figure_stages(id).render(spec, work_dir().string(), out.string());
   for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(fs::exists(out.string() + ext)) << ext;
 
   const fs::path golden = fs::path(kSource) / "tests/golden/figures" / (id + ".png");

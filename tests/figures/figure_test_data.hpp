@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "figures/figure_data.hpp"
+#include "pipeline/figure_registry.hpp"
 #include "io/dataset.hpp"
 
 namespace kneewalk::figures::testing {
@@ -30,7 +31,7 @@ inline const std::filesystem::path& data_of(const std::string& id) {
   static std::map<std::string, std::filesystem::path> done;
   auto it = done.find(id);
   if (it != done.end()) return it->second;
-  figure_data_registry().at(id)(paper_spec(id), work_dir().string(), {});
+  pipeline::figure_stages(id).data(paper_spec(id), work_dir().string(), {});
   return done[id] = work_dir() / (id + ".csv");
 }
 

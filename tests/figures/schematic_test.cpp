@@ -6,10 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <map>
 
 #include "figure_test_data.hpp"
-#include "figures/schematic.hpp"
+#include "spec/schematic.hpp"
 #include "model/kneed_biped.hpp"
 
 using namespace kneewalk;
@@ -28,7 +29,7 @@ fs::path scratch() {
 
 figures::Schematic schematic_of(const std::string& spec_path) {
   const figures::Spec spec = figures::Spec::load(spec_path);
-  figures::figure_data_registry().at(spec.id())(spec, scratch().string(), {});
+  pipeline::figure_stages(spec.id()).data(spec, scratch().string(), {});
   return figures::Schematic::from_dataset(io::read_csv((scratch() / (spec.id() + ".csv")).string()));
 }
 figures::Schematic paper_schematic(const std::string& id, nlohmann::json* meta = nullptr) {
@@ -250,4 +251,19 @@ TEST(SchematicFigures, Fig16ShowsAConsistentHeelStrike) {
   const auto centres = all(s, Mark::Centre);
   ASSERT_EQ(centres.size(), 2u);
   for (const auto* c : centres) EXPECT_NEAR(c->a.z, p.R, 1e-9);
+}
+
+// One registry: every spec of the paper and of the extras has both stages, and nothing else is
+// registered.
+TEST(FigureRegistry, HoldsExactlyTheSpecs) {
+  std::set<std::string> specs;
+  for (const char* dir : {"/paper/figures", "/paper/extra"})
+    for (const auto& f : std::filesystem::directory_iterator(kneewalk::figures::testing::kSource + dir))
+      if (f.path().extension() == ".toml") specs.insert(kneewalk::figures::Spec::load(f.path().string()).id());
+  std::set<std::string> registered;
+  for (const auto& [id, stages] : kneewalk::pipeline::figure_registry()) {
+    registered.insert(id);
+    EXPECT_TRUE(stages.data && stages.render) << id;
+  }
+  EXPECT_EQ(registered, specs);
 }

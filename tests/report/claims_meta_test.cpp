@@ -12,8 +12,8 @@
 #include <functional>
 #include <sstream>
 
-#include "figures/claims.hpp"
-#include "figures/report.hpp"
+#include "report/claims.hpp"
+#include "report/report.hpp"
 #include "io/dataset.hpp"
 
 namespace fs = std::filesystem;

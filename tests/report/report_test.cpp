@@ -8,7 +8,7 @@
 #include <regex>
 #include <string>
 
-#include "figures/claims.hpp"
+#include "report/claims.hpp"
 
 namespace fs = std::filesystem;
 

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "analysis/sweep.hpp"
+#include "study/sweep.hpp"
 
 using namespace kneewalk;
 using namespace kneewalk::analysis;
@@ -30,7 +31,6 @@ SweepSpec spec_for(SweepParam p, double from, double to, double step, bool scuff
   s.radii.assign(kRadii.begin(), kRadii.end());
   s.continuation.scuffing = scuffing ? sim::Scuffing::EndsStep : sim::Scuffing::Ignored;
   s.continuation.max_steps = 2000;
-  s.progress = false;
   s.threads = 2;
   return s;
 }
@@ -289,7 +289,7 @@ TEST(Sweep, IdenticalBytesForAnyThreadCount) {
     s.radii = {0.5, 0.55};
     s.threads = t;
     const auto path = std::filesystem::temp_directory_path() / ("kneewalk_sweep_det_" + std::to_string(t) + ".csv");
-    io::write_dataset(path.string(), to_dataset(run_sweep(s)), {});
+    io::write_dataset(path.string(), study::sweep::to_dataset(run_sweep(s)), {});
     std::ifstream in(path, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();

@@ -6,12 +6,10 @@ target_compile_definitions(video_tests PRIVATE
   KNEEWALK_VIDEO_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/output")
 gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60)
 # Runs the real `kneewalk video` and decodes what it wrote.
-if(TARGET kneewalk)
-  add_executable(video_cli_tests video_cli_test.cpp)
-  target_link_libraries(video_cli_tests PRIVATE kneewalk_video GTest::gtest_main)
-  target_include_directories(video_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
-  target_compile_definitions(video_cli_tests PRIVATE KNEEWALK_BIN="$<TARGET_FILE:kneewalk>"
-    KNEEWALK_TELESCOPIC_SPEC="${PROJECT_SOURCE_DIR}/paper/figures/fig04.toml")
-  add_dependencies(video_cli_tests kneewalk)
-  gtest_discover_tests(video_cli_tests DISCOVERY_TIMEOUT 60)
-endif()
+add_executable(video_cli_tests video_cli_test.cpp)
+target_link_libraries(video_cli_tests PRIVATE kneewalk_video GTest::gtest_main)
+target_include_directories(video_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
+target_compile_definitions(video_cli_tests PRIVATE KNEEWALK_BIN="$<TARGET_FILE:kneewalk>"
+  KNEEWALK_TELESCOPIC_SPEC="${PROJECT_SOURCE_DIR}/paper/figures/fig04.toml")
+add_dependencies(video_cli_tests kneewalk)
+gtest_discover_tests(video_cli_tests DISCOVERY_TIMEOUT 60)

@@ -7,10 +7,8 @@
 #include <stdexcept>
 
 #include "analysis/basin.hpp"
-#include "analysis/parallel.hpp"
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
-#include "io/progress.hpp"
 
 namespace kneewalk::cli {
 
@@ -22,24 +20,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 void run_basin(const BasinArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
+  const study::basin::Config c = basin_config(a);
   std::optional<analysis::Shard> shard;
   if (!a.shard.empty()) {
-    shard = analysis::parse_shard(a.shard);
+    shard = c.shard;
     if (a.csv.empty()) throw std::invalid_argument("--shard needs --csv (the part file to merge later)");
   }
-  // Validate the grid before the (costly) fixed point: a bad --res fails at once.
-  (void)basin_grids(a, analysis::paper_fixed_point());
-  const analysis::BasinSetup s = basin_setup(a);
-  const analysis::BasinModel m = analysis::make_basin_model(s);
-  const auto grids = basin_grids(a, m.gait.fp.x);
-  const unsigned threads = analysis::thread_count(a.threads);
-  io::Dataset d(analysis::basin_columns());
-  for (const auto& g : grids) {
-    const auto idx = shard ? analysis::shard_indices(g.size(), *shard) : analysis::shard_indices(g.size(), {});
-    io::Progress progress("basin " + g.name, idx.size());
-    analysis::append_rows(d, g, idx, analysis::classify_points(m.classifier, g, idx, threads, &progress));
-  }
-  report_basin(a, s, m, grids, d, shard, seconds_since(t0));
+  const study::basin::Result r = study::basin::run(c);
+  report_basin(a, c.setup, r.model, r.grids, r.data, shard, seconds_since(t0));
 }
 
 struct MergeArgs {
@@ -48,7 +36,7 @@ struct MergeArgs {
 };
 
 void run_merge(const MergeArgs& a) {
-  const analysis::MergedBasin merged = analysis::merge_basin_parts(a.parts);
+  const study::basin::Merged merged = study::basin::merge_parts(a.parts);
   ensure_parent(a.csv);
   io::write_dataset(a.csv, merged.data, merged.meta);
   std::printf("merged %zu parts, %zu points, into %s\n", a.parts.size(), merged.data.rows(), a.csv.c_str());
@@ -66,16 +54,14 @@ void run_ball(const BallArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const analysis::BasinSetup s = basin_setup(a.basin);
   const analysis::BasinModel m = analysis::make_basin_model(s);
-  io::Progress progress("basin-ball", static_cast<std::size_t>(a.ball.directions));
-  const analysis::BallResult r =
-      analysis::basin_ball(m.classifier, a.ball, analysis::thread_count(a.basin.threads), &progress);
+  const analysis::BallResult r = study::basin::ball(m, a.ball, a.basin.threads);
   const double secs = seconds_since(t0);
   constexpr double kPaper = 0.0538;
   nlohmann::json slices = nlohmann::json::object();
   if (!a.slices.empty()) {
     const io::Dataset d = io::read_csv(a.slices);
     for (const char* g : {"a", "b", "c"}) {
-      const double sr = analysis::slice_ball_radius(d, m.classifier.metric(), g);
+      const double sr = study::basin::slice_ball_radius(d, m.classifier.metric(), g);
       if (std::isfinite(sr)) slices[g] = sr;
     }
   }
@@ -87,7 +73,7 @@ void run_ball(const BallArgs& a) {
       d.add_row({std::to_string(k), io::number(b.direction[0]), io::number(b.direction[1]), io::number(b.direction[2]),
                  io::number(b.exit), std::string(analysis::to_string(b.exit_class))});
     }
-    nlohmann::json meta = analysis::basin_meta(s, m, {});
+    nlohmann::json meta = study::basin::meta(s, m, {});
     meta.erase("grids");
     meta["ball"] = {{"directions", a.ball.directions}, {"march", a.ball.march},
                     {"max_radius", a.ball.max_radius}, {"tolerance", a.ball.tolerance}, {"radius", r.radius}};

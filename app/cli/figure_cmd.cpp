@@ -7,9 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "figures/figure_data.hpp"
-#include "figures/figure_render.hpp"
-#include "figures/report.hpp"
+#include "pipeline/figure_registry.hpp"
+#include "report/report.hpp"
 #include "io/atomic_file.hpp"
 
 namespace kneewalk::cli {
@@ -27,13 +26,6 @@ figures::Spec load_spec(const FigureArgs& a) {
   figures::Spec s = figures::Spec::load(path);
   if (s.id() != a.id) throw std::runtime_error(path + ": id is '" + s.id() + "', expected '" + a.id + "'");
   return s;
-}
-
-template <class Registry>
-const typename Registry::mapped_type& lookup(const Registry& r, const std::string& id, const char* stage) {
-  const auto it = r.find(id);
-  if (it == r.end()) throw std::runtime_error("no " + std::string(stage) + " stage for figure '" + id + "'");
-  return it->second;
 }
 
 // Wall time of a pipeline stage, for the report's provenance, written beside that stage's
@@ -61,7 +53,7 @@ void register_figure(CLI::App& app) {
     std::filesystem::create_directories(a->out);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      lookup(figures::figure_data_registry(), a->id, "data")(spec, a->out, {a->threads});
+      pipeline::figure_stages(a->id).data(spec, a->out, {a->threads});
     } catch (const ParameterError& e) {  // a value the spec implies (e.g. a basin grid too large)
       throw std::runtime_error(spec.path() + ": " + e.what());
     }
@@ -79,7 +71,7 @@ void register_figure(CLI::App& app) {
     const figures::Spec spec = load_spec(*r);
     figures::set_dpi_override(r->dpi);
     const auto t0 = std::chrono::steady_clock::now();
-    lookup(figures::figure_render_registry(), r->id, "render")(spec, r->data, r->out);
+    pipeline::figure_stages(r->id).render(spec, r->data, r->out);
     if (r->dpi == 0) record_time(r->out + ".timing.json", "render_s", seconds_since(t0));
   });
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/sweep.hpp"
+#include "study/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "io/dataset.hpp"
@@ -15,11 +15,17 @@ namespace kneewalk::cli {
 
 namespace {
 
+std::string joined(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : ",") + format_number(v);
+  return s;
+}
+
 struct SweepArgs {
   ModelOptions model;
   std::string param;
-  double from = NAN, to = NAN, step = 0.01;
-  std::string radii = "0.45,0.5,0.55";
+  double from = NAN, to = NAN, step = study::sweep::Config{}.step;
+  std::string radii = joined(study::sweep::Config{}.radii);
   int threads = 0;
   int max_steps = analysis::ContinuationOptions{}.max_steps;
   bool no_fixed_points = false;
@@ -65,22 +71,8 @@ void run(const SweepArgs& a) {
   spec.continuation.max_steps = a.max_steps;
   spec.continuation.fixed_points = !a.no_fixed_points;
   spec.threads = a.threads;
-  spec.progress = !a.quiet;
-  const analysis::SweepResult r = analysis::run_sweep(spec);
-  const io::Dataset d = analysis::to_dataset(r);
-  nlohmann::json meta{{"study", std::string(analysis::to_string(*param))},
-                      {"from", a.from},
-                      {"to", a.to},
-                      {"step", a.step},
-                      {"radii", spec.radii},
-                      {"model", io::to_json(spec.base)},
-                      {"reference", io::to_json(spec.ref)},
-                      {"scuffing", sim::to_string(spec.continuation.scuffing)},
-                      {"max_steps", spec.continuation.max_steps},
-                      {"settle_tolerance", spec.continuation.settle_tolerance},
-                      {"continuation_start", r.grid[r.start_index]},
-                      {"summary", analysis::summary_json(r)}};
-  if (!a.csv.empty()) io::write_dataset(a.csv, d, meta);
+  const study::sweep::Result r = study::sweep::run(spec, a.quiet);
+  if (!a.csv.empty()) io::write_dataset(a.csv, study::sweep::to_dataset(r), study::sweep::meta(r));
   for (const auto& s : r.summary) {
     if (!s.any) {
       std::printf("R = %.3f: no convergent walking at the start value\n", s.R);

@@ -1,4 +1,4 @@
-#include "figures/claims.hpp"
+#include "report/claims.hpp"
 
 #include <algorithm>
 #include <cmath>

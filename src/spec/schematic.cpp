@@ -1,4 +1,4 @@
-#include "figures/schematic.hpp"
+#include "spec/schematic.hpp"
 
 #include <algorithm>
 #include <array>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "figures/claims.hpp"
+#include "report/claims.hpp"
 
 namespace kneewalk::figures {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/gait.hpp"
+#include "study/gait.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 
@@ -17,38 +17,24 @@ namespace kneewalk::cli {
 namespace {
 
 struct FixedPointArgs {
-  ModelOptions model;
+  study::gait::Config config;
   std::string guess;
-  int settle = 200;
   bool json = false;
-  bool sensitivities = false;
 };
 
-void run(const FixedPointArgs& a) {
-  const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
-  const Vec3 guess = a.guess.empty() ? analysis::paper_fixed_point() : parse_triple(a.guess, "--guess");
-  analysis::GaitFixedPoint g = analysis::find_gait(w, guess);
-  if (!g.fp.converged) g = analysis::settle_and_find_gait(w, guess, a.settle);
-  if (!g.fp.converged) {
-    const std::string why = g.failure == sim::Outcome::Walked ? "Newton did not converge"
-                                                              : std::string(sim::to_string(g.failure));
-    throw std::runtime_error("no gait for these parameters: " + why);
-  }
-  const sim::JointState s = sim::from_section(g.fp.x);
-  const analysis::GaitDescriptors d = analysis::describe(a.model.params, g.step);
-  std::vector<double> moduli;
-  for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
-  std::optional<analysis::GaitSensitivities> sens;
-  if (a.sensitivities) {
-    sens = analysis::gait_sensitivities(w, g);
-    if (!sens) throw std::runtime_error("the step from the fixed point failed when differentiated");
-  }
-
+void run(FixedPointArgs a) {
+  if (!a.guess.empty()) a.config.guess = parse_triple(a.guess, "--guess");
+  const study::gait::Result r = study::gait::run(a.config);
   if (a.json) {
-    const nlohmann::json j = analysis::gait_json(g, d, sens ? &*sens : nullptr);
-    std::cout << j.dump(2) << "\n";
+    std::cout << study::gait::to_json(r).dump(2) << "\n";
     return;
   }
+  const analysis::GaitFixedPoint& g = r.gait;
+  const analysis::GaitDescriptors& d = r.descriptors;
+  const auto& sens = r.sensitivities;
+  const sim::JointState s = sim::from_section(g.fp.x);
+  std::vector<double> moduli;
+  for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
   std::printf("fixed point [th1 th2 th3 dth1 dth2 dth3] = [%.4f %.4f %.4f %.4f %.4f %.4f]\n",
               s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]);
   std::printf("multipliers |mu| =");
@@ -78,12 +64,12 @@ void run(const FixedPointArgs& a) {
 void register_fixed_point(CLI::App& app) {
   auto a = std::make_shared<FixedPointArgs>();
   CLI::App* cmd = app.add_subcommand("fixed-point", "find the period-1 gait and its multipliers");
-  add_model_options(*cmd, a->model);
+  add_model_options(*cmd, a->config.model);
   cmd->add_option("--guess", a->guess, "initial guess th1,dth1,dth2 (default: the paper's fixed point)");
-  cmd->add_option("--settle", a->settle, "steps to walk before retrying Newton when it fails")
+  cmd->add_option("--settle", a->config.settle, "steps to walk before retrying Newton when it fails")
       ->check(in(Range::count(0, 1e6)));
   cmd->add_flag("--json", a->json, "print one JSON object");
-  cmd->add_flag("--sensitivities", a->sensitivities,
+  cmd->add_flag("--sensitivities", a->config.sensitivities,
                 "also the derivatives of the fixed point and of T, step length, speed, mu and "
                 "clearance with respect to Am, Tset, delta (implicit-function theorem)");
   cmd->callback([a] { run(*a); });

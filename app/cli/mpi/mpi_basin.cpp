@@ -143,7 +143,7 @@ int run(int argc, char** argv, int rank, int size) {
   }
   local.join();
 
-  io::Dataset d(analysis::basin_columns());
+  io::Dataset d(study::basin::columns());
   std::size_t pos = 0;
   for (const auto& g : grids) {
     std::vector<std::size_t> idx(g.size());
@@ -153,7 +153,7 @@ int run(int argc, char** argv, int rank, int size) {
       idx[i] = i;
       pts[i] = {static_cast<analysis::BasinClass>(results[3 * pos]), results[3 * pos + 1], results[3 * pos + 2]};
     }
-    analysis::append_rows(d, g, idx, pts);
+    study::basin::append_rows(d, g, idx, pts);
   }
   cli::report_basin(a, s, m, grids, d, std::nullopt,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

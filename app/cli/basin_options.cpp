@@ -13,7 +13,7 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
       ->capture_default_str();
   app.add_flag("--volume", a.volume, "the 3-D grid θ1 ∈ [−0.4, 0] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3] instead of slices");
   app.add_option("--res", a.res, "points per axis (default 101 for slices, 41 for --volume)")
-      ->check(in(Range::count(2, analysis::kMaxBasinRes)));
+      ->check(in(Range::count(2, kMaxBasinRes)));
   if (with_shard)
     app.add_option("--shard", a.shard, "compute only shard I of N (0-based, points i with i mod N = I); merge with basin-merge");
   app.add_option("-j,--threads", a.threads, "threads (default $KNEEWALK_THREADS or all cores)")
@@ -39,13 +39,20 @@ analysis::BasinSetup basin_setup(const BasinArgs& a) {
   return s;
 }
 
-std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fp) {
+study::basin::Config basin_config(const BasinArgs& a) {
   if (a.volume && a.slice != "all") throw std::invalid_argument("give either a slice or --volume, not both");
-  if (a.volume) return {analysis::basin_volume(fp, a.res.value_or(kDefaultVolumeRes))};
-  const int res = a.res.value_or(kDefaultSliceRes);
-  std::vector<analysis::BasinGrid> g;
-  for (char c : std::string(a.slice == "all" ? "abc" : a.slice)) g.push_back(analysis::paper_slice(c, fp, res));
-  return g;
+  study::basin::Config c;
+  c.setup = basin_setup(a);
+  c.slices = a.slice == "all" ? "abc" : a.slice;
+  c.volume = a.volume;
+  c.res = a.res;
+  if (!a.shard.empty()) c.shard = study::basin::parse_shard(a.shard);
+  c.threads = a.threads;
+  return c;
+}
+
+std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fp) {
+  return study::basin::grids(basin_config(a), fp);
 }
 
 void ensure_parent(const std::string& path) {
@@ -58,14 +65,14 @@ void report_basin(const BasinArgs& a, const analysis::BasinSetup& s, const analy
                   const std::optional<analysis::Shard>& shard, double seconds) {
   if (!a.csv.empty()) {
     ensure_parent(a.csv);
-    nlohmann::json meta = analysis::basin_meta(s, m, grids);
+    nlohmann::json meta = study::basin::meta(s, m, grids);
     if (shard) meta["shard"] = {{"index", shard->index}, {"count", shard->count}};
     io::write_dataset(a.csv, d, meta);
   }
   std::size_t total = 0;
   double steps = 0.0;
   for (const auto& g : grids) {
-    const analysis::BasinSummary sum = analysis::summarize(d, g.name);
+    const study::basin::Summary sum = study::basin::summarize(d, g.name);
     total += sum.points;
     steps += sum.mean_steps * sum.points;
     std::printf("grid %s: %zu points, basin %.2f %%, mean %.1f steps/point\n", g.name.c_str(), sum.points,

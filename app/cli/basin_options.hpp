@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "analysis/basin.hpp"
+#include "study/basin.hpp"
 #include "cli/options.hpp"
 
 namespace kneewalk::cli {
@@ -16,20 +17,21 @@ struct BasinArgs {
   ModelOptions model{.scuffing = sim::Scuffing::Ignored};  // as Section 6.3
   std::string slice = "all";    // a, b, c or all (the three of Fig. 15)
   bool volume = false;
-  std::optional<int> res;       // default 101 for slices, kDefaultVolumeRes for the volume
+  std::optional<int> res;       // default study::basin::kDefaultSliceRes / kDefaultVolumeRes
   std::string shard;            // "I/N"
   int threads = 0;
   std::string csv;
   analysis::BasinOptions rules;
 };
-inline constexpr int kDefaultSliceRes = 101;
-inline constexpr int kDefaultVolumeRes = 41;  // as paper/extra/basin3d.toml
 
 // Adds the positional slice and --volume --res --shard -j --csv --max-steps --capture-tol
 // --cycle-tol and the model options (--scuffing among them). `with_shard` false leaves out --shard.
 void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard = true);
 
 analysis::BasinSetup basin_setup(const BasinArgs& a);
+// The study the arguments name (the shard parsed). Throws std::invalid_argument (one line) for
+// a slice given with --volume or a malformed --shard.
+study::basin::Config basin_config(const BasinArgs& a);
 // The grids the arguments name, through the model's fixed point. Throws std::invalid_argument
 // (one line) for a bad resolution.
 std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fixed_point);

@@ -1,7 +1,6 @@
 #include "cli/options.hpp"
 
 #include <cstdlib>
-#include <map>
 #include <sstream>
 
 namespace kneewalk::cli {
@@ -15,12 +14,12 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
 }
 
 void add_scuffing_option(CLI::App& app, sim::Scuffing& s) {
-  const std::map<std::string, sim::Scuffing> words{{"ends-step", sim::Scuffing::EndsStep},
-                                                   {"ignored", sim::Scuffing::Ignored}};
-  app.add_option("--scuffing", s,
-                 "ends-step: a swing foot below the ground mid-swing ends the step; ignored: it passes "
-                 "through (Sections 6.2-6.3)")
-      ->transform(CLI::CheckedTransformer(words))
+  app.add_option_function<std::string>(
+         "--scuffing", [&s](const std::string& word) { s = *sim::scuffing_from_string(word); },
+         "ends-step: a swing foot below the ground mid-swing ends the step; ignored: it passes "
+         "through (Sections 6.2-6.3)")
+      ->check(CLI::IsMember({std::string(sim::to_string(sim::Scuffing::EndsStep)),
+                             std::string(sim::to_string(sim::Scuffing::Ignored))}))
       ->default_str(std::string(sim::to_string(s)));
 }
 

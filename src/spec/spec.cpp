@@ -1,4 +1,4 @@
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,6 @@
 #include <map>
 #include <stdexcept>
 
-#include "analysis/basin.hpp"
 #include "model/fields.hpp"
 
 namespace kneewalk::figures {
@@ -78,7 +77,7 @@ const std::map<std::string, Table>& tables() {
         {"scuffing", Kind::Text, {}, {"ends-step", "ignored"}},
         {"max_steps", Kind::Count, Range::count(1, 1e6)}}},
       {"basin",
-       {{"res", Kind::Count, Range::count(2, analysis::kMaxBasinRes)},
+       {{"res", Kind::Count, Range::count(2, kMaxBasinRes)},
         {"max_steps", Kind::Count, Range::count(1, 1e6)},
         {"capture_tol", Kind::Number, up_to(1.0)},
         {"cycle_tol", Kind::Number, Range::between(0.0, 1.0)},

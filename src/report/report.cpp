@@ -1,4 +1,4 @@
-#include "figures/report.hpp"
+#include "report/report.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,7 +9,7 @@
 
 #include <sys/utsname.h>
 
-#include "figures/spec.hpp"
+#include "spec/spec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
 

@@ -1,0 +1,46 @@
+// `kneewalk simulate`: a trajectory sampled at a fixed rate on the dense output, as a dataset.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "study/trajectory.hpp"
+
+namespace kneewalk::cli {
+
+namespace {
+
+struct SimulateArgs {
+  study::trajectory::Config config;
+  std::string init;
+  std::string csv;
+};
+
+void run(SimulateArgs a) {
+  const double worst = study::trajectory::worst_rows(a.config);
+  if (worst > study::trajectory::kMaxRows)
+    throw CLI::ValidationError("--steps " + std::to_string(a.config.steps) + " at --rate " +
+                               format_number(a.config.rate) + " may write up to " + format_number(worst) +
+                               " rows, over the limit of " + format_number(study::trajectory::kMaxRows));
+  if (!a.init.empty()) a.config.init = parse_triple(a.init, "--init");
+  try {
+    study::trajectory::write(a.config, a.csv);
+  } catch (const study::trajectory::WalkEnded& e) {
+    throw std::runtime_error(std::string(e.what()) + "; " + a.csv + " not written");
+  }
+}
+
+}  // namespace
+
+void register_simulate(CLI::App& app) {
+  auto a = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "simulate N steps and write a sampled trajectory");
+  add_model_options(*cmd, a->config.model);
+  cmd->add_option("--steps", a->config.steps, "number of steps")->check(in(Range::count(1, 1e6)))->capture_default_str();
+  cmd->add_option("--rate", a->config.rate, "samples per second")->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))->capture_default_str();
+  cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the paper's fixed point)");
+  cmd->add_option("--csv", a->csv, "output CSV file (plus a .json sidecar)")->required();
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace kneewalk::cli

@@ -1,0 +1,24 @@
+#pragma once
+// The one registry of the figure pipeline: every figure id with the compute stage that writes
+// its datasets and the render stage that draws them. Both stages' commands, the image tests and
+// the report read it, so the two halves of a figure cannot drift apart. It sits above both
+// halves (it links the compute layers and the renderers), as the command line does.
+#include <map>
+#include <string>
+
+#include "figures/figure_data.hpp"
+#include "figures/figure_render.hpp"
+
+namespace kneewalk::pipeline {
+
+struct FigureStages {
+  figures::DataFn data;
+  figures::RenderFn render;
+};
+
+// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/.
+const std::map<std::string, FigureStages>& figure_registry();
+// Throws std::runtime_error naming the id and the known ones.
+const FigureStages& figure_stages(const std::string& id);
+
+}  // namespace kneewalk::pipeline

@@ -1,0 +1,42 @@
+#pragma once
+// The gait study (`kneewalk fixed-point`, Python's fixed_point()): the period-1 gait of a model,
+// its multipliers, descriptors and, on request, their sensitivities — set up once.
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/gait.hpp"
+#include "sim/walker.hpp"
+
+namespace kneewalk::study::gait {
+
+struct Config {
+  sim::WalkerInputs model;       // Table I, the Section 5.2 reference, scuffing ending a step
+  std::optional<Vec3> guess;     // Newton's start; default: the paper's printed fixed point
+  int settle = 200;              // steps walked before retrying Newton when it fails
+  bool sensitivities = false;    // also d/d(A_m, T_set, δ) of the fixed point and descriptors
+};
+
+struct Result {
+  analysis::GaitFixedPoint gait;
+  analysis::GaitDescriptors descriptors;
+  std::optional<analysis::GaitSensitivities> sensitivities;
+};
+
+// No period-1 gait for the parameters: the outcome that ended the search (Walked when Newton
+// just did not converge). what(): "no gait for these parameters: <why>".
+struct NoGait : std::runtime_error {
+  NoGait(const std::string& why, sim::Outcome o) : std::runtime_error(why), outcome(o) {}
+  sim::Outcome outcome;
+};
+
+// Throws NoGait, or std::runtime_error when the sensitivities were asked for and the step from
+// the fixed point fails when differentiated.
+Result run(const Config& c);
+
+// The JSON form (`fixed-point --json`, Python's GaitFixedPoint.to_dict()).
+nlohmann::json to_json(const Result& r);
+
+}  // namespace kneewalk::study::gait

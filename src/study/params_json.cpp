@@ -1,0 +1,20 @@
+#include "study/params_json.hpp"
+
+#include "model/fields.hpp"
+
+namespace kneewalk::study {
+
+nlohmann::json to_json(const BipedParams& p) {
+  nlohmann::json j{{"m1", p.m1()}, {"r1", p.r1()}, {"I", p.I()}};  // derived, recorded for readers
+  for (const auto& f : biped_fields()) j[f.name] = p.*f.member;
+  if (p.stance_kept) j["stance_leg"] = "kept, not derived from the segments";
+  return j;
+}
+
+nlohmann::json to_json(const ReferenceParams& r) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& f : reference_fields()) j[f.name] = r.*f.member;
+  return j;
+}
+
+}  // namespace kneewalk::study

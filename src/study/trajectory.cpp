@@ -1,0 +1,50 @@
+#include "study/trajectory.hpp"
+
+#include "analysis/gait.hpp"
+#include "model/kneed_biped.hpp"
+#include "study/params_json.hpp"
+
+namespace kneewalk::study::trajectory {
+
+double worst_rows(const Config& c) { return c.steps * c.model.sim().max_step_time * c.rate; }
+
+void run(const Config& c, const RowFn& row) {
+  const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
+  const KneedBiped& model = w.model();
+  sim::Sampler sampler;
+  sampler.dt = 1.0 / c.rate;
+  sampler.emit = [&](const sim::Sample& s) {
+    const Kinematics k = kinematics(model, s.state.th, s.x_foot);
+    const double values[] = {s.t,           double(s.step),  double(s.phase), s.state.th[0],
+                             s.state.th[1], s.state.th[2],   s.state.dth[0],  s.state.dth[1],
+                             s.state.dth[2], s.energy,       s.torque,        s.clearance,
+                             s.state.th[2] - s.state.th[1],  k.hip.x,         k.hip.z,
+                             hip_to_swing_com(model, s.state.th)};
+    row(values);
+  };
+  const sim::WalkResult walk =
+      sim::walk(w, sim::from_section(c.init.value_or(analysis::paper_fixed_point())), c.steps, &sampler);
+  if (walk.outcome != sim::Outcome::Walked)
+    throw WalkEnded("the walk ended at step " + std::to_string(walk.steps.size()) + ": " +
+                        std::string(sim::to_string(walk.outcome)),
+                    walk.outcome);
+}
+
+void write(const Config& c, const std::string& csv_path) {
+  io::DatasetWriter out(csv_path, kColumns);
+  run(c, [&](std::span<const double> values) { out.add_row(values); });
+  out.commit(meta(c));
+}
+
+nlohmann::json meta(const Config& c) {
+  const Vec3 x = c.init.value_or(analysis::paper_fixed_point());
+  return {{"study", "trajectory"},
+          {"model", to_json(c.model.params)},
+          {"reference", to_json(c.model.ref)},
+          {"scuffing", sim::to_string(c.model.scuffing)},
+          {"steps", c.steps},
+          {"rate", c.rate},
+          {"start", {x[0], x[1], x[2]}}};
+}
+
+}  // namespace kneewalk::study::trajectory
