@@ -1,8 +1,24 @@
 #pragma once
-// Model-agnostic machinery shared by the walkers (one step is integrated by integrate_piecewise):
-// the typed outcome of a step, simulation options, a fixed-rate sampler fed from the dense output,
-// and the loop that walks step after step.
+// The one shape of every hybrid system the simulator runs (the kneed walker, the telescopic
+// walker, Section 4's double pendulum), and the model-agnostic machinery built on it:
+//
+//   HybridSystem   flow(y, dy, t)            the continuous right-hand side of a phase
+//                  witness_specs             the event functions, each named, with its direction
+//                  witnesses(t, y)           their values, evaluated together
+//                  on_event(i, t, y, rec)    event handling: records it, true ends the run
+//                  breaks(), at_break(...)   phase ends in time and the reset there (knee lock)
+//   integrate_hybrid  integrates phase after phase with the event integrator, locating the first
+//                     terminal witness on the dense output (sim/event_integrator.hpp)
+//   WalkingSystem  a HybridSystem whose run is one step: open/refuse a step, its initial state,
+//                  close (record the end of the motion), land (the heel-strike reset), sample
+//   walking_step   the one step of every walker;  walk_steps  the one walk loop
+//
+// The systems are small views (references to the model and options), made per step; their
+// witnesses and reset maps are public, so that tests can call each of them directly.
 #include <algorithm>
+#include <array>
+#include <concepts>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string_view>
@@ -75,6 +91,90 @@ void sample_piece(BasicSampler<SampleT>* sampler, double t0, double ta, double t
     }
     sampler->next_t += sampler->dt;
   }
+}
+
+// An event function of a hybrid system: its name (for messages and tests) and the direction of
+// the crossing that fires it (Down: from positive to ≤ 0).
+struct WitnessSpec {
+  std::string_view name;
+  Crossing direction;
+};
+
+template <std::size_t N>
+constexpr std::array<Crossing, N> directions(const std::array<WitnessSpec, N>& specs) {
+  std::array<Crossing, N> d{};
+  for (std::size_t i = 0; i < N; ++i) d[i] = specs[i].direction;
+  return d;
+}
+
+template <class H>
+concept HybridSystem =
+    requires(const H& h, const typename H::State& y, typename H::State& y_out, double t, int which,
+             typename H::Record& rec) {
+      { H::witness_specs.size() } -> std::convertible_to<std::size_t>;
+      h.flow(y, y_out, t);
+      { h.witnesses(t, y) } -> std::same_as<std::array<double, H::witness_specs.size()>>;
+      { h.on_event(which, t, y, rec) } -> std::same_as<bool>;
+      { h.breaks() };  // ascending phase ends, the last one the time limit
+      h.at_break(t, y_out, rec);
+      { h.tolerances() } -> std::convertible_to<const Tolerances&>;
+    };
+
+// Runs h from (0, y0): phase after phase up to each break, where at_break may reset the state,
+// stopping at the first terminal event or stall. observer(ta, tb, interp) sees the dense output
+// of every accepted piece (sampling).
+template <HybridSystem H, class Observer>
+SegmentEnd<typename H::State> integrate_hybrid(const H& h, const typename H::State& y0,
+                                               typename H::Record& rec, Observer&& observer) {
+  using State = typename H::State;
+  return integrate_piecewise([&h](const State& y, State& dy, double t) { h.flow(y, dy, t); }, y0, h.breaks(),
+                             [&h](double t, const State& y) { return h.witnesses(t, y); },
+                             directions(H::witness_specs),
+                             [&](int which, double t, const State& y) { return h.on_event(which, t, y, rec); },
+                             observer, [&](double t, State& y) { h.at_break(t, y, rec); }, h.tolerances());
+}
+
+// A hybrid system whose run is one walking step. Record holds the step result being built
+// (`step`, of type Step) and whatever the events need besides.
+template <class W>
+concept WalkingSystem =
+    HybridSystem<W> &&
+    requires(const W& w, const typename W::Start& start, typename W::Record& rec, double t, double x_foot,
+             const typename W::State& y, const SegmentEnd<typename W::State>& end) {
+      { w.open(start) } -> std::same_as<typename W::Record>;  // the record at the step's start
+      { w.refuse(start, rec) } -> std::same_as<bool>;        // a start that cannot step (outcome set)
+      { w.initial_state(start) } -> std::same_as<typename W::State>;
+      { w.sample(t, y, x_foot) } -> std::same_as<typename W::Sample>;
+      w.close(start, x_foot, end, rec);  // the end of the continuous motion, whatever the outcome
+      w.land(x_foot, end, rec);          // the heel-strike reset of a walked step
+      { rec.step.outcome } -> std::convertible_to<Outcome>;
+    };
+
+// One step of any walker from `start`, its stance foot at x_foot, t0 the global time of its start
+// (for sampling): refuse or integrate the phases until a terminal witness, type the outcome,
+// close, and land when walked.
+template <WalkingSystem W>
+auto walking_step(const W& w, const typename W::Start& start, double x_foot, double t0,
+                  BasicSampler<typename W::Sample>* sampler) {
+  using State = typename W::State;
+  typename W::Record rec = w.open(start);
+  if (w.refuse(start, rec)) return rec.step;
+  auto observer = [&](double ta, double tb, auto& interp) {
+    sample_piece(sampler, t0, ta, tb, [&](double t) {
+      State s;
+      interp(t, s);
+      return w.sample(t, s, x_foot);
+    });
+  };
+  const SegmentEnd<State> end = integrate_hybrid(w, w.initial_state(start), rec, observer);
+  if (end.stalled)
+    rec.step.outcome = Outcome::IntegrationStalled;
+  else if (end.event < 0)
+    rec.step.outcome = Outcome::NoHeelStrike;
+  rec.step.duration = end.t;
+  w.close(start, x_foot, end, rec);
+  if (rec.step.outcome == Outcome::Walked) w.land(x_foot, end, rec);
+  return rec.step;
 }
 
 template <class Step>

@@ -17,109 +17,116 @@ TelescopicWalker::TelescopicWalker(const TelescopicParams& p, const TelescopicRe
 
 namespace {
 
-// (θ1, θ2, θ̇1, θ̇2, ∫u ḃ2, ∫u ḃ2 while shortening)
-using State = std::array<double, 6>;
-enum Witness { kTouchdown, kTurnBack, kFall, kDip, kWitnessCount };
-
-TelescopicState joint(const State& y) { return {{y[0], y[1]}, {y[2], y[3]}}; }
+TelescopicState joint(const TelescopicSystem::State& y) { return {{y[0], y[1]}, {y[2], y[3]}}; }
 
 }  // namespace
 
-TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foot, double t0,
-                                      TelescopicSampler* sampler) const {
-  TelescopicStep r;
+void TelescopicSystem::flow(const State& y, State& dy, double t) const {
+  const LegReference b = leg_reference(p_, ref_, t);
+  const TelescopicMotion m = telescopic_motion(p_, {y[0], y[1]}, {y[2], y[3]}, b);
+  const double P = m.u * b.db;
+  dy = {y[2], y[3], m.ddth[0], m.ddth[1], P, b.db < 0 ? P : 0.0};
+}
+
+double TelescopicSystem::clearance_rate(double t, const State& y) const {
+  const LegReference b = leg_reference(p_, ref_, t);
+  // z = l cos θ1 − (l − b1 + b2) cos θ2
+  return -p_.l * std::sin(y[0]) * y[2] + (p_.l - p_.b1 + b.b) * std::sin(y[1]) * y[3] - b.db * std::cos(y[1]);
+}
+
+std::array<double, TelescopicSystem::witness_specs.size()> TelescopicSystem::witnesses(double t, const State& y) const {
+  const double b2 = leg_reference(p_, ref_, t).b;
+  return {telescopic_clearance(p_, {y[0], y[1]}, b2), y[2], M_PI / 2 - std::abs(y[0]), clearance_rate(t, y)};
+}
+
+bool TelescopicSystem::on_event(int which, double t, const State& y, Record& rec) const {
+  TelescopicStep& r = rec.step;
+  const double b2 = leg_reference(p_, ref_, t).b;
+  switch (which) {
+    case kTouchdown: {
+      const std::optional<Outcome> end =
+          touchdown_outcome(telescopic_swing_lead(p_, {y[0], y[1]}, b2) > 0.0, t, ref_.Tset, opt_);
+      if (end) r.outcome = *end;
+      return end.has_value();
+    }
+    case kDip:
+      r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2));
+      return false;
+    case kTurnBack:
+      r.outcome = Outcome::SteppedBack;
+      return true;
+    default:
+      r.outcome = Outcome::Fell;
+      return true;
+  }
+}
+
+std::array<double, 2> TelescopicSystem::breaks() const {
+  const double t_max = opt_.max_step_time;
+  return {std::min(ref_.Tset, t_max), t_max};
+}
+
+TelescopicSystem::Record TelescopicSystem::open(const TelescopicState& start) const {
+  Record rec;
+  TelescopicStep& r = rec.step;
   r.start = r.before_impact = start;
   r.min_clearance = std::numeric_limits<double>::infinity();
   r.energy_start = telescopic_energy(p_, start.th, start.dth, leg_reference(p_, ref_, 0.0));
+  return rec;
+}
 
-  auto flow = [this](const State& y, State& dy, double t) {
-    const LegReference b = leg_reference(p_, ref_, t);
-    const TelescopicMotion m = telescopic_motion(p_, {y[0], y[1]}, {y[2], y[3]}, b);
-    const double P = m.u * b.db;
-    dy = {y[2], y[3], m.ddth[0], m.ddth[1], P, b.db < 0 ? P : 0.0};
-  };
-  auto clearance_rate = [this](double t, const State& y) {
-    const LegReference b = leg_reference(p_, ref_, t);
-    // z = l cos θ1 − (l − b1 + b2) cos θ2
-    return -p_.l * std::sin(y[0]) * y[2] + (p_.l - p_.b1 + b.b) * std::sin(y[1]) * y[3] - b.db * std::cos(y[1]);
-  };
-  auto witness = [&](double t, const State& y) {
-    const double b2 = leg_reference(p_, ref_, t).b;
-    return std::array<double, kWitnessCount>{telescopic_clearance(p_, {y[0], y[1]}, b2), y[2],
-                                             M_PI / 2 - std::abs(y[0]), clearance_rate(t, y)};
-  };
-  const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Down, Crossing::Down, Crossing::Up};
+bool TelescopicSystem::refuse(const TelescopicState& start, Record& rec) const {
+  if (start.dth[0] > 0.0) return false;
+  rec.step.outcome = Outcome::SteppedBack;
+  return true;
+}
 
-  auto on_event = [&](int which, double t, const State& y) {
-    const double b2 = leg_reference(p_, ref_, t).b;
-    switch (which) {
-      case kTouchdown: {
-        const std::optional<Outcome> end =
-            touchdown_outcome(telescopic_swing_lead(p_, {y[0], y[1]}, b2) > 0.0, t, ref_.Tset, opt_);
-        if (end) r.outcome = *end;
-        return end.has_value();
-      }
-      case kDip:
-        r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2));
-        return false;
-      case kTurnBack:
-        r.outcome = Outcome::SteppedBack;
-        return true;
-      default:
-        r.outcome = Outcome::Fell;
-        return true;
-    }
-  };
+TelescopicSystem::State TelescopicSystem::initial_state(const TelescopicState& start) const {
+  return {start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0, 0.0};
+}
 
-  auto observer = [&](double ta, double tb, auto& interp) {
-    sample_piece(sampler, t0, ta, tb, [&](double t) {
-      State s;
-      interp(t, s);
-      TelescopicSample smp;
-      smp.state = joint(s);
-      smp.b = leg_reference(p_, ref_, t);
-      smp.x_foot = x_foot;
-      smp.force = telescopic_motion(p_, smp.state.th, smp.state.dth, smp.b).u;
-      smp.energy = telescopic_energy(p_, smp.state.th, smp.state.dth, smp.b);
-      smp.clearance = telescopic_clearance(p_, smp.state.th, smp.b.b);
-      return smp;
-    });
-  };
+TelescopicSample TelescopicSystem::sample(double t, const State& s, double x_foot) const {
+  TelescopicSample smp;
+  smp.state = joint(s);
+  smp.b = leg_reference(p_, ref_, t);
+  smp.x_foot = x_foot;
+  smp.force = telescopic_motion(p_, smp.state.th, smp.state.dth, smp.b).u;
+  smp.energy = telescopic_energy(p_, smp.state.th, smp.state.dth, smp.b);
+  smp.clearance = telescopic_clearance(p_, smp.state.th, smp.b.b);
+  return smp;
+}
 
-  if (!(start.dth[0] > 0.0)) {
-    r.outcome = Outcome::SteppedBack;
-    return r;
-  }
-  // Two pieces, so that no integrator step straddles the kink of b̈2 at T_set.
-  const double t_max = opt_.max_step_time;
-  const std::array<double, 2> breaks{std::min(ref_.Tset, t_max), t_max};
-  const State y0{start.th[0], start.th[1], start.dth[0], start.dth[1], 0.0, 0.0};
-  const SegmentEnd<State> end = integrate_piecewise(flow, y0, breaks, witness, dirs, on_event, observer,
-                                                    [](double, State&) {}, opt_.tol);
-  const double t = end.t;
+void TelescopicSystem::close(const TelescopicState& start, double x_foot, const SegmentEnd<State>& end,
+                             Record& rec) const {
+  TelescopicStep& r = rec.step;
   const State& y = end.y;
-  if (end.stalled)
-    r.outcome = Outcome::IntegrationStalled;
-  else if (end.event < 0)
-    r.outcome = Outcome::NoHeelStrike;
-  r.duration = t;
   r.before_impact = joint(y);
   r.pumping_work = y[4];
   r.shortening_work = y[5];
   if (!std::isfinite(r.min_clearance)) r.min_clearance = 0.0;
-  const LegReference b = leg_reference(p_, ref_, t);
+  const LegReference b = leg_reference(p_, ref_, end.t);
   r.energy_before_impact = telescopic_energy(p_, r.before_impact.th, r.before_impact.dth, b);
   const TelescopicKinematics k0 = telescopic_kinematics(p_, start.th, p_.b1, x_foot);
   const TelescopicKinematics k1 = telescopic_kinematics(p_, r.before_impact.th, b.b, x_foot);
   r.step_length = k1.hip.x - k0.hip.x;
-  if (r.outcome != Outcome::Walked) return r;
+}
 
-  const TelescopicHeelStrike hs = telescopic_heel_strike(p_, r.before_impact.th, r.before_impact.dth, x_foot);
+TelescopicHeelStrike TelescopicSystem::heel_strike(const TelescopicState& before, double x_foot) const {
+  return telescopic_heel_strike(p_, before.th, before.dth, x_foot);
+}
+
+void TelescopicSystem::land(double x_foot, const SegmentEnd<State>&, Record& rec) const {
+  TelescopicStep& r = rec.step;
+  const TelescopicHeelStrike hs = heel_strike(r.before_impact, x_foot);
   r.next = {hs.th, hs.dth};
   r.x_foot_next = hs.x_foot;
   r.impact_loss = telescopic_extended_kinetic_energy(p_, hs.q, hs.dq_minus) -
                   telescopic_extended_kinetic_energy(p_, hs.q, hs.dq_plus);
-  return r;
+}
+
+TelescopicStep TelescopicWalker::step(const TelescopicState& start, double x_foot, double t0,
+                                      TelescopicSampler* sampler) const {
+  return walking_step(system(), start, x_foot, t0, sampler);
 }
 
 TelescopicWalk walk(const TelescopicWalker& w, const TelescopicState& start, int n, TelescopicSampler* sampler) {

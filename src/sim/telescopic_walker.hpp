@@ -4,6 +4,7 @@
 // sim::Outcome, fixed-rate sampling and the walk loop.
 // One step: swing-leg mass pumped by eq. (2) until T_set, then the leg is straight; heel strike
 // at the swing foot's touchdown ahead; impact and exchange of legs.
+#include <array>
 #include <optional>
 
 #include "model/telescopic_biped.hpp"
@@ -43,6 +44,55 @@ struct TelescopicStep {
   double min_clearance = 0.0;    // lowest swing-foot height between lift-off and touchdown [m]
 };
 
+// The telescopic walker's step as a hybrid system (sim/hybrid.hpp). State (θ1, θ2, θ̇1, θ̇2,
+// ∫u ḃ2 dt, ∫u ḃ2 dt while ḃ2 < 0): b2 is prescribed, so the state is the legs' alone. Two phases
+// (pumping up to T_set, then the leg straight), no interior reset; the heel strike when walked.
+class TelescopicSystem {
+ public:
+  using State = std::array<double, 6>;
+  using Start = TelescopicState;
+  using Sample = TelescopicSample;
+  struct Record {
+    TelescopicStep step;
+  };
+  enum Witness { kTouchdown, kTurnBack, kFall, kDip };
+  static constexpr std::array<WitnessSpec, 4> witness_specs{{
+      {"touchdown", Crossing::Down},  // swing-foot height above the ground
+      {"turn-back", Crossing::Down},  // θ̇1: the stance leg stops
+      {"fall", Crossing::Down},       // π/2 − |θ1|: the stance leg reaches horizontal
+      {"dip", Crossing::Up},          // swing-foot vertical velocity: a local minimum of its height
+  }};
+
+  TelescopicSystem(const TelescopicParams& p, const TelescopicReference& ref, const SimOptions& opt)
+      : p_(p), ref_(ref), opt_(opt) {}
+
+  // HybridSystem
+  void flow(const State& y, State& dy, double t) const;
+  std::array<double, witness_specs.size()> witnesses(double t, const State& y) const;
+  bool on_event(int which, double t, const State& y, Record& rec) const;
+  std::array<double, 2> breaks() const;  // T_set (the kink of b̈2), the time limit
+  void at_break(double, State&, Record&) const {}
+  const Tolerances& tolerances() const { return opt_.tol; }
+
+  // WalkingSystem
+  Record open(const TelescopicState& start) const;
+  bool refuse(const TelescopicState& start, Record& rec) const;
+  State initial_state(const TelescopicState& start) const;
+  Sample sample(double t, const State& y, double x_foot) const;
+  void close(const TelescopicState& start, double x_foot, const SegmentEnd<State>& end, Record& rec) const;
+  void land(double x_foot, const SegmentEnd<State>& end, Record& rec) const;
+
+  // The heel-strike reset, callable alone (model/telescopic_biped.hpp): legs exchanged.
+  TelescopicHeelStrike heel_strike(const TelescopicState& before, double x_foot) const;
+  // The swing foot's vertical velocity (the dip witness) at step time t.
+  double clearance_rate(double t, const State& y) const;
+
+ private:
+  const TelescopicParams& p_;
+  const TelescopicReference& ref_;
+  const SimOptions& opt_;
+};
+
 class TelescopicWalker {
  public:
   TelescopicWalker(const TelescopicParams& p, const TelescopicReference& ref, const SimOptions& opt = {});
@@ -51,6 +101,8 @@ class TelescopicWalker {
   const TelescopicParams& params() const { return p_; }
   const TelescopicReference& reference() const { return ref_; }
   const SimOptions& options() const { return opt_; }
+  // The step as a hybrid system (a view of this walker): its witnesses and reset map.
+  TelescopicSystem system() const { return {p_, ref_, opt_}; }
 
  private:
   TelescopicParams p_;
@@ -66,7 +118,7 @@ TelescopicWalk walk(const TelescopicWalker& w, const TelescopicState& start, int
 TelescopicState telescopic_from_section(const Eigen::Vector3d& s);
 Eigen::Vector3d telescopic_to_section(const TelescopicState& s);
 
-// The step map on the section (nullopt unless walked) and its fixed point by Newton.
+// The step map on the section: nullopt unless walked (its fixed point: analysis/telescopic_gait.hpp).
 std::optional<Eigen::Vector3d> telescopic_map(const TelescopicWalker& w, const Eigen::Vector3d& s);
 
 }  // namespace kneewalk::sim

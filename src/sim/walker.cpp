@@ -30,8 +30,6 @@ double phi(const StateK<K>& y, int row, int col) {
   return y[kRows * (1 + col) + row];
 }
 
-enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kSlowest, kWitnessCount };
-
 // The reference, its parameter derivatives seeded in columns [3, 6) when there are 6 columns.
 template <int K>
 KneeReferenceT<Ad<K>> reference_ad(const ReferenceParams& ref, double t) {
@@ -132,134 +130,134 @@ struct EventSensitivity {
 
 }  // namespace
 
-StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler) const {
-  return run_step<0>(start, x_foot, t0, sampler, nullptr);
-}
-
-StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const {
-  if (parameters)
-    return run_step<kSectionColumns + kParamColumns>(from_section(s), 0.0, 0.0, nullptr, &sens);
-  return run_step<kSectionColumns>(from_section(s), 0.0, 0.0, nullptr, &sens);
+template <int K>
+void KneedSystem<K>::flow(const State& y, State& dy, double t) const {
+  Flow<K>{model_, ref_, opt_.measure_work}(y, dy, t);
 }
 
 template <int K>
-StepResult Walker::run_step(const JointState& start, double x_foot, double t0, Sampler* sampler,
-                            StepSensitivity* sens) const {
-  using StateT = StateK<K>;
-  StepResult r;
-  r.start = start;
-  r.before_impact = start;
-  r.min_clearance = std::numeric_limits<double>::infinity();
-  const Flow<K> flow{model_, ref_, opt_.measure_work};
-  Eigen::RowVectorXd d_midswing, d_min;
+JointState KneedSystem<K>::joint_state(double t, const State& y) const {
+  return sim::joint_state(ref_, y, t);
+}
 
-  auto witness = [this](double t, const StateT& y) {
-    const KneeReference f = knee_reference(ref_, t);
-    const JointState js{full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
-    return std::array<double, kWitnessCount>{clearance(model_, js.th), swing_foot_lead(model_, js.th),
-                                             y[2], M_PI / 2 - std::abs(y[0]),
-                                             clearance_rate(model_, js.th, js.dth),
-                                             constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1};
-  };
-  // kDip: the clearance rate turning positive marks a local minimum of the swing-foot height;
-  // kSlowest: θ̈1 turning positive, a local minimum of θ̇1. Both are sentinels: a scuff or a
-  // turn-back that begins and ends within one step is found at its minimum (integrate_segment).
-  const std::array<Crossing, kWitnessCount> dirs{Crossing::Down, Crossing::Up, Crossing::Down,
-                                                 Crossing::Down, Crossing::Up, Crossing::Up};
+template <int K>
+std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
+  const KneeReference f = knee_reference(ref_, t);
+  const JointState js{full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
+  return {clearance(model_, js.th), swing_foot_lead(model_, js.th), y[2], M_PI / 2 - std::abs(y[0]),
+          clearance_rate(model_, js.th, js.dth), constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1};
+}
 
-  auto on_event = [&](int which, double t, const StateT& y) {
-    const JointState js = joint_state(ref_, y, t);
-    switch (which) {
-      case kTouchdown: {
-        const bool ahead = swing_foot_lead(model_, js.th) > 0.0;
-        r.scuffed = r.scuffed || !ahead;
-        const std::optional<Outcome> end = touchdown_outcome(ahead, t, ref_.Tset, opt_);
-        if (end) r.outcome = *end;
-        return end.has_value();
-      }
-      case kPassing:
-        if (!r.midswing_clearance) {
-          r.midswing_clearance = clearance(model_, js.th);
-          if constexpr (K > 0) {
-            const EventSensitivity<K> e(flow, y, t);
-            d_midswing = e.at_event(clearance_t(model_, e.th), swing_foot_lead_t(model_, e.th));
-          }
-        }
-        return false;
-      case kDip: {
-        const double c = clearance(model_, js.th);
-        if (c < r.min_clearance) {
-          if constexpr (K > 0) {
-            // At a dip the clearance is stationary in time: dτ drops out (envelope).
-            const EventSensitivity<K> e(flow, y, t);
-            d_min = e.at_event(clearance_t(model_, e.th), clearance_rate_t(model_, e.th, e.dth));
-          }
-        }
-        r.min_clearance = std::min(r.min_clearance, c);
-        // A dip below the ground is a scuff whose two crossings fell within one step.
-        if (c < 0.0 && swing_foot_lead(model_, js.th) <= 0.0) {
-          r.scuffed = true;
-          if (opt_.scuff_ends_step) {
-            r.outcome = Outcome::Scuffed;
-            return true;
-          }
-        }
-        return false;
-      }
-      case kSlowest:
-        return false;
-      case kTurnBack:
-        r.outcome = Outcome::SteppedBack;
-        return true;
-      default:
-        r.outcome = Outcome::Fell;
-        return true;
+template <int K>
+bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) const {
+  StepResult& r = rec.step;
+  const JointState js = joint_state(t, y);
+  switch (which) {
+    case kTouchdown: {
+      const bool ahead = swing_foot_lead(model_, js.th) > 0.0;
+      r.scuffed = r.scuffed || !ahead;
+      const std::optional<Outcome> end = touchdown_outcome(ahead, t, ref_.Tset, opt_);
+      if (end) r.outcome = *end;
+      return end.has_value();
     }
-  };
+    case kPassing:
+      if (!r.midswing_clearance) {
+        r.midswing_clearance = clearance(model_, js.th);
+        if constexpr (K > 0) {
+          const EventSensitivity<K> e(Flow<K>{model_, ref_, opt_.measure_work}, y, t);
+          rec.d_midswing = e.at_event(clearance_t(model_, e.th), swing_foot_lead_t(model_, e.th));
+        }
+      }
+      return false;
+    case kDip: {
+      const double c = clearance(model_, js.th);
+      if (c < r.min_clearance) {
+        if constexpr (K > 0) {
+          // At a dip the clearance is stationary in time: dτ drops out (envelope).
+          const EventSensitivity<K> e(Flow<K>{model_, ref_, opt_.measure_work}, y, t);
+          rec.d_min = e.at_event(clearance_t(model_, e.th), clearance_rate_t(model_, e.th, e.dth));
+        }
+      }
+      r.min_clearance = std::min(r.min_clearance, c);
+      // A dip below the ground is a scuff whose two crossings fell within one step.
+      if (c < 0.0 && swing_foot_lead(model_, js.th) <= 0.0) {
+        r.scuffed = true;
+        if (opt_.scuff_ends_step) {
+          r.outcome = Outcome::Scuffed;
+          return true;
+        }
+      }
+      return false;
+    }
+    case kSlowest:
+      return false;
+    case kTurnBack:
+      r.outcome = Outcome::SteppedBack;
+      return true;
+    default:
+      r.outcome = Outcome::Fell;
+      return true;
+  }
+}
 
-  auto observer = [&](double ta, double tb, auto& interp) {
-    sample_piece(sampler, t0, ta, tb, [&](double t) {
-      StateT s;
-      interp(t, s);
-      const KneeReference f = knee_reference(ref_, t);
-      Sample smp;
-      smp.phase = t < ref_.Tset ? 1 : 2;
-      smp.state = joint_state(ref_, s, t);
-      smp.x_foot = x_foot;
-      smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
-      smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
-      smp.clearance = clearance(model_, smp.state.th);
-      return smp;
-    });
-  };
+template <int K>
+std::array<double, 3> KneedSystem<K>::breaks() const {
+  const double t_max = opt_.max_step_time;
+  return {std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
+}
 
+template <int K>
+Vec3 KneedSystem<K>::knee_lock(const JointState& before) const {
+  return knee_impact(model_, before.th, before.dth);
+}
+
+template <int K>
+void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
+  if (t != ref_.Tset) return;
+  // The reference arrives with zero relative velocity, so the lock is the identity up to
+  // rounding; the loss is recorded to show it. Φ passes unchanged (variational.hpp).
+  const JointState js = joint_state(t, y);
+  const Vec3 after = knee_lock(js);
+  rec.step.knee_lock_loss = kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
+  y[2] = after[0];
+  y[3] = after[1];
+}
+
+template <int K>
+HeelStrike KneedSystem<K>::heel_strike(const JointState& before, double x_foot) const {
+  return kneewalk::heel_strike(model_, before.th, before.dth, x_foot);
+}
+
+template <int K>
+typename KneedSystem<K>::Record KneedSystem<K>::open(const JointState& start) const {
+  Record rec;
+  rec.step.start = start;
+  rec.step.before_impact = start;
+  rec.step.min_clearance = std::numeric_limits<double>::infinity();
+  return rec;
+}
+
+template <int K>
+bool KneedSystem<K>::refuse(const JointState& start, Record& rec) const {
+  StepResult& r = rec.step;
   if (!(start.dth[0] > 0.0)) {
     r.outcome = Outcome::SteppedBack;
-    return r;
+    return true;
   }
   // A trailing foot that cannot rise scuffs at once (its witness starts at zero).
   if (clearance_rate(model_, start.th, start.dth) < 0.0 && clearance(model_, start.th) <= 1e-12) {
     r.scuffed = true;
     if (opt_.scuff_ends_step) {
       r.outcome = Outcome::Scuffed;
-      return r;
+      return true;
     }
   }
+  return false;
+}
 
-  // Pieces end at the kinks of f''' at δ and T_set; the knee locks at T_set.
-  const double t_max = opt_.max_step_time;
-  const std::array<double, 3> breaks{std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
-  auto knee_lock = [&](double t, StateT& y) {
-    if (t != ref_.Tset) return;
-    // Eq. (18). The reference arrives with zero relative velocity, so this is the identity up
-    // to rounding; the loss is recorded to show it. Φ passes unchanged (variational.hpp).
-    const JointState js = joint_state(ref_, y, t);
-    const Vec3 after = knee_impact(model_, js.th, js.dth);
-    r.knee_lock_loss = kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
-    y[2] = after[0];
-    y[3] = after[1];
-  };
-  StateT y0{};
+template <int K>
+typename KneedSystem<K>::State KneedSystem<K>::initial_state(const JointState& start) const {
+  State y0{};
   y0[0] = start.th[0];
   y0[1] = start.th[1];
   y0[2] = start.dth[0];
@@ -271,31 +269,48 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
     phi<K>(y0, 2, 1) = 1.0;
     phi<K>(y0, 3, 2) = 1.0;
   }
-  const SegmentEnd<StateT> end =
-      integrate_piecewise(flow, y0, breaks, witness, dirs, on_event, observer, knee_lock, opt_.tol);
-  const double t = end.t;
-  const StateT& y = end.y;
-  if (end.stalled)
-    r.outcome = Outcome::IntegrationStalled;
-  else if (end.event < 0)
-    r.outcome = Outcome::NoHeelStrike;
-  r.duration = t;
-  r.knee_work = y[4];
-  r.before_impact = joint_state(ref_, y, t);
+  return y0;
+}
+
+template <int K>
+Sample KneedSystem<K>::sample(double t, const State& s, double x_foot) const {
+  const KneeReference f = knee_reference(ref_, t);
+  Sample smp;
+  smp.phase = t < ref_.Tset ? 1 : 2;
+  smp.state = joint_state(t, s);
+  smp.x_foot = x_foot;
+  smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
+  smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
+  smp.clearance = clearance(model_, smp.state.th);
+  return smp;
+}
+
+template <int K>
+void KneedSystem<K>::close(const JointState& start, double x_foot, const SegmentEnd<State>& end,
+                           Record& rec) const {
+  StepResult& r = rec.step;
+  r.knee_work = end.y[4];
+  r.before_impact = joint_state(end.t, end.y);
   if (!std::isfinite(r.min_clearance)) r.min_clearance = r.midswing_clearance.value_or(0.0);
   const Kinematics k0 = kinematics(model_, start.th, x_foot);
   const Kinematics k1 = kinematics(model_, r.before_impact.th, x_foot);
   r.hip_advance = k1.hip.x - k0.hip.x;
-  if (r.outcome != Outcome::Walked) return r;
+}
 
-  const HeelStrike hs = heel_strike(model_, r.before_impact.th, r.before_impact.dth, x_foot);
+template <int K>
+void KneedSystem<K>::land(double x_foot, const SegmentEnd<State>& end, Record& rec) const {
+  StepResult& r = rec.step;
+  const HeelStrike hs = heel_strike(r.before_impact, x_foot);
   r.next = {hs.th, hs.dth};
   r.x_foot_next = hs.x_foot;
   r.impact_loss = extended_kinetic_energy(model_, hs.before.q, hs.before.dq) -
                   extended_kinetic_energy(model_, hs.after.q, hs.after.dq);
 
   if constexpr (K > 0) {
-    const EventSensitivity<K> e(flow, y, t);
+    const double t = end.t;
+    const State& y = end.y;
+    StepSensitivity* sens = sens_;
+    const EventSensitivity<K> e(Flow<K>{model_, ref_, opt_.measure_work}, y, t);
     const Grad w = clearance_t(model_, e.th);
     const Eigen::Matrix<double, 1, K> dtau = e.event_time(w);
     const Eigen::Matrix<double, 4, K> before =
@@ -305,9 +320,9 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
     Eigen::Vector4d Dt;
     Eigen::Matrix<double, 4, kParamColumns> Dp;
     for (int i = 0; i < 4; ++i) {
-      Dx.row(i) = post[i].derivatives().head<4>().transpose();
+      Dx.row(i) = post[i].derivatives().template head<4>().transpose();
       Dt[i] = post[i].derivatives()[4];
-      Dp.row(i) = post[i].derivatives().tail<kParamColumns>().transpose();
+      Dp.row(i) = post[i].derivatives().template tail<kParamColumns>().transpose();
     }
     const Eigen::Matrix<double, 4, K> after = Dx * before + Dt * dtau + Dp * e.dp;
     sens->columns = K;
@@ -318,21 +333,37 @@ StepResult Walker::run_step(const JointState& start, double x_foot, double t0, S
     const BipedParams& p = model_.params();
     const double L = p.l - p.R;
     Eigen::Matrix<double, 1, K> d_start = Eigen::Matrix<double, 1, K>::Zero();
-    d_start[0] = p.R + L * std::cos(start.th[0]);  // the hip's x at the start moves with θ1(0)
+    d_start[0] = p.R + L * std::cos(r.start.th[0]);  // the hip's x at the start moves with θ1(0)
     sens->hip_advance = (p.R + L * std::cos(y[0])) * before.row(0) - d_start;
-    sens->midswing_clearance = d_midswing;
-    sens->min_clearance = d_min;
+    sens->midswing_clearance = rec.d_midswing;
+    sens->min_clearance = rec.d_min;
     // Saltation matrix; the flow after the strike is the next step's at its time 0.
-    State x_post{}, f_post;
+    StateK<0> x_post{}, f_post;
     for (int i = 0; i < 4; ++i) x_post[i] = post[i].value();
     Flow<0>{model_, ref_, false}(x_post, f_post, 0.0);
     const Eigen::Vector4d Fm = e.rate.template head<4>();
     const Eigen::Vector4d Fp(f_post[0], f_post[1], f_post[2], f_post[3]);
-    const Eigen::RowVector4d wx = w.derivatives().head<4>().transpose();
+    const Eigen::RowVector4d wx = w.derivatives().template head<4>().transpose();
     sens->impact_jacobian = Dx;
     sens->saltation = Dx + (Fp - Dx * Fm - Dt) * wx / e.rate_of(w);
   }
-  return r;
+}
+
+template class KneedSystem<0>;
+template class KneedSystem<kSectionColumns>;
+template class KneedSystem<kSectionColumns + kParamColumns>;
+
+StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler) const {
+  return walking_step(system(), start, x_foot, t0, sampler);
+}
+
+StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const {
+  Sampler* const no_sampler = nullptr;
+  if (parameters)
+    return walking_step(KneedSystem<kSectionColumns + kParamColumns>(model_, ref_, opt_, &sens), from_section(s),
+                        0.0, 0.0, no_sampler);
+  return walking_step(KneedSystem<kSectionColumns>(model_, ref_, opt_, &sens), from_section(s), 0.0, 0.0,
+                      no_sampler);
 }
 
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler) {

@@ -2,6 +2,7 @@
 // Hybrid simulator of the kneed biped: phase I (knee flexion tracking eq. 4), knee lock at
 // T_set, phase II (knee locked), heel strike located on the dense output, impact map and
 // exchange of legs. Every step ends in a typed Outcome; nothing throws once constructed.
+#include <array>
 #include <optional>
 
 #include "model/impact.hpp"
@@ -59,6 +60,72 @@ struct WalkerInputs {
   }
 };
 
+// The kneed walker's step as a hybrid system (sim/hybrid.hpp). Its state is reduced,
+// (θ1, θ2, θ̇1, θ̇2, W): θ3 = θ2 + f(t) follows the reference and W accumulates the knee work
+// |u_K ḟ|; with K > 0 the state carries its sensitivity Φ (5 × K) after it, column after column
+// (sim/variational.hpp), and land() fills the StepSensitivity it was given.
+// A step: phase I (knee tracking f) in pieces ending at the kinks of f‴ at δ and T_set, the knee
+// lock at T_set, phase II (knee locked) until a terminal witness; the heel strike when walked.
+template <int K = 0>
+class KneedSystem {
+ public:
+  static constexpr int kRows = 5;
+  using State = std::array<double, kRows * (1 + K)>;
+  using Start = JointState;
+  using Sample = sim::Sample;
+  struct Record {
+    StepResult step;
+    Eigen::RowVectorXd d_midswing, d_min;  // sensitivities of the two clearances (K > 0)
+  };
+  enum Witness { kTouchdown, kPassing, kTurnBack, kFall, kDip, kSlowest };
+  // kDip and kSlowest are sentinels: a scuff or a turn-back that begins and ends within one
+  // integrator step is found at its minimum (integrate_segment).
+  static constexpr std::array<WitnessSpec, 6> witness_specs{{
+      {"touchdown", Crossing::Down},  // swing-foot clearance above the ground
+      {"passing", Crossing::Up},      // swing foot's lead ahead of the stance foot
+      {"turn-back", Crossing::Down},  // θ̇1: the stance leg stops
+      {"fall", Crossing::Down},       // π/2 − |θ1|: the stance leg reaches horizontal
+      {"dip", Crossing::Up},          // clearance rate: a local minimum of the swing-foot height
+      {"slowest", Crossing::Up},      // θ̈1: a local minimum of θ̇1
+  }};
+
+  KneedSystem(const KneedBiped& model, const ReferenceParams& ref, const SimOptions& opt,
+              StepSensitivity* sens = nullptr)
+      : model_(model), ref_(ref), opt_(opt), sens_(sens) {}
+
+  // HybridSystem
+  void flow(const State& y, State& dy, double t) const;
+  std::array<double, witness_specs.size()> witnesses(double t, const State& y) const;
+  bool on_event(int which, double t, const State& y, Record& rec) const;
+  std::array<double, 3> breaks() const;                  // δ, T_set, the time limit
+  void at_break(double t, State& y, Record& rec) const;  // the knee lock at T_set
+  const Tolerances& tolerances() const { return opt_.tol; }
+
+  // WalkingSystem
+  Record open(const JointState& start) const;
+  bool refuse(const JointState& start, Record& rec) const;
+  State initial_state(const JointState& start) const;  // θ3, θ̇3 implied by the reference at 0
+  Sample sample(double t, const State& y, double x_foot) const;
+  void close(const JointState& start, double x_foot, const SegmentEnd<State>& end, Record& rec) const;
+  void land(double x_foot, const SegmentEnd<State>& end, Record& rec) const;
+
+  // The reset maps, each callable alone. Knee lock, eq. (18): the joint velocities just after
+  // the knee locks (θ̇2 = θ̇3). Heel strike, Appendix B.2: completely inelastic, legs exchanged.
+  Vec3 knee_lock(const JointState& before) const;
+  HeelStrike heel_strike(const JointState& before, double x_foot) const;
+  // The full joint state at step time t of a reduced state.
+  JointState joint_state(double t, const State& y) const;
+
+ private:
+  const KneedBiped& model_;
+  const ReferenceParams& ref_;
+  const SimOptions& opt_;
+  StepSensitivity* sens_;
+};
+extern template class KneedSystem<0>;
+extern template class KneedSystem<kSectionColumns>;
+extern template class KneedSystem<kSectionColumns + kParamColumns>;
+
 class Walker {
  public:
   // Throws ParameterError for impossible parameters.
@@ -79,12 +146,10 @@ class Walker {
   const BipedParams& params() const { return model_.params(); }
   const ReferenceParams& reference() const { return ref_; }
   const SimOptions& options() const { return opt_; }
+  // The step as a hybrid system (a view of this walker): its witnesses and reset maps.
+  KneedSystem<> system() const { return {model_, ref_, opt_}; }
 
  private:
-  template <int K>
-  StepResult run_step(const JointState& start, double x_foot, double t0, Sampler* sampler,
-                      StepSensitivity* sens) const;
-
   KneedBiped model_;
   ReferenceParams ref_;
   SimOptions opt_;
