@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include "analysis/telescopic_gait.hpp"
 #include "model/fields.hpp"
 
 namespace kneewalk::figures {
@@ -69,8 +70,7 @@ sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double toleran
 analysis::FixedPoint<3> telescopic_gait(const Spec& spec, const sim::TelescopicWalker& w) {
   const auto start = spec.numbers("simulation.start");
   if (start.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
-  return analysis::newton_fixed_point<3>([&](const Eigen::Vector3d& x) { return sim::telescopic_map(w, x); },
-                                         Eigen::Vector3d{start[0], start[1], start[2]});
+  return analysis::find_telescopic_gait(w, Eigen::Vector3d{start[0], start[1], start[2]});
 }
 
 }  // namespace kneewalk::figures

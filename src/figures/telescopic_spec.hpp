@@ -31,7 +31,7 @@ nlohmann::json to_json(const TelescopicSetup& s);
 // lifts it, so a touchdown behind the stance foot at lift-off is not a scuff that ends the step.
 sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double tolerance = analysis::kNewtonTolerance);
 
-// The gait's fixed point on the post-impact section by Newton from the spec's simulation.start
+// The gait's fixed point (analysis::find_telescopic_gait) from the spec's simulation.start
 // (θ1, θ̇1, θ̇2); check `converged`. Throws naming the spec when simulation.start is malformed.
 analysis::FixedPoint<3> telescopic_gait(const Spec& spec, const sim::TelescopicWalker& w);
 

@@ -1,4 +1,4 @@
-add_executable(telescopic_tests telescopic_model_test.cpp telescopic_walker_test.cpp)
+add_executable(telescopic_tests telescopic_model_test.cpp telescopic_walker_test.cpp telescopic_system_test.cpp)
 # kneewalk_figdata: the gait tests read the assumed parameters through Fig. 4's spec.
 target_link_libraries(telescopic_tests PRIVATE kneewalk_figdata GTest::gtest_main)
 target_compile_definitions(telescopic_tests PRIVATE KNEEWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

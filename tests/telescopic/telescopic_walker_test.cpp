@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "analysis/fixed_point.hpp"
+#include "analysis/telescopic_gait.hpp"
 #include "figures/telescopic_spec.hpp"
 #include "sim/telescopic_walker.hpp"
 
@@ -21,8 +21,7 @@ const Eigen::Vector3d kGuess{-0.0674, 0.4138, 0.3426};
 
 TEST(TelescopicGait, FixedPointIsStableAndMeetsTheSettlingTime) {
   const auto w = walker();
-  const auto fp = analysis::newton_fixed_point<3>(
-      [&](const Eigen::Vector3d& x) { return sim::telescopic_map(w, x); }, kGuess);
+  const auto fp = analysis::find_telescopic_gait(w, kGuess);
   ASSERT_TRUE(fp.converged);
   EXPECT_LT(fp.residual, 1e-10);
   EXPECT_TRUE(fp.stable());
@@ -36,8 +35,7 @@ TEST(TelescopicGait, FixedPointIsStableAndMeetsTheSettlingTime) {
 
 TEST(TelescopicGait, PumpingRestoresTheHeelStrikeLoss) {
   const auto w = walker();
-  const auto fp = analysis::newton_fixed_point<3>(
-      [&](const Eigen::Vector3d& x) { return sim::telescopic_map(w, x); }, kGuess);
+  const auto fp = analysis::find_telescopic_gait(w, kGuess);
   ASSERT_TRUE(fp.converged);
   const sim::TelescopicStep s = w.step(sim::telescopic_from_section(fp.x));
   EXPECT_GT(s.impact_loss, 0.0);
