@@ -66,6 +66,16 @@ double find_root(F&& g, double a, double b, double ga, double gb, double tol) {
   return 0.5 * (a + b);
 }
 
+// Witness i alone at (t, y): witness.one(i, t, y) where the witness set offers it (a root search
+// brackets one witness, and some cost a dynamics evaluation each), else the whole set's i-th.
+template <class Witness, class State>
+double witness_component(const Witness& witness, std::size_t i, double t, const State& y) {
+  if constexpr (requires { witness.one(i, t, y); })
+    return witness.one(i, t, y);
+  else
+    return witness(t, y)[i];
+}
+
 // Integrates sys from (t0, y) toward t1. witness(t, y) returns NW values; a crossing of witness i
 // in direction dirs[i] is reported to on_event(i, t, y), which returns true to stop the segment
 // there. observer(t_from, t_to, interp) sees every accepted piece of trajectory up to the stop,
@@ -118,7 +128,7 @@ SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const S
         auto gi = [&](double t) {
           State s;
           interp(t, s);
-          return witness(t, s)[i];
+          return witness_component(witness, i, t, s);
         };
         const double tr = find_root(gi, ta, tb, wa[i], wb[i], tol.event_time);
         if (first < 0 || tr < t_hit) {

@@ -5,6 +5,7 @@
 //   HybridSystem   flow(y, dy, t)            the continuous right-hand side of a phase
 //                  witness_specs             the event functions, each named, with its direction
 //                  witnesses(t, y)           their values, evaluated together
+//                  witness(i, t, y)          optional: one of them alone (root searches)
 //                  on_event(i, t, y, rec)    event handling: records it, true ends the run
 //                  breaks(), at_break(...)   phase ends in time and the reset there (knee lock)
 //   integrate_hybrid  integrates phase after phase with the event integrator, locating the first
@@ -120,6 +121,19 @@ concept HybridSystem =
       { h.tolerances() } -> std::convertible_to<const Tolerances&>;
     };
 
+// The witnesses of h as the event integrator reads them: all together, and one alone where h
+// offers witness(i, t, y) (cheaper inside a root search; it must equal witnesses(t, y)[i]).
+template <class H>
+struct WitnessSet {
+  const H& h;
+  auto operator()(double t, const typename H::State& y) const { return h.witnesses(t, y); }
+  double one(std::size_t i, double t, const typename H::State& y) const
+    requires requires(const H& s, const typename H::State& x) { s.witness(std::size_t{0}, 0.0, x); }
+  {
+    return h.witness(i, t, y);
+  }
+};
+
 // Runs h from (0, y0): phase after phase up to each break, where at_break may reset the state,
 // stopping at the first terminal event or stall. observer(ta, tb, interp) sees the dense output
 // of every accepted piece (sampling).
@@ -128,7 +142,7 @@ SegmentEnd<typename H::State> integrate_hybrid(const H& h, const typename H::Sta
                                                typename H::Record& rec, Observer&& observer) {
   using State = typename H::State;
   return integrate_piecewise([&h](const State& y, State& dy, double t) { h.flow(y, dy, t); }, y0, h.breaks(),
-                             [&h](double t, const State& y) { return h.witnesses(t, y); },
+                             WitnessSet<H>{h},
                              directions(H::witness_specs),
                              [&](int which, double t, const State& y) { return h.on_event(which, t, y, rec); },
                              observer, [&](double t, State& y) { h.at_break(t, y, rec); }, h.tolerances());

@@ -149,6 +149,23 @@ std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witness
 }
 
 template <int K>
+double KneedSystem<K>::witness(std::size_t which, double t, const State& y) const {
+  switch (which) {
+    case kTurnBack: return y[2];
+    case kFall: return M_PI / 2 - std::abs(y[0]);
+    default: break;
+  }
+  const KneeReference f = knee_reference(ref_, t);
+  const Vec3 th = full_angles(y[0], y[1], f.f);
+  switch (which) {
+    case kTouchdown: return clearance(model_, th);
+    case kPassing: return swing_foot_lead(model_, th);
+    case kDip: return clearance_rate(model_, th, Vec3{y[2], y[3], y[3] + f.df});
+    default: return constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1;
+  }
+}
+
+template <int K>
 bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) const {
   StepResult& r = rec.step;
   const JointState js = joint_state(t, y);

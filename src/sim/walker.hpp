@@ -96,6 +96,9 @@ class KneedSystem {
   // HybridSystem
   void flow(const State& y, State& dy, double t) const;
   std::array<double, witness_specs.size()> witnesses(double t, const State& y) const;
+  // Witness `which` alone, equal to witnesses(t, y)[which] to the bit: the event integrator's
+  // root searches call it, so that locating the touchdown costs no dynamics evaluation.
+  double witness(std::size_t which, double t, const State& y) const;
   bool on_event(int which, double t, const State& y, Record& rec) const;
   std::array<double, 3> breaks() const;                  // δ, T_set, the time limit
   void at_break(double t, State& y, Record& rec) const;  // the knee lock at T_set

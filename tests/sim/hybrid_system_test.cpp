@@ -111,6 +111,20 @@ TEST(KneedSystem, WitnessesAreNamedOnceEach) {
   EXPECT_EQ(System::witness_specs[System::kTouchdown].name, "touchdown");
 }
 
+TEST(KneedSystem, EachWitnessAloneEqualsTheSetsToTheBit) {
+  // The root searches read witness(i, t, y); the step's outcome must not depend on which form.
+  const Walker w(BipedParams{}, ReferenceParams{});
+  const System sys = w.system();
+  StepResult r;
+  const auto samples = record(w, from_section(kFixed), r);
+  ASSERT_GT(samples.size(), 100u);
+  for (std::size_t k = 0; k < samples.size(); k += 17) {
+    const System::State y = sys.initial_state(samples[k].state);
+    const auto all = sys.witnesses(samples[k].t, y);
+    for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(sys.witness(i, samples[k].t, y), all[i]) << i;
+  }
+}
+
 TEST(KneedSystem, TouchdownWitnessVanishesAtTheReportedHeelStrike) {
   const Walker w(BipedParams{}, ReferenceParams{});
   StepResult r;
