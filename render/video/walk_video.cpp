@@ -11,6 +11,7 @@
 
 #include "frame2d.hpp"
 #include "frame3d.hpp"
+#include "io/pose_table.hpp"
 
 namespace kneewalk::video {
 namespace {
@@ -155,6 +156,16 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
   encoding.join();
   if (auto e = pipe.error()) std::rethrow_exception(e);
   encoder.finish();
+}
+
+void render_animation(const io::Dataset& table, const nlohmann::json& sidecar, VideoOptions opt) {
+  if (!sidecar.is_object() || !sidecar.contains("fps") || !sidecar["fps"].is_number())
+    throw std::runtime_error("animation sidecar: fps is missing or not a number");
+  if (!sidecar.contains("traces"))
+    throw std::runtime_error("animation sidecar: traces is missing");
+  opt.fps = sidecar["fps"].get<double>();
+  opt.traces = io::trace_labels(sidecar["traces"]);
+  render_walk_video(io::read_animation(table), opt);
 }
 
 }  // namespace kneewalk::video

@@ -1,5 +1,6 @@
 #pragma once
-// One call from simulated motion to an MP4: renders sample k as frame k and encodes it at once.
+// One call from motion sampled at frame times to an MP4: renders sample k as frame k and encodes
+// it at once. The motion comes as samples or as an animation dataset; nothing here simulates.
 //
 //   kneewalk::video::VideoOptions opt;
 //   opt.out = "walk.mp4";
@@ -9,8 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "encoder.hpp"
 #include "geometry/pose.hpp"
+#include "io/dataset.hpp"
 
 namespace kneewalk::video {
 
@@ -34,5 +38,11 @@ struct VideoOptions {
 // any failure nothing is left under opt.out (an existing file there is kept). `progress` is
 // called on the calling thread, in order, as frames are rendered and handed to the encoder.
 void render_walk_video(const std::vector<AnimationSample>& samples, const VideoOptions& opt);
+
+// An animation dataset (study::animation's: io/pose_table's animation columns and a sidecar with
+// "fps" and "traces"), rendered as render_walk_video does; the frame rate and the trace labels
+// come from the sidecar, whatever opt says. Throws std::runtime_error naming a missing column or
+// sidecar key.
+void render_animation(const io::Dataset& table, const nlohmann::json& sidecar, VideoOptions opt);
 
 }  // namespace kneewalk::video

@@ -1,42 +1,36 @@
 // `kneewalk video`: an MP4 of the gait, of Section 4's double pendulum or of the telescopic-leg
-// biped of Fig. 3, rendered headlessly. Frames are the simulation's dense output sampled at the
-// exact video times t = k / fps.
-#include <cmath>
+// biped of Fig. 3, rendered headlessly. A thin adapter: the animation study samples the motion at
+// the video's frame times, and render/video draws the study's dataset (kept with --data).
 #include <memory>
-#include <numbers>
 #include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "analysis/gait.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "figures/telescopic_spec.hpp"
 #include "io/progress.hpp"
-#include "sim/double_pendulum.hpp"
-#include "sim/telescopic_walker.hpp"
+#include "study/animation.hpp"
 #include "video/walk_video.hpp"
 
 namespace kneewalk::cli {
 
 namespace {
 
+namespace animation = study::animation;
+
 struct VideoArgs {
   ModelOptions model;
-  std::string out;
+  std::string out, data;
   int steps = 0;
-  double seconds = 0.0;
-  double fps = 60.0;
+  double seconds = animation::AnimationConfig{}.seconds;
+  double fps = animation::AnimationConfig{}.fps;
   std::string size = "1280x720";
   std::string view = "2d";
   std::string subject = "gait";
   std::string init;
-  std::string spec = "paper/figures/fig04.toml";  // the telescopic gait
+  std::string spec = animation::AnimationConfig{}.spec;
   std::vector<const CLI::Option*> model_options;  // the kneed biped's, refused for the telescopic one
-  // Section 4 / Fig. 6's assumptions for the double pendulum (paper/figures/fig06.toml).
-  static constexpr double kPendulumTheta0 = 0.4, kPendulumTset = 1.0, kPendulumDelta = 0.0;
-  static constexpr double kDefaultSeconds = 10.0;
 };
 
 struct Size {
@@ -60,144 +54,36 @@ Size parse_size(const std::string& text) {
   return s;
 }
 
-// Frames a video may hold: 100 minutes at 60 fps. Refused before any work.
-constexpr double kMaxFrames = 360000;
-
-int frame_count(double seconds, double fps) {
-  const double n = std::round(seconds * fps);
-  if (!(n >= 1.0 && n <= kMaxFrames))
-    throw CLI::ValidationError("--seconds " + format_number(seconds) + " at --fps " + format_number(fps) + " gives " +
-                               format_number(n) + " frames; a video holds 1 to " + format_number(kMaxFrames));
-  return int(n);
+animation::Subject subject_of(const std::string& name) {
+  if (name == "pendulum") return animation::Subject::Pendulum;
+  if (name == "telescopic") return animation::Subject::Telescopic;
+  return animation::Subject::Gait;
 }
 
-// --steps: each step may last up to the walker's time limit, so that bounds the frames.
-void check_step_frames(int steps, double fps, double max_step_time) {
-  const double worst = steps * max_step_time * fps;
-  if (worst > kMaxFrames)
-    throw CLI::ValidationError("--steps " + std::to_string(steps) + " at --fps " + format_number(fps) +
-                               " may need up to " + format_number(worst) + " frames, over the limit of " +
-                               format_number(kMaxFrames));
-}
-
-// A walk rendered as `steps` whole steps, or as the first n_frames frames of as many steps as that
-// takes (a walk that fails only after the last frame is not an error). to_frame turns the
-// walker's samples (SampleT) into frames.
-template <class SampleT, class Walker, class State, class ToFrame>
-std::vector<AnimationSample> walk_frames(const VideoArgs& a, int n_frames, const Walker& w,
-                                         const State& start, ToFrame&& to_frame) {
-  std::vector<AnimationSample> out;
-  auto walk = [&](int steps) {
-    out.clear();
-    sim::BasicSampler<SampleT> sampler;
-    sampler.dt = 1.0 / a.fps;
-    sampler.emit = [&](const SampleT& s) {
-      if (n_frames > 0 && int(out.size()) >= n_frames) return;
-      out.push_back(to_frame(s));
-    };
-    return sim::walk(w, start, steps, &sampler);
-  };
-  auto failed = [&](const auto& r) {
-    return std::runtime_error("the walk ended at step " + std::to_string(r.steps.size()) + " (t = " +
-                              std::to_string(r.end_time) + " s): " +
-                              std::string(sim::to_string(r.outcome)) + "; " + a.out +
-                              " not written");
-  };
-  if (n_frames == 0) {  // --steps
-    const auto r = walk(a.steps);
-    if (r.outcome != sim::Outcome::Walked) throw failed(r);
-    return out;
+// The study's config from the flags: the subject's defaults, overridden by what was given.
+animation::AnimationConfig config(const VideoArgs& a, const CLI::App& cmd) {
+  animation::AnimationConfig cfg = animation::defaults(subject_of(a.subject));
+  const ReferenceParams subject_ref = cfg.model.ref;
+  cfg.model = a.model;
+  if (cfg.subject == animation::Subject::Pendulum) {  // its own reference unless one was given
+    if (!cmd.count("--Tset")) cfg.model.ref.Tset = subject_ref.Tset;
+    if (!cmd.count("--delta")) cfg.model.ref.delta = subject_ref.delta;
   }
-  // --seconds: guess the steps from the first one's period, double until the frames are there.
-  const double needed = (n_frames - 1) / a.fps;
-  auto r = walk(1);
-  if (int(out.size()) >= n_frames) return out;
-  if (r.outcome != sim::Outcome::Walked) throw failed(r);
-  int steps = int(std::ceil(needed / std::max(r.end_time, 0.05))) + 2;
-  for (;;) {
-    r = walk(steps);
-    if (int(out.size()) >= n_frames) return out;  // the frames came before any failure
-    if (r.outcome != sim::Outcome::Walked) throw failed(r);
-    steps *= 2;
+  cfg.fps = a.fps;
+  cfg.steps = a.steps;
+  if (cmd.count("--seconds")) cfg.seconds = a.seconds;
+  if (!a.init.empty()) cfg.init = parse_triple(a.init, "--init");
+  cfg.spec = a.spec;
+  // The study's limits, worded with the flags that set them.
+  try {
+    if (cfg.steps > 0)
+      animation::check_steps(cfg);
+    else
+      animation::frame_count(cfg);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--" + std::string(e.what()));
   }
-}
-
-std::vector<AnimationSample> gait_samples(const VideoArgs& a, int n_frames) {
-  const sim::Walker w(a.model.params, a.model.ref, a.model.sim());
-  const Vec3 init = a.init.empty() ? analysis::paper_fixed_point() : parse_triple(a.init, "--init");
-  const KneedBiped& model = w.model();
-  return walk_frames<sim::Sample>(a, n_frames, w, sim::from_section(init), [&](const sim::Sample& s) {
-    AnimationSample f;
-    f.pose = pose(model, s.state.th, s.x_foot, s.t, s.step);
-    f.actuated = (s.state.th[2] - s.state.th[1]) * 180.0 / std::numbers::pi;
-    f.energy = s.energy;
-    f.effort = s.torque;
-    return f;
-  });
-}
-
-// The telescopic gait of Fig. 4: its spec names the parameter file (paper/telescopic.toml) and
-// holds Newton's guess for the fixed point, from which the walk starts unless --init is given.
-std::vector<AnimationSample> telescopic_samples(const VideoArgs& a, int n_frames) {
-  const figures::Spec spec = figures::Spec::load(a.spec);
-  const figures::TelescopicSetup setup = figures::telescopic_setup(spec);
-  const sim::TelescopicWalker w = figures::telescopic_walker(setup);
-  Vec3 init;
-  if (a.init.empty()) {
-    const auto fp = figures::telescopic_gait(spec, w);
-    if (!fp.converged)
-      throw std::runtime_error("no telescopic gait near " + spec.path() + "'s simulation.start; " + a.out +
-                               " not written");
-    init = fp.x;
-  } else {
-    init = parse_triple(a.init, "--init");
-  }
-  const TelescopicParams& p = setup.params;
-  return walk_frames<sim::TelescopicSample>(
-      a, n_frames, w, sim::telescopic_from_section(init), [&](const sim::TelescopicSample& s) {
-        AnimationSample f;
-        f.pose = telescopic_pose(p, s.state.th, s.b.b, s.x_foot, s.t, s.step);
-        f.actuated = p.l - p.b1 + s.b.b;  // the swing leg shortens with its mass
-        f.energy = s.energy;
-        f.effort = s.force;
-        return f;
-      });
-}
-
-// Section 4's double pendulum: the swing leg hanging from the hip, which is held on a fixed
-// vertical stand (drawn as the support leg, a plain rod down to the ground). The pivot is
-// raised a little above the leg length so the straightened leg swings clear of the ground.
-std::vector<AnimationSample> pendulum_samples(const VideoArgs& a, const ReferenceParams& ref,
-                                              int n_frames) {
-  const KneedBiped model(a.model.params);
-  ref.validate();
-  const double dt = 1.0 / a.fps;
-  const sim::PendulumRun run = sim::simulate_double_pendulum(
-      model, ref, VideoArgs::kPendulumTheta0, (n_frames - 1) * dt, dt);
-  const double lift = 0.05;  // m
-  std::vector<AnimationSample> out;
-  for (const sim::PendulumSample& s : run.samples) {
-    if (int(out.size()) >= n_frames) break;
-    AnimationSample f;
-    f.pose = pose(model, Vec3{0.0, s.th2, s.th3}, 0.0, s.t, 0);
-    for (LegPose& leg : f.pose.legs)
-      for (Vec2* p : {&leg.hip, &leg.knee, &leg.foot_centre}) p->z += lift;
-    for (PointMass& m : f.pose.masses) m.pos.z += lift;
-    LegPose& stand = f.pose.legs[0];
-    stand.foot_centre = {stand.hip.x, 0.0};
-    stand.knee = {stand.hip.x, 0.5 * stand.hip.z};
-    stand.foot_radius = 0.0;
-    stand.shank_angle = 0.0;
-    f.pose.masses.erase(f.pose.masses.begin());  // the stance leg's mass: the stand is no part
-    f.actuated = (s.th3 - s.th2) * 180.0 / std::numbers::pi;
-    f.energy = s.energy;
-    f.effort = s.torque;
-    out.push_back(std::move(f));
-  }
-  if (int(out.size()) != n_frames)
-    throw std::runtime_error("the pendulum simulation gave " + std::to_string(out.size()) +
-                             " frames instead of " + std::to_string(n_frames));
-  return out;
+  return cfg;
 }
 
 void run(const VideoArgs& a, const CLI::App& cmd) {
@@ -217,37 +103,26 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
         throw CLI::ValidationError(o->get_name(), "is a kneed-biped option; the telescopic biped takes its "
                                                   "parameters from --spec");
   }
-  if (a.steps > 0) check_step_frames(a.steps, a.fps, a.model.sim().max_step_time);
-  const int n_frames =
-      a.steps > 0 ? 0
-                  : frame_count(cmd.count("--seconds") ? a.seconds : VideoArgs::kDefaultSeconds,
-                                a.fps);
+  const animation::AnimationConfig cfg = config(a, cmd);
+
+  animation::AnimationResult result;
+  try {
+    result = animation::run(cfg);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; " + a.out + " not written");
+  }
+  const io::Dataset table = animation::to_dataset(result, cfg);
+  const nlohmann::json sidecar = animation::sidecar(result, cfg);
+  if (!a.data.empty()) io::write_dataset(a.data, table, sidecar);
 
   video::VideoOptions opt;
-  std::vector<AnimationSample> samples;
-  if (pendulum) {
-    ReferenceParams ref = a.model.ref;
-    if (!cmd.count("--Tset")) ref.Tset = VideoArgs::kPendulumTset;
-    if (!cmd.count("--delta")) ref.delta = VideoArgs::kPendulumDelta;
-    samples = pendulum_samples(a, ref, n_frames);
-  } else if (telescopic) {
-    samples = telescopic_samples(a, n_frames);
-    opt.traces = {.actuated = "swing leg length", .actuated_format = "%.3f m", .effort = "actuator force",
-                  .effort_format = "%.1f N"};
-  } else {
-    samples = gait_samples(a, n_frames);
-  }
-  if (samples.empty())
-    throw std::runtime_error("the simulation gave no frames; " + a.out + " not written");
-
   opt.out = a.out;
   opt.width = size.width;
   opt.height = size.height;
-  opt.fps = a.fps;
   opt.view = a.view == "3d" ? video::VideoOptions::ThreeD : video::VideoOptions::TwoD;
-  io::Progress progress("video " + a.out, samples.size());
+  io::Progress progress("video " + a.out, table.rows());
   opt.progress = [&](int, int) { progress.advance(); };
-  video::render_walk_video(samples, opt);
+  video::render_animation(table, sidecar, opt);
 }
 
 }  // namespace
@@ -261,10 +136,12 @@ void register_video(CLI::App& app) {
   const auto options = cmd->get_options();
   a->model_options.assign(options.begin() + std::ptrdiff_t(before), options.end());
   cmd->add_option("--out", a->out, "output MP4 file")->required();
+  cmd->add_option("--data", a->data, "also keep the animation dataset (CSV + .json sidecar) the video is drawn from");
   auto* steps = cmd->add_option("--steps", a->steps, "number of steps to show")
                     ->check(in(Range::count(1, 1e5)));
-  cmd->add_option("--seconds", a->seconds, "length of the video [s] (default 10)")
+  cmd->add_option("--seconds", a->seconds, "length of the video [s]")
       ->check(in({.lo = 0.0, .hi = 1e5, .lo_open = true}))
+      ->capture_default_str()
       ->excludes(steps);
   cmd->add_option("--fps", a->fps, "frames per second")
       ->check(in({.lo = 0.0, .hi = video::kMaxVideoFps, .lo_open = true}))
