@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -85,6 +86,49 @@ TEST(AtomicFile, DatasetAndSidecarStayAPairUnderConcurrentWriters) {
     EXPECT_EQ(d.cell(0, 0), std::to_string(read_sidecar(path)["who"].get<int>())) << "trial " << trial;
   }
   EXPECT_EQ(dir.entries().size(), 2u);
+}
+
+// Two threads of one process writing one path: each temporary is its own (O_EXCL, named per
+// call, not per process), so interleaved writes cannot mix and the second rename just wins.
+TEST(AtomicFile, TwoTemporariesOfOnePathAreDistinctAndTheLastRenameWins) {
+  TempDir dir;
+  const std::string path = dir.file("same.bin");
+  TempFile first(path), second(path);
+  EXPECT_NE(first.path(), second.path());
+  first.write("first, ");
+  second.write("second, ");
+  first.write("whole");
+  second.write("whole");
+  first.commit();
+  EXPECT_EQ(slurp(path), "first, whole");
+  second.commit();
+  EXPECT_EQ(slurp(path), "second, whole");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"same.bin"});
+}
+
+// The same race left to the scheduler, with contents large enough that the writes overlap: every
+// write succeeds, the file is always one writer's whole content, and no temporary is left.
+TEST(AtomicFile, TwoThreadsWritingOnePathBothSucceedAndOneWholeContentWins) {
+  TempDir dir;
+  const std::string path = dir.file("same.bin");
+  const std::string a(1 << 20, 'a'), b(1 << 20, 'b');
+  std::atomic<int> failures{0};
+  auto writer = [&](const std::string* content) {
+    for (int k = 0; k < 20; ++k) {
+      try {
+        write_file_atomic(path, *content);
+      } catch (const std::exception&) {
+        ++failures;
+      }
+    }
+  };
+  std::thread ta(writer, &a), tb(writer, &b);
+  ta.join();
+  tb.join();
+  EXPECT_EQ(failures.load(), 0);
+  const std::string got = slurp(path);
+  EXPECT_TRUE(got == a || got == b) << "a mixed file of " << got.size() << " bytes";
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"same.bin"});
 }
 
 TEST(AtomicFile, AFileSetIsCommittedInOrderWithTheLastOneLast) {
