@@ -47,17 +47,6 @@ struct GObjectDeleter {
   void operator()(gpointer p) const { g_object_unref(p); }
 };
 
-// Pango font maps are not thread-safe, so each thread gets its own (all share the config).
-PangoFontMap* font_map() {
-  thread_local const std::unique_ptr<PangoFontMap, GObjectDeleter> map = [] {
-    FcConfig* config = dejavu_config();
-    PangoFontMap* m = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
-    pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(m), config);
-    return std::unique_ptr<PangoFontMap, GObjectDeleter>(m);
-  }();
-  return map.get();
-}
-
 // Pango 1.50's <sub> and <sup> scale the glyphs by font metrics taken in
 // device units, so under the dpi/72 scale of PNG output subscripts come out
 // several times too large. The same shift with a plain relative size is
@@ -87,6 +76,27 @@ std::string pango_markup(const std::string& markup) {
 
 }  // namespace
 
+// Pango font maps are not thread-safe, so each thread gets its own (all share the config).
+PangoFontMap* font_map() {
+  thread_local const std::unique_ptr<PangoFontMap, GObjectDeleter> map = [] {
+    FcConfig* config = dejavu_config();
+    PangoFontMap* m = pango_cairo_font_map_new_for_font_type(CAIRO_FONT_TYPE_FT);
+    pango_fc_font_map_set_config(PANGO_FC_FONT_MAP(m), config);
+    return std::unique_ptr<PangoFontMap, GObjectDeleter>(m);
+  }();
+  return map.get();
+}
+
+void set_font_options(PangoContext* ctx) {
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_subpixel_order(options, CAIRO_SUBPIXEL_ORDER_DEFAULT);
+  pango_cairo_context_set_font_options(ctx, options);
+  cairo_font_options_destroy(options);
+}
+
 void check_markup(const std::string& markup) {
   GError* error = nullptr;
   if (!pango_parse_markup(markup.c_str(), -1, 0, nullptr, nullptr, nullptr, &error)) {
@@ -103,13 +113,7 @@ TextRenderer::TextRenderer(cairo_t* cr) : cr_(cr), ctx_(pango_font_map_create_co
   // Unhinted metrics and unrounded positions: layout is independent of the
   // output resolution, so PNG, PDF and SVG place every glyph identically.
   pango_context_set_round_glyph_positions(ctx_, FALSE);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_subpixel_order(options, CAIRO_SUBPIXEL_ORDER_DEFAULT);
-  pango_cairo_context_set_font_options(ctx_, options);
-  cairo_font_options_destroy(options);
+  set_font_options(ctx_);
 }
 
 TextRenderer::~TextRenderer() { g_object_unref(ctx_); }

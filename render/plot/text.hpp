@@ -9,9 +9,16 @@
 #include "plot/style.hpp"
 
 typedef struct _PangoContext PangoContext;
+typedef struct _PangoFontMap PangoFontMap;
 typedef struct _PangoLayout PangoLayout;
 
 namespace kneewalk::plot::detail {
+
+// The one font set-up of every text kneewalk draws (figures and the 2-D video): a font map that
+// knows only the pinned DejaVu fonts (one per thread: Pango font maps are not thread-safe), and
+// unhinted, greyscale-antialiased font options for a context made from it.
+PangoFontMap* font_map();
+void set_font_options(PangoContext* ctx);
 
 // Throws std::invalid_argument naming the text when it is not valid Pango markup,
 // so a typo fails where the label is set rather than when the figure is saved.

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "plot/text.hpp"
+
 namespace kneewalk::video {
 namespace {
 
@@ -57,15 +59,14 @@ struct Renderer2D::Cairo {
       throw std::runtime_error(std::string("Renderer2D: cannot create a ") + std::to_string(w) +
                                "x" + std::to_string(h) +
                                " Cairo surface: " + cairo_status_to_string(cairo_status(cr)));
-    layout = pango_cairo_create_layout(cr);
-    // Fixed font options so text looks the same whatever the machine's fontconfig says.
-    cairo_font_options_t* fo = cairo_font_options_create();
-    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    pango_cairo_context_set_font_options(pango_layout_get_context(layout), fo);
-    cairo_font_options_destroy(fo);
-    pango_layout_context_changed(layout);
+    // The figures' font set-up (only the pinned DejaVu fonts, fixed font options), so the text
+    // looks the same whatever the machine's fontconfig says. Sizes are absolute pixels, and
+    // glyphs keep Pango's default of whole-pixel positions: a video has one resolution.
+    PangoContext* ctx = pango_font_map_create_context(plot::detail::font_map());
+    pango_cairo_update_context(cr, ctx);
+    plot::detail::set_font_options(ctx);
+    layout = pango_layout_new(ctx);
+    g_object_unref(ctx);  // the layout holds it
     font = pango_font_description_from_string("DejaVu Sans");
   }
   ~Cairo() {
