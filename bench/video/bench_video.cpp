@@ -1,9 +1,13 @@
-// Frames per second of the video pipeline at 1280x720: rendering alone, and rendering plus
-// H.264 encoding of whole one-second clips (encoder set-up and flush included).
+// Frames per second of the video pipeline at 1280x720, the settings before issue 14 beside the
+// ones now in force, in one run: rendering alone, and the whole driver (render_walk_video:
+// rendering, RGB->YUV conversion and H.264 encoding of two-second clips, set-up and flush
+// included). Each encoded row also reports the bit rate and the PSNR of decoded frames against
+// the rendered ones, so a faster setting that costs quality shows it.
 //   bench_video --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -14,6 +18,7 @@
 #include "video/encoder.hpp"
 #include "video/frame2d.hpp"
 #include "video/frame3d.hpp"
+#include "video/probe.hpp"
 #include "video/walk_video.hpp"
 
 namespace kneewalk::video {
@@ -26,19 +31,60 @@ const std::vector<AnimationSample>& walk() {
   return samples;
 }
 
-// arg 0: view (0 = 2-D, 1 = 3-D); arg 1: 3-D supersampling factor.
-std::unique_ptr<FrameRenderer> make_renderer(const benchmark::State& state) {
-  if (state.range(0) == 0) return std::make_unique<Renderer2D>(walk(), kWidth, kHeight);
-  return std::make_unique<Renderer3D>(walk(), kWidth, kHeight, int(state.range(1)));
+// A named pipeline configuration: the encoder's options and the 3-D supersampling.
+struct Setting {
+  const char* name;
+  EncoderOptions encoder;
+  int supersample;
+};
+
+EncoderOptions before_encoder() {
+  EncoderOptions e;
+  e.preset = "veryfast";
+  e.crf = 23;
+  e.converter = EncoderOptions::Converter::Swscale;
+  e.threads = 1;
+  return e;
 }
 
-void label(benchmark::State& state, std::int64_t frames) {
-  state.counters["fps"] = benchmark::Counter(double(frames), benchmark::Counter::kIsRate);
-  state.SetLabel(state.range(0) == 0 ? "2-D" : "3-D supersample " + std::to_string(state.range(1)));
+EncoderOptions with(const char* preset, EncoderOptions::Converter c, int threads = 1, const char* tune = "",
+                    int crf = 23) {
+  EncoderOptions e;
+  e.preset = preset;
+  e.converter = c;
+  e.threads = threads;
+  e.tune = tune;
+  e.crf = crf;
+  return e;
+}
+
+// arg 1 of the benchmarks below indexes this table: the old and the new defaults, then the
+// alternatives the new ones were chosen from.
+const Setting kSettings[] = {
+    {"before (veryfast crf 23, swscale, supersample 2)", before_encoder(), 2},
+    {"after (defaults)", EncoderOptions{}, VideoOptions{}.supersample},
+    {"veryfast crf 23, native conversion", with("veryfast", EncoderOptions::Converter::Native, 1, "", 23), 2},
+    {"superfast crf 23", with("superfast", EncoderOptions::Converter::Native, 1, "", 23), 2},
+    {"superfast crf 23 zerolatency", with("superfast", EncoderOptions::Converter::Native, 1, "zerolatency", 23), 2},
+    {"superfast crf 23 zerolatency, 2 threads",
+     with("superfast", EncoderOptions::Converter::Native, 2, "zerolatency", 23), 2},
+    {"ultrafast crf 23", with("ultrafast", EncoderOptions::Converter::Native, 1, "", 23), 2},
+    {"defaults, supersample 1", EncoderOptions{}, 1},
+};
+
+// arg 0: view (0 = 2-D, 1 = 3-D); arg 1: the setting.
+std::string name_of(const benchmark::State& state) {
+  const Setting& s = kSettings[state.range(1)];
+  return std::string(state.range(0) == 0 ? "2-D, " : "3-D, ") + s.name;
 }
 
 void BM_Render(benchmark::State& state) {
-  const auto renderer = make_renderer(state);
+  const Setting& s = kSettings[state.range(1)];
+  std::unique_ptr<FrameRenderer> renderer;
+  if (state.range(0) == 0)
+    renderer = std::make_unique<Renderer2D>(walk(), kWidth, kHeight);
+  else
+    renderer = std::make_unique<Renderer3D>(walk(), kWidth, kHeight, s.supersample);
   std::vector<std::uint8_t> frame(std::size_t(4) * kWidth * kHeight);
   std::size_t k = 0;
   for (auto _ : state) {
@@ -46,76 +92,72 @@ void BM_Render(benchmark::State& state) {
     k = (k + 1) % renderer->size();
     benchmark::DoNotOptimize(frame.data());
   }
-  label(state, state.iterations());
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(state.range(0) == 0 ? "2-D" : "3-D supersample " + std::to_string(s.supersample));
 }
 
-void BM_RenderEncode(benchmark::State& state) {
-  const auto renderer = make_renderer(state);
+// PSNR [dB] of decoded frames of `path` against the same frames rendered anew.
+double psnr(const std::string& path, const std::vector<AnimationSample>& clip, const VideoOptions& opt) {
+  std::unique_ptr<FrameRenderer> renderer;
+  if (opt.view == VideoOptions::TwoD)
+    renderer = std::make_unique<Renderer2D>(clip, kWidth, kHeight);
+  else
+    renderer = std::make_unique<Renderer3D>(clip, kWidth, kHeight, opt.supersample);
   std::vector<std::uint8_t> frame(std::size_t(4) * kWidth * kHeight);
-  const std::string out = (std::filesystem::temp_directory_path() /
-                           ("kneewalk_bench_" + std::to_string(getpid()) + ".mp4"))
-                              .string();
-  std::size_t k = 0;
-  for (auto _ : state) {
-    VideoEncoder encoder(out, kWidth, kHeight, kFps);
-    for (int i = 0; i < kFps; ++i, k = (k + 1) % renderer->size()) {
-      renderer->render(k, frame.data(), 4 * kWidth);
-      encoder.push_frame(frame.data(), 4 * kWidth);
-    }
-    encoder.finish();
+  double sse = 0.0, n = 0.0;
+  for (int k : {15, 60, 105}) {
+    renderer->render(std::size_t(k), frame.data(), 4 * kWidth);
+    const RgbImage img = decode_frame_rgb(path, k);
+    for (std::size_t i = 0; i < std::size_t(kWidth) * kHeight; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const double d = double(frame[4 * i + c]) - double(img.rgb[3 * i + c]);
+        sse += d * d;
+        n += 1.0;
+      }
   }
-  std::remove(out.c_str());
-  label(state, state.iterations() * kFps);
+  return 10.0 * std::log10(255.0 * 255.0 / (sse / n));
 }
 
-// The whole driver, render_walk_video, on two-second clips: arg 2 = 1 overlaps encoding (its
-// own thread) with rendering, 0 alternates them on one thread; arg 3: x264 threads.
-void BM_WalkVideo(benchmark::State& state) {
+// The whole driver on two-second clips, encoding overlapped with rendering as the CLI runs it.
+void BM_Video(benchmark::State& state) {
   static const std::vector<AnimationSample> clip(walk().begin(), walk().begin() + 2 * kFps);
+  const Setting& s = kSettings[state.range(1)];
   VideoOptions opt;
-  opt.out = (std::filesystem::temp_directory_path() /
-             ("kneewalk_bench_walk_" + std::to_string(getpid()) + ".mp4"))
+  opt.out = (std::filesystem::temp_directory_path() / ("kneewalk_bench_walk_" + std::to_string(getpid()) + ".mp4"))
                 .string();
   opt.width = kWidth;
   opt.height = kHeight;
   opt.fps = kFps;
   opt.view = state.range(0) == 0 ? VideoOptions::TwoD : VideoOptions::ThreeD;
-  opt.supersample = int(state.range(1));
-  opt.overlap = state.range(2) != 0;
-  opt.encoder.threads = int(state.range(3));
+  opt.supersample = s.supersample;
+  opt.encoder = s.encoder;
   // Process CPU time, all threads: on a busy machine the wall-clock fps understates what the
   // pipeline can do; cpu_ms/frame is the work per frame whoever else runs.
   const std::clock_t c0 = std::clock();
   for (auto _ : state) render_walk_video(clip, opt);
   const double cpu_ms = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double frames = double(state.iterations() * std::int64_t(clip.size()));
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms/frame"] = cpu_ms / frames;
+  state.counters["kbit/s"] = 8e-3 * double(std::filesystem::file_size(opt.out)) / (double(clip.size()) / kFps);
+  state.counters["PSNR_dB"] = psnr(opt.out, clip, opt);
   std::remove(opt.out.c_str());
-  label(state, state.iterations() * std::int64_t(clip.size()));
-  state.counters["cpu_ms/frame"] = cpu_ms / double(state.iterations() * clip.size());
-  state.SetLabel((state.range(0) == 0 ? std::string("2-D")
-                                      : "3-D supersample " + std::to_string(state.range(1))) +
-                 (opt.overlap ? ", overlapped" : ", sequential") + ", x264 threads " +
-                 std::to_string(opt.encoder.threads));
+  state.SetLabel(name_of(state));
 }
 
-BENCHMARK(BM_Render)
+BENCHMARK(BM_Render)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+// The before/after rows first, so a short run (--benchmark_filter='BM_Video/./[01]/') has them.
+BENCHMARK(BM_Video)
+    ->Args({0, 0})
     ->Args({0, 1})
+    ->Args({1, 0})
     ->Args({1, 1})
-    ->Args({1, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_RenderEncode)
-    ->Args({0, 1})
-    ->Args({1, 1})
-    ->Args({1, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
-BENCHMARK(BM_WalkVideo)
-    ->Args({0, 1, 0, 1})
-    ->Args({0, 1, 1, 1})
-    ->Args({0, 1, 1, 2})
-    ->Args({1, 2, 0, 1})
-    ->Args({1, 2, 1, 1})
-    ->Args({1, 2, 1, 2})
+    ->Args({0, 2})
+    ->Args({0, 3})
+    ->Args({0, 4})
+    ->Args({0, 5})
+    ->Args({0, 6})
+    ->Args({1, 7})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -77,7 +77,8 @@ struct VideoEncoder::Impl {
   AVStream* st = nullptr;
   AVFrame* frame = nullptr;
   AVPacket* pkt = nullptr;
-  SwsContext* sws = nullptr;
+  SwsContext* sws = nullptr;  // set for EncoderOptions::Converter::Swscale only
+  PixelOrder input = PixelOrder::RGBA;
   int64_t next_pts = 0;
   enum class State { Open, Finished, Failed } state = State::Open;
 
@@ -180,6 +181,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
 
   AVDictionary* codec_opts = nullptr;  // options a fallback encoder does not know stay unused
   av_dict_set(&codec_opts, "preset", options.preset.c_str(), 0);
+  if (!options.tune.empty()) av_dict_set(&codec_opts, "tune", options.tune.c_str(), 0);
   av_dict_set_int(&codec_opts, "crf", options.crf, 0);
   // x264's macroblock tree reads memory it never wrote (the bytes then depend on the process's
   // heap history); without it the output is byte-reproducible, and for these drawings a given
@@ -206,14 +208,17 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   m.frame->height = height;
   m.ok(av_frame_get_buffer(m.frame, 0), "allocating a frame");
 
-  const AVPixelFormat in = options.input == PixelOrder::RGBA ? AV_PIX_FMT_RGBA : AV_PIX_FMT_BGRA;
-  // BITEXACT: the same pixels give the same YUV on every CPU, whatever SIMD it has.
-  m.sws = sws_getContext(width, height, in, width, height, AV_PIX_FMT_YUV420P,
-                         SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
-  if (!m.sws)
-    throw std::runtime_error(std::string(kWho) + ": cannot create the RGB->YUV converter");
-  const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-  sws_setColorspaceDetails(m.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  m.input = options.input;
+  if (options.converter == EncoderOptions::Converter::Swscale) {
+    const AVPixelFormat in = options.input == PixelOrder::RGBA ? AV_PIX_FMT_RGBA : AV_PIX_FMT_BGRA;
+    // BITEXACT: the same pixels give the same YUV on every CPU, whatever SIMD it has.
+    m.sws = sws_getContext(width, height, in, width, height, AV_PIX_FMT_YUV420P,
+                           SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+    if (!m.sws)
+      throw std::runtime_error(std::string(kWho) + ": cannot create the RGB->YUV converter");
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(m.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+  }
 }
 
 VideoEncoder::~VideoEncoder() = default;
@@ -230,8 +235,14 @@ void VideoEncoder::push_frame(const std::uint8_t* pixels, std::ptrdiff_t stride)
   try {
     // The encoder may still reference the previous frame's buffers.
     m.ok(av_frame_make_writable(m.frame), "making the frame writable");
-    const int src_stride = int(stride);
-    sws_scale(m.sws, &pixels, &src_stride, 0, m.height, m.frame->data, m.frame->linesize);
+    if (m.sws) {
+      const int src_stride = int(stride);
+      sws_scale(m.sws, &pixels, &src_stride, 0, m.height, m.frame->data, m.frame->linesize);
+    } else {
+      to_yuv420(pixels, stride, m.width, m.height, m.input,
+                {m.frame->data[0], m.frame->data[1], m.frame->data[2], m.frame->linesize[0], m.frame->linesize[1],
+                 m.frame->linesize[2]});
+    }
     m.frame->pts = m.next_pts++;
     m.ok(avcodec_send_frame(m.enc, m.frame), "sending a frame");
     m.drain();

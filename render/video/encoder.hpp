@@ -8,16 +8,23 @@
 #include <memory>
 #include <string>
 
-namespace kneewalk::video {
+#include "yuv.hpp"
 
-enum class PixelOrder { RGBA, BGRA };  // byte order of one 4-byte input pixel
+namespace kneewalk::video {
 
 struct EncoderOptions {
   PixelOrder input = PixelOrder::RGBA;
-  int crf = 23;  // x264 constant rate factor: 0 lossless ... 51 worst; 23: ~40 dB PSNR here
-  // x264 speed/size trade-off. On a 1280x720 walk, "medium" made a 4% smaller file (0.7 dB
-  // better) but encoded 1.7x slower; the frames are flat-shaded drawings that code easily.
-  std::string preset = "veryfast";
+  // RGB -> YUV 4:2:0: kneewalk's integer conversion (yuv.hpp) or libswscale's bit-exact one,
+  // which cost ~15% of the frame time at 1280x720 and stays as the reference it is tested against.
+  enum class Converter { Native, Swscale } converter = Converter::Native;
+  // x264 constant rate factor: 0 lossless ... 51 worst; 23: ~40 dB PSNR against the rendered frames.
+  int crf = 23;
+  // x264 speed/size trade-off: "superfast" with tune "zerolatency" (no B-frames, no lookahead)
+  // spends about half the CPU time per frame of "veryfast", for a higher PSNR on the 2-D walk
+  // (40.7 vs 40.0 dB) at 1.5x the bit rate; "ultrafast" was no faster here and needs 2-3x the
+  // bits. bench/video prints each (BM_Video rows "before", "after" and the alternatives).
+  std::string preset = "superfast";
+  std::string tune = "zerolatency";  // x264 tune; empty: none
   // A fixed thread count keeps the bytes identical across machines (x264 output depends on it).
   int threads = 1;
 };

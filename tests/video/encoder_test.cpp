@@ -321,6 +321,68 @@ TEST(Probe, ReportsUnreadableFilesByName) {
   EXPECT_CONTAINS(what_of([&] { decode_frame_rgb(dir.file("short.mp4"), -1); }), "negative");
 }
 
+// The native RGB -> YUV conversion against BT.709's definition: Y = 16 + 219 E'y, Cb, Cr =
+// 128 + 224 (E'b - E'y) / 1.8556, 128 + 224 (E'r - E'y) / 1.5748, each rounded.
+TEST(ToYuv420, FollowsBt709LimitedRange) {
+  struct Rgb {
+    int r, g, b;
+  };
+  for (const Rgb c : {Rgb{0, 0, 0}, {255, 255, 255}, {255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {200, 120, 40}}) {
+    for (PixelOrder order : {PixelOrder::RGBA, PixelOrder::BGRA}) {
+      std::vector<std::uint8_t> px;
+      for (int i = 0; i < 4; ++i) {  // one 2x2 block of the colour
+        const int first = order == PixelOrder::RGBA ? c.r : c.b, third = order == PixelOrder::RGBA ? c.b : c.r;
+        px.insert(px.end(), {std::uint8_t(first), std::uint8_t(c.g), std::uint8_t(third), 255});
+      }
+      std::uint8_t y[4], u = 0, v = 0;
+      to_yuv420(px.data(), 8, 2, 2, order, {y, &u, &v, 2, 1, 1});
+      const double er = c.r / 255.0, eg = c.g / 255.0, eb = c.b / 255.0;
+      const double ey = 0.2126 * er + 0.7152 * eg + 0.0722 * eb;
+      for (std::uint8_t luma : y) EXPECT_NEAR(luma, 16 + 219 * ey, 0.5 + 1e-9) << c.r << "," << c.g << "," << c.b;
+      EXPECT_NEAR(u, 128 + 224 * (eb - ey) / 1.8556, 0.5 + 1e-9) << c.r << "," << c.g << "," << c.b;
+      EXPECT_NEAR(v, 128 + 224 * (er - ey) / 1.5748, 0.5 + 1e-9) << c.r << "," << c.g << "," << c.b;
+    }
+  }
+}
+
+// Chroma is the mean of each 2x2 block, so a colour edge inside a block averages.
+TEST(ToYuv420, ChromaIsTheBlockMean) {
+  std::vector<std::uint8_t> px = {255, 0, 0, 255, 0, 0, 255, 255,   // red, blue
+                                  255, 0, 0, 255, 0, 0, 255, 255};  // red, blue
+  std::uint8_t y[4], u = 0, v = 0;
+  to_yuv420(px.data(), 8, 2, 2, PixelOrder::RGBA, {y, &u, &v, 2, 1, 1});
+  std::vector<std::uint8_t> purple(16);
+  for (int i = 0; i < 4; ++i) purple[4 * i] = 128, purple[4 * i + 2] = 128;  // (127.5, 0, 127.5)
+  std::uint8_t y2[4], u2 = 0, v2 = 0;
+  to_yuv420(purple.data(), 8, 2, 2, PixelOrder::RGBA, {y2, &u2, &v2, 2, 1, 1});
+  EXPECT_NEAR(u, u2, 1);
+  EXPECT_NEAR(v, v2, 1);
+  EXPECT_NE(y[0], y[1]);  // luma stays per pixel
+}
+
+// Losslessly coded (crf 0), the native conversion and swscale's bit-exact one decode to the same
+// pictures within rounding: the faster path changes no colour.
+TEST(VideoEncoder, NativeConversionMatchesSwscale) {
+  TempDir dir;
+  EncoderOptions o;
+  o.crf = 0;
+  o.converter = EncoderOptions::Converter::Native;
+  encode_pattern(dir.file("native.mp4"), 128, 96, 30.0, 3, o);
+  o.converter = EncoderOptions::Converter::Swscale;
+  encode_pattern(dir.file("swscale.mp4"), 128, 96, 30.0, 3, o);
+  const RgbImage a = decode_frame_rgb(dir.file("native.mp4"), 2), b = decode_frame_rgb(dir.file("swscale.mp4"), 2);
+  ASSERT_EQ(a.rgb.size(), b.rgb.size());
+  double sum = 0;
+  int worst = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    const int d = std::abs(int(a.rgb[i]) - int(b.rgb[i]));
+    sum += d;
+    worst = std::max(worst, d);
+  }
+  EXPECT_LE(sum / double(a.rgb.size()), 1.0);
+  EXPECT_LE(worst, 8);  // at the sharpest chroma edges, where the two 4:2:0 filters differ most
+}
+
 TEST(Probe, DecodedFrameMatchesWhatWasEncoded) {
   TempDir dir;
   const std::string path = dir.file("frames.mp4");
