@@ -38,9 +38,11 @@ struct Setting {
   int supersample;
 };
 
+// Every field the old defaults had, spelled out: the struct's defaults are the new ones.
 EncoderOptions before_encoder() {
   EncoderOptions e;
   e.preset = "veryfast";
+  e.tune = "";
   e.crf = 23;
   e.converter = EncoderOptions::Converter::Swscale;
   e.threads = 1;
