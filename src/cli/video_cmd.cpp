@@ -74,14 +74,15 @@ animation::AnimationConfig config(const VideoArgs& a, const CLI::App& cmd) {
   if (cmd.count("--seconds")) cfg.seconds = a.seconds;
   if (!a.init.empty()) cfg.init = parse_triple(a.init, "--init");
   cfg.spec = a.spec;
-  // The study's limits, worded with the flags that set them.
+  // The study's limits, its message worded with the flags that set them ("fps 1e-09" -> "--fps 1e-09").
   try {
     if (cfg.steps > 0)
       animation::check_steps(cfg);
     else
       animation::frame_count(cfg);
   } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--" + std::string(e.what()));
+    static const std::regex word(R"(\b(seconds|fps|steps) )");
+    throw CLI::ValidationError(std::regex_replace(e.what(), word, "--$1 "));
   }
   return cfg;
 }

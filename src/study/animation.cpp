@@ -8,13 +8,14 @@
 #include "analysis/gait.hpp"
 #include "figures/telescopic_spec.hpp"
 #include "io/pose_table.hpp"
+#include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
 #include "sim/telescopic_walker.hpp"
 
 namespace kneewalk::study::animation {
 namespace {
 
-std::string text(double v) { return io::number(v); }
+std::string text(double v) { return format_number(v); }  // %g: no 17-digit numbers in messages
 
 // Walks whole steps from `start`, one at a time with one sampler, until `done` says the frames
 // are there or `steps` steps are walked (steps <= 0: no limit). A step that fails before then
