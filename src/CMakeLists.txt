@@ -14,7 +14,7 @@ kw_layer(analysis SEES geometry model sim                    LINKS kneewalk_base
 kw_layer(io       SEES geometry                              LINKS kneewalk_base
                   SOURCES ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 kw_layer(spec     SEES geometry model io                     LINKS kneewalk_base tomlplusplus::tomlplusplus)
-kw_layer(study    SEES geometry model sim analysis io        LINKS kneewalk_base)
+kw_layer(study    SEES geometry model sim analysis io spec   LINKS kneewalk_base)
 # The compute stage of the figure pipeline: specs -> datasets. The Makefile's data rules depend
 # on this library and the layers below it only, so a renderer's or the report's change never
 # recomputes a dataset.

@@ -6,7 +6,7 @@
 #include "analysis/fixed_point.hpp"
 #include "bindings.hpp"
 #include "spec/spec.hpp"
-#include "figures/telescopic_spec.hpp"
+#include "study/telescopic.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
 
@@ -19,12 +19,12 @@ struct TelescopicGait {
   sim::TelescopicStep step;  // from the fixed point
 };
 
-figures::TelescopicSetup setup_of(const std::optional<TelescopicParams>& p,
+study::telescopic::Setup setup_of(const std::optional<TelescopicParams>& p,
                                   const std::optional<TelescopicReference>& r) {
-  figures::TelescopicSetup s;
+  study::telescopic::Setup s;
   if (p) s.params = *p;
   if (r) s.ref = *r;
-  // The one condition between the two objects, as figures::telescopic_setup checks it.
+  // The one condition between the two objects, as study::telescopic::setup checks it.
   if (!(s.ref.Am < s.params.b1))
     throw ParameterError("invalid parameter Am = " + format_number(s.ref.Am) + ": must stay below b1 = " +
                          format_number(s.params.b1) + " (the mass would pass the hip)");
@@ -71,7 +71,7 @@ void bind_other_models(py::module_& m) {
       "telescopic_spec",
       [](const std::string& path) {
         const figures::Spec spec = figures::Spec::load(path);
-        const figures::TelescopicSetup s = figures::telescopic_setup(spec);
+        const study::telescopic::Setup s = study::telescopic::setup(spec);
         const auto start = spec.numbers("simulation.start");
         if (start.size() != 3) throw std::invalid_argument(path + ": simulation.start needs th1, dth1, dth2");
         return py::make_tuple(s.params, s.ref, Vec3(start[0], start[1], start[2]));
@@ -84,12 +84,12 @@ void bind_other_models(py::module_& m) {
   m.def(
       "telescopic_fixed_point",
       [](const Vec3& guess, const std::optional<TelescopicParams>& p, const std::optional<TelescopicReference>& r) {
-        const figures::TelescopicSetup s = setup_of(p, r);
+        const study::telescopic::Setup s = setup_of(p, r);
         TelescopicGait g;
         sim::Outcome failure = sim::Outcome::Walked;  // at Newton's last iterate, as analysis::find_gait
         {
           py::gil_scoped_release unlocked;
-          const sim::TelescopicWalker w = figures::telescopic_walker(s);
+          const sim::TelescopicWalker w = study::telescopic::walker(s);
           g.fp = analysis::newton_fixed_point<3>([&](const Vec3& x) { return sim::telescopic_map(w, x); }, guess);
           if (g.fp.converged) g.step = w.step(sim::telescopic_from_section(g.fp.x));
           else failure = w.step(sim::telescopic_from_section(g.fp.iterations > 1 ? g.fp.x : guess)).outcome;
@@ -112,7 +112,7 @@ void bind_other_models(py::module_& m) {
          const std::optional<TelescopicReference>& r) {
         checked_count("steps", steps, Range::count(1, 1e6));
         checked("rate", rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
-        const figures::TelescopicSetup s = setup_of(p, r);
+        const study::telescopic::Setup s = setup_of(p, r);
         std::vector<double> t, th1, th2, dth1, dth2, b2, db2, energy, force, clearance;
         std::vector<std::int64_t> step;
         sim::TelescopicSampler sampler;
@@ -133,7 +133,7 @@ void bind_other_models(py::module_& m) {
         sim::TelescopicWalk walk;
         {
           py::gil_scoped_release unlocked;
-          walk = sim::walk(figures::telescopic_walker(s), sim::telescopic_from_section(init), steps, &sampler);
+          walk = sim::walk(study::telescopic::walker(s), sim::telescopic_from_section(init), steps, &sampler);
         }
         if (walk.outcome != sim::Outcome::Walked)
           throw WalkFailure("the walk ended at step " + std::to_string(walk.steps.size()) + ": " +

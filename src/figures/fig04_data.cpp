@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "figures/figure_data.hpp"
-#include "figures/telescopic_spec.hpp"
+#include "study/telescopic.hpp"
 #include "io/dataset.hpp"
 #include "io/pose_table.hpp"
 
@@ -13,7 +13,7 @@ namespace kneewalk::figures {
 namespace {
 
 // One row of the time series, from a state of step `step` at local time `t_local`.
-std::vector<std::string> row(const TelescopicSetup& s, double t, int step, double t_local, const sim::TelescopicState& st) {
+std::vector<std::string> row(const study::telescopic::Setup& s, double t, int step, double t_local, const sim::TelescopicState& st) {
   const LegReference b = leg_reference(s.params, s.ref, t_local);
   const double force = telescopic_motion(s.params, st.th, st.dth, b).u;
   const double energy = telescopic_energy(s.params, st.th, st.dth, b);
@@ -27,10 +27,10 @@ std::vector<std::string> row(const TelescopicSetup& s, double t, int step, doubl
 }  // namespace
 
 void fig04_data(const Spec& spec, const std::string& dir, const DataOptions&) {
-  const TelescopicSetup setup = telescopic_setup(spec);
-  const sim::TelescopicWalker w = telescopic_walker(setup);
+  const study::telescopic::Setup setup = study::telescopic::setup(spec);
+  const sim::TelescopicWalker w = study::telescopic::walker(setup);
   const auto start = spec.numbers("simulation.start");
-  const auto fp = telescopic_gait(spec, w);
+  const auto fp = study::telescopic::gait(spec, w);
   if (!fp.converged) throw std::runtime_error(spec.path() + ": no fixed point of the telescopic gait near simulation.start");
   const sim::TelescopicStep gait = w.step(sim::telescopic_from_section(fp.x));
 

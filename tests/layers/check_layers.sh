@@ -27,7 +27,8 @@ check kneewalk_analysis study/basin.hpp          forbidden
 check kneewalk_io       model/params.hpp         forbidden
 check kneewalk_study    analysis/basin.hpp       allowed
 check kneewalk_study    io/dataset.hpp           allowed
-check kneewalk_study    spec/spec.hpp            forbidden
+check kneewalk_study    spec/spec.hpp            allowed
+check kneewalk_study    figures/figure_data.hpp  forbidden
 check kneewalk_plot     io/dataset.hpp           allowed
 check kneewalk_plot     geometry/pose.hpp        allowed
 check kneewalk_plot     model/params.hpp         forbidden

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/telescopic_gait.hpp"
-#include "figures/telescopic_spec.hpp"
+#include "study/telescopic.hpp"
 #include "sim/telescopic_walker.hpp"
 
 using namespace kneewalk;
@@ -12,8 +12,8 @@ using namespace kneewalk;
 namespace {
 sim::TelescopicWalker walker(double tol = 1e-12) {
   // The assumed parameters, from the one file that sets them (named by Fig. 4's spec).
-  return figures::telescopic_walker(
-      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml")),
+  return study::telescopic::walker(
+      study::telescopic::setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml")),
       tol);
 }
 const Eigen::Vector3d kGuess{-0.0674, 0.4138, 0.3426};

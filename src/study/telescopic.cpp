@@ -1,4 +1,4 @@
-#include "figures/telescopic_spec.hpp"
+#include "study/telescopic.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,10 +9,12 @@
 #include "analysis/telescopic_gait.hpp"
 #include "model/fields.hpp"
 
-namespace kneewalk::figures {
+namespace kneewalk::study::telescopic {
 
-TelescopicSetup telescopic_setup(const Spec& spec) {
-  TelescopicSetup s;
+using figures::Spec;
+
+Setup setup(const Spec& spec) {
+  Setup s;
   if (!spec.has("parameters")) throw std::runtime_error(spec.path() + ": key 'parameters' missing");
   s.path = (std::filesystem::path(spec.path()).parent_path() / spec.text("parameters")).lexically_normal().string();
   toml::table t;
@@ -53,24 +55,24 @@ TelescopicSetup telescopic_setup(const Spec& spec) {
   return s;
 }
 
-nlohmann::json to_json(const TelescopicSetup& s) {
+nlohmann::json to_json(const Setup& s) {
   nlohmann::json model = nlohmann::json::object(), reference = nlohmann::json::object();
   for (const auto& f : telescopic_fields()) model[f.name] = s.params.*f.member;
   for (const auto& f : telescopic_reference_fields()) reference[f.name] = s.ref.*f.member;
   return {{"file", std::filesystem::path(s.path).filename().string()}, {"model", model}, {"reference", reference}};
 }
 
-sim::TelescopicWalker telescopic_walker(const TelescopicSetup& s, double tolerance) {
+sim::TelescopicWalker walker(const Setup& s, double tolerance) {
   sim::SimOptions opt;
   opt.scuffing = sim::Scuffing::Ignored;
   opt.tol.abs = opt.tol.rel = tolerance;
   return sim::TelescopicWalker(s.params, s.ref, opt);
 }
 
-analysis::FixedPoint<3> telescopic_gait(const Spec& spec, const sim::TelescopicWalker& w) {
+analysis::FixedPoint<3> gait(const Spec& spec, const sim::TelescopicWalker& w) {
   const auto start = spec.numbers("simulation.start");
   if (start.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
   return analysis::find_telescopic_gait(w, Eigen::Vector3d{start[0], start[1], start[2]});
 }
 
-}  // namespace kneewalk::figures
+}  // namespace kneewalk::study::telescopic
