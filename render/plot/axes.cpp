@@ -24,6 +24,15 @@ struct DrawContext {
   const Transform& t;
   const TextRenderer& text;
   const Theme& theme;
+  std::optional<Rect> label{};  // where the arrangement put this artist's label
+};
+
+// A label an artist asks to place: its point [pt] and how it may move.
+struct LabelRequest {
+  Point at;  // the anchor point, offset applied
+  Point point;  // the point itself, before any offset
+  std::string markup;
+  TextStyle style;
 };
 
 class Artist {
@@ -35,6 +44,11 @@ class Artist {
   virtual bool padded() const { return true; }
   virtual bool clipped() const { return true; }
   virtual std::optional<LegendEntry> legend() const { return std::nullopt; }
+  // The data samples it draws [pt] with their half size, for legend placement.
+  virtual void samples(const Transform& /*t*/, std::vector<Point>& /*at*/, std::vector<double>& /*radius*/) const {}
+  // The line pieces it strokes [pt], for legend and label placement.
+  virtual void lines(const Transform& /*t*/, std::vector<Segment>& /*out*/) const {}
+  virtual std::optional<LabelRequest> label(const Transform& /*t*/) const { return std::nullopt; }
   virtual void draw(const DrawContext& dc) const = 0;
 };
 
@@ -44,6 +58,7 @@ namespace {
 
 using detail::Artist;
 using detail::DrawContext;
+using detail::LabelRequest;
 using detail::LegendEntry;
 using detail::TextFont;
 using detail::TextSize;
@@ -104,6 +119,28 @@ class Series final : public Artist {
     }
     for (const Point& p : pts) detail::draw_marker(dc.cr, s_.marker, p, s_.marker_size, *s_.color, s_.marker_filled);
   }
+  void samples(const Transform& t, std::vector<Point>& at, std::vector<double>& radius) const override {
+    const double r = s_.marker != Marker::None ? s_.marker_size / 2 : s_.width / 2;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      if (!std::isfinite(x_[i]) || !std::isfinite(y_[i])) continue;
+      at.push_back(t(x_[i], y_[i]));
+      radius.push_back(r);
+    }
+  }
+  void lines(const Transform& t, std::vector<Segment>& out) const override {
+    if (s_.line != LineStyle::None)
+      for (std::size_t i = 1; i < x_.size(); ++i)
+        if (std::isfinite(x_[i - 1] + y_[i - 1] + x_[i] + y_[i])) out.push_back({t(x_[i - 1], y_[i - 1]), t(x_[i], y_[i])});
+    // A marker is a small box of lines a label must not sit on.
+    if (s_.marker == Marker::None) return;
+    const double h = s_.marker_size / 2;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      if (!std::isfinite(x_[i]) || !std::isfinite(y_[i])) continue;
+      const Point c = t(x_[i], y_[i]);
+      const Point q[4] = {{c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h}, {c.x - h, c.y + h}};
+      for (int k = 0; k < 4; ++k) out.push_back({q[k], q[(k + 1) % 4]});
+    }
+  }
 
  private:
   std::vector<double> x_, y_;
@@ -132,6 +169,11 @@ class RefLine final : public Artist {
     detail::set_color(dc.cr, *s_.color);
     cairo_stroke(dc.cr);
   }
+  void lines(const Transform& t, std::vector<Segment>& out) const override {
+    const Range& xl = t.xlim();
+    const Range& yl = t.ylim();
+    out.push_back(horizontal_ ? Segment{t(xl.lo, v_), t(xl.hi, v_)} : Segment{t(v_, yl.lo), t(v_, yl.hi)});
+  }
 
  private:
   double v_;
@@ -154,6 +196,13 @@ class Fill final : public Artist {
     detail::polyline_path(dc.cr, pts);
     cairo_close_path(dc.cr);
     paint(dc.cr, s_);
+  }
+  void lines(const Transform& t, std::vector<Segment>& out) const override {
+    if (!s_.edge || x_.empty()) return;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      const std::size_t j = (i + 1) % x_.size();
+      if (std::isfinite(x_[i] + y_[i] + x_[j] + y_[j])) out.push_back({t(x_[i], y_[i]), t(x_[j], y_[j])});
+    }
   }
   // Shared with the legend's patch sample: fill the current path, then outline it.
   static void paint(cairo_t* cr, const FillStyle& s) {
@@ -218,9 +267,12 @@ class Text final : public Artist {
  public:
   Text(Point at, std::string markup, TextStyle s) : at_(at), markup_(std::move(markup)), s_(s) {}
   bool clipped() const override { return false; }
+  std::optional<LabelRequest> label(const Transform& t) const override {
+    const Point p = t(at_.x, at_.y);
+    return LabelRequest{{p.x + s_.offset.x, p.y + s_.offset.y}, p, markup_, s_};
+  }
   void draw(const DrawContext& dc) const override {
-    const Point p = dc.t(at_.x, at_.y);
-    dc.text.draw(markup_, font(dc.theme, s_), {p.x + s_.offset.x, p.y + s_.offset.y}, s_.anchor, s_.color);
+    dc.text.draw(markup_, font(dc.theme, s_), {dc.label->x, dc.label->y}, Anchor::TopLeft, s_.color);
   }
   static TextFont font(const Theme& theme, const TextStyle& s) {
     return {theme.font_family, s.size > 0.0 ? s.size : theme.font_size, s.bold};
@@ -237,14 +289,17 @@ class Annotation final : public Artist {
   Annotation(std::string markup, Point at, Point target, TextStyle s, ArrowStyle a)
       : markup_(std::move(markup)), at_(at), target_(target), s_(s), a_(a) {}
   bool clipped() const override { return false; }
+  std::optional<LabelRequest> label(const Transform& t) const override {
+    const Point p = t(at_.x, at_.y);
+    return LabelRequest{p, p, markup_, s_};
+  }
   void draw(const DrawContext& dc) const override {
     const TextFont font = Text::font(dc.theme, s_);
-    const Point p = dc.t(at_.x, at_.y);
     const Point q = dc.t(target_.x, target_.y);
-    dc.text.draw(markup_, font, p, s_.anchor, s_.color);
-    const TextSize size = dc.text.measure(markup_, font);
-    const Point off = detail::anchor_offset(s_.anchor, size);
-    const Point c{p.x + off.x + size.w / 2, p.y + off.y + size.h / 2};
+    const Rect& box = *dc.label;
+    dc.text.draw(markup_, font, {box.x, box.y}, Anchor::TopLeft, s_.color);
+    const TextSize size{box.w, box.h};
+    const Point c{box.x + size.w / 2, box.y + size.h / 2};
     const double dx = q.x - c.x;
     const double dy = q.y - c.y;
     const double len = std::hypot(dx, dy);
@@ -277,7 +332,13 @@ class Annotation final : public Artist {
 
 class Custom final : public Artist {
  public:
-  Custom(DrawFn fn, std::optional<DataBox> box) : fn_(std::move(fn)), box_(box) {}
+  Custom(DrawFn fn, std::optional<DataBox> box, LinesFn lines)
+      : fn_(std::move(fn)), box_(box), lines_(std::move(lines)) {}
+  void lines(const Transform& t, std::vector<Segment>& out) const override {
+    if (!lines_) return;
+    const std::vector<Segment> mine = lines_(t);
+    out.insert(out.end(), mine.begin(), mine.end());
+  }
   std::optional<Range> extent(bool x_axis) const override {
     if (!box_) return std::nullopt;
     return x_axis ? box_->x : box_->y;
@@ -292,6 +353,7 @@ class Custom final : public Artist {
  private:
   DrawFn fn_;
   std::optional<DataBox> box_;
+  LinesFn lines_;
 };
 
 // Ticks for one axis: the densest nice set whose labels do not collide.
@@ -331,6 +393,65 @@ TextSize max_size(const std::vector<std::string>& labels, const detail::TextRend
     m.h = std::max(m.h, s.h);
   }
   return m;
+}
+
+// The part of a segment inside a rectangle (Liang-Barsky), if any.
+std::optional<Segment> clip(const Segment& s, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {s.a.x - r.x, r.right() - s.a.x, s.a.y - r.y, r.bottom() - s.a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] < 0.0) return std::nullopt;
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return std::nullopt;
+  }
+  return Segment{{s.a.x + t0 * dx, s.a.y + t0 * dy}, {s.a.x + t1 * dx, s.a.y + t1 * dy}};
+}
+
+bool within(const Point& p, const Rect& r) { return p.x >= r.x && p.x <= r.right() && p.y >= r.y && p.y <= r.bottom(); }
+
+// The compass places round a point, anticlockwise from east, as the anchors that put a text there.
+constexpr Anchor kRing[8] = {Anchor::Left,  Anchor::BottomLeft, Anchor::Bottom, Anchor::BottomRight,
+                             Anchor::Right, Anchor::TopRight,   Anchor::Top,    Anchor::TopLeft};
+
+// Candidate places for an avoiding label: its own anchor first, then the others nearest it first.
+std::vector<Anchor> ring_from(Anchor preferred) {
+  std::vector<Anchor> out;
+  const auto it = std::find(std::begin(kRing), std::end(kRing), preferred);
+  if (it == std::end(kRing)) {
+    out.push_back(Anchor::Center);
+    out.insert(out.end(), std::begin(kRing), std::end(kRing));
+    return out;
+  }
+  const int k = static_cast<int>(it - std::begin(kRing));
+  out.push_back(preferred);
+  for (int d = 1; d <= 4; ++d) {
+    out.push_back(kRing[(k + d) % 8]);
+    if (d < 4) out.push_back(kRing[(k + 8 - d) % 8]);
+  }
+  return out;
+}
+
+// Width of a legend's samples [pt]: long enough for a full dash-dot period when a line is shown,
+// a marker's room when only markers and patches are.
+double legend_sample(bool lines, double em) { return lines ? 2.5 * em : 1.5 * em; }
+
+// Legend places tried by LegendLoc::Best, in matplotlib's order: (x, y) fractions of the free room.
+constexpr Point kLegendPlaces[9] = {{1, 0}, {0, 0}, {0, 1}, {1, 1}, {1, 0.5}, {0, 0.5}, {0.5, 1}, {0.5, 0}, {0.5, 0.5}};
+
+Point pinned_place(LegendLoc loc) {
+  switch (loc) {
+    case LegendLoc::UpperLeft: return {0, 0};
+    case LegendLoc::LowerLeft: return {0, 1};
+    case LegendLoc::LowerRight: return {1, 1};
+    default: return {1, 0};
+  }
 }
 
 }  // namespace
@@ -462,9 +583,9 @@ void Axes::annotate(std::string markup, Point text_at, Point target, TextStyle s
   add(std::make_unique<Annotation>(checked_markup(std::move(markup)), text_at, target, style, arrow));
 }
 
-void Axes::custom(DrawFn draw, std::optional<DataBox> extent) {
+void Axes::custom(DrawFn draw, std::optional<DataBox> extent, LinesFn lines) {
   if (!draw) throw std::invalid_argument("kneewalk::plot: custom needs a draw function");
-  add(std::make_unique<Custom>(std::move(draw), extent));
+  add(std::make_unique<Custom>(std::move(draw), extent, std::move(lines)));
 }
 
 Range Axes::auto_range(bool x_axis) const {
@@ -549,6 +670,7 @@ Axes::Insets Axes::insets(const Scale& sc, const detail::TextRenderer& text, con
     }
   }
   if (!title_.empty()) in.top = std::max(in.top, text.measure(title_, label_font).h + theme.pad);
+  if (sc.legend_outside) in.right += legend_size(text, theme).first + 0.5 * theme.font_size;
   // Half of the frame line lies outside the plotting area.
   const double half = 0.5 * theme.frame_width;
   in.left += half;
@@ -579,20 +701,133 @@ void Axes::draw(cairo_t* cr, const Scale& sc, const detail::TextRenderer& text, 
     cairo_stroke(cr);
     cairo_restore(cr);
   }
-  const DrawContext dc{cr, t, text, theme};
-  for (const auto& artist : artists_) {
+  const Arranged placed = arrange(sc, text, theme);
+  for (std::size_t i = 0; i < artists_.size(); ++i) {
+    const auto& artist = artists_[i];
     cairo_save(cr);
     if (artist->clipped()) {
       cairo_rectangle(cr, a.x, a.y, a.w, a.h);
       cairo_clip(cr);
     }
     cairo_new_path(cr);
-    artist->draw(dc);
+    artist->draw({cr, t, text, theme, placed.label_box[i]});
     cairo_restore(cr);
   }
   draw_axes(cr, sc, text, theme);
-  if (legend_) draw_legend(cr, a, text, theme);
+  if (placed.legend) draw_legend(cr, *placed.legend, text, theme);
   cairo_restore(cr);
+}
+
+Axes::Arranged Axes::arrange(const Scale& sc, const detail::TextRenderer& text, const Theme& theme) const {
+  const Transform& t = sc.transform;
+  const Rect& area = t.area();
+  Arranged out;
+  out.label_box.resize(artists_.size());
+  // What is drawn where it can be seen: clipped artists only inside the plotting area.
+  for (const auto& a : artists_) {
+    std::vector<Segment> segs;
+    a->lines(t, segs);
+    for (const Segment& s : segs) {
+      if (!a->clipped()) out.lines.push_back(s);
+      else if (const auto c = clip(s, area)) out.lines.push_back(*c);
+    }
+    std::vector<Point> pts;
+    std::vector<double> radius;
+    a->samples(t, pts, radius);
+    for (std::size_t k = 0; k < pts.size(); ++k)
+      if (!a->clipped() || within(pts[k], area)) {
+        out.samples.push_back(pts[k]);
+        out.sample_radius.push_back(radius[k]);
+      }
+  }
+  // Labels, in the order added: each avoiding one takes the first place crossing no line, no
+  // earlier label and not the plotting area's edge, or else the place crossing the fewest.
+  constexpr double kClear = 0.5;  // [pt] kept between a label and a line
+  std::vector<Rect> labels;
+  for (std::size_t i = 0; i < artists_.size(); ++i) {
+    const auto req = artists_[i]->label(t);
+    if (!req) continue;
+    const TextSize size = text.measure(req->markup, Text::font(theme, req->style));
+    auto box_at = [&](Point at, Anchor an) {
+      const Point off = detail::anchor_offset(an, size);
+      return Rect{at.x + off.x, at.y + off.y, size.w, size.h};
+    };
+    Rect best = box_at(req->at, req->style.anchor);
+    if (req->style.avoid) {
+      auto badness = [&](const Rect& box) {
+        const Rect near = inflated(box, kClear);
+        int bad = 0;
+        for (const Segment& s : out.lines) bad += crosses(s, near);
+        for (const Rect& l : labels) bad += l.overlaps(near);
+        if (!area.contains(box) && area.overlaps(box)) ++bad;  // across the frame
+        return bad;
+      };
+      int least = std::numeric_limits<int>::max();
+      for (int m = 1; m <= 3 && least > 0; ++m)
+        for (Anchor an : ring_from(req->style.anchor)) {
+          const Point g = anchor_gap(an, m * req->style.gap);
+          const Rect box = box_at({req->point.x + g.x, req->point.y + g.y}, an);
+          const int bad = badness(box);
+          if (bad < least) least = bad, best = box;
+          if (least == 0) break;
+        }
+    }
+    out.label_box[i] = best;
+    labels.push_back(best);
+  }
+  if (!legend_) return out;
+  const auto [w, h] = legend_size(text, theme);
+  if (w <= 0) return out;
+  const double inset = 0.5 * theme.font_size;
+  auto box_at = [&](Point f) {
+    return Rect{area.x + inset + f.x * (area.w - 2 * inset - w), area.y + inset + f.y * (area.h - 2 * inset - h), w, h};
+  };
+  auto badness = [&](const Rect& box) {
+    int bad = 0;
+    for (std::size_t k = 0; k < out.samples.size(); ++k) bad += inside(out.samples[k], inflated(box, out.sample_radius[k] + 1.0));
+    for (const Segment& s : out.lines) bad += crosses(s, box);
+    for (const Rect& l : labels) bad += l.overlaps(box);
+    return bad;
+  };
+  if (sc.legend_outside) {
+    out.legend = Rect{area.right() + inset, area.y, w, h};
+  } else if (*legend_ == LegendLoc::Best) {
+    // matplotlib's nine places first; then, before giving up on the inside, every place on a
+    // grid of tenths of the free room (a gap between curves is as good as a corner).
+    std::vector<Point> places(std::begin(kLegendPlaces), std::end(kLegendPlaces));
+    for (int j = 0; j <= 10; ++j)
+      for (int i = 10; i >= 0; --i) places.push_back({i / 10.0, j / 10.0});
+    out.legend_badness = std::numeric_limits<int>::max();
+    for (const Point& f : places) {
+      const Rect box = box_at(f);
+      const int bad = badness(box);
+      if (bad < out.legend_badness) out.legend_badness = bad, out.legend = box;
+      if (bad == 0) break;
+    }
+  } else {
+    out.legend = box_at(pinned_place(*legend_));
+  }
+  return out;
+}
+
+bool Axes::legend_outside(const Scale& sc, const detail::TextRenderer& text, const Theme& theme) const {
+  if (!legend_ || legend_size(text, theme).first <= 0) return false;
+  if (*legend_ == LegendLoc::Outside) return true;
+  if (*legend_ != LegendLoc::Best) return false;
+  Scale inside_scale = sc;
+  inside_scale.legend_outside = false;
+  return arrange(inside_scale, text, theme).legend_badness > 0;
+}
+
+PanelGeometry Axes::geometry(const Scale& sc, const detail::TextRenderer& text, const Theme& theme) const {
+  Arranged a = arrange(sc, text, theme);
+  PanelGeometry g{sc.transform.area(), a.legend, std::move(a.samples), std::move(a.lines), {}, {}};
+  for (std::size_t i = 0; i < artists_.size(); ++i)
+    if (a.label_box[i]) {
+      g.labels.push_back(*a.label_box[i]);
+      g.label_text.push_back(artists_[i]->label(sc.transform)->markup);
+    }
+  return g;
 }
 
 void Axes::draw_axes(cairo_t* cr, const Scale& sc, const detail::TextRenderer& text, const Theme& theme) const {
@@ -652,7 +887,27 @@ void Axes::draw_axes(cairo_t* cr, const Scale& sc, const detail::TextRenderer& t
     text.draw(title_, label_font, {a.x + a.w / 2, a.y - theme.pad}, Anchor::Bottom, theme.frame_color);
 }
 
-void Axes::draw_legend(cairo_t* cr, const Rect& area, const detail::TextRenderer& text, const Theme& theme) const {
+std::pair<double, double> Axes::legend_size(const detail::TextRenderer& text, const Theme& theme) const {
+  const TextFont font{theme.font_family, theme.font_size};
+  const double em = theme.font_size;
+  const double pad = 0.4 * em;
+  double text_w = 0.0, h = 2 * pad;
+  bool any = false, lines = false;
+  for (const auto& a : artists_) {
+    const auto e = a->legend();
+    if (!e) continue;
+    any = true;
+    lines = lines || (e->series && e->series->line != LineStyle::None);
+    const TextSize s = text.measure(e->label, font);
+    const double marker = e->series && e->series->marker != Marker::None ? e->series->marker_size + 1.0 : 0.0;
+    h += std::max(s.h, marker);
+    text_w = std::max(text_w, s.w);
+  }
+  if (!any) return {0.0, 0.0};
+  return {pad + legend_sample(lines, em) + 0.5 * em + text_w + pad, h};
+}
+
+void Axes::draw_legend(cairo_t* cr, const Rect& box, const detail::TextRenderer& text, const Theme& theme) const {
   std::vector<LegendEntry> entries;
   for (const auto& a : artists_)
     if (auto e = a->legend()) entries.push_back(std::move(*e));
@@ -660,27 +915,20 @@ void Axes::draw_legend(cairo_t* cr, const Rect& area, const detail::TextRenderer
 
   const TextFont font{theme.font_family, theme.font_size};
   const double em = theme.font_size;
-  const double sample = 2.5 * em;  // long enough for a full dash-dot period
+  bool lines = false;
+  for (const LegendEntry& e : entries) lines = lines || (e.series && e.series->line != LineStyle::None);
+  const double sample = legend_sample(lines, em);
   const double gap = 0.5 * em;
   const double pad = 0.4 * em;
   std::vector<double> heights;
-  double text_w = 0.0;
-  double h = 2 * pad;
   for (const LegendEntry& e : entries) {
     const TextSize s = text.measure(e.label, font);
     const double marker = e.series && e.series->marker != Marker::None ? e.series->marker_size + 1.0 : 0.0;
     heights.push_back(std::max(s.h, marker));
-    text_w = std::max(text_w, s.w);
-    h += heights.back();
   }
-  const double w = pad + sample + gap + text_w + pad;
-  const double inset = 0.5 * em;
-  const bool left = *legend_ == LegendLoc::UpperLeft || *legend_ == LegendLoc::LowerLeft;
-  const bool upper = *legend_ == LegendLoc::UpperLeft || *legend_ == LegendLoc::UpperRight;
-  const double x = left ? area.x + inset : area.right() - inset - w;
-  const double y = upper ? area.y + inset : area.bottom() - inset - h;
+  const double x = box.x, y = box.y;
 
-  cairo_rectangle(cr, x, y, w, h);
+  cairo_rectangle(cr, x, y, box.w, box.h);
   detail::set_color(cr, palette::white.with_alpha(0.85));
   cairo_fill_preserve(cr);
   detail::set_line(cr, LineStyle::Solid, 0.4);

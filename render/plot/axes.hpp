@@ -21,7 +21,9 @@ class TextRenderer;
 }  // namespace detail
 
 enum class Frame { Box, Open, None };  // Open: left and bottom spines only
-enum class LegendLoc { UpperRight, UpperLeft, LowerLeft, LowerRight };
+// Best: the inside place covering the fewest data samples and lines (matplotlib's loc="best"),
+// or Outside when none is free. Outside: right of the plotting area, which narrows to make room.
+enum class LegendLoc { Best, UpperRight, UpperLeft, LowerLeft, LowerRight, Outside };
 
 // A W x H grid of bytes drawn over a data rectangle, one flat cell per byte
 // group, never smoothed (basin-of-attraction maps are categorical).
@@ -38,9 +40,21 @@ struct DataBox {
   Range y;
 };
 
+// What one panel drew, in figure points: the plot's own geometry, for tests of placement.
+struct PanelGeometry {
+  Rect plot;                    // the plotting area
+  std::optional<Rect> legend;   // the legend box, when there is one
+  std::vector<Point> samples;   // every data sample of its series inside the plotting area
+  std::vector<Segment> lines;   // every drawn line piece (series, reference lines, custom obstacles)
+  std::vector<Rect> labels;     // the box of every text and annotation label
+  std::vector<std::string> label_text;  // their markup, in the same order
+};
+
 // Custom content: gets the figure's cairo_t (in points, clipped to the plotting
 // area) and the data -> figure transform of this panel.
 using DrawFn = std::function<void(cairo_t*, const Transform&)>;
+// The line pieces [pt] a custom drawing strokes under a transform.
+using LinesFn = std::function<std::vector<Segment>(const Transform&)>;
 
 class Axes {
  public:
@@ -72,7 +86,7 @@ class Axes {
   // keeping the side `anchor` names fixed (Bottom: y's lower limit stays, so
   // the ground stays at the bottom of a stick diagram) or else centred.
   Axes& set_equal_aspect(bool on = true, Anchor anchor = Anchor::Center);
-  Axes& legend(LegendLoc loc = LegendLoc::UpperRight);
+  Axes& legend(LegendLoc loc = LegendLoc::Best);
 
   // Artists, drawn in the order added; those with a label appear in the legend.
   void plot(std::span<const double> x, std::span<const double> y, SeriesStyle style = {});
@@ -88,8 +102,9 @@ class Axes {
   // Text at `text_at` with an arrow from its box to `target` (data coordinates).
   void annotate(std::string markup, Point text_at, Point target, TextStyle style = {},
                 ArrowStyle arrow = {});
-  // `extent`, when given, takes part in autoscaling.
-  void custom(DrawFn draw, std::optional<DataBox> extent = {});
+  // `extent`, when given, takes part in autoscaling. `lines`, when given, says what the drawing
+  // strokes, which legends and avoiding labels keep clear of.
+  void custom(DrawFn draw, std::optional<DataBox> extent = {}, LinesFn lines = {});
 
  private:
   friend class Figure;
@@ -106,6 +121,16 @@ class Axes {
     std::vector<double> xticks, yticks;
     std::vector<std::string> xlabels, ylabels;
     std::string xmultiplier, ymultiplier;  // "×10<sup>5</sup>" shown once per axis, or empty
+    bool legend_outside = false;           // LegendLoc::Best found no free place inside
+  };
+  // Where the legend and the labels went, for one scale.
+  struct Arranged {
+    std::optional<Rect> legend;
+    std::vector<std::optional<Rect>> label_box;  // per artist: its label's box, if it has one
+    std::vector<Segment> lines;
+    std::vector<Point> samples;
+    std::vector<double> sample_radius;  // [pt]: the marker's half size or the line's half width
+    int legend_badness = 0;             // Best: samples, lines and labels under the best inside place
   };
   struct Insets {
     double left = 0, right = 0, top = 0, bottom = 0;
@@ -118,7 +143,13 @@ class Axes {
   Insets insets(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
   void draw(cairo_t* cr, const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
   void draw_axes(cairo_t* cr, const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
-  void draw_legend(cairo_t* cr, const Rect& area, const detail::TextRenderer& text, const Theme& theme) const;
+  Arranged arrange(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
+  // Size of the legend box [pt]; zero when no artist has a label.
+  std::pair<double, double> legend_size(const detail::TextRenderer& text, const Theme& theme) const;
+  // Whether LegendLoc::Best (or Outside) puts the legend outside at this scale.
+  bool legend_outside(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
+  PanelGeometry geometry(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
+  void draw_legend(cairo_t* cr, const Rect& box, const detail::TextRenderer& text, const Theme& theme) const;
 
   AxisState x_, y_;
   std::string title_;

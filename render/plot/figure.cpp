@@ -202,7 +202,10 @@ std::vector<Figure::Plan> Figure::plan(const detail::TextRenderer& text) const {
         throw std::runtime_error("kneewalk::plot: panel " + panel_label(i) +
                                  " has no room left for its plotting area; enlarge the figure");
       Axes::Scale next = panels_[i].axes->resolve(area, text, theme_);
-      settled = settled && next.xlabels == plans[i].scale.xlabels && next.ylabels == plans[i].scale.ylabels;
+      // A legend with no free place inside moves out, and the next round makes room for it.
+      next.legend_outside = panels_[i].axes->legend_outside(next, text, theme_);
+      settled = settled && next.xlabels == plans[i].scale.xlabels && next.ylabels == plans[i].scale.ylabels &&
+                next.legend_outside == plans[i].scale.legend_outside;
       plans[i].scale = std::move(next);
     }
     if (settled) break;
@@ -218,6 +221,16 @@ std::vector<PanelLayout> Figure::layout() const {
   std::vector<PanelLayout> out;
   for (Plan& p : plan(text))
     out.push_back({p.cell, p.scale.transform.area(), p.scale.transform, std::move(p.scale.xticks), std::move(p.scale.yticks)});
+  return out;
+}
+
+std::vector<PanelGeometry> Figure::geometry() const {
+  const detail::SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
+  const detail::ContextPtr cr(cairo_create(scratch.get()));
+  const detail::TextRenderer text(cr.get());
+  const std::vector<Plan> plans = plan(text);
+  std::vector<PanelGeometry> out;
+  for (std::size_t i = 0; i < plans.size(); ++i) out.push_back(panels_[i].axes->geometry(plans[i].scale, text, theme_));
   return out;
 }
 

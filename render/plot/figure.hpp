@@ -80,6 +80,8 @@ class Figure {
   Figure& set_date(std::string iso8601);
 
   std::vector<PanelLayout> layout() const;
+  // Per panel, in the order added: where its legend and labels went and what it draws there.
+  std::vector<PanelGeometry> geometry() const;
   // Draws onto any cairo_t whose user units are points.
   void draw(cairo_t* cr) const;
   // The bytes of a complete file; the same figure gives the same bytes.

@@ -27,6 +27,34 @@ struct Rect {
   }
 };
 
+// A straight piece of a drawn line [pt].
+struct Segment {
+  Point a, b;
+};
+
+// Whether the segment passes through the rectangle's interior (Liang-Barsky clipping).
+inline bool crosses(const Segment& s, const Rect& r) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {s.a.x - r.x, r.right() - s.a.x, s.a.y - r.y, r.bottom() - s.a.y};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0.0) {
+      if (q[i] <= 0.0) return false;  // parallel to this edge and outside (or on) it
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 >= t1) return false;
+  }
+  return true;
+}
+
+inline bool inside(const Point& p, const Rect& r) { return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom(); }
+
+inline Rect inflated(const Rect& r, double by) { return {r.x - by, r.y - by, r.w + 2 * by, r.h + 2 * by}; }
+
 // A closed data interval; lo > hi is never stored (setters sort).
 struct Range {
   double lo = 0.0;

@@ -74,6 +74,12 @@ struct TextStyle {
   Anchor anchor = Anchor::Center;
   bool bold = false;
   Point offset{};  // shift from the anchored position [pt], x right and y down (labels beside a mark)
+  // Placement clear of what is drawn: the text may leave `anchor` for any compass place around
+  // its point, `gap` points clear (then 2 and 3 gaps), taking the first whose box crosses no
+  // drawn line and no other label of its axes (the fewest when none is free). `offset` is
+  // then ignored. Off: the text stays where `anchor` and `offset` pin it.
+  bool avoid = false;
+  double gap = 2.5;  // [pt]
 };
 
 struct ArrowStyle {

@@ -8,6 +8,7 @@ add_executable(plot_tests
   test_figure.cpp
   test_image_compare.cpp
   test_output.cpp
+  test_placement.cpp
   test_png_meta.cpp
   test_stick.cpp
   test_ticks.cpp)
