@@ -46,7 +46,26 @@ plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::j
   return fig;
 }
 
+namespace {
+std::function<void(const std::string&, const plot::Figure&)> g_observer;
+}
+
+void set_figure_observer(std::function<void(const std::string&, const plot::Figure&)> observer) {
+  g_observer = std::move(observer);
+}
+
+plot::LegendLoc legend_loc(const Spec& spec) {
+  const std::string where = spec.text("plot.legend", "best");
+  if (where == "upper-right") return plot::LegendLoc::UpperRight;
+  if (where == "upper-left") return plot::LegendLoc::UpperLeft;
+  if (where == "lower-right") return plot::LegendLoc::LowerRight;
+  if (where == "lower-left") return plot::LegendLoc::LowerLeft;
+  if (where == "outside") return plot::LegendLoc::Outside;
+  return plot::LegendLoc::Best;
+}
+
 void save_all(const plot::Figure& fig, const std::string& out_base) {
+  if (g_observer) g_observer(out_base, fig);
   // One set, the PNG (the Makefile's target) renamed last: never half a set of images.
   fig.save_together({out_base + ".pdf", out_base + ".svg", out_base + ".png"});
 }

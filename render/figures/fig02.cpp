@@ -9,7 +9,7 @@ namespace kneewalk::figures {
 namespace {
 
 // A labelled point: the label's `anchor` side sits at the point (Anchor::Right puts the label
-// to its left), held a few points clear of it.
+// to its left), held a few points clear of it, unless that place crosses a curve.
 struct Mark {
   const char* name;
   double x, y;
@@ -21,7 +21,7 @@ void mark_points(plot::Axes& ax, const std::vector<Mark>& marks) {
   for (const Mark& m : marks) {
     xs.push_back(m.x);
     ys.push_back(m.y);
-    ax.text(m.x, m.y, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor, .offset = plot::anchor_gap(m.anchor, 2.5)});
+    ax.text(m.x, m.y, std::string("<i>") + m.name + "</i>", {.anchor = m.anchor, .avoid = true, .gap = 2.5});
   }
   ax.scatter(xs, ys, {.color = plot::palette::black, .marker = plot::Marker::Circle, .marker_size = 3.0});
 }

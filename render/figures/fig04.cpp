@@ -36,7 +36,7 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
   const auto [lo, hi] = std::minmax({*std::min_element(th1.begin(), th1.end()), *std::min_element(th2.begin(), th2.end()),
                                      *std::max_element(th1.begin(), th1.end()), *std::max_element(th2.begin(), th2.end())});
   a.set_ylim(lo - 0.5 * (hi - lo), hi + 0.05 * (hi - lo));
-  a.set_ylabel("Angle [rad]").legend(plot::LegendLoc::LowerLeft);
+  a.set_ylabel("Angle [rad]").legend();
 
   plot::Axes& b = panel(0, 1);
   b.plot(t, d.numbers("b2"), black(plot::LineStyle::Solid));

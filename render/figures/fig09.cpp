@@ -24,8 +24,9 @@ void fig09_render(const Spec& spec, const std::string& data_dir, const std::stri
   }
   ax.set_xlabel("Time [s]").set_ylabel("Knee flexion θ<sub>3</sub> − θ<sub>2</sub> [rad]");
   ax.set_xlim(0, spec.number("plot.t_end", 1.4));
-  ax.set_ylim(-0.05, 1.45 * spec.number("reference.Am"));
-  ax.legend(plot::LegendLoc::UpperRight);
+  // Head room above the peaks for the legend, so that it covers no curve.
+  ax.set_ylim(-0.05, 1.65 * spec.number("reference.Am"));
+  ax.legend();  // where it covers no curve
   save_all(fig, out_base);
 }
 

@@ -23,6 +23,10 @@ void set_dpi_override(double dpi);
 plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar);
 // Writes out_base + .png/.pdf/.svg.
 void save_all(const plot::Figure& fig, const std::string& out_base);
+// The spec's plot.legend: a pinned place, "outside", or (absent, "best") where it covers no data.
+plot::LegendLoc legend_loc(const Spec& spec);
+// Called with every figure save_all writes, before it is written (tests read its geometry).
+void set_figure_observer(std::function<void(const std::string& out_base, const plot::Figure&)> observer);
 // "solid", "dashed", "dashdot", "dotted"; throws naming the spec on anything else.
 plot::LineStyle line_style(const Spec& spec, const std::string& name);
 // Plots y(t) one step at a time (rows grouped by `step`): the legs are exchanged at heel strike,

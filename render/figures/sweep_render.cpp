@@ -33,36 +33,48 @@ void sweep_render(const Spec& spec, const std::string& data_dir, const std::stri
 
   const auto R = d.numbers("R"), x = d.numbers(xname);
   const auto outcome = d.strings("outcome");
-  plot::Figure fig = make_figure(spec, 1, static_cast<int>(ys.size()), side);
-  if (ys.size() == 1) fig.set_panel_labels(plot::PanelLabels::None);
   const plot::Marker markers[] = {plot::Marker::Circle, plot::Marker::Square, plot::Marker::Diamond};
-  for (std::size_t p = 0; p < ys.size(); ++p) {
-    plot::Axes& ax = fig.add_panel(0, static_cast<int>(p));
-    const auto y = d.numbers(ys[p]);
-    for (std::size_t k = 0; k < radii.size(); ++k) {
-      std::vector<double> xs, vs;
-      for (std::size_t i = 0; i < d.rows(); ++i)
-        if (std::abs(R[i] - radii[k]) < 1e-9 && outcome[i] == "walked" && std::isfinite(y[i])) {
-          xs.push_back(x[i]);
-          vs.push_back(y[i]);
-        }
-      char label[48];
-      std::snprintf(label, sizeof label, "<i>R</i> = %.2f m", radii[k]);
-      ax.scatter(xs, vs,
-                 {.color = plot::palette::black, .width = 0.6, .line = plot::LineStyle::None,
-                  .marker = markers[k % 3], .marker_size = 3.2, .marker_filled = false,
-                  .label = p == 0 ? std::string(label) : std::string()});
+  // The markers mean the same in every panel, so one legend serves them all, in the panel named.
+  auto build = [&](std::size_t legend_panel) {
+    plot::Figure fig = make_figure(spec, 1, static_cast<int>(ys.size()), side);
+    if (ys.size() == 1) fig.set_panel_labels(plot::PanelLabels::None);
+    for (std::size_t p = 0; p < ys.size(); ++p) {
+      plot::Axes& ax = fig.add_panel(0, static_cast<int>(p));
+      const auto y = d.numbers(ys[p]);
+      for (std::size_t k = 0; k < radii.size(); ++k) {
+        std::vector<double> xs, vs;
+        for (std::size_t i = 0; i < d.rows(); ++i)
+          if (std::abs(R[i] - radii[k]) < 1e-9 && outcome[i] == "walked" && std::isfinite(y[i])) {
+            xs.push_back(x[i]);
+            vs.push_back(y[i]);
+          }
+        char label[48];
+        std::snprintf(label, sizeof label, "<i>R</i> = %.2f m", radii[k]);
+        ax.scatter(xs, vs,
+                   {.color = plot::palette::black, .width = 0.6, .line = plot::LineStyle::None,
+                    .marker = markers[k % 3], .marker_size = 3.2, .marker_filled = false,
+                    .label = p == legend_panel ? std::string(label) : std::string()});
+      }
+      ax.set_xlabel(axis_label(xname)).set_ylabel(axis_label(ys[p]));
+      ax.set_xlim(spec.number("sweep.from"), spec.number("sweep.to"));
+      if (p == legend_panel) ax.legend(legend_loc(spec));
     }
-    ax.set_xlabel(axis_label(xname)).set_ylabel(axis_label(ys[p]));
-    ax.set_xlim(spec.number("sweep.from"), spec.number("sweep.to"));
-    if (p == 0) {
-      const std::string where = spec.text("plot.legend", "upper-left");
-      ax.legend(where == "upper-right"   ? plot::LegendLoc::UpperRight
-                : where == "lower-right" ? plot::LegendLoc::LowerRight
-                : where == "lower-left"  ? plot::LegendLoc::LowerLeft
-                                         : plot::LegendLoc::UpperLeft);
+    return fig;
+  };
+  // Placed by the rule (no pin in the spec): in the first panel with a free place inside, so
+  // that no panel narrows for it; outside the last panel when none has one (its right is the
+  // figure's edge, so no panel beside it narrows). A pin keeps it in the first panel.
+  const bool by_rule = !spec.has("plot.legend") || spec.text("plot.legend") == "best";
+  std::size_t legend_panel = by_rule ? ys.size() - 1 : 0;
+  if (by_rule)
+    for (std::size_t p = 0; p < ys.size(); ++p) {
+      const plot::PanelGeometry g = build(p).geometry().at(p);
+      if (g.legend && g.plot.contains(*g.legend)) {
+        legend_panel = p;
+        break;
+      }
     }
-  }
+  const plot::Figure fig = build(legend_panel);
   save_all(fig, out_base);
 }
 

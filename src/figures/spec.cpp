@@ -44,18 +44,24 @@ Table reference_table() {
 
 const std::map<std::string, Table>& tables() {
   static const std::map<std::string, Table> t{
-      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text}}},
+      // alt: what the figure shows, in words, for readers who cannot see it (the report's alt text).
+      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"alt", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text}}},
       {"model", model_table()},
       {"reference", reference_table()},
       {"plot",
        {{"size_mm", Kind::Numbers, up_to(2000)},
         {"dpi", Kind::Number, up_to(2400)},
         {"margin", Kind::Number, Range::between(0.0, 0.5)},
-        {"legend", Kind::Text, {}, {"upper-left", "upper-right", "lower-left", "lower-right"}},
+        // Absent or "best": placed where it covers no data (outside the axes when nothing is free).
+        {"legend", Kind::Text, {}, {"best", "outside", "upper-left", "upper-right", "lower-left", "lower-right"}},
+        // Schematic labels pinned to a compass place, "label@place" (place: e, ne, n, nw, w, sw, s,
+        // se, c); the others move clear of the drawn lines.
+        {"label_places", Kind::Texts},
         {"y", Kind::Texts, {}, {"T", "V", "mu", "clearance", "min_clearance"}},
         {"samples", Kind::Count, Range::count(2, 1e6)},
         {"t_end", Kind::Number, up_to(1e3)},
-        {"stick_shift", Kind::Number, kAny}}},
+        {"stick_shift", Kind::Number, kAny},
+        {"stick_rows", Kind::Count, Range::count(1, 100)}}},
       {"simulation",
        {{"theta0", Kind::Number, Range::between(-M_PI, M_PI)},
         {"t_end", Kind::Number, up_to(1e4)},
