@@ -1,9 +1,12 @@
 #include "figures/report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -72,7 +75,7 @@ std::string md_escape(std::string s) {
 }
 
 struct FigureEntry {
-  std::string id, title, caption, assumed;
+  std::string id, title, caption, assumed, alt;
   bool present = false;
   double data_s = -1, render_s = -1;
 };
@@ -108,7 +111,74 @@ struct TableView {
   bool computed = false;
 };
 
-std::string cell(const nlohmann::json& j) { return j.is_string() ? j.get<std::string>() : format(j); }
+// A number for people: `digits` significant digits, trailing zeros dropped, whole numbers as
+// such, a power of ten beyond 10⁻³ … 10⁶ ("5.6 × 10⁻⁴"). The datasets keep full precision.
+std::string human(double v, int digits = 4) {
+  if (!std::isfinite(v)) return std::isnan(v) ? "NaN" : (v > 0 ? "∞" : "−∞");
+  if (v == 0) return "0";
+  if (v == std::round(v) && std::abs(v) < 1e6) return std::to_string(static_cast<long long>(v));
+  const int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  auto trim = [](std::string t) {
+    if (t.find('.') == std::string::npos) return t;
+    while (t.back() == '0') t.pop_back();
+    if (t.back() == '.') t.pop_back();
+    return t;
+  };
+  char buf[64];
+  if (e >= -3 && e < 6) {
+    std::snprintf(buf, sizeof buf, "%.*f", std::max(0, digits - 1 - e), v);
+    return trim(buf);
+  }
+  std::snprintf(buf, sizeof buf, "%.*f", digits - 1, v / std::pow(10.0, e));
+  std::string out = trim(buf) + " × 10";
+  static const char* sup[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  if (e < 0) out += "⁻";
+  for (char c : std::to_string(std::abs(e))) out += sup[c - '0'];
+  return out;
+}
+
+std::string human(const nlohmann::json& j, int digits = 4) {
+  if (j.is_number_integer()) return std::to_string(j.get<long long>());
+  if (j.is_number()) return human(j.get<double>(), digits);
+  if (j.is_null()) return "none";
+  if (j.is_string()) return j.get<std::string>();
+  if (j.is_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < j.size(); ++i) out += (i ? " " : "") + human(j[i], digits);
+    return out + "]";
+  }
+  return j.dump();
+}
+
+// Every number written out in a text (as claims.cpp words the differences) at `digits`.
+std::string human_numbers(const std::string& text, int digits) {
+  static const std::regex number(R"(-?\d+\.\d+(?:e[+-]?\d+)?|-?\d+e[+-]?\d+)");
+  std::string out;
+  auto at = text.cbegin();
+  for (std::sregex_iterator it(text.begin(), text.end(), number), end; it != end; ++it) {
+    out.append(at, (*it)[0].first);
+    out += human(std::stod(it->str()), digits);
+    at = (*it)[0].second;
+  }
+  return out.append(at, text.cend());
+}
+
+// Compute and render times: two significant digits and the unit ("0.39 s", "46 s").
+std::string seconds(double s) { return s >= 0 ? human(s, 2) + " s" : "–"; }
+
+std::string cell(const nlohmann::json& j) { return human(j); }
+
+// The videos `make videos` writes, in the page's order, with what each shows.
+struct VideoEntry {
+  const char* name;
+  const char* title;
+};
+const VideoEntry kVideos[] = {
+    {"gait_2d", "The steady gait (A_m = 1.2 rad, T_set = 0.8 s, δ = 0.2 s), side view"},
+    {"gait_3d", "The steady gait in 3-D"},
+    {"pendulum_2d", "Section 4's double pendulum pumped by its knee"},
+    {"telescopic_2d", "The telescopic-leg biped of Section 3 (Fig. 4)"},
+};
 
 TableView table_view(const ReportTable& t, const std::string& data_dir) {
   TableView v{t.id, t.title, t.note, t.headers, {}, false};
@@ -135,8 +205,26 @@ std::string css_class(Verdict v) {
 
 std::string tolerance_text(const Claim& c) {
   if (!c.check.starts_with("close")) return "";
-  return "±" + format(c.tolerance) + " (" + c.tolerance_basis + ")";
+  return "±" + human(c.tolerance, 2) + " (" + c.tolerance_basis + ")";
 }
+
+// Significant digits of the first number the paper printed for a claim (4 when none).
+int printed_digits(const Claim& c) {
+  static const std::regex number(R"(\d+(?:\.\d+)?)");
+  std::smatch m;
+  if (!std::regex_search(c.printed, m, number)) return 4;
+  std::string d = m.str();
+  d.erase(std::remove(d.begin(), d.end(), '.'), d.end());
+  const auto first = d.find_first_not_of('0');
+  return first == std::string::npos ? 1 : static_cast<int>(d.size() - first);
+}
+
+// Ours at one significant digit more than the paper printed (at least three), the difference at
+// two: every row alike, and ours comparable with the printed value at a glance.
+std::string ours_text(const ClaimResult& r) {
+  return r.ours ? human(*r.ours, std::max(3, printed_digits(r.claim) + 1)) : r.ours_text;
+}
+std::string difference_text(const ClaimResult& r) { return human_numbers(r.difference, 2); }
 
 // A consistency check either holds or fails; its verdict names say so.
 std::string verdict_text(const ClaimResult& r) {
@@ -161,7 +249,7 @@ ReportSummary write_report(const ReportInputs& in) {
   for (const auto& e : fs::directory_iterator(in.specs_dir))
     if (e.path().extension() == ".toml") {
       const Spec s = Spec::load(e.path().string());
-      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed")};
+      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed"), s.text("alt", s.text("title"))};
       f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
       f.data_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "data_s");
       f.render_s = read_seconds(fs::path(in.out_dir) / (f.id + ".timing.json"), "render_s");
@@ -196,12 +284,46 @@ ReportSummary write_report(const ReportInputs& in) {
        "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left}\n"
        "tr.reproduced td.verdict{background:#d8f5d8}tr.differs-explained td.verdict{background:#fff2c2}\n"
        "tr.not-reproduced td.verdict{background:#f8d0d0}tr.not-computed td.verdict{background:#eee}\n"
-       "code{font-size:.85rem}\n</style>\n"
-       // Test hook only: records each image's decoded width; the page needs no script to work.
-       "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth})</script>\n"
+       "code{font-size:.85rem}\n"
+       ".thumbs{display:grid;grid-template-columns:repeat(auto-fill,minmax(9rem,1fr));gap:.6rem;margin:1rem 0}\n"
+       ".thumbs a{display:block;text-decoration:none;color:#222;font-size:.8rem;text-align:center}\n"
+       ".thumbs img{width:100%;height:6rem;object-fit:contain}\n"
+       "video{width:100%;max-width:48rem;height:auto;background:#000}\n</style>\n"
+       // Test hooks only: each image's decoded width, each video's frame size once its first frame
+       // is there and whether it played. The page needs no script to work.
+       "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth});\n"
+       "addEventListener('DOMContentLoaded',()=>{for(const v of document.querySelectorAll('video')){"
+       "v.addEventListener('loadeddata',()=>{v.dataset.loaded=v.videoWidth;v.play().catch(e=>v.dataset.error=e.name)});"
+       "v.addEventListener('timeupdate',()=>{if(v.currentTime>0)v.dataset.played=1});"
+       "v.addEventListener('error',()=>v.dataset.error='load');v.load()}})</script>\n"
        "</head><body>\n<h1>Biped gait generation based on parametric excitation by knee-joint actuation — reproduction</h1>\n"
        "<p>Harata, Asano, Luo, Taji, Uno (<i>Robotica</i>). Every figure and number below was recomputed from source by "
        "<code>make figures</code>.</p>\n";
+  // Every figure at a glance, each a link to its full size below.
+  h << "<nav class=\"thumbs\" aria-label=\"Figures\">\n";
+  for (const auto& f : figs) {
+    h << "<a href=\"#" << f.id << "\">";
+    if (f.present) h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
+    h << html_escape(f.id) << ". " << html_escape(f.title) << "</a>\n";
+  }
+  h << "</nav>\n";
+  std::vector<const VideoEntry*> videos;
+  for (const VideoEntry& v : kVideos)
+    if (fs::exists(fs::path(in.out_dir) / (std::string(v.name) + ".mp4"))) videos.push_back(&v);
+  h << "<h2 id=\"videos\">Videos</h2>\n";
+  if (videos.empty())
+    h << "<p class=\"videos-missing\">The animations are not built yet: <code>make videos</code> writes them "
+         "(figures/*.mp4), then <code>make figures</code> (or <code>kneewalk report</code>) shows them here.</p>\n";
+  for (const VideoEntry* v : videos) {
+    const std::string mp4 = std::string(v->name) + ".mp4", poster = std::string(v->name) + ".poster.png";
+    // The poster frame, when the video's first frame was written beside it; else the browser shows
+    // the first frame itself (preload).
+    h << "<figure id=\"video-" << v->name << "\"><video controls muted playsinline preload=\"auto\"";
+    if (fs::exists(fs::path(in.out_dir) / poster)) h << " poster=\"" << poster << "\"";
+    h << " aria-label=\"" << html_escape(v->title) << "\"><source src=\"" << mp4 << "\" type=\"video/mp4\">"
+      << "<a href=\"" << mp4 << "\">" << mp4 << "</a></video><figcaption>" << html_escape(v->title) << " (<a href=\""
+      << mp4 << "\">MP4</a>)</figcaption></figure>\n";
+  }
   auto html_claims = [&](const std::vector<const ClaimResult*>& rows, bool with_id) {
     h << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>claim</th><th>printed</th><th>ours</th>"
          "<th>difference</th><th>tolerance</th><th>verdict</th></tr></thead><tbody>\n";
@@ -210,7 +332,7 @@ ReportSummary write_report(const ReportInputs& in) {
       if (with_id) h << " id=\"claim-" << html_escape(r->claim.id) << "\"";
       h << "><td>" << html_escape(r->claim.id) << "</td><td>" << html_escape(r->claim.where) << "</td><td>"
         << html_escape(r->claim.claim) << "</td><td>" << html_escape(r->claim.printed) << "</td><td>"
-        << html_escape(r->ours_text) << "</td><td>" << html_escape(r->difference) << "</td><td>"
+        << html_escape(ours_text(*r)) << "</td><td>" << html_escape(difference_text(*r)) << "</td><td>"
         << html_escape(tolerance_text(r->claim)) << "</td><td class=\"verdict\">" << html_escape(verdict_text(*r))
         << (r->claim.explanation.empty() ? "" : "<br><small>" + html_escape(r->claim.explanation) + "</small>")
         << "</td></tr>\n";
@@ -225,7 +347,7 @@ ReportSummary write_report(const ReportInputs& in) {
     for (const ClaimResult* r : short_of)
       h << "<li><a href=\"#claim-" << html_escape(r->claim.id) << "\">" << html_escape(r->claim.id) << "</a> ("
         << html_escape(r->claim.where) << ", " << html_escape(to_string(r->verdict)) << "): printed "
-        << html_escape(r->claim.printed) << ", ours " << html_escape(r->ours_text) << ". "
+        << html_escape(r->claim.printed) << ", ours " << html_escape(ours_text(*r)) << ". "
         << html_escape(r->claim.explanation) << "</li>\n";
     h << "</ul>\n";
   }
@@ -254,7 +376,7 @@ ReportSummary write_report(const ReportInputs& in) {
   for (const auto& f : figs) {
     h << "<figure id=\"" << f.id << "\">";
     if (f.present)
-      h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.title) << "\" loading=\"lazy\">";
+      h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
     else
       h << "<p><b>missing</b></p>";
     h << "<figcaption><b>" << html_escape(f.id) << ". " << html_escape(f.title) << ".</b> " << html_escape(f.caption)
@@ -270,10 +392,9 @@ ReportSummary write_report(const ReportInputs& in) {
     << "</li>\n<li>" << html_escape(prov["compiler"].get<std::string>()) << ", Eigen " << html_escape(prov["eigen"].get<std::string>())
     << ", Boost " << html_escape(prov["boost"].get<std::string>()) << "</li>\n<li>machine: " << html_escape(un.sysname) << " "
     << html_escape(un.release) << " " << html_escape(un.machine) << "</li>\n</ul>\n<div class=\"table-wrap\"><table><thead><tr><th>figure</th>"
-       "<th>compute [s]</th><th>render [s]</th></tr></thead><tbody>\n";
+       "<th>compute</th><th>render</th></tr></thead><tbody>\n";
   for (const auto& f : figs)
-    h << "<tr><td>" << f.id << "</td><td>" << (f.data_s >= 0 ? io::number(std::round(f.data_s * 100) / 100) : "–")
-      << "</td><td>" << (f.render_s >= 0 ? io::number(std::round(f.render_s * 100) / 100) : "–") << "</td></tr>\n";
+    h << "<tr><td>" << f.id << "</td><td>" << seconds(f.data_s) << "</td><td>" << seconds(f.render_s) << "</td></tr>\n";
   h << "</tbody></table></div>\n</body></html>\n";
   io::write_file_atomic(in.out_dir + "/index.html", h.str());
 
@@ -283,17 +404,20 @@ ReportSummary write_report(const ReportInputs& in) {
     m << "| id | where | claim | printed | ours | difference | tolerance | verdict |\n|---|---|---|---|---|---|---|---|\n";
     for (const ClaimResult* r : rows)
       m << "| " << md_escape(r->claim.id) << " | " << md_escape(r->claim.where) << " | " << md_escape(r->claim.claim) << " | "
-        << md_escape(r->claim.printed) << " | " << md_escape(r->ours_text) << " | " << md_escape(r->difference) << " | "
+        << md_escape(r->claim.printed) << " | " << md_escape(ours_text(*r)) << " | " << md_escape(difference_text(*r)) << " | "
         << md_escape(tolerance_text(r->claim)) << " | " << verdict_text(*r)
         << (r->claim.explanation.empty() ? "" : ": " + md_escape(r->claim.explanation)) << " |\n";
   };
-  m << "# Reproduction report\n\n" << totals << "\n\n## Claims\n\n";
+  m << "# Reproduction report\n\n" << totals << "\n\n## Videos\n\n";
+  if (videos.empty()) m << "Not built yet: `make videos` writes them (figures/*.mp4).\n";
+  for (const VideoEntry* v : videos) m << "- [" << v->title << "](" << v->name << ".mp4)\n";
+  m << "\n## Claims\n\n";
   md_claims(of_kind(ClaimKind::Reproduction));
   if (!short_of.empty()) {
     m << "\n## Not reproduced\n\n";
     for (const ClaimResult* r : short_of)
       m << "- **" << r->claim.id << "** (" << r->claim.where << ", " << to_string(r->verdict) << "): printed "
-        << r->claim.printed << ", ours " << r->ours_text << ". " << r->claim.explanation << "\n";
+        << r->claim.printed << ", ours " << ours_text(*r) << ". " << r->claim.explanation << "\n";
   }
   m << "\n## Consistency checks\n\nThese hold by construction and are not counted as reproductions.\n\n";
   md_claims(of_kind(ClaimKind::Consistency));
@@ -316,7 +440,7 @@ ReportSummary write_report(const ReportInputs& in) {
   }
   m << "\n## Figures\n\n";
   for (const auto& f : figs)
-    m << "### " << f.id << ". " << f.title << "\n\n" << (f.present ? "![" + f.id + "](" + f.id + ".png)\n\n" : "**missing**\n\n")
+    m << "### " << f.id << ". " << f.title << "\n\n" << (f.present ? "![" + md_escape(f.alt) + "](" + f.id + ".png)\n\n" : "**missing**\n\n")
       << f.caption << "\n\n";
   m << "## Misprints and how we read them\n\n";
   for (const char* x : kMisprints) m << "- " << x << "\n";
