@@ -4,6 +4,7 @@
 // thumbnails, alt texts, videos (or the note saying how to make them) and numbers for people.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -197,8 +198,18 @@ TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
     const std::regex td(R"re(<td[^>]*>(.*?)</td>)re");
     for (auto c = std::sregex_iterator(r.begin(), r.end(), td); c != std::sregex_iterator(); ++c) cells.push_back((*c)[1]);
     ASSERT_GE(cells.size(), 7u) << r;
-    for (int k : {4, 5, 6})
-      EXPECT_FALSE(std::regex_search(cells[k], std::regex(R"(\d{6,}|\de[+-]\d)"))) << "cell " << k << ": " << cells[k];
+    for (int k : {4, 5, 6}) {
+      // The number, not the tolerance's basis after it (authored prose that may say "1e-6").
+      const std::string c = cells[k].substr(0, cells[k].find(" ("));
+      EXPECT_FALSE(std::regex_search(c, std::regex(R"(\de[+-]?\d)"))) << "cell " << k << ": " << c;
+      const std::regex number(R"(\d+(\.\d+)?)");
+      for (auto n = std::sregex_iterator(c.begin(), c.end(), number); n != std::sregex_iterator(); ++n) {
+        std::string digits = n->str();
+        digits.erase(std::remove(digits.begin(), digits.end(), '.'), digits.end());
+        digits.erase(0, digits.find_first_not_of('0'));
+        EXPECT_LE(digits.size(), 6u) << "cell " << k << ": " << c;
+      }
+    }
   }
   EXPECT_GT(rows, 10);
 }
