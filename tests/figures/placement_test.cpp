@@ -162,3 +162,48 @@ TEST(FigurePdf, EmbedsEveryFontAndIsByteDeterministic) {
     EXPECT_GE(fonts, 1) << id << ": pdffonts found no font:\n" << listing;
   }
 }
+
+namespace {
+
+// fig16's spec with a [plot] line added.
+figures::Spec fig16_with(const std::string& plot_line) {
+  std::ifstream in(kSource + "/paper/figures/fig16.toml");
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  text.replace(text.find("[plot]\n"), 7, "[plot]\n" + plot_line + "\n");
+  const fs::path path = work_dir() / "fig16_pinned.toml";
+  std::ofstream(path) << text;
+  return figures::Spec::load(path.string());
+}
+
+plot::Rect label_box(const std::string& markup, const figures::Spec& spec) {
+  plot::Rect box{};
+  figures::set_figure_observer([&](const std::string&, const plot::Figure& fig) {
+    const plot::PanelGeometry g = fig.geometry().at(0);
+    for (std::size_t i = 0; i < g.labels.size(); ++i)
+      if (g.label_text[i] == markup) box = g.labels[i];
+  });
+  figures::figure_render_registry().at("fig16")(spec, data_of("fig16").parent_path().string(),
+                                                (work_dir() / "placement" / "fig16_pinned").string());
+  figures::set_figure_observer({});
+  return box;
+}
+
+}  // namespace
+
+// A spec's plot.label_places keeps a label where it says, crossing lines or not; a bad entry is
+// refused naming the file.
+TEST(FigurePlacementPin, SpecPinsASchematicLabel) {
+  fs::create_directories(work_dir() / "placement");
+  const std::string theta12 = "θ<sub>12</sub>";
+  const plot::Rect free = label_box(theta12, paper_spec("fig16"));
+  const plot::Rect east = label_box(theta12, fig16_with("label_places = [\"" + theta12 + "@e\"]"));
+  const plot::Rect west = label_box(theta12, fig16_with("label_places = [\"" + theta12 + "@w\"]"));
+  EXPECT_GT(east.x, west.x + west.w) << "e and w pins should put the label on either side of its point";
+  EXPECT_TRUE(free.x != east.x || free.y != east.y || free.x != west.x || free.y != west.y);
+  try {
+    label_box(theta12, fig16_with("label_places = [\"" + theta12 + "@up\"]"));
+    ADD_FAILURE() << "a bad place was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fig16_pinned.toml: plot.label_places"), std::string::npos) << e.what();
+  }
+}
