@@ -87,10 +87,10 @@ figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/l
 # MP4 animations (1280x720, 60 fps): the nominal gait in both views and Section 4's double pendulum.
 videos: build
 	@mkdir -p figures
-	@echo "video  gait_2d" && $(KW) video --out figures/gait_2d.mp4 --view 2d --seconds 10
-	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --view 3d --seconds 10
-	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --subject pendulum --view 2d --seconds 8
-	@echo "video  telescopic_2d" && $(KW) video --out figures/telescopic_2d.mp4 --subject telescopic --view 2d --seconds 10
+	@echo "video  gait_2d" && $(KW) video --out figures/gait_2d.mp4 --poster figures/gait_2d.poster.png --view 2d --seconds 10
+	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --poster figures/gait_3d.poster.png --view 3d --seconds 10
+	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --poster figures/pendulum_2d.poster.png --subject pendulum --view 2d --seconds 8
+	@echo "video  telescopic_2d" && $(KW) video --out figures/telescopic_2d.mp4 --poster figures/telescopic_2d.poster.png --subject telescopic --view 2d --seconds 10
 
 # The 3-D basin of attraction (Section 6.3): volume grid, three orthogonal planes through the
 # fixed point plus a projection. Not in `make figures`: it grows as res^3 (see paper/extra/basin3d.toml).
@@ -101,7 +101,7 @@ basin3d: build
 	@echo "render basin3d" && $(KW) figure-render basin3d --spec paper/extra/basin3d.toml --data figures/data --out figures/basin3d
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/*.timing.json \
+	rm -rf $(BUILD) $(SAN_BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/*.poster.png figures/*.timing.json \
 	  figures/index.html figures/REPORT.md figures/data
 
 # Rewrites the golden images of the image tests; run on purpose, inspect the diff, commit.

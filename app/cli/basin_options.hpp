@@ -14,7 +14,11 @@
 namespace kneewalk::cli {
 
 struct BasinArgs {
-  ModelOptions model{.scuffing = sim::Scuffing::Ignored};  // as Section 6.3
+  ModelOptions model = [] {
+    ModelOptions m;
+    m.scuffing = sim::Scuffing::Ignored;  // as Section 6.3
+    return m;
+  }();
   std::string slice = "all";    // a, b, c or all (the three of Fig. 15)
   bool volume = false;
   std::optional<int> res;       // default study::basin::kDefaultSliceRes / kDefaultVolumeRes

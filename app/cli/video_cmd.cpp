@@ -21,7 +21,7 @@ namespace animation = study::animation;
 
 struct VideoArgs {
   ModelOptions model;
-  std::string out, data;
+  std::string out, data, poster;
   int steps = 0;
   double seconds = animation::AnimationConfig{}.seconds;
   double fps = animation::AnimationConfig{}.fps;
@@ -118,6 +118,7 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
 
   video::VideoOptions opt;
   opt.out = a.out;
+  opt.poster = a.poster;
   opt.width = size.width;
   opt.height = size.height;
   opt.view = a.view == "3d" ? video::VideoOptions::ThreeD : video::VideoOptions::TwoD;
@@ -138,6 +139,7 @@ void register_video(CLI::App& app) {
   a->model_options.assign(options.begin() + std::ptrdiff_t(before), options.end());
   cmd->add_option("--out", a->out, "output MP4 file")->required();
   cmd->add_option("--data", a->data, "also keep the animation dataset (CSV + .json sidecar) the video is drawn from");
+  cmd->add_option("--poster", a->poster, "also write the first frame here as a PNG (the report's poster frame)");
   auto* steps = cmd->add_option("--steps", a->steps, "number of steps to show")
                     ->check(in(Range::count(1, 1e5)));
   cmd->add_option("--seconds", a->seconds, "length of the video [s]")

@@ -395,23 +395,12 @@ TextSize max_size(const std::vector<std::string>& labels, const detail::TextRend
   return m;
 }
 
-// The part of a segment inside a rectangle (Liang-Barsky), if any.
+// The part of a segment inside a rectangle, if any.
 std::optional<Segment> clip(const Segment& s, const Rect& r) {
-  double t0 = 0.0, t1 = 1.0;
+  const auto t = clip_interval(s, r, false);
+  if (!t) return std::nullopt;
   const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {s.a.x - r.x, r.right() - s.a.x, s.a.y - r.y, r.bottom() - s.a.y};
-  for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] < 0.0) return std::nullopt;
-      continue;
-    }
-    const double t = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
-    if (t0 > t1) return std::nullopt;
-  }
-  return Segment{{s.a.x + t0 * dx, s.a.y + t0 * dy}, {s.a.x + t1 * dx, s.a.y + t1 * dy}};
+  return Segment{{s.a.x + t->first * dx, s.a.y + t->first * dy}, {s.a.x + t->second * dx, s.a.y + t->second * dy}};
 }
 
 bool within(const Point& p, const Rect& r) { return p.x >= r.x && p.x <= r.right() && p.y >= r.y && p.y <= r.bottom(); }

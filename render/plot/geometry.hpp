@@ -3,6 +3,8 @@
 // (1/72 inch) with y growing downwards, like Cairo; PNG output only scales the
 // whole drawing by dpi/72, so a figure looks the same in every format.
 #include <algorithm>
+#include <optional>
+#include <utility>
 
 namespace kneewalk::plot {
 
@@ -32,24 +34,29 @@ struct Segment {
   Point a, b;
 };
 
-// Whether the segment passes through the rectangle's interior (Liang-Barsky clipping).
-inline bool crosses(const Segment& s, const Rect& r) {
+// Liang-Barsky clipping: the parameter interval [t0, t1] ⊂ [0, 1] of the segment inside the
+// closed rectangle, or (`interior`) through its open interior, where a piece merely touching an
+// edge does not count; nullopt when there is none.
+inline std::optional<std::pair<double, double>> clip_interval(const Segment& s, const Rect& r, bool interior) {
   double t0 = 0.0, t1 = 1.0;
   const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
   const double p[4] = {-dx, dx, -dy, dy};
   const double q[4] = {s.a.x - r.x, r.right() - s.a.x, s.a.y - r.y, r.bottom() - s.a.y};
   for (int i = 0; i < 4; ++i) {
-    if (p[i] == 0.0) {
-      if (q[i] <= 0.0) return false;  // parallel to this edge and outside (or on) it
+    if (p[i] == 0.0) {  // parallel to this edge: outside it (or on it, for the interior) is out
+      if (interior ? q[i] <= 0.0 : q[i] < 0.0) return std::nullopt;
       continue;
     }
     const double t = q[i] / p[i];
     if (p[i] < 0.0) t0 = std::max(t0, t);
     else t1 = std::min(t1, t);
-    if (t0 >= t1) return false;
+    if (interior ? t0 >= t1 : t0 > t1) return std::nullopt;
   }
-  return true;
+  return std::pair{t0, t1};
 }
+
+// Whether the segment passes through the rectangle's interior.
+inline bool crosses(const Segment& s, const Rect& r) { return clip_interval(s, r, true).has_value(); }
 
 inline bool inside(const Point& p, const Rect& r) { return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom(); }
 

@@ -1,6 +1,9 @@
 #include "walk_video.hpp"
 
+#include <cairo.h>
+
 #include <cmath>
+#include <cstdint>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -11,6 +14,7 @@
 
 #include "frame2d.hpp"
 #include "frame3d.hpp"
+#include "io/atomic_file.hpp"
 #include "io/pose_table.hpp"
 
 namespace kneewalk::video {
@@ -87,6 +91,30 @@ class FramePipe {
   std::exception_ptr error_;
 };
 
+// RGBA bytes (the frames' order) as PNG bytes, through Cairo's native-endian ARGB.
+std::string png_of_rgba(const std::uint8_t* rgba, int width, int height) {
+  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  unsigned char* dst = cairo_image_surface_get_data(s);
+  const int dst_stride = cairo_image_surface_get_stride(s);
+  for (int y = 0; y < height; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(dst + std::ptrdiff_t(y) * dst_stride);
+    const std::uint8_t* p = rgba + std::ptrdiff_t(y) * width * 4;
+    for (int x = 0; x < width; ++x, p += 4) row[x] = (std::uint32_t(p[0]) << 16) | (std::uint32_t(p[1]) << 8) | p[2];
+  }
+  cairo_surface_mark_dirty(s);
+  std::string png;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(
+      s,
+      [](void* out, const unsigned char* data, unsigned int n) {
+        static_cast<std::string*>(out)->append(reinterpret_cast<const char*>(data), n);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &png);
+  cairo_surface_destroy(s);
+  if (st != CAIRO_STATUS_SUCCESS) throw std::runtime_error(std::string("poster frame: ") + cairo_status_to_string(st));
+  return png;
+}
+
 }  // namespace
 
 void render_walk_video(const std::vector<AnimationSample>& samples, const VideoOptions& opt) {
@@ -115,6 +143,16 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
   const std::ptrdiff_t stride = std::ptrdiff_t(4) * opt.width;
   const std::size_t bytes = std::size_t(stride) * opt.height;
   const int total = int(samples.size());
+  std::string poster_png;
+  if (!opt.poster.empty()) {
+    Frame first(bytes);
+    renderer->render(0, first.data(), stride);
+    poster_png = png_of_rgba(first.data(), opt.width, opt.height);
+  }
+  const auto finish = [&] {
+    encoder.finish();
+    if (!opt.poster.empty()) io::write_file_atomic(opt.poster, poster_png);
+  };
 
   if (!opt.overlap) {
     Frame frame(bytes);
@@ -123,7 +161,7 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
       encoder.push_frame(frame.data(), stride);
       if (opt.progress) opt.progress(k + 1, total);
     }
-    encoder.finish();
+    finish();
     return;
   }
 
@@ -155,7 +193,7 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
   pipe.close();
   encoding.join();
   if (auto e = pipe.error()) std::rethrow_exception(e);
-  encoder.finish();
+  finish();
 }
 
 void render_animation(const io::Dataset& table, const nlohmann::json& sidecar, VideoOptions opt) {

@@ -30,6 +30,9 @@ struct VideoOptions {
   // Encode on a second thread while the next frames render (a few frames in flight). The
   // encoder sees the same frames in the same order, so the bytes are the same either way.
   bool overlap = true;
+  // Also the first frame as a PNG at this path (the report's poster frame), written once the
+  // video is complete; empty: none.
+  std::string poster;
 };
 
 // samples[k] must be at time samples[0].pose.t + k / fps (within a quarter frame): the caller

@@ -8,6 +8,7 @@
 #include "analysis/gait.hpp"
 #include "study/telescopic.hpp"
 #include "io/pose_table.hpp"
+#include "study/params_json.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
 #include "sim/telescopic_walker.hpp"
@@ -193,9 +194,9 @@ nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg
     j["seconds"] = cfg.seconds;
   switch (cfg.subject) {
     case Subject::Gait:
-      j["model"] = io::to_json(cfg.model.params);
-      j["reference"] = io::to_json(cfg.model.ref);
-      j["ignore_scuffing"] = cfg.model.ignore_scuffing;
+      j["model"] = to_json(cfg.model.params);
+      j["reference"] = to_json(cfg.model.ref);
+      j["scuffing"] = sim::to_string(cfg.model.scuffing);
       j["init"] = {result.init[0], result.init[1], result.init[2]};
       break;
     case Subject::Telescopic:
@@ -203,8 +204,8 @@ nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg
       j["init"] = {result.init[0], result.init[1], result.init[2]};
       break;
     case Subject::Pendulum:
-      j["model"] = io::to_json(cfg.model.params);
-      j["reference"] = io::to_json(cfg.model.ref);
+      j["model"] = to_json(cfg.model.params);
+      j["reference"] = to_json(cfg.model.ref);
       j["theta0"] = cfg.pendulum_theta0;
       j["lift"] = cfg.pendulum_lift;
       break;

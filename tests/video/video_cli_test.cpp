@@ -138,4 +138,21 @@ TEST(VideoCli, AFailedWalkKeepsAnExistingFile) {
 }
 
 }  // namespace
+// --poster: the first frame beside the video, a PNG of the video's size (the report's poster).
+TEST(VideoCli, PosterIsTheFirstFrameAsAPng) {
+  TempDir dir;
+  const std::string out = dir.file("gait.mp4"), poster = dir.file("gait.poster.png");
+  const CliRun r = run("--seconds 1 --fps 10 --size 64x36 --out " + out + " --poster " + poster);
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(poster, std::ios::binary);
+  std::array<unsigned char, 24> head{};
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  ASSERT_TRUE(in) << "no poster written";
+  const std::array<unsigned char, 8> magic{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  EXPECT_TRUE(std::equal(magic.begin(), magic.end(), head.begin()));
+  auto be32 = [&](int at) { return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3]; };
+  EXPECT_EQ(be32(16), 64);  // IHDR width
+  EXPECT_EQ(be32(20), 36);  // IHDR height
+}
+
 }  // namespace kneewalk::video
