@@ -6,6 +6,8 @@
 #include "analysis/fixed_point.hpp"
 #include "bindings.hpp"
 #include "spec/spec.hpp"
+#include "analysis/telescopic_gait.hpp"
+#include "study/pendulum.hpp"
 #include "study/telescopic.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
@@ -90,7 +92,7 @@ void bind_other_models(py::module_& m) {
         {
           py::gil_scoped_release unlocked;
           const sim::TelescopicWalker w = study::telescopic::walker(s);
-          g.fp = analysis::newton_fixed_point<3>([&](const Vec3& x) { return sim::telescopic_map(w, x); }, guess);
+          g.fp = analysis::find_telescopic_gait(w, guess);
           if (g.fp.converged) g.step = w.step(sim::telescopic_from_section(g.fp.x));
           else failure = w.step(sim::telescopic_from_section(g.fp.iterations > 1 ? g.fp.x : guess)).outcome;
         }
@@ -167,13 +169,14 @@ void bind_other_models(py::module_& m) {
         checked("t_end", t_end, {.lo = 0.0, .hi = 1e4, .lo_open = true});
         checked("dt", dt, {.lo = 0.0, .hi = t_end, .lo_open = true});
         if (t_end / dt > 1e7) throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");
-        const KneedBiped model(p.value_or(BipedParams{}));
-        const ReferenceParams ref = r.value_or(ReferenceParams{.Am = 1.2, .Tset = 1.0, .delta = 0.0});
+        study::pendulum::Config c{.theta0 = theta0, .t_end = t_end, .dt = dt};
+        if (p) c.params = *p;
+        if (r) c.ref = *r;
         auto* run = new sim::PendulumRun;
         py::capsule owner(run, [](void* x) { delete static_cast<sim::PendulumRun*>(x); });
         {
           py::gil_scoped_release unlocked;
-          *run = sim::simulate_double_pendulum(model, ref, theta0, t_end, dt);
+          *run = study::pendulum::run(c);
         }
         const auto& s = run->samples;
         py::dict out;  // dt <= t_end: at least the samples at 0 and dt
@@ -191,7 +194,8 @@ void bind_other_models(py::module_& m) {
         out["energy_end"] = run->energy_end;
         return out;
       },
-      py::arg("theta0") = 0.4, py::arg("t_end") = 3.0, py::arg("dt") = 0.002, py::arg("params") = py::none(),
+      py::arg("theta0") = study::pendulum::Config{}.theta0, py::arg("t_end") = study::pendulum::Config{}.t_end,
+      py::arg("dt") = study::pendulum::Config{}.dt, py::arg("params") = py::none(),
       py::arg("reference") = py::none(),
       "Section 4's double pendulum (the swing leg on a fixed pivot) from rest at theta2 = theta3 = theta0,\n"
       "knee bent by eq. (3) until Tset, then locked; sampled every dt up to t_end. Defaults are Fig. 6's\n"

@@ -6,6 +6,7 @@
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
 #include "sim/double_pendulum.hpp"
+#include "study/pendulum.hpp"
 
 namespace kneewalk::figures {
 
@@ -31,10 +32,12 @@ double half_cycle_time(const BipedParams& p, const sim::PendulumRun& run) {
 
 void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const KneedBiped model(spec.biped());
-  const ReferenceParams ref = spec.reference();
-  const double t_end = spec.number("simulation.t_end");
-  const sim::PendulumRun run = sim::simulate_double_pendulum(model, ref, spec.number("simulation.theta0"), t_end,
-                                                             spec.number("simulation.dt"));
+  const study::pendulum::Config c{.params = model.params(), .ref = spec.reference(),
+                                  .theta0 = spec.number("simulation.theta0"), .t_end = spec.number("simulation.t_end"),
+                                  .dt = spec.number("simulation.dt")};
+  const ReferenceParams& ref = c.ref;
+  const double t_end = c.t_end;
+  const sim::PendulumRun run = study::pendulum::run(c);
   io::Dataset d({"t", "theta2", "theta3", "dtheta2", "dtheta3", "energy", "torque", "pivot_to_com", "flexion"});
   // Energy at the end of bending (peak flexion) separates the rise from the fall.
   const double t_peak = ref.delta + (ref.Tset - ref.delta) / 2;
@@ -49,10 +52,10 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
   const double half = half_cycle_time(model.params(), run);
   nlohmann::json sensitivity = nlohmann::json::array();
   for (double tset : spec.has("sensitivity.Tset") ? spec.numbers("sensitivity.Tset") : std::vector<double>{}) {
-    ReferenceParams r = ref;
-    r.Tset = tset;
-    const sim::PendulumRun x = sim::simulate_double_pendulum(model, r, spec.number("simulation.theta0"),
-                                                             std::max(t_end, tset + 0.1), spec.number("simulation.dt"));
+    study::pendulum::Config cx = c;
+    cx.ref.Tset = tset;
+    cx.t_end = std::max(t_end, tset + 0.1);
+    const sim::PendulumRun x = study::pendulum::run(cx);
     const double h = half_cycle_time(model.params(), x);
     sensitivity.push_back({{"Tset", tset},
                            {"energy_gain", x.energy_end - x.energy_start},

@@ -9,6 +9,7 @@
 #include "study/telescopic.hpp"
 #include "io/pose_table.hpp"
 #include "study/params_json.hpp"
+#include "study/pendulum.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
 #include "sim/telescopic_walker.hpp"
@@ -90,8 +91,8 @@ std::vector<AnimationSample> pendulum_frames(const AnimationConfig& cfg, int n_f
   const KneedBiped model(cfg.model.params);
   cfg.model.ref.validate();
   const double dt = 1.0 / cfg.fps;
-  const sim::PendulumRun run =
-      sim::simulate_double_pendulum(model, cfg.model.ref, cfg.pendulum_theta0, (n_frames - 1) * dt, dt);
+  const sim::PendulumRun run = pendulum::run(
+      {.params = cfg.model.params, .ref = cfg.model.ref, .theta0 = cfg.pendulum_theta0, .t_end = (n_frames - 1) * dt, .dt = dt});
   std::vector<AnimationSample> out;
   for (const sim::PendulumSample& s : run.samples) {
     if (int(out.size()) >= n_frames) break;
@@ -132,8 +133,7 @@ AnimationConfig defaults(Subject subject) {
   AnimationConfig c;
   c.subject = subject;
   if (subject == Subject::Pendulum) {
-    c.model.ref.Tset = 1.0;
-    c.model.ref.delta = 0.0;
+    c.model.ref = pendulum::Config{}.ref;
   }
   return c;
 }

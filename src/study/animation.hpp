@@ -18,6 +18,7 @@
 #include "io/dataset.hpp"
 #include "model/kneed_biped.hpp"
 #include "sim/walker.hpp"
+#include "study/pendulum.hpp"
 
 namespace kneewalk::study::animation {
 
@@ -42,7 +43,7 @@ struct AnimationConfig {
   double seconds = 10.0;
   std::optional<Vec3> init;  // post-impact start (θ1, θ̇1, θ̇2); default: the subject's gait
   std::string spec = "paper/figures/fig04.toml";  // the telescopic gait's spec (its parameter file)
-  double pendulum_theta0 = 0.4;  // [rad] the pendulum starts at rest with θ2 = θ3 = this
+  double pendulum_theta0 = pendulum::Config{}.theta0;  // [rad] at rest with θ2 = θ3 = this
   double pendulum_lift = 0.05;   // [m] the pendulum's pivot above the leg length, to swing clear
 };
 
