@@ -124,7 +124,10 @@ DatasetWriter::DatasetWriter(const std::string& path, const std::vector<std::str
 
 void DatasetWriter::add_row(std::span<const double> values) {
   if (values.size() != width_) throw std::invalid_argument("add_row: one value per column");
-  for (std::size_t i = 0; i < values.size(); ++i) buffer_ += (i ? "," : "") + number(values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) buffer_ += ',';
+    buffer_ += number(values[i]);
+  }
   buffer_ += '\n';
   if (buffer_.size() > (1u << 20)) flush();
 }

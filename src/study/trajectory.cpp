@@ -1,6 +1,7 @@
 #include "study/trajectory.hpp"
 
 #include "analysis/gait.hpp"
+#include "io/dataset.hpp"
 #include "model/kneed_biped.hpp"
 #include "study/params_json.hpp"
 

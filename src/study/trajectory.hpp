@@ -11,7 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/dataset.hpp"
 #include "sim/walker.hpp"
 
 namespace kneewalk::study::trajectory {
