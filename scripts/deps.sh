@@ -8,6 +8,7 @@ core=(cmake g++ make pkg-config git
       libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev
       openmpi-bin libopenmpi-dev
       pybind11-dev python3-dev python3-numpy python3-pytest
+      libnlopt-dev libnlopt-cxx-dev
       poppler-utils)  # pdffonts: the PDF figures embed their fonts (tests/figures)
 browser=(chromium)
 want=("${core[@]}")
