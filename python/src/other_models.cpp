@@ -169,7 +169,10 @@ void bind_other_models(py::module_& m) {
         checked("t_end", t_end, {.lo = 0.0, .hi = 1e4, .lo_open = true});
         checked("dt", dt, {.lo = 0.0, .hi = t_end, .lo_open = true});
         if (t_end / dt > 1e7) throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");
-        study::pendulum::Config c{.theta0 = theta0, .t_end = t_end, .dt = dt};
+        study::pendulum::Config c;
+        c.theta0 = theta0;
+        c.t_end = t_end;
+        c.dt = dt;
         if (p) c.params = *p;
         if (r) c.ref = *r;
         auto* run = new sim::PendulumRun;
