@@ -4,12 +4,20 @@ BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all
+.PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all extras extras-all FORCE
 
 KW        := $(BUILD)/bin/kneewalk
 SPECS     := $(wildcard paper/figures/*.toml)
 FIG_IDS   := $(basename $(notdir $(SPECS)))
 FIG_PNGS  := $(FIG_IDS:%=figures/%.png)
+# Studies beyond the paper (make extras): every paper/extra spec but those naming a target of
+# their own (basin3d). EXTRA_PROFILE=ci applies each spec's [ci] reductions, as CI does.
+EXTRA_SPECS := $(if $(wildcard paper/extra/*.toml),$(shell grep -L '^target *= *"basin3d"' paper/extra/*.toml))
+EXTRA_IDS   := $(basename $(notdir $(EXTRA_SPECS)))
+EXTRA_PNGS  := $(EXTRA_IDS:%=figures/%.png)
+EXTRA_PROFILE ?= full
+EXTRA_FLAGS := $(if $(filter ci,$(EXTRA_PROFILE)),--ci)
+EXTRA_STAMP := figures/data/.extras-profile
 # Data depend on the compute layers only, so a style or report change re-renders without re-simulating.
 DATA_CODE := $(foreach l,model sim analysis io spec study figures,$(BUILD)/src/libkneewalk_$(l).a)
 
@@ -32,6 +40,7 @@ python: $(BUILD)/CMakeCache.txt
 # suites (the report's browser test among them) and fails when a claim regresses.
 test: build
 	@$(MAKE) --no-print-directory figures
+	@$(MAKE) --no-print-directory extras EXTRA_PROFILE=ci
 	@scripts/deps.sh browser
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 	@$(KW) report --check
@@ -77,12 +86,32 @@ figures/data/%.csv: paper/figures/%.toml $(DATA_CODE)
 	@echo "data   $*"
 	@$(KW) figure-data $* --spec $< --out figures/data
 
+# The studies beyond the paper, through the same two stages; the report shows them apart.
+extras: build
+	@$(MAKE) --no-print-directory -j $(JOBS) extras-all
+	@$(KW) report
+
+extras-all: $(EXTRA_PNGS)
+
+# Rewritten only when the profile changes, so switching full <-> ci recomputes the extras.
+$(EXTRA_STAMP): FORCE
+	@mkdir -p $(@D); [ "$$(cat $@ 2>/dev/null)" = "$(EXTRA_PROFILE)" ] || echo "$(EXTRA_PROFILE)" > $@
+
+figures/data/%.csv: paper/extra/%.toml $(DATA_CODE) $(EXTRA_STAMP)
+	@mkdir -p figures/data
+	@echo "data   $* ($(EXTRA_PROFILE))"
+	@$(KW) figure-data $* --spec $< $(EXTRA_FLAGS) --out figures/data
+
 # Figs. 3 and 4 read the telescopic biped's assumed parameters from the file their specs name.
 figures/data/fig03.csv figures/data/fig04.csv: paper/telescopic.toml
 
 figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
 	@echo "render $*"
 	@$(KW) figure-render $* --spec paper/figures/$*.toml --data figures/data --out figures/$*
+
+figures/%.png: figures/data/%.csv paper/extra/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
+	@echo "render $*"
+	@$(KW) figure-render $* --spec paper/extra/$*.toml $(EXTRA_FLAGS) --data figures/data --out figures/$*
 
 # MP4 animations (1280x720, 60 fps): the nominal gait in both views and Section 4's double pendulum.
 videos: build

@@ -40,6 +40,15 @@ std::string ReportSummary::totals() const {
   return os.str();
 }
 
+std::string ReportSummary::extras_totals() const {
+  const auto n = [&](Verdict v) { return std::count_if(extras.begin(), extras.end(), [v](const auto& r) { return r.verdict == v; }); };
+  const auto computed = static_cast<long>(extras.size()) - n(Verdict::NotComputed);
+  std::ostringstream os;
+  os << "beyond the paper: " << n(Verdict::Reproduced) << " hold, " << computed - n(Verdict::Reproduced) << " fail, "
+     << n(Verdict::NotComputed) << " not computed, of " << extras.size() << " results";
+  return os.str();
+}
+
 std::vector<std::string> ReportSummary::problems() const {
   std::vector<std::string> p;
   for (const auto& f : missing_figures) p.push_back("figure missing: " + f);
@@ -48,6 +57,16 @@ std::vector<std::string> ReportSummary::problems() const {
       p.push_back("claim " + r.claim.id + " is " + to_string(r.verdict) + ", expected " + to_string(r.claim.expected));
     else if (r.verdict == Verdict::NotReproduced)
       p.push_back("claim " + r.claim.id + " is not reproduced and has no explanation");
+  }
+  // Extras are judged once built: a result whose study has not run is only "not computed".
+  const bool extras_built = std::any_of(extras.begin(), extras.end(), [](const auto& r) { return r.verdict != Verdict::NotComputed; });
+  for (const auto& f : missing_extras) p.push_back("extra figure missing: " + f);
+  for (const auto& r : extras) {
+    if (r.verdict == Verdict::NotComputed && !extras_built) continue;
+    if (r.verdict == Verdict::NotComputed)
+      p.push_back("result " + r.claim.id + " not computed (its study wrote no " + r.claim.dataset + " sidecar)");
+    else if (static_cast<int>(r.verdict) > static_cast<int>(r.claim.expected))
+      p.push_back("result " + r.claim.id + " fails");
   }
   return p;
 }
@@ -75,19 +94,56 @@ std::string md_escape(std::string s) {
 }
 
 struct FigureEntry {
-  std::string id, title, caption, assumed, alt;
+  std::string id, title, caption, assumed, alt, target;
   bool present = false;
+  bool ci = false;  // computed at the spec's [ci] resolution
   double data_s = -1, render_s = -1;
 };
 
-double read_seconds(const fs::path& p, const char* key) {
+nlohmann::json read_timing(const fs::path& p) {
   std::ifstream in(p);
-  if (!in) return -1;
+  if (!in) return nlohmann::json::object();
   try {
-    return nlohmann::json::parse(in).value(key, -1.0);
+    return nlohmann::json::parse(in);
   } catch (...) {
-    return -1;
+    return nlohmann::json::object();
   }
+}
+
+// Every spec in a directory, sorted by id, with what the data and output directories hold of it.
+std::vector<FigureEntry> load_figures(const std::string& specs_dir, const ReportInputs& in) {
+  std::vector<FigureEntry> figs;
+  if (!fs::is_directory(specs_dir)) return figs;
+  for (const auto& e : fs::directory_iterator(specs_dir))
+    if (e.path().extension() == ".toml") {
+      const Spec s = Spec::load(e.path().string());
+      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed"), s.text("alt", s.text("title")),
+                    s.text("target", "extras")};
+      f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
+      const nlohmann::json data = read_timing(fs::path(in.data_dir) / (f.id + ".timing.json"));
+      f.data_s = data.value("data_s", -1.0);
+      f.ci = data.value("profile", "") == "ci";
+      f.render_s = read_timing(fs::path(in.out_dir) / (f.id + ".timing.json")).value("render_s", -1.0);
+      figs.push_back(f);
+    }
+  std::sort(figs.begin(), figs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  return figs;
+}
+
+// The claims files of a directory, in name order (one per study).
+ClaimsFile load_claims_dir(const std::string& dir) {
+  ClaimsFile all;
+  if (!fs::is_directory(dir)) return all;
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    ClaimsFile one = load_claims_file(f.string());
+    all.claims.insert(all.claims.end(), one.claims.begin(), one.claims.end());
+    all.tables.insert(all.tables.end(), one.tables.begin(), one.tables.end());
+  }
+  return all;
 }
 
 const char* kMisprints[] = {
@@ -226,9 +282,9 @@ std::string ours_text(const ClaimResult& r) {
 }
 std::string difference_text(const ClaimResult& r) { return human_numbers(r.difference, 2); }
 
-// A consistency check either holds or fails; its verdict names say so.
-std::string verdict_text(const ClaimResult& r) {
-  if (r.claim.kind == ClaimKind::Reproduction || r.verdict == Verdict::NotComputed) return to_string(r.verdict);
+// A consistency check, like a result beyond the paper, either holds or fails; its verdict names say so.
+std::string verdict_text(const ClaimResult& r, bool extra = false) {
+  if (r.verdict == Verdict::NotComputed || (!extra && r.claim.kind == ClaimKind::Reproduction)) return to_string(r.verdict);
   return r.verdict == Verdict::Reproduced ? "holds" : "fails";
 }
 
@@ -245,18 +301,19 @@ ReportSummary write_report(const ReportInputs& in) {
   std::vector<TableView> tables;
   for (const ReportTable& t : file.tables) tables.push_back(table_view(t, in.data_dir));
 
-  std::vector<FigureEntry> figs;
-  for (const auto& e : fs::directory_iterator(in.specs_dir))
-    if (e.path().extension() == ".toml") {
-      const Spec s = Spec::load(e.path().string());
-      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed"), s.text("alt", s.text("title"))};
-      f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
-      f.data_s = read_seconds(fs::path(in.data_dir) / (f.id + ".timing.json"), "data_s");
-      f.render_s = read_seconds(fs::path(in.out_dir) / (f.id + ".timing.json"), "render_s");
-      if (!f.present) sum.missing_figures.push_back(f.id);
-      figs.push_back(f);
-    }
-  std::sort(figs.begin(), figs.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  const std::vector<FigureEntry> figs = load_figures(in.specs_dir, in);
+  for (const auto& f : figs)
+    if (!f.present) sum.missing_figures.push_back(f.id);
+
+  const ClaimsFile extra_file = load_claims_dir(in.extra_claims_dir);
+  for (const Claim& c : extra_file.claims) sum.extras.push_back(evaluate(c, in.data_dir));
+  std::vector<TableView> extra_tables;
+  for (const ReportTable& t : extra_file.tables) extra_tables.push_back(table_view(t, in.data_dir));
+  const std::vector<FigureEntry> extra_figs = load_figures(in.extra_specs_dir, in);
+  const bool extras_built = std::any_of(extra_figs.begin(), extra_figs.end(),
+                                        [](const auto& f) { return f.present && f.target == "extras"; });
+  for (const auto& f : extra_figs)
+    if (extras_built && f.target == "extras" && !f.present) sum.missing_extras.push_back(f.id);
 
   utsname un{};
   uname(&un);
@@ -324,8 +381,9 @@ ReportSummary write_report(const ReportInputs& in) {
       << "<a href=\"" << mp4 << "\">" << mp4 << "</a></video><figcaption>" << html_escape(v->title) << " (<a href=\""
       << mp4 << "\">MP4</a>)</figcaption></figure>\n";
   }
-  auto html_claims = [&](const std::vector<const ClaimResult*>& rows, bool with_id) {
-    h << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>claim</th><th>printed</th><th>ours</th>"
+  auto html_claims = [&](const std::vector<const ClaimResult*>& rows, bool with_id, bool extra = false) {
+    h << "<div class=\"table-wrap\"><table><thead><tr><th>id</th><th>where</th><th>" << (extra ? "result" : "claim")
+      << "</th><th>" << (extra ? "expected" : "printed") << "</th><th>ours</th>"
          "<th>difference</th><th>tolerance</th><th>verdict</th></tr></thead><tbody>\n";
     for (const ClaimResult* r : rows) {
       h << "<tr class=\"claim " << css_class(r->verdict) << "\"";
@@ -333,7 +391,7 @@ ReportSummary write_report(const ReportInputs& in) {
       h << "><td>" << html_escape(r->claim.id) << "</td><td>" << html_escape(r->claim.where) << "</td><td>"
         << html_escape(r->claim.claim) << "</td><td>" << html_escape(r->claim.printed) << "</td><td>"
         << html_escape(ours_text(*r)) << "</td><td>" << html_escape(difference_text(*r)) << "</td><td>"
-        << html_escape(tolerance_text(r->claim)) << "</td><td class=\"verdict\">" << html_escape(verdict_text(*r))
+        << html_escape(tolerance_text(r->claim)) << "</td><td class=\"verdict\">" << html_escape(verdict_text(*r, extra))
         << (r->claim.explanation.empty() ? "" : "<br><small>" + html_escape(r->claim.explanation) + "</small>")
         << "</td></tr>\n";
     }
@@ -355,34 +413,62 @@ ReportSummary write_report(const ReportInputs& in) {
        "the printed one, an identity of the model); they show the machinery is sound and are not counted as "
        "reproductions.</p>\n";
   html_claims(of_kind(ClaimKind::Consistency), true);
-  for (const TableView& t : tables) {
-    h << "<h2 id=\"table-" << html_escape(t.id) << "\">" << html_escape(t.title) << "</h2>\n";
-    if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
-    if (!t.computed) {
-      h << "<p><b>not computed</b></p>\n";
-      continue;
+  auto html_tables = [&](const std::vector<TableView>& views, const char* level) {
+    for (const TableView& t : views) {
+      h << "<" << level << " id=\"table-" << html_escape(t.id) << "\">" << html_escape(t.title) << "</" << level << ">\n";
+      if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
+      if (!t.computed) {
+        h << "<p><b>not computed</b></p>\n";
+        continue;
+      }
+      h << "<div class=\"table-wrap\"><table><thead><tr>";
+      for (const auto& x : t.headers) h << "<th>" << html_escape(x) << "</th>";
+      h << "</tr></thead><tbody>\n";
+      for (const auto& row : t.rows) {
+        h << "<tr>";
+        for (const auto& x : row) h << "<td>" << html_escape(x) << "</td>";
+        h << "</tr>\n";
+      }
+      h << "</tbody></table></div>\n";
     }
-    h << "<div class=\"table-wrap\"><table><thead><tr>";
-    for (const auto& x : t.headers) h << "<th>" << html_escape(x) << "</th>";
-    h << "</tr></thead><tbody>\n";
-    for (const auto& row : t.rows) {
-      h << "<tr>";
-      for (const auto& x : row) h << "<td>" << html_escape(x) << "</td>";
-      h << "</tr>\n";
+  };
+  html_tables(tables, "h2");
+  auto html_figures = [&](const std::vector<FigureEntry>& entries) {
+    for (const auto& f : entries) {
+      h << "<figure id=\"" << f.id << "\">";
+      if (f.present)
+        h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
+      else
+        h << "<p><b>missing</b></p>";
+      h << "<figcaption><b>" << html_escape(f.id) << ". " << html_escape(f.title) << ".</b> " << html_escape(f.caption)
+        << (f.ci ? " <i>(computed at CI resolution)</i>" : "") << " <a href=\"" << f.id << ".pdf\">PDF</a> · <a href=\""
+        << f.id << ".svg\">SVG</a> · <a href=\"data/" << f.id << ".csv\">data</a></figcaption></figure>\n";
     }
-    h << "</tbody></table></div>\n";
-  }
+  };
   h << "<h2 id=\"figures\">Figures</h2>\n";
-  for (const auto& f : figs) {
-    h << "<figure id=\"" << f.id << "\">";
+  html_figures(figs);
+  // Beyond the paper: our own studies, apart from the paper's claims.
+  std::vector<FigureEntry> extras_shown;
+  for (const auto& f : extra_figs)
+    if (f.present || f.target == "extras") extras_shown.push_back(f);
+  std::vector<const ClaimResult*> extra_rows;
+  for (const auto& r : sum.extras) extra_rows.push_back(&r);
+  h << "<h2 id=\"beyond\">Beyond the paper</h2>\n<p>Studies the paper does not make, computed from the specs in "
+       "<code>paper/extra/</code> by <code>make extras</code> through the same pipeline. Their results are our own "
+       "statements checked against our own computations: they are not claims of the paper and are not counted with "
+       "them.</p>\n<p class=\"extras-totals\">" << html_escape(sum.extras_totals()) << "</p>\n";
+  if (!extras_built)
+    h << "<p class=\"extras-missing\">Not built yet: <code>make extras</code> computes them, then "
+         "<code>kneewalk report</code> shows them here.</p>\n";
+  h << "<nav class=\"thumbs\" aria-label=\"Studies beyond the paper\">\n";
+  for (const auto& f : extras_shown)
     if (f.present)
-      h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
-    else
-      h << "<p><b>missing</b></p>";
-    h << "<figcaption><b>" << html_escape(f.id) << ". " << html_escape(f.title) << ".</b> " << html_escape(f.caption)
-      << " <a href=\"" << f.id << ".pdf\">PDF</a> · <a href=\"" << f.id << ".svg\">SVG</a> · <a href=\"data/" << f.id
-      << ".csv\">data</a></figcaption></figure>\n";
-  }
+      h << "<a href=\"#" << f.id << "\"><img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt)
+        << "\" loading=\"lazy\">" << html_escape(f.id) << ". " << html_escape(f.title) << "</a>\n";
+  h << "</nav>\n<h3 id=\"beyond-results\">Results</h3>\n";
+  html_claims(extra_rows, true, true);
+  html_tables(extra_tables, "h3");
+  html_figures(extras_shown);
   h << "<h2 id=\"misprints\">Misprints and how we read them</h2>\n<ul>\n";
   for (const char* m : kMisprints) h << "<li>" << html_escape(m) << "</li>\n";
   h << "</ul>\n<h2 id=\"assumptions\">Parameters assumed where the paper is silent</h2>\n<ul>\n";
@@ -393,19 +479,21 @@ ReportSummary write_report(const ReportInputs& in) {
     << ", Boost " << html_escape(prov["boost"].get<std::string>()) << "</li>\n<li>machine: " << html_escape(un.sysname) << " "
     << html_escape(un.release) << " " << html_escape(un.machine) << "</li>\n</ul>\n<div class=\"table-wrap\"><table><thead><tr><th>figure</th>"
        "<th>compute</th><th>render</th></tr></thead><tbody>\n";
-  for (const auto& f : figs)
-    h << "<tr><td>" << f.id << "</td><td>" << seconds(f.data_s) << "</td><td>" << seconds(f.render_s) << "</td></tr>\n";
+  for (const auto* list : std::initializer_list<const std::vector<FigureEntry>*>{&figs, &extras_shown})
+    for (const auto& f : *list)
+      h << "<tr><td>" << f.id << "</td><td>" << seconds(f.data_s) << "</td><td>" << seconds(f.render_s) << "</td></tr>\n";
   h << "</tbody></table></div>\n</body></html>\n";
   io::write_file_atomic(in.out_dir + "/index.html", h.str());
 
   // ---- Markdown twin ----
   std::ostringstream m;
-  auto md_claims = [&](const std::vector<const ClaimResult*>& rows) {
-    m << "| id | where | claim | printed | ours | difference | tolerance | verdict |\n|---|---|---|---|---|---|---|---|\n";
+  auto md_claims = [&](const std::vector<const ClaimResult*>& rows, bool extra = false) {
+    m << (extra ? "| id | where | result | expected |" : "| id | where | claim | printed |")
+      << " ours | difference | tolerance | verdict |\n|---|---|---|---|---|---|---|---|\n";
     for (const ClaimResult* r : rows)
       m << "| " << md_escape(r->claim.id) << " | " << md_escape(r->claim.where) << " | " << md_escape(r->claim.claim) << " | "
         << md_escape(r->claim.printed) << " | " << md_escape(ours_text(*r)) << " | " << md_escape(difference_text(*r)) << " | "
-        << md_escape(tolerance_text(r->claim)) << " | " << verdict_text(*r)
+        << md_escape(tolerance_text(r->claim)) << " | " << verdict_text(*r, extra)
         << (r->claim.explanation.empty() ? "" : ": " + md_escape(r->claim.explanation)) << " |\n";
   };
   m << "# Reproduction report\n\n" << totals << "\n\n## Videos\n\n";
@@ -421,27 +509,43 @@ ReportSummary write_report(const ReportInputs& in) {
   }
   m << "\n## Consistency checks\n\nThese hold by construction and are not counted as reproductions.\n\n";
   md_claims(of_kind(ClaimKind::Consistency));
-  for (const TableView& t : tables) {
-    m << "\n## " << t.title << "\n\n" << (t.note.empty() ? "" : t.note + "\n\n");
-    if (!t.computed) {
-      m << "**not computed**\n";
-      continue;
-    }
-    m << "|";
-    for (const auto& x : t.headers) m << " " << md_escape(x) << " |";
-    m << "\n|";
-    for (std::size_t i = 0; i < t.headers.size(); ++i) m << "---|";
-    m << "\n";
-    for (const auto& row : t.rows) {
+  auto md_tables = [&](const std::vector<TableView>& views, const char* level) {
+    for (const TableView& t : views) {
+      m << "\n" << level << " " << t.title << "\n\n" << (t.note.empty() ? "" : t.note + "\n\n");
+      if (!t.computed) {
+        m << "**not computed**\n";
+        continue;
+      }
       m << "|";
-      for (const auto& x : row) m << " " << md_escape(x) << " |";
+      for (const auto& x : t.headers) m << " " << md_escape(x) << " |";
+      m << "\n|";
+      for (std::size_t i = 0; i < t.headers.size(); ++i) m << "---|";
       m << "\n";
+      for (const auto& row : t.rows) {
+        m << "|";
+        for (const auto& x : row) m << " " << md_escape(x) << " |";
+        m << "\n";
+      }
     }
-  }
+  };
+  md_tables(tables, "##");
+  auto md_figures = [&](const std::vector<FigureEntry>& entries, const char* level) {
+    for (const auto& f : entries)
+      m << level << " " << f.id << ". " << f.title << "\n\n"
+        << (f.present ? "![" + md_escape(f.alt) + "](" + f.id + ".png)\n\n" : "**missing**\n\n") << f.caption
+        << (f.ci ? " *(computed at CI resolution)*" : "") << "\n\n";
+  };
   m << "\n## Figures\n\n";
-  for (const auto& f : figs)
-    m << "### " << f.id << ". " << f.title << "\n\n" << (f.present ? "![" + md_escape(f.alt) + "](" + f.id + ".png)\n\n" : "**missing**\n\n")
-      << f.caption << "\n\n";
+  md_figures(figs, "###");
+  m << "## Beyond the paper\n\nStudies the paper does not make, computed from the specs in `paper/extra/` by `make extras`. "
+       "Their results are our own statements checked against our own computations, not claims of the paper, and are "
+       "counted apart.\n\n" << sum.extras_totals() << "\n\n";
+  if (!extras_built) m << "Not built yet: `make extras` computes them.\n\n";
+  m << "### Results\n\n";
+  md_claims(extra_rows, true);
+  md_tables(extra_tables, "###");
+  m << "\n";
+  md_figures(extras_shown, "###");
   m << "## Misprints and how we read them\n\n";
   for (const char* x : kMisprints) m << "- " << x << "\n";
   m << "\n## Parameters assumed where the paper is silent\n\n";

@@ -14,15 +14,25 @@ struct ReportInputs {
   std::string specs_dir = "paper/figures";
   std::string data_dir = "figures/data";
   std::string out_dir = "figures";
+  // The studies beyond the paper (make extras): their specs, and their results in claims files
+  // of the paper's format. Shown in a section of their own and counted apart.
+  std::string extra_specs_dir = "paper/extra";
+  std::string extra_claims_dir = "paper/extra/claims";
 };
 
 struct ReportSummary {
   std::vector<ClaimResult> results;
   std::vector<std::string> missing_figures;  // specs whose PNG is absent
+  std::vector<ClaimResult> extras;  // results beyond the paper (never among the paper's totals)
+  // Extras `make extras` builds whose PNG is absent, listed once any of them is built: a study
+  // that stopped writing is then caught, while `make figures` alone needs none.
+  std::vector<std::string> missing_extras;
   int count(Verdict v, ClaimKind k = ClaimKind::Reproduction) const;
   int total(ClaimKind k) const;
   // "47 reproduced, ... of 60 reproductions; consistency checks: 9 hold, 0 fail (of 9)".
   std::string totals() const;
+  // "beyond the paper: 9 hold, 0 fail, 0 not computed, of 9 results".
+  std::string extras_totals() const;
   // Problems CI fails on: missing figures, claims worse than expected, unexplained failures.
   std::vector<std::string> problems() const;
 };

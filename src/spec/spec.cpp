@@ -44,7 +44,9 @@ Table reference_table() {
 const std::map<std::string, Table>& tables() {
   static const std::map<std::string, Table> t{
       // alt: what the figure shows, in words, for readers who cannot see it (the report's alt text).
-      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"alt", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text}}},
+      // target: the make target that builds a study beyond the paper (paper/extra/; default extras).
+      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"alt", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text},
+            {"target", Kind::Text, {}, {"extras", "basin3d"}}}},
       {"model", model_table()},
       {"reference", reference_table()},
       {"plot",
@@ -151,7 +153,7 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-Spec Spec::load(const std::string& path) {
+Spec Spec::load(const std::string& path, Profile profile) {
   Spec s;
   s.path_ = path;
   try {
@@ -160,10 +162,36 @@ Spec Spec::load(const std::string& path) {
     const auto& where = e.source().begin;
     throw std::runtime_error(path + ":" + std::to_string(where.line) + ": " + std::string(e.description()));
   }
+  toml::table ci;
+  if (const toml::node* c = s.table_.get("ci")) {
+    if (!c->is_table()) s.fail("ci", "must be a table of tables");
+    ci = *c->as_table();
+    s.table_.erase("ci");
+  }
   s.id_ = s.text("id");
   if (s.id_.empty()) s.fail("id", "missing");
+  if (!ci.empty()) {
+    Spec reduced = s;
+    reduced.path_ = path + " [ci]";  // errors in an override name where it came from
+    reduced.apply_overrides(ci);
+    reduced.profile_ = Profile::Ci;
+    reduced.check_schema();
+    reduced.path_ = path;
+    if (profile == Profile::Ci) return reduced;
+  }
   s.check_schema();
   return s;
+}
+
+void Spec::apply_overrides(const toml::table& ci) {
+  for (const auto& [name, node] : ci) {
+    const std::string top(name.str());
+    if (!node.is_table()) fail("ci." + top, "must be a table (it overrides the keys of [" + top + "])");
+    if (!table_.contains(top)) table_.insert(top, toml::table{});
+    toml::table* target = table_.get(top)->as_table();
+    if (!target) fail("ci." + top, "overrides [" + top + "], which is not a table");
+    for (const auto& [key, value] : *node.as_table()) target->insert_or_assign(key, value);
+  }
 }
 
 void Spec::check_schema() const {

@@ -10,13 +10,19 @@
 
 namespace kneewalk::figures {
 
+// Full: the spec as written. Ci: its [ci] table's sub-tables override the same keys, so CI can
+// run a study at reduced resolution through the same code (`kneewalk figure-data ID --ci`).
+enum class Profile { Full, Ci };
+
 class Spec {
  public:
   // Throws naming the file on parse errors, and naming the key for an unknown key or table, a
-  // value of the wrong type or outside its range (the same ranges as the command line's).
-  static Spec load(const std::string& path);
+  // value of the wrong type or outside its range (the same ranges as the command line's). The
+  // [ci] overrides are checked under either profile, so a bad one fails before CI meets it.
+  static Spec load(const std::string& path, Profile profile = Profile::Full);
   const std::string& id() const { return id_; }
   const std::string& path() const { return path_; }
+  Profile profile() const { return profile_; }
 
   // Dotted keys, e.g. "simulation.duration".
   bool has(const std::string& key) const;
@@ -37,7 +43,9 @@ class Spec {
   void check_schema() const;
   template <class P>
   void validated(const P& p) const;
+  void apply_overrides(const toml::table& ci);
   std::string id_, path_;
+  Profile profile_ = Profile::Full;
   toml::table table_;
 };
 

@@ -177,6 +177,64 @@ TEST_F(Page, NumbersAreForPeople) {
   EXPECT_FALSE(std::regex_search(page, std::regex(R"(\d\.\d{7,})"))) << "a number with seven or more decimals";
 }
 
+// The studies beyond the paper: their own section after the paper's figures, their results
+// counted apart from the paper's claims, and judged (a failed result is a problem) once built.
+TEST_F(Page, BeyondThePaperIsApartAndJudgedOnceBuilt) {
+  const fs::path claims = dir_ / "extra_claims";
+  fs::create_directories(claims);
+  std::ofstream(claims / "study.toml") << R"([[claims]]
+id = "extra-close"
+where = "Beyond the paper: a study"
+claim = "x is one"
+printed = "1"
+dataset = "extra_study"
+field = "/x"
+check = "close"
+value = 1.0
+tolerance = 0.1
+tolerance_basis = "a stated resolution"
+
+[[claims]]
+id = "extra-greater"
+where = "Beyond the paper: a study"
+claim = "y is positive"
+printed = "> 0"
+dataset = "extra_study"
+field = "/y"
+check = "greater"
+value = 0.0
+)";
+  kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
+                                     (dir_ / "data").string(), dir_.string()};
+  in.extra_specs_dir = (kSource / "paper/extra").string();
+  in.extra_claims_dir = claims.string();
+
+  auto summary = kneewalk::figures::write_report(in);
+  EXPECT_EQ(summary.extras.size(), 2u);
+  EXPECT_EQ(summary.extras_totals(), "beyond the paper: 0 hold, 0 fail, 2 not computed, of 2 results");
+  EXPECT_TRUE(std::none_of(summary.problems().begin(), summary.problems().end(),
+                           [](const std::string& p) { return p.find("extra") != std::string::npos; }))
+      << "extras not built are not a failure of `make figures`";
+  std::string page = slurp(dir_ / "index.html");
+  ASSERT_NE(page.find("id=\"beyond\""), std::string::npos);
+  EXPECT_LT(page.find("id=\"figures\""), page.find("id=\"beyond\""));
+  EXPECT_NE(page.find("<code>make extras</code>"), std::string::npos);
+
+  std::ofstream(dir_ / "data/extra_study.csv.json") << R"({"x": 1.05, "y": -2})";
+  summary = kneewalk::figures::write_report(in);
+  EXPECT_EQ(summary.extras_totals(), "beyond the paper: 1 hold, 1 fail, 0 not computed, of 2 results");
+  const auto problems = summary.problems();
+  EXPECT_NE(std::find(problems.begin(), problems.end(), "result extra-greater fails"), problems.end());
+  // The paper's totals do not count them.
+  EXPECT_EQ(summary.results.size(), kneewalk::figures::load_claims((kSource / "paper/claims.toml").string()).size());
+  EXPECT_EQ(summary.total(kneewalk::figures::ClaimKind::Reproduction) + summary.total(kneewalk::figures::ClaimKind::Consistency),
+            static_cast<int>(summary.results.size()));
+  page = slurp(dir_ / "index.html");
+  EXPECT_NE(page.find("id=\"claim-extra-greater\""), std::string::npos);
+  EXPECT_NE(page.find("<td class=\"verdict\">fails"), std::string::npos);
+  EXPECT_NE(slurp(dir_ / "REPORT.md").find("## Beyond the paper"), std::string::npos);
+}
+
 // With the build's datasets (make figures), every claim's value and difference at a few
 // significant digits.
 TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
