@@ -1,53 +1,43 @@
-// kneewalk: command-line front end of the library.
-#include <cstdio>
-#include <exception>
+// kneewalk: command-line front end of the library. The physics commands run here; the two that
+// draw (figure-render, video) run in kneewalk-draw beside this binary, so a script calling
+// `kneewalk fixed-point` a thousand times never loads Cairo, OSMesa or libav.
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <string>
+
+#include <unistd.h>
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "io/build_info.hpp"
-#include "model/params.hpp"
+#include "cli/run_app.hpp"
+
+namespace {
+
+// Replaces this process by kneewalk-draw with the same arguments; returns only on failure.
+int forward_to_draw(char** argv) {
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  std::string draw = "kneewalk-draw";
+  if (n > 0) {
+    const std::string exe(self, static_cast<std::size_t>(n));
+    draw = exe.substr(0, exe.rfind('/') + 1) + draw;
+  }
+  execv(draw.c_str(), argv);  // argv[0] stays: usage lines read "kneewalk video ..."
+  std::cerr << "kneewalk: " << argv[1] << " runs " << draw << ", which could not start: " << std::strerror(errno) << "\n";
+  return kneewalk::cli::kExitFailure;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && kneewalk::cli::is_draw_command(argv[1])) return forward_to_draw(argv);
   CLI::App app{"kneewalk: kneed biped walking by parametric excitation (Harata et al.)"};
-  app.require_subcommand(1);
-  app.footer(kneewalk::cli::kExitFooter);
-  app.set_version_flag("--version", std::string(kneewalk::build::version()) + " (" + kneewalk::build::commit() + ")");
   kneewalk::cli::register_fixed_point(app);
   kneewalk::cli::register_simulate(app);
   kneewalk::cli::register_figure(app);
   kneewalk::cli::register_sweep(app);
   kneewalk::cli::register_basin(app);
-  kneewalk::cli::register_video(app);
-  // CLI11 would only say "a subcommand is required": name the word it did not know.
-  if (argc > 1 && argv[1][0] != '-') {
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) known |= sub->get_name() == argv[1];
-    if (!known) {
-      std::cerr << "kneewalk: unknown command '" << argv[1] << "' (see kneewalk --help)\n";
-      return kneewalk::cli::kExitUsage;
-    }
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "kneewalk: " << e.what() << "\n";
-    return kneewalk::cli::kExitUsage;
-  } catch (const std::invalid_argument& e) {  // ParameterError among them: an impossible value
-    std::cerr << "kneewalk: " << e.what() << "\n";
-    return kneewalk::cli::kExitUsage;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "kneewalk: out of memory\n";
-    return kneewalk::cli::kExitFailure;
-  } catch (const std::exception& e) {
-    std::cerr << "kneewalk: " << e.what() << "\n";
-    return kneewalk::cli::kExitFailure;
-  }
-  return 0;
+  kneewalk::cli::register_draw_commands_help(app);
+  return kneewalk::cli::run_app(app, argc, argv);
 }

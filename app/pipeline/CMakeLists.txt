@@ -1,5 +1,13 @@
-# The figure registry: above both halves of the figure pipeline, beside the command line.
+# The figure registry, in halves: the compute stages (linked by `kneewalk`, which must not load
+# the drawing stack) and the render stages (`kneewalk-draw`); the whole pairs them for the tests.
+add_library(kneewalk_pipeline_data STATIC data_stages.cpp)
+target_include_directories(kneewalk_pipeline_data PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(kneewalk_pipeline_data PUBLIC kneewalk_figures kneewalk_base tomlplusplus::tomlplusplus)
+
+add_library(kneewalk_pipeline_render STATIC render_stages.cpp)
+target_include_directories(kneewalk_pipeline_render PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(kneewalk_pipeline_render PUBLIC kneewalk_figrender kneewalk_base tomlplusplus::tomlplusplus PkgConfig::CAIRO)
+
 add_library(kneewalk_pipeline STATIC figure_registry.cpp)
 target_include_directories(kneewalk_pipeline PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(kneewalk_pipeline PUBLIC kneewalk_figures kneewalk_figrender kneewalk_base
-  tomlplusplus::tomlplusplus PkgConfig::CAIRO)
+target_link_libraries(kneewalk_pipeline PUBLIC kneewalk_pipeline_data kneewalk_pipeline_render)

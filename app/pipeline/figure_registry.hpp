@@ -1,8 +1,8 @@
 #pragma once
-// The one registry of the figure pipeline: every figure id with the compute stage that writes
-// its datasets and the render stage that draws them. Both stages' commands, the image tests and
-// the report read it, so the two halves of a figure cannot drift apart. It sits above both
-// halves (it links the compute layers and the renderers), as the command line does.
+// The figure registry whole: every figure id with the compute stage that writes its datasets
+// and the render stage that draws them, paired from the two halves (data_stages.hpp for
+// `kneewalk`, render_stages.hpp for `kneewalk-draw`), which must list the same ids. The image
+// tests read it; it sits above both halves (it links the compute layers and the renderers).
 #include <map>
 #include <string>
 
@@ -16,7 +16,8 @@ struct FigureStages {
   figures::RenderFn render;
 };
 
-// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/.
+// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/. Throws std::logic_error
+// when one half names an id the other does not.
 const std::map<std::string, FigureStages>& figure_registry();
 // Throws std::runtime_error naming the id and the known ones.
 const FigureStages& figure_stages(const std::string& id);

@@ -188,6 +188,40 @@ TEST(BadSpec, AMalformedFileNamesItsLine) {
                dir.file("bad.toml") + ":2");
 }
 
+// A [ci] table overrides its keys only under --ci; a bad override is refused under either
+// profile, naming [ci], so a full run cannot hide what CI will meet.
+TEST(CiProfile, OverridesApplyOnlyUnderCiAndABadOneIsRefusedEitherWay) {
+  TempDir dir;
+  const std::string spec = spec_with(dir, "fig06", "[reference]", "[ci.simulation]\nt_end = 0.5\n\n[reference]");
+  ASSERT_EQ(kw("figure-data fig06 --spec " + spec + " --out " + dir.file("full")).code, 0);
+  ASSERT_EQ(kw("figure-data fig06 --ci --spec " + spec + " --out " + dir.file("ci")).code, 0);
+  const std::string full = slurp(dir.file("full") + "/fig06.csv"), ci = slurp(dir.file("ci") + "/fig06.csv");
+  EXPECT_LT(ci.size() * 3, full.size()) << "t_end 0.5 of 3.0 should write a sixth of the rows";
+  EXPECT_EQ(slurp(dir.file("full") + "/fig06.timing.json").find("profile"), std::string::npos);
+  EXPECT_NE(slurp(dir.file("ci") + "/fig06.timing.json").find("\"profile\":\"ci\""), std::string::npos);
+
+  const std::string bad = spec_with(dir, "fig06", "[reference]", "[ci.simulation]\nt_end = -1\n\n[reference]");
+  for (const char* profile : {"", "--ci "}) {
+    const CommandRun r = kw(std::string("figure-data fig06 ") + profile + "--spec " + bad + " --out " + dir.file("bad"));
+    expect_error(r, kFailure, "[ci]: key 'simulation.t_end'");
+  }
+  const std::string not_table = spec_with(dir, "fig06", "[reference]", "[ci]\nsimulation = 3\n\n[reference]");
+  expect_error(kw("figure-data fig06 --spec " + not_table + " --out " + dir.file("bad")), kFailure, "ci.simulation");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad")));
+}
+
+// kneewalk hands the drawing commands to kneewalk-draw: the same arguments, the same errors.
+TEST(DrawCommands, ForwardToKneewalkDrawWithTheirErrors) {
+  TempDir dir;
+  expect_error(kw("figure-render fig06 --data " + dir.path().string() + " --out " + dir.file("f") + " --bogus"), kUsage,
+               "--bogus");
+  expect_error(kw("video --view 4d --out " + dir.file("v.mp4")), kUsage, "--view");
+  const CommandRun help = kw("--help");
+  EXPECT_NE(help.out.find("figure-render"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("video"), std::string::npos) << help.out;
+  EXPECT_TRUE(dir.entries().empty());
+}
+
 // --- 7. NaN and infinities on the command line ---------------------------------------------
 class BadFlag : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 

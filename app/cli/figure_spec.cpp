@@ -1,0 +1,31 @@
+#include "cli/figure_spec.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+
+namespace kneewalk::cli {
+
+figures::Spec load_figure_spec(const std::string& id, const std::string& path, bool ci) {
+  std::string file = path;
+  if (file.empty()) {
+    file = "paper/figures/" + id + ".toml";  // the error names the paper's place
+    if (!std::filesystem::exists(file) && std::filesystem::exists("paper/extra/" + id + ".toml"))
+      file = "paper/extra/" + id + ".toml";
+  }
+  figures::Spec s = figures::Spec::load(file, ci ? figures::Profile::Ci : figures::Profile::Full);
+  if (s.id() != id) throw std::runtime_error(file + ": id is '" + s.id() + "', expected '" + id + "'");
+  return s;
+}
+
+void record_time(const std::string& path, const char* key, std::chrono::steady_clock::time_point t0,
+                 const figures::Spec& spec) {
+  nlohmann::json t{{key, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  if (spec.profile() == figures::Profile::Ci) t["profile"] = "ci";
+  io::write_file_atomic(path, t.dump() + "\n");
+}
+
+}  // namespace kneewalk::cli

@@ -1,0 +1,50 @@
+#include "cli/run_app.hpp"
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <stdexcept>
+
+#include "cli/options.hpp"
+#include "io/build_info.hpp"
+
+namespace kneewalk::cli {
+
+int run_app(CLI::App& app, int argc, char** argv) {
+  app.require_subcommand(1);
+  app.footer(kExitFooter);
+  app.set_version_flag("--version", std::string(build::version()) + " (" + build::commit() + ")");
+  // CLI11 would only say "a subcommand is required": name the word it did not know.
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) known |= sub->get_name() == argv[1];
+    if (!known) {
+      std::cerr << "kneewalk: unknown command '" << argv[1] << "' (see kneewalk --help)\n";
+      return kExitUsage;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {  // ParameterError among them: an impossible value
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "kneewalk: out of memory\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "kneewalk: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return 0;
+}
+
+}  // namespace kneewalk::cli

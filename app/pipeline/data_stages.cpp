@@ -1,0 +1,33 @@
+#include "pipeline/data_stages.hpp"
+
+#include "pipeline/stage_lookup.hpp"
+
+namespace kneewalk::pipeline {
+
+const std::map<std::string, figures::DataFn>& data_stages() {
+  using namespace figures;
+  static const std::map<std::string, DataFn> stages{
+      {"fig01", fig01_data},
+      {"fig02", fig02_data},
+      {"fig03", fig03_data},
+      {"fig04", fig04_data},
+      {"fig05", fig05_data},
+      {"fig06", double_pendulum_data},
+      {"fig07", double_pendulum_data},
+      {"fig08", double_pendulum_data},
+      {"fig09", fig09_data},
+      {"fig10", fig10_data},
+      {"fig11", fig11_data},
+      {"fig12", fig12_data},
+      {"fig13", fig13_data},
+      {"fig14", fig14_data},
+      {"fig15", fig15_data},
+      {"fig16", fig16_data},
+      {"basin3d", basin3d_data},  // paper/extra/basin3d.toml, make basin3d
+  };
+  return stages;
+}
+
+const figures::DataFn& data_stage(const std::string& id) { return find_stage(data_stages(), id); }
+
+}  // namespace kneewalk::pipeline
