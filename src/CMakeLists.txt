@@ -11,6 +11,8 @@ kw_layer(geometry)
 kw_layer(model    SEES geometry                              LINKS kneewalk_base)
 kw_layer(sim      SEES geometry model                        LINKS kneewalk_base)
 kw_layer(analysis SEES geometry model sim                    LINKS kneewalk_base)
+# NLopt is the optimiser's implementation detail: no header of ours includes it.
+target_link_libraries(kneewalk_analysis PRIVATE NLopt::nlopt)
 kw_layer(io       SEES geometry                              LINKS kneewalk_base
                   SOURCES ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 kw_layer(spec     SEES geometry model io                     LINKS kneewalk_base tomlplusplus::tomlplusplus)

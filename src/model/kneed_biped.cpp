@@ -47,7 +47,7 @@ KneedBiped::KneedBiped(const BipedParams& p) : p_(p) {
 }
 
 KneeReference knee_reference(const ReferenceParams& ref, double t) {
-  return knee_reference_t(ref.Am, ref.Tset, ref.delta, t);
+  return knee_reference_t(ref, ref.Am, ref.Tset, ref.delta, t);
 }
 
 Dynamics dynamics(const KneedBiped& model, const Vec3& th, const Vec3& dth) {

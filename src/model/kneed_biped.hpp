@@ -5,6 +5,7 @@
 // θ2: swing thigh, θ3: swing shank. Knee flexion is θ3 − θ2 ≥ 0 (the shank swings back).
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -37,6 +38,44 @@ KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, c
   const S c = cos(w * (t - delta));
   return {Am * s * s * s, 3.0 * Am * w * s * s * c, Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
 }
+// The rich flexion family (issue 17): a Bézier curve of degree N = m + 3 on s = t/T_set ∈ [0, 1]
+// whose ordinates are 0, 0, c_1..c_m, 0, 0, so that f = ḟ = 0 at both ends (the step starts with
+// the knee locked and the lock at T_set stays lossless); m = shape.size() ≤ kMaxShape. Generic in
+// the scalar like eq. (4), with the ordinates constant; f̈ may jump at 0 and T_set.
+constexpr std::size_t kMaxShape = 12;
+template <class S>
+KneeReferenceT<S> bezier_reference_t(const std::vector<double>& shape, const S& Tset, const S& t) {
+  if (t < 0.0 || t > Tset) return {};
+  const int N = static_cast<int>(shape.size()) + 3;
+  double c[kMaxShape + 4] = {};
+  for (std::size_t k = 0; k < shape.size(); ++k) c[k + 2] = shape[k];
+  const S s = t / Tset, r = 1.0 - s;
+  // de Casteljau on the ordinates and on their first and second differences.
+  auto curve = [&](int order) {
+    const int n = N - order;
+    S b[kMaxShape + 4]{};
+    for (int k = 0; k <= n; ++k) {
+      const double d = order == 0 ? c[k] : order == 1 ? c[k + 1] - c[k] : c[k + 2] - 2.0 * c[k + 1] + c[k];
+      b[k] = S(d);
+    }
+    for (int level = n; level > 0; --level)
+      for (int k = 0; k < level; ++k) b[k] = r * b[k] + s * b[k + 1];
+    return b[0];
+  };
+  const double n1 = N, n2 = N * (N - 1.0);
+  return {curve(0), curve(1) * (n1 / Tset), curve(2) * (n2 / (Tset * Tset))};
+}
+
+// The reference of `ref`'s family at t: eq. (4) in (A_m, T_set, δ), or the Bézier flexion when
+// ref.shape is set (A_m and δ then unused). The parameters come apart so that a caller can seed
+// their derivatives.
+template <class S>
+KneeReferenceT<S> knee_reference_t(const ReferenceParams& ref, const S& Am, const S& Tset, const S& delta,
+                                   const S& t) {
+  if (!ref.shape.empty()) return bezier_reference_t(ref.shape, Tset, t);
+  return knee_reference_t(Am, Tset, delta, t);
+}
+// The reference of `ref`'s family at t.
 KneeReference knee_reference(const ReferenceParams& ref, double t);
 
 // The model: parameters plus the constants derived from them once (the point-mass table).

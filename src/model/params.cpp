@@ -40,6 +40,10 @@ void BipedParams::validate() const {
 void ReferenceParams::validate() const {
   for (const auto& f : reference_fields()) checked(f.name, this->*f.member, f.range);
   require(delta < Tset, "delta", delta, "must satisfy 0 <= delta < Tset");
+  if (shape.empty()) return;
+  require(delta == 0.0, "delta", delta, "must be 0 with a Bezier flexion (it starts at t = 0)");
+  require(shape.size() <= 12, "shape", static_cast<double>(shape.size()), "must hold at most 12 ordinates");
+  for (double c : shape) require(std::isfinite(c) && std::abs(c) <= M_PI, "shape", c, "must hold ordinates in [-pi, pi]");
 }
 
 BipedParams with_thigh_length(BipedParams p, double a2) {

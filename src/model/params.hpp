@@ -1,4 +1,5 @@
 #pragma once
+#include <vector>
 // Physical and reference-trajectory parameters of the kneed biped (Table I, eq. 4).
 // Plain data: the stance leg's m1, r1, I are derived from the swing-leg segments so that
 // changing a segment keeps the two legs the same body.
@@ -49,6 +50,9 @@ struct ReferenceParams {
   double Am = 1.2;    // amplitude [rad]
   double Tset = 0.8;  // settling time [s]
   double delta = 0.2; // bending delay [s]; 0 gives eq. (3)
+  // Empty: eq. (4). Otherwise the knee follows the Bézier flexion of these ordinates [rad] on
+  // [0, T_set] instead (bezier_reference_t, issue 17); Am is then unused and δ must be 0.
+  std::vector<double> shape{};
   void validate() const;
 };
 

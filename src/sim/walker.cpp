@@ -34,7 +34,7 @@ double phi(const StateK<K>& y, int row, int col) {
 template <int K>
 KneeReferenceT<Ad<K>> reference_ad(const ReferenceParams& ref, double t) {
   const bool seeded = K > kSectionColumns;  // an index out of range makes a constant
-  return knee_reference_t(ad_variable<K>(ref.Am, seeded ? kSectionColumns : K),
+  return knee_reference_t(ref, ad_variable<K>(ref.Am, seeded ? kSectionColumns : K),
                           ad_variable<K>(ref.Tset, seeded ? kSectionColumns + 1 : K),
                           ad_variable<K>(ref.delta, seeded ? kSectionColumns + 2 : K), Ad<K>(t));
 }
@@ -101,7 +101,7 @@ struct EventSensitivity {
 
   EventSensitivity(const Flow<K>& flow, const StateK<K>& y, double t) {
     for (int r = 0; r < 4; ++r) x[r] = ad_variable<kGradVars>(y[r], r);
-    f = knee_reference_t(ad_variable<kGradVars>(flow.ref.Am, 5), ad_variable<kGradVars>(flow.ref.Tset, 6),
+    f = knee_reference_t(flow.ref, ad_variable<kGradVars>(flow.ref.Am, 5), ad_variable<kGradVars>(flow.ref.Tset, 6),
                          ad_variable<kGradVars>(flow.ref.delta, 7), ad_variable<kGradVars>(t, 4));
     th[0] = x[0];
     th[1] = x[1];

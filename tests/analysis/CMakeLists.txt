@@ -1,3 +1,7 @@
 add_executable(analysis_tests gait_test.cpp sensitivity_test.cpp)
 target_link_libraries(analysis_tests PRIVATE kneewalk_study GTest::gtest_main)
 gtest_discover_tests(analysis_tests PROPERTIES LABELS unit)
+
+add_executable(optimize_tests optimize_test.cpp)
+target_link_libraries(optimize_tests PRIVATE kneewalk_study GTest::gtest_main)
+gtest_discover_tests(optimize_tests PROPERTIES LABELS unit)

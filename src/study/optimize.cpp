@@ -1,0 +1,233 @@
+#include "study/optimize.hpp"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "analysis/parallel.hpp"
+
+namespace kneewalk::study::optimize {
+
+namespace {
+
+analysis::Problem problem(const Config& c, const ReferenceParams& start) {
+  analysis::Problem p;
+  p.model = c.model;
+  p.model.ref = start;
+  p.family = c.family;
+  p.free = c.free;
+  p.lower = c.lower;
+  p.upper = c.upper;
+  p.shape_lower = c.shape_lower;
+  p.shape_upper = c.shape_upper;
+  p.limits = c.limits;
+  return p;
+}
+
+// The least-μ run of `solver` whose optimum meets every constraint to the solvers' tolerance.
+constexpr double kFeasible = 1e-6;
+Best best_of(const std::vector<Run>& runs, analysis::Solver solver) {
+  Best b;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const analysis::Optimum& o = runs[i].optimum;
+    if (runs[i].solver != solver || !o.best || o.max_violation > kFeasible) continue;
+    if (b.run < 0 || o.best->descriptors.specific_resistance <
+                         runs[b.run].optimum.best->descriptors.specific_resistance)
+      b.run = static_cast<int>(i);
+  }
+  return b;
+}
+
+}  // namespace
+
+std::vector<ReferenceParams> seeded_starts(const Config& c) {
+  if (c.starts < 1) throw std::runtime_error("--starts must be at least 1");
+  std::vector<ReferenceParams> out{c.model.ref};
+  std::mt19937_64 gen(c.seed);
+  for (int i = 1; i < c.starts; ++i) {
+    double v[3] = {c.model.ref.Am, c.model.ref.Tset, c.model.ref.delta};
+    for (int j = 0; j < 3; ++j) {
+      const double u = static_cast<double>(gen() >> 11) * 0x1.0p-53;  // the same on every platform
+      if (c.free[j]) v[j] = c.start_lower[j] + u * (c.start_upper[j] - c.start_lower[j]);
+    }
+    out.push_back({v[0], v[1], v[2]});
+  }
+  if (c.family == analysis::Family::Bezier) {
+    if (c.shape_size < 1 || c.shape_size > static_cast<int>(kMaxShape))
+      throw std::runtime_error("the spline family needs 1 to " + std::to_string(kMaxShape) + " ordinates");
+    for (ReferenceParams& r : out) {
+      std::vector<double> shape = analysis::fit_shape(r, c.shape_size);
+      for (double& x : shape) x = std::clamp(x, c.shape_lower, c.shape_upper);
+      r.delta = 0.0;
+      r.shape = shape;
+    }
+  }
+  return out;
+}
+
+Result run(const Config& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r;
+  r.config = c;
+  r.config.on_evaluation = {};
+  const std::optional<analysis::GaitPoint> paper = analysis::gait_point(c.model, analysis::paper_fixed_point(), 200);
+  if (!paper) throw std::runtime_error("the start reference has no period-1 gait");
+  r.paper = *paper;
+  r.starts = seeded_starts(c);
+  std::vector<std::optional<analysis::GaitPoint>> start_gaits(r.starts.size());
+  for (std::size_t i = 0; i < r.starts.size(); ++i)
+    r.runs.push_back({analysis::Solver::Slsqp, static_cast<int>(i), {}}),
+        r.runs.push_back({analysis::Solver::Cobyla, static_cast<int>(i), {}});
+  const unsigned threads = analysis::thread_count(c.threads);
+  analysis::parallel_for(r.starts.size(), threads, [&](std::size_t i) {
+    sim::WalkerInputs m = c.model;
+    m.ref = r.starts[i];
+    start_gaits[i] = analysis::gait_point(m, r.paper.gait.fp.x, 200);
+  });
+  std::function<void(double)> tick = [&c](double) {
+    if (c.on_evaluation) c.on_evaluation();
+  };
+  analysis::parallel_for(r.runs.size(), threads, [&](std::size_t k) {
+    Run& run = r.runs[k];
+    run.optimum.solver = run.solver;
+    run.optimum.start = r.starts[run.start];
+    const std::optional<analysis::GaitPoint>& g = start_gaits[run.start];
+    if (g) run.optimum = analysis::optimize(problem(c, r.starts[run.start]), run.solver, *g, c.options, tick);
+  });
+  r.slsqp = best_of(r.runs, analysis::Solver::Slsqp);
+  r.cobyla = best_of(r.runs, analysis::Solver::Cobyla);
+  for (Best* b : {&r.slsqp, &r.cobyla})
+    if (b->run >= 0) b->verification = analysis::verify_gait(c.model, *r.runs[b->run].optimum.best, c.limits, c.verify_steps);
+
+  // The front: from the least-μ optimum, SLSQP under a least speed, each speed alone.
+  const Best& from = r.slsqp.run >= 0 ? r.slsqp : r.cobyla;
+  if (!c.pareto_speeds.empty() && from.run >= 0) {
+    const analysis::GaitPoint& start = *r.runs[from.run].optimum.best;
+    r.pareto.resize(c.pareto_speeds.size());
+    analysis::parallel_for(r.pareto.size(), threads, [&](std::size_t k) {
+      Config ck = c;
+      ck.limits.min_speed = c.pareto_speeds[k];
+      ParetoPoint& pp = r.pareto[k];
+      pp.min_speed = c.pareto_speeds[k];
+      pp.optimum = analysis::optimize(problem(ck, start.ref), analysis::Solver::Slsqp, start, c.options, tick);
+      if (pp.optimum.best) pp.verification = analysis::verify_gait(c.model, *pp.optimum.best, ck.limits, c.verify_steps);
+    });
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim) {
+  const analysis::GaitDescriptors& d = g.descriptors;
+  nlohmann::json multipliers = nlohmann::json::array();
+  for (auto z : g.gait.fp.multipliers) multipliers.push_back(std::abs(z));
+  nlohmann::json cons;
+  const auto cv = analysis::constraint_values(g, lim);
+  for (std::size_t i = 0; i < cv.size(); ++i) cons[analysis::kConstraintNames[i]] = cv[i];
+  nlohmann::json j{{"Tset", g.ref.Tset}};
+  if (g.ref.shape.empty())
+    j["Am"] = g.ref.Am, j["delta"] = g.ref.delta;
+  else
+    j["shape"] = g.ref.shape;
+  j.update(nlohmann::json{
+          {"fixed_point", {g.gait.fp.x[0], g.gait.fp.x[1], g.gait.fp.x[2]}},
+          {"specific_resistance", d.specific_resistance},
+          {"speed", d.speed},
+          {"step_period", d.step_period},
+          {"step_length", d.step_length},
+          {"multiplier", g.multiplier},
+          {"multipliers", multipliers},
+          {"clearance", d.clearance},
+          {"min_clearance", d.min_clearance},
+          {"peak_torque", g.torque},
+          {"knee_work", d.knee_work},
+          {"constraints", cons}});
+  return j;
+}
+
+namespace {
+
+nlohmann::json verification_json(const analysis::Verification& v) {
+  return {{"steps", v.steps},
+          {"min_settling_margin", v.min_settling_margin},
+          {"min_clearance", v.min_clearance},
+          {"max_torque", v.max_torque},
+          {"min_speed", v.min_speed},
+          {"drift", v.drift},
+          {"multiplier_estimate", v.multiplier_estimate},
+          {"holds", v.holds}};
+}
+
+nlohmann::json optimum_json(const analysis::Optimum& o, const analysis::GaitLimits& lim) {
+  nlohmann::json j{{"solver", analysis::to_string(o.solver)},
+                   {"start", o.start.shape.empty() ? nlohmann::json{o.start.Am, o.start.Tset, o.start.delta}
+                                                   : nlohmann::json{{"Tset", o.start.Tset}, {"shape", o.start.shape}}},
+                   {"evaluations", o.evaluations},
+                   {"nlopt_result", o.result},
+                   {"max_violation", o.max_violation}};
+  j["optimum"] = o.best ? to_json(*o.best, lim) : nlohmann::json(nullptr);
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Result& r) {
+  const Config& c = r.config;
+  const analysis::GaitLimits& lim = c.limits;
+  nlohmann::json j;
+  j["family"] = analysis::to_string(c.family);
+  j["objective"] = "mu";
+  if (c.family == analysis::Family::Eq4) j["free"] = {c.free[0], c.free[1], c.free[2]};
+  j["lower"] = c.lower;
+  j["upper"] = c.upper;
+  j["limits"] = {{"max_multiplier", lim.max_multiplier},
+                 {"settle_margin", lim.settle_margin},
+                 {"min_clearance", lim.min_clearance},
+                 {"max_torque", lim.max_torque},
+                 {"min_speed", lim.min_speed ? nlohmann::json(*lim.min_speed) : nlohmann::json(nullptr)},
+                 {"min_bending", lim.min_bending}};
+  j["R"] = c.model.params.R;
+  j["seed"] = c.seed;
+  j["xtol_rel"] = c.options.xtol_rel;
+  j["paper"] = to_json(r.paper, lim);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Run& run : r.runs) runs.push_back(optimum_json(run.optimum, lim));
+  j["runs"] = runs;
+  const double mu0 = r.paper.descriptors.specific_resistance;
+  auto best = [&](const Best& b) -> nlohmann::json {
+    if (b.run < 0) return nullptr;
+    nlohmann::json o = optimum_json(r.runs[b.run].optimum, lim);
+    const double mu = r.runs[b.run].optimum.best->descriptors.specific_resistance;
+    o["improvement_percent"] = 100.0 * (mu0 - mu) / mu0;
+    o["verification"] = verification_json(b.verification);
+    return o;
+  };
+  j["best"] = {{"SLSQP", best(r.slsqp)}, {"COBYLA", best(r.cobyla)}};
+  if (r.slsqp.run >= 0 && r.cobyla.run >= 0) {
+    const analysis::GaitPoint &a = *r.runs[r.slsqp.run].optimum.best, &b = *r.runs[r.cobyla.run].optimum.best;
+    double dshape = 0.0;
+    for (std::size_t k = 0; k < a.ref.shape.size(); ++k) dshape = std::max(dshape, std::abs(a.ref.shape[k] - b.ref.shape[k]));
+    j["agreement"] = {{"Am", std::abs(a.ref.Am - b.ref.Am)},
+                      {"Tset", std::abs(a.ref.Tset - b.ref.Tset)},
+                      {"delta", std::abs(a.ref.delta - b.ref.delta)},
+                      {"shape", dshape},
+                      {"mu_relative", std::abs(a.descriptors.specific_resistance - b.descriptors.specific_resistance) /
+                                          a.descriptors.specific_resistance}};
+  }
+  nlohmann::json front = nlohmann::json::array();
+  for (const ParetoPoint& p : r.pareto) {
+    analysis::GaitLimits l = lim;
+    l.min_speed = p.min_speed;
+    nlohmann::json e = optimum_json(p.optimum, l);
+    e["min_speed"] = p.min_speed;
+    e["verification"] = verification_json(p.verification);
+    front.push_back(e);
+  }
+  j["pareto"] = front;
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+}  // namespace kneewalk::study::optimize

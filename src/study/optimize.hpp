@@ -1,0 +1,72 @@
+#pragma once
+// The gait-optimisation study (`kneewalk optimize`, the extras optimize_*): the knee reference
+// (eq. 4, or the Bézier flexion) of least specific resistance under the limits of analysis::GaitLimits, from seeded starts by
+// SLSQP and COBYLA in parallel, each optimum walked 100 steps to check its limits, and
+// optionally the Pareto front of μ against a least speed V̄.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/optimize.hpp"
+#include "analysis/progress.hpp"
+
+namespace kneewalk::study::optimize {
+
+struct Config {
+  sim::WalkerInputs model;  // Table I, the paper's reference (start 0), scuffing ending a step
+  analysis::Family family = analysis::Family::Eq4;
+  std::array<bool, 3> free{true, true, true};  // Eq4: A_m, T_set, δ; fixed ones keep model.ref's
+  std::array<double, 3> lower{0.6, 0.5, 0.0}, upper{1.6, 1.2, 0.5};
+  int shape_size = 5;                           // Bezier: free ordinates c_1..c_m
+  double shape_lower = 0.0, shape_upper = 2.5;  // [rad]
+  analysis::GaitLimits limits;
+  analysis::OptimizeOptions options;
+  int starts = 4;            // start 0 is model.ref; the others seeded in the start box
+  unsigned long seed = 1;
+  std::array<double, 3> start_lower{1.0, 0.7, 0.12}, start_upper{1.4, 0.9, 0.3};
+  std::vector<double> pareto_speeds;  // least speeds V̄ of the front [m/s]; empty: no front
+  int verify_steps = 100;
+  int threads = 0;
+  analysis::ProgressFn on_evaluation;  // once per objective evaluation, any thread
+};
+
+struct Run {
+  analysis::Solver solver;
+  int start = 0;
+  analysis::Optimum optimum;
+};
+
+struct Best {
+  int run = -1;  // index into runs; -1: no feasible optimum
+  analysis::Verification verification;
+};
+
+struct ParetoPoint {
+  double min_speed = 0.0;
+  analysis::Optimum optimum;
+  analysis::Verification verification;
+};
+
+struct Result {
+  Config config;
+  analysis::GaitPoint paper;              // the gait of model.ref
+  std::vector<ReferenceParams> starts;
+  std::vector<Run> runs;                  // start-major, SLSQP then COBYLA
+  Best slsqp, cobyla;                     // the least feasible μ of each solver
+  std::vector<ParetoPoint> pareto;
+  double seconds = 0.0;
+};
+
+// Throws std::runtime_error when the paper's reference has no gait, or a start count < 1.
+Result run(const Config& c);
+
+// The seeded starts: start 0 is model.ref, the others uniform in the start box (free components);
+// for the Bezier family each is replaced by its least-squares Bézier fit (fit_shape), δ = 0.
+std::vector<ReferenceParams> seeded_starts(const Config& c);
+
+nlohmann::json to_json(const Result& r);
+nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim);
+
+}  // namespace kneewalk::study::optimize
