@@ -24,6 +24,7 @@ const std::map<std::string, FigureStages>& figure_registry() {
       {"fig15", {fig15_data, fig15_render}},
       {"fig16", {fig16_data, schematic_render}},
       {"basin3d", {basin3d_data, basin3d_render}},  // paper/extra/basin3d.toml, make basin3d
+      {"optimize", {optimize_data, optimize_render}},  // paper/extra/optimize.toml, issue 17
   };
   return registry;
 }

@@ -289,19 +289,20 @@ Optimum optimize(const Problem& p, Solver solver, const GaitPoint& start_gait, c
 }
 
 std::vector<double> fit_shape(const ReferenceParams& ref, int m, int samples) {
-  Eigen::MatrixXd A(samples, m);
-  Eigen::VectorXd b(samples);
-  for (int i = 0; i < samples; ++i) {
-    const double t = ref.Tset * (i + 0.5) / samples;
-    b[i] = knee_reference(ref, t).f;
-    for (int k = 0; k < m; ++k) {
-      std::vector<double> unit(m, 0.0);
-      unit[k] = 1.0;
-      A(i, k) = bezier_reference_t(unit, ref.Tset, t).f;
-    }
+  // The control polygon of a smooth curve follows it: each ordinate is eq. (4) at its Greville
+  // abscissa k/N (so every ordinate is ≥ 0), and the whole is scaled to eq. (4)'s peak.
+  const int N = m + 3;
+  std::vector<double> c(m);
+  for (int k = 0; k < m; ++k) c[k] = knee_reference(ref, ref.Tset * (k + 2.0) / N).f;
+  double peak = 0.0, target = 0.0;
+  for (int i = 0; i <= samples; ++i) {
+    const double t = ref.Tset * i / samples;
+    peak = std::max(peak, bezier_reference_t(c, ref.Tset, t).f);
+    target = std::max(target, knee_reference(ref, t).f);
   }
-  const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
-  return {c.data(), c.data() + m};
+  if (peak > 0.0)
+    for (double& x : c) x *= target / peak;
+  return c;
 }
 
 Verification verify_gait(const sim::WalkerInputs& model, const GaitPoint& g, const GaitLimits& lim, int steps) {

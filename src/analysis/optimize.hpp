@@ -85,8 +85,8 @@ struct Optimum {
 Optimum optimize(const Problem& p, Solver solver, const GaitPoint& start_gait, const OptimizeOptions& opt,
                  const std::function<void(double)>& on_evaluation = {});
 
-// The Bézier ordinates (m of them) closest in least squares, on `samples` points of [0, T_set],
-// to eq. (4) with `ref`: the spline family's start beside the paper's reference.
+// Bézier ordinates (m of them) shaped like eq. (4) with `ref` and with its peak (found on
+// `samples` + 1 points of [0, T_set]): the spline family's start beside the paper's reference.
 std::vector<double> fit_shape(const ReferenceParams& ref, int m, int samples = 200);
 
 // Walks `steps` steps from the gait's fixed point with the walker's own (recording) tolerances,

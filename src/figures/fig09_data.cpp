@@ -8,15 +8,13 @@
 
 namespace kneewalk::figures {
 
-namespace {
-// Half-period of small swings of the straight swing leg about a fixed hip: the optimal
-// (Lavrovskii–Formalskii) pumping shortens the pendulum at the bottom of the swing (t = T/4 of
-// the full period) and lengthens it at the extreme (T/2), both instantaneously.
 double swing_half_period(const BipedParams& p) {
   const double I_hip = p.m2 * p.r2 * p.r2 + p.m3 * (p.a2 + p.r3) * (p.a2 + p.r3);
   const double md = p.m2 * p.r2 + p.m3 * (p.a2 + p.r3);
   return M_PI * std::sqrt(I_hip / (md * p.g));
 }
+
+namespace {
 
 // Distance of a reference (eq. 4) from the optimal trajectory over [0, t_end], by the midpoint
 // rule on n cells: L2 = sqrt(∫ (f − f_opt)² dt) and L1 = ∫ |f − f_opt| dt [rad·s^(1/2), rad·s].

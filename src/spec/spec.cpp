@@ -106,6 +106,17 @@ const std::map<std::string, Table>& tables() {
         {"delta_to", Kind::Number, Range::between(0.0, 1e3)},
         {"cells", Kind::Count, Range::count(1, 1e7)}}},
       {"section51", {{"Tset", Kind::Number, up_to(1e3)}, {"steps", Kind::Count, Range::count(1, 1e5)}}},
+      // Issue 17's gait optimisation: starts, limits, the Bézier size, the front's least speeds.
+      {"optimize",
+       {{"starts", Kind::Count, Range::count(1, 64)},
+        {"seed", Kind::Count, Range::count(0, 1e9)},
+        {"max_torque", Kind::Number, kPositive},
+        {"max_multiplier", Kind::Number, Range::between(0.0, 1.0)},
+        {"min_clearance", Kind::Number, kPositive},
+        {"settle_margin", Kind::Number, Range::non_negative()},
+        {"shape_size", Kind::Count, Range::count(1, 12)},
+        {"pareto", Kind::Numbers, kPositive}}},
+      {"history", {{"steps", Kind::Count, Range::count(1, 1000)}, {"rate", Kind::Number, up_to(1e5)}}},
       {"curves",
        {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()},
         {"styles", Kind::Texts, {}, kLineStyles}}},
@@ -128,6 +139,7 @@ const std::map<std::string, std::vector<std::string>>& figure_tables() {
       {"fig14", {"reference", "sweep", "trends", "model"}},
       {"fig15", {"reference", "basin", "ball", "model"}}, {"fig16", {"reference", "model"}},
       {"basin3d", {"reference", "basin", "model"}},
+      {"optimize", {"reference", "optimize", "history", "model"}},
   };
   return f;
 }
