@@ -139,3 +139,33 @@ TEST(Cli, ScuffingIsOneOptionSpelledTheSameEverywhere) {
     std::filesystem::remove(csv + ".json");
   }
 }
+
+// `kneewalk optimize` (issue 17) on the reduced problem of T_set fixed: the JSON carries both
+// solvers' optima, their constraint values and the 100-step verification; μ falls below the
+// paper's gait.
+TEST(Cli, OptimizeJsonReportsBothSolversAndTheirChecks) {
+  const CliRun r = run("optimize --family eq4 --objective mu --fix Tset --starts 1 --json -q");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  const double mu0 = j["paper"]["specific_resistance"].get<double>();
+  for (const char* solver : {"SLSQP", "COBYLA"}) {
+    const auto& b = j["best"][solver];
+    ASSERT_TRUE(b.is_object()) << solver;
+    EXPECT_LT(b["optimum"]["specific_resistance"].get<double>(), mu0) << solver;
+    EXPECT_EQ(b["optimum"]["Tset"].get<double>(), 0.8) << solver;
+    for (const auto& [name, value] : b["optimum"]["constraints"].items()) EXPECT_LE(value.get<double>(), 1e-6) << name;
+    EXPECT_TRUE(b["verification"]["holds"].get<bool>()) << solver;
+  }
+}
+
+TEST(Cli, OptimizeBadInputNamesTheOption) {
+  for (const auto& [args, culprit] : {std::pair{"optimize --family bogus", "--family"},
+                                      std::pair{"optimize --family spline --fix Am", "--fix"},
+                                      std::pair{"optimize --starts 0", "--starts"},
+                                      std::pair{"optimize --pareto 0.5,x", "--pareto"}}) {
+    const CliRun r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.out.find(culprit), std::string::npos) << args << " -> " << r.out;
+    EXPECT_LE(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << " -> " << r.out;
+  }
+}
