@@ -11,6 +11,7 @@ void register_simulate(CLI::App& app);
 void register_figure(CLI::App& app);  // figure-data, report
 void register_sweep(CLI::App& app);
 void register_basin(CLI::App& app);  // basin, basin-merge, basin-ball
+void register_optimize(CLI::App& app);
 // kneewalk-draw (Cairo, OSMesa, libav):
 void register_figure_render(CLI::App& app);
 void register_video(CLI::App& app);

@@ -24,6 +24,7 @@ const std::map<std::string, figures::DataFn>& data_stages() {
       {"fig15", fig15_data},
       {"fig16", fig16_data},
       {"basin3d", basin3d_data},  // paper/extra/basin3d.toml, make basin3d
+      {"optimize", optimize_data},  // paper/extra/optimize.toml (make extras)
   };
   return stages;
 }

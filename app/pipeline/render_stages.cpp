@@ -24,6 +24,7 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"fig15", fig15_render},
       {"fig16", schematic_render},
       {"basin3d", basin3d_render},  // paper/extra/basin3d.toml, make basin3d
+      {"optimize", optimize_render},  // paper/extra/optimize.toml (make extras)
   };
   return stages;
 }
