@@ -20,13 +20,15 @@ struct FixedPointArgs {
   study::gait::Config config;
   std::string guess;
   bool json = false;
+  DfcOptions dfc;
 };
 
 void run(FixedPointArgs a) {
   if (!a.guess.empty()) a.config.guess = parse_triple(a.guess, "--guess");
+  a.config.control = a.dfc.control();
   const study::gait::Result r = study::gait::run(a.config);
   if (a.json) {
-    std::cout << study::gait::to_json(r).dump(2) << "\n";
+    std::cout << study::gait::to_json(r, a.config).dump(2) << "\n";
     return;
   }
   const analysis::GaitFixedPoint& g = r.gait;
@@ -40,6 +42,14 @@ void run(FixedPointArgs a) {
   std::printf("multipliers |mu| =");
   for (double m : moduli) std::printf(" %.4f", m);
   std::printf("  (%s)\n", g.fp.stable() ? "stable" : "unstable");
+  if (a.config.control) {
+    // The control vanishes on the period-1 orbit: the same fixed point, other multipliers.
+    std::printf("with delayed feedback Am_k = Am + %g (%s_k - %s_k-1): multipliers |mu| =", a.config.control->gain,
+                std::string(analysis::dfc::to_string(a.config.control->state)).c_str(),
+                std::string(analysis::dfc::to_string(a.config.control->state)).c_str());
+    for (auto m : r.controlled_multipliers) std::printf(" %.4f", std::abs(m));
+    std::printf("  (%s)\n", std::abs(r.controlled_multipliers[0]) < 1.0 ? "stable" : "unstable");
+  }
   std::printf("step period T = %.4f s, step length = %.4f m, speed = %.4f m/s\n", d.step_period,
               d.step_length, d.speed);
   std::printf("specific resistance mu = %.5f, mid-swing clearance = %.4f m%s\n",
@@ -69,6 +79,7 @@ void register_fixed_point(CLI::App& app) {
   cmd->add_option("--settle", a->config.settle, "steps to walk before retrying Newton when it fails")
       ->check(in(Range::count(0, 1e6)));
   cmd->add_flag("--json", a->json, "print one JSON object");
+  add_dfc_options(*cmd, a->dfc);
   cmd->add_flag("--sensitivities", a->config.sensitivities,
                 "also the derivatives of the fixed point and of T, step length, speed, mu and "
                 "clearance with respect to Am, Tset, delta (implicit-function theorem)");

@@ -2,6 +2,10 @@
 // Command-line options shared by the subcommands: model and reference parameters.
 #include <CLI/CLI.hpp>
 
+#include <optional>
+#include <string>
+
+#include "analysis/dfc.hpp"
 #include "model/fields.hpp"
 #include "model/params.hpp"
 #include "sim/walker.hpp"
@@ -15,6 +19,15 @@ using ModelOptions = sim::WalkerInputs;
 void add_model_options(CLI::App& app, ModelOptions& m);
 // --scuffing ends-step|ignored, the one spelling of the switch on every command.
 void add_scuffing_option(CLI::App& app, sim::Scuffing& s);
+
+// --dfc-gain K [--dfc-state th1|dth1|dth2]: step-to-step delayed feedback control of A_m
+// (analysis/dfc.hpp); absent gain: no control.
+struct DfcOptions {
+  std::optional<double> gain;
+  std::string state = "th1";
+  std::optional<analysis::dfc::Control> control() const;
+};
+void add_dfc_options(CLI::App& app, DfcOptions& d);
 
 // Checks an option's text against a Range (NaN and infinities are refused): the same words as
 // the model's own validation and the spec files'.

@@ -24,6 +24,10 @@ const std::map<std::string, FigureStages>& figure_registry() {
       {"fig15", {fig15_data, fig15_render}},
       {"fig16", {fig16_data, schematic_render}},
       {"basin3d", {basin3d_data, basin3d_render}},  // paper/extra/basin3d.toml, make basin3d
+      {"orbit_am", {orbit_data, orbit_render}},     // paper/extra/orbit_am.toml (issue 15)
+      {"orbit_delta", {orbit_data, orbit_render}},  // paper/extra/orbit_delta.toml
+      {"dfc_region", {dfc_region_data, dfc_region_render}},    // paper/extra/dfc_region.toml
+      {"dfc_compare", {dfc_compare_data, dfc_compare_render}},  // paper/extra/dfc_compare.toml
   };
   return registry;
 }

@@ -39,6 +39,10 @@ void fig04_render(const Spec&, const std::string&, const std::string&);  // tele
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
 void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
+// Beyond the paper (issue 15).
+void orbit_render(const Spec&, const std::string&, const std::string&);  // orbit_am, orbit_delta
+void dfc_region_render(const Spec&, const std::string&, const std::string&);
+void dfc_compare_render(const Spec&, const std::string&, const std::string&);
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
 void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);

@@ -23,6 +23,11 @@ void fig04_data(const Spec&, const std::string&, const DataOptions&);  // telesc
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
 void fig15_data(const Spec&, const std::string&, const DataOptions&);  // basin of attraction
 void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make basin3d
+// Beyond the paper (issue 15): orbit diagrams with the Newton cascade (orbit_am, orbit_delta), the
+// delayed-feedback stability region and the controlled-versus-uncontrolled walk.
+void orbit_data(const Spec&, const std::string&, const DataOptions&);
+void dfc_region_data(const Spec&, const std::string&, const DataOptions&);
+void dfc_compare_data(const Spec&, const std::string&, const DataOptions&);
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).

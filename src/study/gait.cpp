@@ -16,11 +16,26 @@ Result run(const Config& c) {
     r.sensitivities = analysis::gait_sensitivities(w, r.gait);
     if (!r.sensitivities) throw std::runtime_error("the step from the fixed point failed when differentiated");
   }
+  if (c.control) {
+    const auto lin = analysis::dfc::linearise(w, r.gait.fp.x);
+    if (!lin) throw std::runtime_error("the step from the fixed point failed when differentiated");
+    r.controlled_multipliers = analysis::dfc::controlled_multipliers(*lin, *c.control);
+  }
   return r;
 }
 
-nlohmann::json to_json(const Result& r) {
-  return analysis::gait_json(r.gait, r.descriptors, r.sensitivities ? &*r.sensitivities : nullptr);
+nlohmann::json to_json(const Result& r, const Config& c) {
+  nlohmann::json j = analysis::gait_json(r.gait, r.descriptors, r.sensitivities ? &*r.sensitivities : nullptr);
+  if (c.control) {
+    nlohmann::json moduli = nlohmann::json::array(), complex = nlohmann::json::array();
+    for (auto m : r.controlled_multipliers) moduli.push_back(std::abs(m)), complex.push_back({m.real(), m.imag()});
+    j["dfc"] = {{"gain", c.control->gain},
+                {"state", std::string(analysis::dfc::to_string(c.control->state))},
+                {"multipliers", moduli},
+                {"multipliers_complex", complex},
+                {"stable", !r.controlled_multipliers.empty() && moduli[0].get<double>() < 1.0}};
+  }
+  return j;
 }
 
 }  // namespace kneewalk::study::gait

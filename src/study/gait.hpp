@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/dfc.hpp"
 #include "analysis/gait.hpp"
 #include "sim/walker.hpp"
 
@@ -17,12 +18,15 @@ struct Config {
   std::optional<Vec3> guess;     // Newton's start; default: the paper's printed fixed point
   int settle = 200;              // steps walked before retrying Newton when it fails
   bool sensitivities = false;    // also d/d(A_m, T_set, δ) of the fixed point and descriptors
+  // Delayed feedback control (analysis/dfc.hpp): the same fixed point, the augmented multipliers.
+  std::optional<analysis::dfc::Control> control;
 };
 
 struct Result {
   analysis::GaitFixedPoint gait;
   analysis::GaitDescriptors descriptors;
   std::optional<analysis::GaitSensitivities> sensitivities;
+  std::vector<std::complex<double>> controlled_multipliers;  // with a control: largest |·| first
 };
 
 // No period-1 gait for the parameters: the outcome that ended the search (Walked when Newton
@@ -37,6 +41,7 @@ struct NoGait : std::runtime_error {
 Result run(const Config& c);
 
 // The JSON form (`fixed-point --json`, Python's GaitFixedPoint.to_dict()).
-nlohmann::json to_json(const Result& r);
+// With a control in `c`, also "dfc": the gain, the state fed back and the augmented multipliers.
+nlohmann::json to_json(const Result& r, const Config& c = {});
 
 }  // namespace kneewalk::study::gait

@@ -1,0 +1,34 @@
+// Beyond the paper: orbit diagrams with the Newton cascade (paper/extra/orbit_am.toml,
+// orbit_delta.toml; study/bifurcation.hpp): <id>.csv (the walks' section states) and
+// <id>_branches.csv (the Newton branches), the flips and ratios in the first's sidecar.
+#include "figures/figure_data.hpp"
+#include "io/dataset.hpp"
+#include "study/bifurcation.hpp"
+
+namespace kneewalk::figures {
+
+void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
+  namespace bf = study::bifurcation;
+  bf::Config c;
+  const auto param = analysis::parse_sweep_param(spec.text("bifurcation.param"));
+  if (!param || *param == analysis::SweepParam::A2)
+    throw std::runtime_error(spec.path() + ": key 'bifurcation.param': must be Am or delta");
+  c.param = *param;
+  c.from = spec.number("bifurcation.from");
+  c.to = spec.number("bifurcation.to");
+  c.step = spec.number("bifurcation.step");
+  c.radii = spec.numbers("bifurcation.radii");
+  c.base = spec.biped();
+  c.ref = spec.reference();
+  c.scuffing = spec.text("bifurcation.scuffing", "ignored") == "ignored" ? sim::Scuffing::Ignored : sim::Scuffing::EndsStep;
+  c.orbit.transient = spec.integer("bifurcation.transient", c.orbit.transient);
+  c.orbit.record = spec.integer("bifurcation.record", c.orbit.record);
+  c.branches.max_period = spec.integer("bifurcation.max_period", c.branches.max_period);
+  c.threads = opt.threads;
+  const bf::Result r = bf::run(c, true);
+  nlohmann::json meta = bf::meta(r);
+  io::write_dataset(dir + "/" + spec.id() + "_branches.csv", bf::branch_dataset(r), meta);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", bf::orbit_dataset(r), meta);
+}
+
+}  // namespace kneewalk::figures

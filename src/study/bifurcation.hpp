@@ -1,0 +1,52 @@
+#pragma once
+// The bifurcation study beyond the paper (issue 15, paper/extra/orbit_*.toml): per foot radius,
+// the orbit diagram along A_m or δ and the Newton cascade of period 1, 2, 4, ... branches
+// (analysis/bifurcation.hpp), its datasets and sidecar, set up once for every front end.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/bifurcation.hpp"
+#include "io/dataset.hpp"
+
+namespace kneewalk::study::bifurcation {
+
+struct Config {
+  analysis::SweepParam param = analysis::SweepParam::Am;
+  double from = 1.0, to = 1.6, step = 0.01;
+  std::vector<double> radii{0.45, 0.50, 0.55};
+  BipedParams base;  // R replaced per radius
+  ReferenceParams ref;
+  sim::Scuffing scuffing = sim::Scuffing::Ignored;  // as Figs. 13–14
+  analysis::bif::OrbitOptions orbit;
+  analysis::bif::BranchOptions branches;
+  bool cascade = true;  // also the Newton branches
+  int threads = 0;
+};
+
+struct RadiusResult {
+  double R = 0.0;
+  std::vector<analysis::bif::OrbitValue> orbit;  // [grid index]
+  analysis::bif::Cascade cascade;
+};
+
+struct Result {
+  Config config;
+  std::vector<double> grid;
+  std::vector<RadiusResult> radii;
+};
+
+// Orbit diagrams and cascades of every radius, in parallel (results independent of threads).
+Result run(const Config& c, bool quiet = false);
+
+// One row per recorded section state (a failed value: one row with its outcome and NaN state).
+// Columns: R, <param>, n, th1, dth1, dth2, outcome, lyapunov.
+io::Dataset orbit_dataset(const Result& r);
+// One row per orbit point of every Newton branch value. Columns: R, <param>, period, point, th1,
+// dth1, dth2, stable, mult_neg_real (most negative real multiplier of DP^n), rho.
+io::Dataset branch_dataset(const Result& r);
+// Per radius: the walk's range ends and why, the flips, their interval ratios, the branches'
+// ends and the largest Lyapunov exponent along the diagram.
+nlohmann::json meta(const Result& r);
+
+}  // namespace kneewalk::study::bifurcation

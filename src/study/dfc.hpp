@@ -1,0 +1,67 @@
+#pragma once
+// Delayed feedback control beyond the paper (issue 15, paper/extra/dfc_*.toml;
+// analysis/dfc.hpp): the gains that stabilise the period-1 gait over a range of A_m, and the
+// controlled walker against the uncontrolled one beyond the flip.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/bifurcation.hpp"
+#include "analysis/dfc.hpp"
+#include "io/dataset.hpp"
+
+namespace kneewalk::study::dfc {
+
+// The (A_m, K) stability region of the period-1 gait.
+struct RegionConfig {
+  BipedParams base;  // Table I; the spec's [model] sets R
+  ReferenceParams ref;
+  sim::Scuffing scuffing = sim::Scuffing::Ignored;
+  double am_from = 1.0, am_to = 1.6, am_step = 0.01;
+  double k_from = -6.0, k_to = 10.0;
+  int k_samples = 161;
+  analysis::dfc::Control control;  // its state is the region's; its gain the one followed alone
+};
+struct RegionValue {
+  double Am = 0.0;
+  bool fp = false;                 // the period-1 fixed point was found (every step walked)
+  std::string failure;             // otherwise why
+  double rho_uncontrolled = 0.0;
+  std::vector<double> rho;         // [K sample]
+  std::vector<std::vector<analysis::dfc::GainInterval>> by_state;  // stabilising K per state th1, dth1, dth2
+  double rho_at_gain = 0.0;        // the controlled radius at control.gain
+};
+struct Region {
+  RegionConfig config;
+  std::vector<double> am_grid, k_grid;
+  std::vector<RegionValue> values;
+};
+Region run_region(const RegionConfig& c);
+io::Dataset region_dataset(const Region& r);  // Am, K, rho (NaN where no fixed point)
+nlohmann::json region_meta(const Region& r);
+
+// The controlled walker against the uncontrolled one at one A_m beyond the flip.
+struct CompareConfig {
+  BipedParams base;
+  ReferenceParams ref;  // A_m beyond the flip
+  sim::Scuffing scuffing = sim::Scuffing::Ignored;
+  analysis::dfc::Control control;
+  int steps = 200;
+  double kick = 0.01;  // start: the fixed point displaced by this along every component
+};
+struct Compare {
+  CompareConfig config;
+  analysis::GaitFixedPoint gait;             // the uncontrolled (unstable) period-1 gait
+  analysis::dfc::ControlledWalk uncontrolled, controlled;
+  analysis::FixedPoint<6> controlled_fp;     // Newton on the augmented map
+  std::vector<std::complex<double>> controlled_multipliers;  // from the augmented Jacobian
+  std::optional<analysis::bif::PeriodicOrbit> period2;       // the uncontrolled period-2 orbit
+  std::vector<analysis::GaitDescriptors> period2_steps;
+};
+Compare run_compare(const CompareConfig& c);
+// k, dth1_uncontrolled, dth1_controlled, Am_controlled, error_uncontrolled, error_controlled
+// (|s_k − s*|∞ to the period-1 fixed point s*).
+io::Dataset compare_dataset(const Compare& r);
+nlohmann::json compare_meta(const Compare& r);
+
+}  // namespace kneewalk::study::dfc
