@@ -38,9 +38,11 @@ OrbitValue orbit_value(const sim::Walker& w, double value, const Vec3& start, co
     end = z.head<3>();
   }
   // The recorded steps carry their Jacobians: the tangent vector's growth, renormalised every
-  // step, gives the largest Lyapunov exponent of the (augmented) map.
+  // step, gives the largest Lyapunov exponent of the (augmented) map. The first quarter of them
+  // only turns the tangent vector towards the most expanding direction and is not counted.
   dfc::Vec6 tangent = dfc::Vec6::Ones().normalized();
   double log_growth = 0.0;
+  const int align = opt.record / 4;
   for (int k = 0; k < opt.record; ++k) {
     v.points.push_back(z.head<3>());
     const auto m = dfc::controlled_map_with_jacobian(w, opt.control, z);
@@ -48,12 +50,12 @@ OrbitValue orbit_value(const sim::Walker& w, double value, const Vec3& start, co
     ++v.steps;
     tangent = m->jacobian * tangent;
     const double g = tangent.norm();
-    log_growth += std::log(g);
+    if (k >= align) log_growth += std::log(g);
     tangent /= g;
     z = m->value;
     end = z.head<3>();
   }
-  v.lyapunov = opt.record > 0 ? log_growth / opt.record : 0.0;
+  v.lyapunov = opt.record > align ? log_growth / (opt.record - align) : 0.0;
   return v;
 }
 
@@ -167,6 +169,13 @@ Branch follow_branch(const BipedParams& b, const ReferenceParams& r, SweepParam 
     const auto orb = find_orbit(walker_at(b, r, param, p, so), x, period, &why);
     if (!orb) {
       br.end = why == sim::Outcome::Walked ? "fold (Newton failed)" : std::string(sim::to_string(why));
+      br.end_value = p;
+      return br;
+    }
+    // A doubled orbit whose halves meet has merged back into the orbit it was born from (a
+    // reversed flip): Newton on P^n would go on finding that orbit counted twice.
+    if (period > 1 && distance(orb->points[0], orb->points[period / 2]) < 1e-7) {
+      br.end = "merges into period " + std::to_string(period / 2);
       br.end_value = p;
       return br;
     }

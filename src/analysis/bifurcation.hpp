@@ -4,8 +4,8 @@
 // intervals and the largest Lyapunov exponent along the diagram.
 //  - Orbit diagram: at each value, a walk continued from the previous value's last state,
 //    `transient` steps dropped, then `record` post-impact section states kept, with the largest
-//    Lyapunov exponent of the map over those steps (exact Jacobians, tangent vector renormalised
-//    every step). A walk that fails records its outcome; the next value starts from the last
+//    Lyapunov exponent of the map over the last three quarters of those steps (exact Jacobians,
+//    tangent vector renormalised every step; the first quarter aligns it). A walk that fails records its outcome; the next value starts from the last
 //    good state.
 //  - Branches: Newton on P^n (exact Jacobian, product of the steps') continued along the grid
 //    upward from the start value; where a real multiplier of DP^n crosses −1 the flip is located
@@ -74,7 +74,8 @@ struct Flip {
 struct Branch {
   int period = 1;
   std::vector<BranchValue> values;
-  std::string end;  // why it ends: "grid end", "flip", "fold (Newton failed)", or a step outcome
+  // Why it ends: "grid end", "flip", "fold (Newton failed)", "merges into period n/2", or a step outcome.
+  std::string end;
   double end_value = 0.0;
 };
 struct BranchOptions {
