@@ -25,6 +25,10 @@ const std::map<std::string, figures::DataFn>& data_stages() {
       {"fig16", fig16_data},
       {"basin3d", basin3d_data},  // paper/extra/basin3d.toml, make basin3d
       {"optimize", optimize_data},  // paper/extra/optimize.toml (make extras)
+      {"orbit_am", orbit_data},     // paper/extra/orbit_am.toml (issue 15)
+      {"orbit_delta", orbit_data},  // paper/extra/orbit_delta.toml
+      {"dfc_region", dfc_region_data},    // paper/extra/dfc_region.toml
+      {"dfc_compare", dfc_compare_data},  // paper/extra/dfc_compare.toml
   };
   return stages;
 }

@@ -25,6 +25,10 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"fig16", schematic_render},
       {"basin3d", basin3d_render},  // paper/extra/basin3d.toml, make basin3d
       {"optimize", optimize_render},  // paper/extra/optimize.toml (make extras)
+      {"orbit_am", orbit_render},     // paper/extra/orbit_am.toml (issue 15)
+      {"orbit_delta", orbit_render},  // paper/extra/orbit_delta.toml
+      {"dfc_region", dfc_region_render},    // paper/extra/dfc_region.toml
+      {"dfc_compare", dfc_compare_render},  // paper/extra/dfc_compare.toml
   };
   return stages;
 }

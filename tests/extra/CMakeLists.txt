@@ -1,0 +1,15 @@
+# Beyond the paper (issue 15): bifurcations and delayed feedback control.
+add_executable(extra_bif_tests dfc_test.cpp)
+target_link_libraries(extra_bif_tests PRIVATE kneewalk_study GTest::gtest_main)
+gtest_discover_tests(extra_bif_tests PROPERTIES LABELS unit)
+add_executable(extra_bif_claims_tests claims_test.cpp)
+target_link_libraries(extra_bif_claims_tests PRIVATE kneewalk_report GTest::gtest_main)
+target_compile_definitions(extra_bif_claims_tests PRIVATE KNEEWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(extra_bif_claims_tests PROPERTIES LABELS unit)
+# `kneewalk fixed-point --dfc-gain`: the real binary.
+add_executable(extra_bif_cli_tests cli_test.cpp)
+target_link_libraries(extra_bif_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(extra_bif_cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_compile_definitions(extra_bif_cli_tests PRIVATE KNEEWALK_BIN="$<TARGET_FILE:kneewalk>")
+add_dependencies(extra_bif_cli_tests kneewalk)
+gtest_discover_tests(extra_bif_cli_tests PROPERTIES LABELS unit)
