@@ -100,6 +100,16 @@ basin3d: build
 	@echo "data   basin3d" && $(KW) figure-data basin3d --spec paper/extra/basin3d.toml --out figures/data
 	@echo "render basin3d" && $(KW) figure-render basin3d --spec paper/extra/basin3d.toml --data figures/data --out figures/basin3d
 
+# Full-resolution MFPT (issue 16): 10^4 walks per (R, sigma), capped at 5000 steps, as
+# per-walk datasets under figures/data/mfpt_full (cluster: add --shard I/N, then mfpt-merge).
+MFPT_SIGMAS ?= 0.0015 0.002 0.003
+.PHONY: mfpt-full
+mfpt-full: build
+	@mkdir -p figures/data/mfpt_full
+	@for R in 0.45 0.50 0.55; do for S in $(MFPT_SIGMAS); do \
+	  $(KW) mfpt --R $$R --sigma $$S --walks 10000 --cap 5000 --scuffing ignored \
+	    --csv figures/data/mfpt_full/mfpt_R$${R}_s$${S}.csv || exit 1; done; done
+
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) figures/*.png figures/*.pdf figures/*.svg figures/*.mp4 figures/*.poster.png figures/*.timing.json \
 	  figures/index.html figures/REPORT.md figures/data

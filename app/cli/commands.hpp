@@ -9,4 +9,5 @@ void register_figure(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_basin(CLI::App& app);  // basin, basin-merge, basin-ball
 void register_video(CLI::App& app);
+void register_terrain(CLI::App& app);  // gsn, mfpt, mfpt-merge
 }  // namespace kneewalk::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   kneewalk::cli::register_sweep(app);
   kneewalk::cli::register_basin(app);
   kneewalk::cli::register_video(app);
+  kneewalk::cli::register_terrain(app);
   // CLI11 would only say "a subcommand is required": name the word it did not know.
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -10,6 +10,9 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
     app.add_option(std::string("--") + f.name, m.ref.*f.member, f.help)->check(in(f.range))->capture_default_str();
   for (const auto& f : biped_fields())
     app.add_option(std::string("--") + f.name, m.params.*f.member, f.help)->check(in(f.range))->capture_default_str();
+  app.add_option("--slope", m.params.slope, "ground slope, downhill toward +x [rad]")
+      ->check(in(Range::between(-0.5, 0.5)))
+      ->capture_default_str();
   add_scuffing_option(app, m.scuffing);
 }
 

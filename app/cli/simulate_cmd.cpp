@@ -39,6 +39,10 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--steps", a->config.steps, "number of steps")->check(in(Range::count(1, 1e6)))->capture_default_str();
   cmd->add_option("--rate", a->config.rate, "samples per second")->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))->capture_default_str();
   cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the paper's fixed point)");
+  cmd->add_option("--terrain-sigma", a->config.terrain_sigma,
+                  "rough ground: step k lands h_k ~ N(0, S^2) above its stance level [m]")
+      ->check(in(Range::between(0.0, 0.2)));
+  cmd->add_option("--seed", a->config.seed, "terrain seed")->capture_default_str();
   cmd->add_option("--csv", a->csv, "output CSV file (plus a .json sidecar)")->required();
   cmd->callback([a] { run(*a); });
 }

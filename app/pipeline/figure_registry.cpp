@@ -24,6 +24,8 @@ const std::map<std::string, FigureStages>& figure_registry() {
       {"fig15", {fig15_data, fig15_render}},
       {"fig16", {fig16_data, schematic_render}},
       {"basin3d", {basin3d_data, basin3d_render}},  // paper/extra/basin3d.toml, make basin3d
+      {"gsn", {gsn_data, gsn_render}},    // paper/extra/gsn.toml (issue 16)
+      {"mfpt", {mfpt_data, mfpt_render}},  // paper/extra/mfpt.toml (issue 16)
   };
   return registry;
 }

@@ -38,6 +38,8 @@ void fig02_render(const Spec&, const std::string&, const std::string&);  // opti
 void fig04_render(const Spec&, const std::string&, const std::string&);  // telescopic gait
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
+void gsn_render(const Spec&, const std::string&, const std::string&);   // rough ground (issue 16)
+void mfpt_render(const Spec&, const std::string&, const std::string&);  // rough ground (issue 16)
 void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);

@@ -23,6 +23,8 @@ void fig04_data(const Spec&, const std::string&, const DataOptions&);  // telesc
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
 void fig15_data(const Spec&, const std::string&, const DataOptions&);  // basin of attraction
 void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make basin3d
+void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground (issue 16)
+void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground (issue 16)
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).

@@ -129,7 +129,14 @@ double potential_energy(const KneedBiped& model, const Vec3& th) {
   for (const auto& mp : model.mass_points()) {
     double z = p.R;
     for (int j = 0; j < 3; ++j) z += mp.c[j] * std::cos(th[j]);
-    V += mp.m * p.g * z;
+    if (p.slope == 0.0) {
+      V += mp.m * p.g * z;
+      continue;
+    }
+    // On a slope, from the stance foot's rolling reference x_foot (the walk's x is measured along it).
+    double x = p.R * th[0];
+    for (int j = 0; j < 3; ++j) x += mp.c[j] * std::sin(th[j]);
+    V += mp.m * p.g * (z * std::cos(p.slope) - x * std::sin(p.slope));
   }
   return V;
 }

@@ -108,7 +108,11 @@ DynamicsT<S> dynamics_t(const KneedBiped& model, const S th[3], const S dth[3]) 
     for (int i = 0; i < 3; ++i) {
       for (int j = i; j < 3; ++j) d.M[i][j] += mp.m * (Jx[i] * Jx[j] + Jz[i] * Jz[j]);
       d.h[i] += mp.m * (Jx[i] * ax + Jz[i] * az);
-      d.g[i] += p.g * mp.m * Jz[i];  // ∂(m g z)/∂θ_i
+      // ∂(m g z)/∂θ_i; on a slope ∂(m g (z cos γ − x sin γ))/∂θ_i.
+      if (p.slope == 0.0)
+        d.g[i] += p.g * mp.m * Jz[i];
+      else
+        d.g[i] += p.g * mp.m * (std::cos(p.slope) * Jz[i] - std::sin(p.slope) * Jx[i]);
     }
   }
   d.M[1][0] = d.M[0][1];
@@ -122,7 +126,8 @@ DynamicsT<S> dynamics_t(const KneedBiped& model, const S th[3], const S dth[3]) 
 //   M_00 = I + K_00 + 2R k_0 cos θ1 + R² m,  M_0j = K_0j cos(θ1 − θ_j) + R k_j cos θ_j,
 //   M_ij = K_ij cos(θ_i − θ_j) (i, j ≥ 1),
 //   h_i = Σ_j K_ij sin(θ_i − θ_j) θ̇_j² − [i = 0] R Σ_j k_j sin θ_j θ̇_j²,  g_i = −g k_i sin θ_i,
-// with the differences from one sine and cosine per angle.
+// with the differences from one sine and cosine per angle. On a slope γ the gravity terms are
+//   g_i = −g k_i sin(θ_i + γ) − [i = 0] g R m sin γ  (the potential m g (z cos γ − x sin γ)).
 template <class S>
 DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S dth[3]) {
   using std::cos;
@@ -147,6 +152,11 @@ DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S d
       d.h[j] -= q.K[i][j] * sij * w[i];
     }
     d.g[i] = -grav * q.k[i] * sn[i];
+  }
+  if (model.params().slope != 0.0) {
+    const double cg = std::cos(model.params().slope), sg = std::sin(model.params().slope);
+    for (int i = 0; i < 3; ++i) d.g[i] = -grav * q.k[i] * (sn[i] * cg + cs[i] * sg);
+    d.g[0] -= grav * R * q.m * sg;
   }
   d.M[0][0] += model.stance_inertia() + 2.0 * R * q.k[0] * cs[0] + R * R * q.m;
   for (int j = 1; j < 3; ++j) d.M[0][j] = d.M[j][0] = d.M[0][j] + R * q.k[j] * cs[j];
@@ -178,7 +188,7 @@ struct Kinematics {
 };
 Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot = 0.0);
 
-// Height of the lowest point of the swing foot's arc above the ground.
+// Height of the lowest point of the swing foot's arc above the stance foot's ground level.
 template <class S>
 S clearance_t(const KneedBiped& model, const S th[3]) {
   using std::cos;

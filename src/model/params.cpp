@@ -29,6 +29,7 @@ void BipedParams::validate() const {
   // The foot centre lies on the leg below the hip; above the knee (R > a3) is allowed: Section
   // 6.1 pairs R = 0.55 m with a3 = 0.45 m, and every formula uses the signed a3 − R.
   require(R < l, "R", R, "the foot centre must lie below the hip (R < l)");
+  require(std::isfinite(slope) && std::abs(slope) <= 0.5, "slope", slope, "must lie in [-0.5, 0.5] rad");
   if (stance_kept) {
     checked("m1", stance_kept->m1, {.lo = 0.0, .hi = 2e6, .lo_open = true});
     checked("I", stance_kept->I, Range::between(0.0, 1e12));

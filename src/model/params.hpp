@@ -24,6 +24,10 @@ struct BipedParams {
   double l = 1.00;   // leg length, a2 + a3 [m]
   double R = 0.50;   // foot radius; foot centre at R from the sole end [m]
   double g = 9.81;   // gravity [m/s^2]
+  // Ground slope γ [rad], downhill toward +x: gravity is rotated by γ in the ground's frame, in
+  // which every angle is measured. Not a Table I field (0 on the paper's level ground), so that
+  // the recorded parameters of level runs keep their bytes; to_json records it when non-zero.
+  double slope = 0.0;
 
   // Section 6.1 changes "a2, a3, r2, r3" only. Unset (the consistent reading), the stance leg's
   // m1, r1, I follow the segments; set, single support keeps these values (Table I's) while the

@@ -141,10 +141,17 @@ JointState KneedSystem<K>::joint_state(double t, const State& y) const {
 }
 
 template <int K>
+double KneedSystem<K>::touchdown(const Vec3& th) const {
+  const double c = clearance(model_, th);
+  if (ground_.ahead == ground_.behind) return c - ground_.ahead;
+  return c - (swing_foot_lead(model_, th) > 0.0 ? ground_.ahead : ground_.behind);
+}
+
+template <int K>
 std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
   const KneeReference f = knee_reference(ref_, t);
   const JointState js{full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
-  return {clearance(model_, js.th), swing_foot_lead(model_, js.th), y[2], M_PI / 2 - std::abs(y[0]),
+  return {touchdown(js.th), swing_foot_lead(model_, js.th), y[2], M_PI / 2 - std::abs(y[0]),
           clearance_rate(model_, js.th, js.dth), constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1};
 }
 
@@ -158,7 +165,7 @@ double KneedSystem<K>::witness(std::size_t which, double t, const State& y) cons
   const KneeReference f = knee_reference(ref_, t);
   const Vec3 th = full_angles(y[0], y[1], f.f);
   switch (which) {
-    case kTouchdown: return clearance(model_, th);
+    case kTouchdown: return touchdown(th);
     case kPassing: return swing_foot_lead(model_, th);
     case kDip: return clearance_rate(model_, th, Vec3{y[2], y[3], y[3] + f.df});
     default: return constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1;
@@ -172,6 +179,12 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
   switch (which) {
     case kTouchdown: {
       const bool ahead = swing_foot_lead(model_, js.th) > 0.0;
+      // Met where the levels change, below the upper one: the foot hits the riser of a step up.
+      if (ahead && clearance(model_, js.th) < ground_.ahead - 1e-9) {
+        r.scuffed = true;
+        r.outcome = Outcome::Scuffed;
+        return true;
+      }
       r.scuffed = r.scuffed || !ahead;
       const std::optional<Outcome> end = touchdown_outcome(ahead, t, ref_.Tset, opt_);
       if (end) r.outcome = *end;
@@ -197,7 +210,7 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
       }
       r.min_clearance = std::min(r.min_clearance, c);
       // A dip below the ground is a scuff whose two crossings fell within one step.
-      if (c < 0.0 && swing_foot_lead(model_, js.th) <= 0.0) {
+      if (c < ground_.behind && swing_foot_lead(model_, js.th) <= 0.0) {
         r.scuffed = true;
         if (opt_.scuffing == Scuffing::EndsStep) {
           r.outcome = Outcome::Scuffed;
@@ -262,7 +275,7 @@ bool KneedSystem<K>::refuse(const JointState& start, Record& rec) const {
     return true;
   }
   // A trailing foot that cannot rise scuffs at once (its witness starts at zero).
-  if (clearance_rate(model_, start.th, start.dth) < 0.0 && clearance(model_, start.th) <= 1e-12) {
+  if (clearance_rate(model_, start.th, start.dth) < 0.0 && clearance(model_, start.th) - ground_.behind <= 1e-12) {
     r.scuffed = true;
     if (opt_.scuffing == Scuffing::EndsStep) {
       r.outcome = Outcome::Scuffed;
@@ -370,8 +383,8 @@ template class KneedSystem<0>;
 template class KneedSystem<kSectionColumns>;
 template class KneedSystem<kSectionColumns + kParamColumns>;
 
-StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler) const {
-  return walking_step(system(), start, x_foot, t0, sampler);
+StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler, Ground ground) const {
+  return walking_step(system(ground), start, x_foot, t0, sampler);
 }
 
 StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const {
@@ -385,6 +398,28 @@ StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSen
 
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler) {
   return walk_steps(w, start, n, sampler);
+}
+
+WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
+                        Sampler* sampler) {
+  WalkResult out;
+  JointState s = start;
+  double x_foot = 0.0, t = 0.0, behind = 0.0;
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    if (sampler) sampler->step = static_cast<int>(i);
+    const StepResult r = w.step(s, x_foot, t, sampler, Ground{behind, heights[i]});
+    t += r.duration;
+    out.steps.push_back(r);
+    if (r.outcome != Outcome::Walked) {
+      out.outcome = r.outcome;
+      break;
+    }
+    s = r.next;
+    x_foot = r.x_foot_next;
+    behind = -heights[i];
+  }
+  out.end_time = t;
+  return out;
 }
 
 JointState from_section(const Vec3& s) {

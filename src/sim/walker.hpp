@@ -4,6 +4,7 @@
 // exchange of legs. Every step ends in a typed Outcome; nothing throws once constructed.
 #include <array>
 #include <optional>
+#include <span>
 
 #include "model/impact.hpp"
 #include "model/kneed_biped.hpp"
@@ -30,6 +31,16 @@ struct Sample {
 };
 
 using Sampler = BasicSampler<Sample>;
+
+// The ground of one step, heights relative to the stance foot's level [m]: `behind` under the
+// swing foot until it passes the stance foot (where it starts: −h of the previous step),
+// `ahead` where it lands (h of this step). The edge between the two levels lies where the swing
+// foot passes the stance foot; a swing foot that meets it below a step up hits the riser and
+// scuffs. Level ground is {0, 0}.
+struct Ground {
+  double behind = 0.0;
+  double ahead = 0.0;
+};
 
 struct StepResult {
   Outcome outcome = Outcome::NoHeelStrike;
@@ -90,8 +101,8 @@ class KneedSystem {
   }};
 
   KneedSystem(const KneedBiped& model, const ReferenceParams& ref, const SimOptions& opt,
-              StepSensitivity* sens = nullptr)
-      : model_(model), ref_(ref), opt_(opt), sens_(sens) {}
+              StepSensitivity* sens = nullptr, Ground ground = {})
+      : model_(model), ref_(ref), opt_(opt), sens_(sens), ground_(ground) {}
 
   // HybridSystem
   void flow(const State& y, State& dy, double t) const;
@@ -118,12 +129,15 @@ class KneedSystem {
   HeelStrike heel_strike(const JointState& before, double x_foot) const;
   // The full joint state at step time t of a reduced state.
   JointState joint_state(double t, const State& y) const;
+  // The touchdown witness: the swing foot's height above the ground under it.
+  double touchdown(const Vec3& th) const;
 
  private:
   const KneedBiped& model_;
   const ReferenceParams& ref_;
   const SimOptions& opt_;
   StepSensitivity* sens_;
+  Ground ground_;
 };
 extern template class KneedSystem<0>;
 extern template class KneedSystem<kSectionColumns>;
@@ -135,9 +149,9 @@ class Walker {
   Walker(const BipedParams& p, const ReferenceParams& ref, const SimOptions& opt = {});
 
   // One step from `start` (θ3 − θ2 = f(0) and θ̇3 − θ̇2 = ḟ(0) are implied: the knee tracks f).
-  // t0 is the global time of the step start, used for sampling.
-  StepResult step(const JointState& start, double x_foot = 0.0, double t0 = 0.0,
-                  Sampler* sampler = nullptr) const;
+  // t0 is the global time of the step start, used for sampling; `ground` the step's terrain.
+  StepResult step(const JointState& start, double x_foot = 0.0, double t0 = 0.0, Sampler* sampler = nullptr,
+                  Ground ground = {}) const;
 
   // The same step from the section state s, with its exact derivatives with respect to s and,
   // when `parameters`, to (A_m, T_set, δ) (sim/variational.hpp); `sens` is filled when the step
@@ -150,7 +164,7 @@ class Walker {
   const ReferenceParams& reference() const { return ref_; }
   const SimOptions& options() const { return opt_; }
   // The step as a hybrid system (a view of this walker): its witnesses and reset maps.
-  KneedSystem<> system() const { return {model_, ref_, opt_}; }
+  KneedSystem<> system(Ground ground = {}) const { return {model_, ref_, opt_, nullptr, ground}; }
 
  private:
   KneedBiped model_;
@@ -161,6 +175,10 @@ class Walker {
 using WalkResult = BasicWalk<StepResult>;
 // Walks up to n steps; stops at the first step that fails.
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler = nullptr);
+// Walks over steps of heights h[k] (step k lands h[k] above its stance level), one step per
+// height, from level ground; stops at the first step that fails.
+WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
+                        Sampler* sampler = nullptr);
 
 // The post-impact state on the Poincaré section (θ1, θ̇1, θ̇2): θ2 = θ3 = −θ1, θ̇3 = θ̇2.
 JointState from_section(const Vec3& s);

@@ -89,6 +89,24 @@ const std::map<std::string, Table>& tables() {
         {"cycle_tol", Kind::Number, Range::between(0.0, 1.0)},
         {"max_period", Kind::Count, Range::count(1, 1000)}}},
       {"ball", {{"directions", Kind::Count, Range::count(1, 1e6)}}},
+      // Rough ground (issue 16): the GSN families and the variance check; MFPT versus σ.
+      {"gsn",
+       {{"radii", Kind::Numbers, up_to(1.0)},
+        {"Am", Kind::Numbers, Range::between(0.0, 3.0)},
+        {"delta", Kind::Numbers, Range::between(0.0, 1e3)},
+        {"check_sigma", Kind::Number, Range::between(0.0, 0.05)},
+        {"check_steps", Kind::Count, Range::count(10, 1e7)},
+        {"check_seed", Kind::Count, Range::count(0, 1e9)}}},
+      {"mfpt",
+       {{"radii", Kind::Numbers, up_to(1.0)},
+        {"sigmas", Kind::Numbers, up_to(0.2)},
+        {"walks", Kind::Count, Range::count(1, 1e9)},
+        {"cap", Kind::Count, Range::count(1, 1e9)},
+        {"seed", Kind::Count, Range::count(0, 1e9)},
+        {"markov_res", Kind::Count, Range::count(2, 41)},
+        {"markov_span", Kind::Number, up_to(10.0)},
+        {"markov_dims", Kind::Count, Range::count(1, 4)},
+        {"markov_nodes", Kind::Count, Range::count(1, 1e4)}}},
       {"schematic",
        {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
@@ -128,6 +146,8 @@ const std::map<std::string, std::vector<std::string>>& figure_tables() {
       {"fig14", {"reference", "sweep", "trends", "model"}},
       {"fig15", {"reference", "basin", "ball", "model"}}, {"fig16", {"reference", "model"}},
       {"basin3d", {"reference", "basin", "model"}},
+      {"gsn", {"reference", "gsn", "model"}},
+      {"mfpt", {"reference", "mfpt", "model"}},
   };
   return f;
 }

@@ -8,6 +8,7 @@ nlohmann::json to_json(const BipedParams& p) {
   nlohmann::json j{{"m1", p.m1()}, {"r1", p.r1()}, {"I", p.I()}};  // derived, recorded for readers
   for (const auto& f : biped_fields()) j[f.name] = p.*f.member;
   if (p.stance_kept) j["stance_leg"] = "kept, not derived from the segments";
+  if (p.slope != 0.0) j["slope"] = p.slope;
   return j;
 }
 

@@ -2,6 +2,7 @@
 // The trajectory study (`kneewalk simulate`, Python's simulate()): a walk from a post-impact
 // state sampled at a fixed rate at exact times on the dense output, with the kinematics a reader
 // plots (knee angle, hip path, clearance), as a dataset with its sidecar.
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <optional>
@@ -20,6 +21,11 @@ struct Config {
   int steps = 10;
   double rate = 100.0;        // samples per second
   std::optional<Vec3> init;   // post-impact (θ1, θ̇1, θ̇2); default: the paper's fixed point
+  // Rough ground (issue 16): σ > 0 lands step k at h_k ~ N(0, σ²) above its stance level, the
+  // heights of walk 0 of `seed` (analysis::terrain_heights); hip_z is then measured from the
+  // first stance level.
+  double terrain_sigma = 0.0;  // [m]
+  std::uint64_t seed = 1;
 };
 
 // Rows a trajectory may hold (about 2.5 GB of CSV): the front ends refuse more before any work.

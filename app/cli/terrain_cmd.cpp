@@ -1,0 +1,149 @@
+// `kneewalk gsn`, `kneewalk mfpt`, `kneewalk mfpt-merge`: the gait on rough ground (issue 16) —
+// its gait sensitivity norm, and its mean first-passage time on i.i.d. normal terrain.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "cli/basin_options.hpp"
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "study/basin.hpp"
+#include "study/terrain.hpp"
+
+namespace kneewalk::cli {
+
+namespace {
+
+struct GsnArgs {
+  ModelOptions model;
+  double sigma = 0.0;  // > 0: also the variance check over `steps` steps
+  int steps = 20000;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+void run_gsn(const GsnArgs& a) {
+  const auto g = study::terrain::terrain_gait(a.model, analysis::paper_fixed_point());
+  if (!g) throw std::runtime_error("gsn: no stable gait at these parameters");
+  const analysis::GaitSensitivityNorm& n = g->gsn;
+  nlohmann::json j{{"gsn_h", n.norm[0]},
+                   {"gsn_v", n.norm[1]},
+                   {"gain_h", {n.gain(0, 0), n.gain(1, 0), n.gain(2, 0)}},
+                   {"gain_v", {n.gain(0, 1), n.gain(1, 1), n.gain(2, 1)}},
+                   {"indicators", {"step_period", "step_length", "speed"}}};
+  if (a.sigma > 0.0) {
+    const auto v = study::terrain::variance_check(a.model, a.sigma, a.steps, a.seed);
+    nlohmann::json c{{"sigma", a.sigma}, {"steps", a.steps}, {"seed", a.seed}};
+    for (int i = 0; i < 3; ++i) {
+      c["simulated"].push_back(v.simulated[i]);
+      c["linear_walk"].push_back(v.linear_walk[i]);
+      c["predicted"].push_back(v.predicted[i]);
+      c["ratio_simulated_to_predicted"].push_back(v.simulated[i] / v.predicted[i]);
+      c["ratio_simulated_to_linear_walk"].push_back(v.simulated[i] / v.linear_walk[i]);
+    }
+    j["variance_check"] = c;
+  }
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("gait sensitivity norm (H2, indicators T [s], L [m], v [m/s]):\n");
+  std::printf("  ground height h [per m]:   %.5g  (T %.5g, L %.5g, v %.5g)\n", n.norm[0], n.gain(0, 0),
+              n.gain(1, 0), n.gain(2, 0));
+  std::printf("  hip kick v [per m/s]:      %.5g  (T %.5g, L %.5g, v %.5g)\n", n.norm[1], n.gain(0, 1),
+              n.gain(1, 1), n.gain(2, 1));
+  if (j.contains("variance_check")) {
+    const auto& c = j["variance_check"];
+    std::printf("variance check, sigma = %g m, %d steps: simulated / predicted =", a.sigma, a.steps);
+    for (double r : c["ratio_simulated_to_predicted"]) std::printf(" %.4f", r);
+    std::printf("; simulated / same heights linearised =");
+    for (double r : c["ratio_simulated_to_linear_walk"]) std::printf(" %.4f", r);
+    std::printf("\n");
+  }
+}
+
+struct MfptArgs {
+  study::terrain::MfptConfig config;
+  std::string shard, csv;
+  bool json = false;
+};
+
+void run_mfpt(MfptArgs a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!a.shard.empty()) {
+    a.config.shard = study::basin::parse_shard(a.shard);
+    if (a.csv.empty()) throw std::invalid_argument("--shard needs --csv (the part file to merge later)");
+  }
+  const study::terrain::MfptRun r = study::terrain::mfpt_run(a.config);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.csv.empty()) {
+    ensure_parent(a.csv);
+    io::write_dataset(a.csv, r.data, r.meta);
+  }
+  const auto& e = r.estimate;
+  if (a.json) {
+    nlohmann::json j = study::terrain::estimate_json(e);
+    j["sigma"] = a.config.sigma;
+    j["cap"] = a.config.cap;
+    j["seconds"] = secs;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("sigma = %g m: %zu walks (cap %d steps, %zu capped), %zu falls; MFPT = %.4g steps, 95 %% [%.4g, %.4g]; %.1f s\n",
+              a.config.sigma, e.walks, a.config.cap, e.capped, e.falls, e.mfpt, e.lo, e.hi, secs);
+}
+
+struct MergeArgs {
+  std::vector<std::string> parts;
+  std::string csv;
+};
+
+void run_merge(const MergeArgs& a) {
+  const study::terrain::MfptRun m = study::terrain::mfpt_merge(a.parts);
+  ensure_parent(a.csv);
+  io::write_dataset(a.csv, m.data, m.meta);
+  const auto& e = m.estimate;
+  std::printf("merged %zu parts, %zu walks, into %s: MFPT = %.4g steps, 95 %% [%.4g, %.4g]\n", a.parts.size(),
+              e.walks, a.csv.c_str(), e.mfpt, e.lo, e.hi);
+}
+
+}  // namespace
+
+void register_terrain(CLI::App& app) {
+  auto g = std::make_shared<GsnArgs>();
+  CLI::App* gsn = app.add_subcommand("gsn", "gait sensitivity norm of the gait to ground height and a hip kick");
+  add_model_options(*gsn, g->model);
+  gsn->add_option("--check-sigma", g->sigma, "also walk on N(0, sigma^2) ground and compare variances [m]")
+      ->check(in(Range::between(0.0, 0.05)));
+  gsn->add_option("--steps", g->steps, "steps of the variance check")->check(in(Range::count(10, 1e7)))->capture_default_str();
+  gsn->add_option("--seed", g->seed, "terrain seed")->capture_default_str();
+  gsn->add_flag("--json", g->json, "print one JSON object");
+  gsn->callback([g] { run_gsn(*g); });
+
+  auto m = std::make_shared<MfptArgs>();
+  CLI::App* mfpt = app.add_subcommand("mfpt", "mean first-passage time on i.i.d. normal terrain (Monte Carlo)");
+  add_model_options(*mfpt, m->config.model);
+  mfpt->add_option("--sigma", m->config.sigma, "terrain height standard deviation [m]")
+      ->check(in({.lo = 0.0, .hi = 0.2, .lo_open = true}))->required();
+  mfpt->add_option("--walks", m->config.walks, "walks")->check(in(Range::count(1, 1e9)))->capture_default_str();
+  mfpt->add_option("--cap", m->config.cap, "steps after which a walk counts as censored")
+      ->check(in(Range::count(1, 1e9)))->capture_default_str();
+  mfpt->add_option("--seed", m->config.seed, "terrain seed (walk i draws its own stream)")->capture_default_str();
+  mfpt->add_option("--shard", m->shard, "I/N: only walks i with i % N == I (merge with mfpt-merge)");
+  mfpt->add_option("-j,--threads", m->config.threads, "threads (0: KNEEWALK_THREADS or all cores)")
+      ->check(in(Range::count(0, 4096)));
+  mfpt->add_option("--csv", m->csv, "per-walk dataset (walk, steps, fell) with sidecar");
+  mfpt->add_flag("--json", m->json, "print one JSON object");
+  mfpt->callback([m] { run_mfpt(*m); });
+
+  auto mg = std::make_shared<MergeArgs>();
+  CLI::App* merge = app.add_subcommand("mfpt-merge", "reassemble `mfpt --shard I/N` parts into one run");
+  merge->add_option("parts", mg->parts, "the part datasets (CSV with .json sidecars)")->required();
+  merge->add_option("--csv", mg->csv, "the merged dataset")->required();
+  merge->callback([mg] { run_merge(*mg); });
+}
+
+}  // namespace kneewalk::cli

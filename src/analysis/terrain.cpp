@@ -1,0 +1,375 @@
+#include "analysis/terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "analysis/gait.hpp"
+#include "analysis/parallel.hpp"
+
+namespace kneewalk::analysis {
+
+Vec4 post_impact_state(const sim::JointState& j) { return {j.th[0], j.th[1], j.dth[0], j.dth[1]}; }
+
+sim::JointState joint_from_post_impact(const Vec4& x) { return {{x[0], x[1], x[1]}, {x[2], x[3], x[3]}}; }
+
+Vec4 section_to_post_impact(const Vec3& s) { return {s[0], -s[0], s[1], s[2]}; }
+
+Indicators indicators(const sim::StepResult& s) {
+  return {s.duration, s.hip_advance, s.hip_advance / s.duration};
+}
+
+TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double behind) {
+  TerrainStep out;
+  out.step = w.step(joint_from_post_impact(x), 0.0, 0.0, nullptr, sim::Ground{behind, h});
+  if (out.step.outcome == sim::Outcome::Walked) out.next = post_impact_state(out.step.next);
+  return out;
+}
+
+namespace {
+
+// The walker with Newton's tolerances, for differences that must resolve 1e-6 perturbations.
+sim::Walker tight_walker(const sim::Walker& w) {
+  sim::SimOptions o = w.options();
+  o.tol.abs = o.tol.rel = kNewtonTolerance;
+  o.measure_work = false;
+  return sim::Walker(w.params(), w.reference(), o);
+}
+
+// Where the swing foot stands at a post-impact state: the ground behind the stance foot.
+double ground_behind(const sim::Walker& w, const Vec4& x) {
+  return clearance(w.model(), joint_from_post_impact(x).th);
+}
+
+}  // namespace
+
+std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& walker, const Vec3& fixed_point,
+                                                           double eps) {
+  const sim::Walker w = tight_walker(walker);
+  TerrainLinearisation lin;
+  lin.x_star = section_to_post_impact(fixed_point);
+  const TerrainStep s0 = terrain_map(w, lin.x_star, 0.0, 0.0);
+  if (!s0.next) return std::nullopt;
+  lin.y_star = indicators(s0.step);
+  // Central differences along the four state directions and h.
+  Eigen::Matrix<double, 4, 5> dx;
+  Eigen::Matrix<double, kIndicators, 5> dy;
+  for (int j = 0; j < 5; ++j) {
+    TerrainStep plus, minus;
+    if (j < 4) {
+      Vec4 e = Vec4::Zero();
+      e[j] = eps;
+      plus = terrain_map(w, lin.x_star + e, 0.0, ground_behind(w, lin.x_star + e));
+      minus = terrain_map(w, lin.x_star - e, 0.0, ground_behind(w, lin.x_star - e));
+    } else {
+      plus = terrain_map(w, lin.x_star, eps, 0.0);
+      minus = terrain_map(w, lin.x_star, -eps, 0.0);
+    }
+    if (!plus.next || !minus.next) return std::nullopt;
+    dx.col(j) = (*plus.next - *minus.next) / (2.0 * eps);
+    dy.col(j) = (indicators(plus.step) - indicators(minus.step)) / (2.0 * eps);
+  }
+  lin.A = dx.leftCols<4>();
+  lin.C = dy.leftCols<4>();
+  const BipedParams& p = w.params();
+  Vec4 E = Vec4::Zero();  // the hip-velocity kick's direction in x
+  E[2] = 1.0 / (p.R + (p.l - p.R) * std::cos(lin.x_star[0]));
+  lin.B.col(0) = dx.col(4);
+  lin.B.col(1) = lin.A * E;
+  lin.D.col(0) = dy.col(4);
+  lin.D.col(1) = lin.C * E;
+  return lin;
+}
+
+Mat4 stationary_state_covariance(const TerrainLinearisation& lin, int channel) {
+  // Doubling: X = Σ_k A^k B Bᵀ (A^k)ᵀ summed 2^j terms at a time.
+  Mat4 X = lin.B.col(channel) * lin.B.col(channel).transpose();
+  Mat4 A = lin.A;
+  for (int j = 0; j < 60; ++j) {
+    const Mat4 next = X + A * X * A.transpose();
+    A = A * A;
+    const bool done = (next - X).norm() <= 1e-15 * next.norm();
+    X = next;
+    if (done) break;
+  }
+  return X;
+}
+
+GaitSensitivityNorm gait_sensitivity_norm(const TerrainLinearisation& lin) {
+  GaitSensitivityNorm g;
+  for (int c = 0; c < kChannels; ++c) {
+    const Mat4 X = stationary_state_covariance(lin, c);
+    const Eigen::Matrix3d Y = lin.C * X * lin.C.transpose() + lin.D.col(c) * lin.D.col(c).transpose();
+    g.gain.col(c) = Y.diagonal().cwiseSqrt();
+    g.norm[c] = std::sqrt(Y.trace());
+  }
+  return g;
+}
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// N(0, σ²) draws by Box–Muller on 53-bit uniforms: the same numbers on every platform (unlike
+// std::normal_distribution, whose algorithm the standard leaves open).
+class TerrainSource {
+ public:
+  TerrainSource(std::uint64_t seed, std::uint64_t walk, double sigma)
+      : gen_(splitmix64(seed ^ splitmix64(walk))), sigma_(sigma) {}
+  double next() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const double u1 = (double(gen_() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+    const double u2 = double(gen_() >> 11) * 0x1.0p-53;
+    const double r = sigma_ * std::sqrt(-2.0 * std::log(u1));
+    spare_ = r * std::sin(2.0 * M_PI * u2);
+    has_spare_ = true;
+    return r * std::cos(2.0 * M_PI * u2);
+  }
+
+ private:
+  std::mt19937_64 gen_;
+  double sigma_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+}  // namespace
+
+std::vector<double> terrain_heights(std::uint64_t seed, std::uint64_t walk, int steps, double sigma) {
+  TerrainSource src(seed, walk, sigma);
+  std::vector<double> h(static_cast<std::size_t>(std::max(steps, 0)));
+  for (double& v : h) v = src.next();
+  return h;
+}
+
+TerrainWalk indicator_walk(const sim::Walker& w, const Vec4& x0, const std::vector<double>& heights) {
+  TerrainWalk out;
+  Vec4 x = x0;
+  double behind = 0.0;
+  for (const double h : heights) {
+    const TerrainStep s = terrain_map(w, x, h, behind);
+    if (!s.next) {
+      out.outcome = s.step.outcome;
+      break;
+    }
+    out.y.push_back(indicators(s.step));
+    x = *s.next;
+    behind = -h;
+  }
+  return out;
+}
+
+std::vector<Indicators> walk_linearised(const TerrainLinearisation& lin, const std::vector<double>& heights) {
+  std::vector<Indicators> y;
+  y.reserve(heights.size());
+  Vec4 dx = Vec4::Zero();
+  for (const double h : heights) {
+    y.push_back(lin.y_star + lin.C * dx + lin.D.col(0) * h);
+    dx = lin.A * dx + lin.B.col(0) * h;
+  }
+  return y;
+}
+
+Indicators sample_variance(const std::vector<Indicators>& y) {
+  Indicators mean = Indicators::Zero(), var = Indicators::Zero();
+  if (y.size() < 2) return var;
+  for (const Indicators& v : y) mean += v;
+  mean /= double(y.size());
+  for (const Indicators& v : y) var += (v - mean).cwiseAbs2();
+  return var / double(y.size() - 1);
+}
+
+FirstPassage first_passage(const sim::Walker& w, const Vec4& x0, std::uint64_t seed, std::uint64_t walk,
+                           double sigma, int cap) {
+  TerrainSource src(seed, walk, sigma);
+  FirstPassage fp;
+  Vec4 x = x0;
+  double behind = 0.0;
+  for (; fp.steps < cap; ++fp.steps) {
+    const double h = src.next();
+    const TerrainStep s = terrain_map(w, x, h, behind);
+    if (!s.next) {
+      fp.fell = true;
+      return fp;
+    }
+    x = *s.next;
+    behind = -h;
+  }
+  return fp;
+}
+
+MfptEstimate estimate_mfpt(const std::vector<FirstPassage>& walks) {
+  MfptEstimate e;
+  e.walks = walks.size();
+  for (const FirstPassage& f : walks) {
+    e.steps += f.steps + (f.fell ? 1 : 0);  // attempted steps, the failing one included
+    if (f.fell)
+      ++e.falls;
+    else
+      ++e.capped;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  if (e.falls == 0) {
+    e.mfpt = e.lo = e.steps;
+    e.hi = inf;
+    return e;
+  }
+  const double F = double(e.falls);
+  e.mfpt = e.steps / F;
+  e.lo = e.steps / (F + 1.96 * std::sqrt(F));
+  e.hi = e.falls >= 10 ? e.steps / (F - 1.96 * std::sqrt(F)) : inf;
+  return e;
+}
+
+namespace {
+
+// Standard normal CDF and quantile (Acklam's rational approximation polished by one Newton step).
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double normal_quantile(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  double x;
+  if (p < 0.02425) {
+    const double q = std::sqrt(-2 * std::log(p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else if (p > 1 - 0.02425) {
+    const double q = std::sqrt(-2 * std::log(1 - p));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+  const double e = normal_cdf(x) - p;
+  return x - e * std::sqrt(2 * M_PI) * std::exp(x * x / 2);
+}
+
+// The failure boundary in h from a node: the last height (in units of σ, searched up to `limit`)
+// on the side `dir` that still walks, by bisection (the failing heights lie beyond it).
+double walking_limit(const sim::Walker& w, const Vec4& x, double behind, double sigma, int dir, double limit) {
+  auto walks = [&](double z) { return terrain_map(w, x, dir * z * sigma, behind).next.has_value(); };
+  if (walks(limit)) return limit;
+  double lo = 0.0, hi = limit;
+  for (int i = 0; i < 14; ++i) {  // to 2^-14 of the range: ~5e-4 σ
+    const double mid = 0.5 * (lo + hi);
+    (walks(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, double sigma,
+                         const MarkovOptions& opt) {
+  // Mesh axes: the principal axes of the stationary covariance σ² X, scaled to unit deviation.
+  // Eigen orders the eigenvalues ascending: the leading axes are the last columns.
+  const Eigen::SelfAdjointEigenSolver<Mat4> eig(stationary_state_covariance(lin, 0));
+  const Mat4 to_x =
+      sigma * eig.eigenvectors().rowwise().reverse() * eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const Mat4 to_u = to_x.inverse();
+  const int n = opt.res, dims = std::clamp(opt.dims, 1, 4);
+  const double spacing = 2.0 * opt.span / (n - 1);
+  std::size_t states = 1;
+  for (int k = 0; k < dims; ++k) states *= static_cast<std::size_t>(n);
+  auto node_x = [&](std::size_t i) {
+    Vec4 u = Vec4::Zero();
+    for (int k = 0; k < dims; ++k, i /= n) u[k] = -opt.span + spacing * double(i % n);
+    return Vec4(lin.x_star + to_x * u);
+  };
+  auto nearest = [&](const Vec4& x) {
+    const Vec4 u = to_u * (x - lin.x_star);
+    std::size_t i = 0, stride = 1;
+    for (int k = 0; k < dims; ++k, stride *= n) {
+      const long j = std::lround((u[k] + opt.span) / spacing);
+      i += stride * static_cast<std::size_t>(std::clamp<long>(j, 0, n - 1));  // outside: the boundary
+    }
+    return i;
+  };
+  // From each node: the walking interval of h (failures beyond, their probability exact from the
+  // normal CDF) and `nodes` equal-probability heights inside it, each to its nearest node.
+  constexpr double kLimit = 8.0;  // σ: beyond this the probability is below 1e-15
+  struct Row {
+    double fall = 0.0;
+    std::vector<std::size_t> to;
+    double weight = 0.0;  // per target
+  };
+  std::vector<Row> rows(states);
+  parallel_for(states, thread_count(opt.threads), [&](std::size_t i) {
+    const Vec4 x = node_x(i);
+    const double behind = ground_behind(w, x);
+    Row& r = rows[i];
+    if (!terrain_map(w, x, 0.0, behind).next) {
+      r.fall = 1.0;
+      return;
+    }
+    const double up = walking_limit(w, x, behind, sigma, 1, kLimit);
+    const double down = walking_limit(w, x, behind, sigma, -1, kLimit);
+    const double p_lo = normal_cdf(-down), p_hi = normal_cdf(up);
+    r.fall = p_lo + (1.0 - p_hi);
+    r.weight = (p_hi - p_lo) / opt.nodes;
+    for (int j = 0; j < opt.nodes; ++j) {
+      const double z = normal_quantile(p_lo + (p_hi - p_lo) * (j + 0.5) / opt.nodes);
+      const TerrainStep s = terrain_map(w, x, z * sigma, behind);
+      if (s.next)
+        r.to.push_back(nearest(*s.next));
+      else
+        r.fall += r.weight;  // a failing height inside the interval (the set is not an interval)
+    }
+  });
+  MarkovResult out;
+  out.states = states;
+  // Perron root of the transient part by power iteration on a distribution over the nodes.
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(states), 1.0 / double(states));
+  double lambda = 0.0;
+  for (int it = 0; it < 100000; ++it) {
+    Eigen::VectorXd next = Eigen::VectorXd::Zero(v.size());
+    for (std::size_t i = 0; i < states; ++i)
+      for (const std::size_t j : rows[i].to) next[static_cast<Eigen::Index>(j)] += v[static_cast<Eigen::Index>(i)] * rows[i].weight;
+    const double l = next.sum();
+    if (l <= 0.0) {
+      lambda = 0.0;
+      break;
+    }
+    next /= l;
+    const bool done = it > 10 && std::abs(l - lambda) < 1e-13 && (next - v).lpNorm<1>() < 1e-10;
+    lambda = l;
+    v = next;
+    if (done) break;
+  }
+  // Expected attempted steps to failure from each node: t = 1 + Q t (Jacobi, contracting as λ2).
+  Eigen::VectorXd t = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(states));
+  for (int it = 0; it < 200000; ++it) {
+    Eigen::VectorXd next = Eigen::VectorXd::Ones(t.size());
+    for (std::size_t i = 0; i < states; ++i)
+      for (const std::size_t j : rows[i].to) next[static_cast<Eigen::Index>(i)] += rows[i].weight * t[static_cast<Eigen::Index>(j)];
+    const double change = (next - t).lpNorm<Eigen::Infinity>();
+    t = next;
+    if (change <= 1e-10 * t.lpNorm<Eigen::Infinity>()) break;
+  }
+  out.mfpt_from_gait = t[static_cast<Eigen::Index>(nearest(lin.x_star))];
+  double fall = 0.0;
+  for (const Row& r : rows) fall += r.fall;
+  out.lambda2 = lambda;
+  out.mfpt = lambda < 1.0 ? 1.0 / (1.0 - lambda) : std::numeric_limits<double>::infinity();
+  out.fall_share = fall / double(states);
+  return out;
+}
+
+}  // namespace kneewalk::analysis

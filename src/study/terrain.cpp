@@ -1,0 +1,283 @@
+#include "study/terrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "analysis/gait.hpp"
+#include "analysis/parallel.hpp"
+#include "io/progress.hpp"
+#include "study/params_json.hpp"
+
+namespace kneewalk::study::terrain {
+
+using namespace kneewalk::analysis;
+
+namespace {
+constexpr int kSettleSteps = 200;
+
+double max_multiplier(const GaitFixedPoint& g) {
+  double m = 0.0;
+  for (auto z : g.fp.multipliers) m = std::max(m, std::abs(z));
+  return m;
+}
+
+nlohmann::json model_json(const sim::WalkerInputs& in) {
+  return {{"model", to_json(in.params)}, {"reference", to_json(in.ref)}, {"scuffing", sim::to_string(in.scuffing)}};
+}
+}  // namespace
+
+std::optional<Gait> terrain_gait(const sim::WalkerInputs& in, const Vec3& guess) {
+  const sim::Walker w(in.params, in.ref, in.sim());
+  Gait g;
+  g.gait = locate_gait(w, guess, kSettleSteps);
+  if (!g.gait.fp.converged || !g.gait.fp.stable()) return std::nullopt;
+  const auto lin = linearise_terrain_map(w, g.gait.fp.x);
+  if (!lin) return std::nullopt;
+  g.lin = *lin;
+  g.gsn = gait_sensitivity_norm(g.lin);
+  return g;
+}
+
+std::vector<std::string> gsn_columns() {
+  return {"R",        "family",   "value",    "converged", "max_multiplier", "step_period", "speed", "gsn_h",
+          "gsn_v",    "gain_T_h", "gain_L_h", "gain_v_h",  "gain_T_v",       "gain_L_v",    "gain_v_v"};
+}
+
+io::Dataset gsn_run(const GsnConfig& c) {
+  struct Chain {
+    double R;
+    std::string family;
+    const std::vector<double>* values;
+  };
+  std::vector<Chain> chains;
+  for (double R : c.radii) {
+    chains.push_back({R, "Am", &c.Am});
+    chains.push_back({R, "delta", &c.delta});
+  }
+  std::vector<std::vector<std::vector<std::string>>> rows(chains.size());
+  parallel_for(chains.size(), thread_count(c.threads), [&](std::size_t k) {
+    const Chain& ch = chains[k];
+    Vec3 guess = paper_fixed_point();
+    for (double v : *ch.values) {
+      sim::WalkerInputs in = c.model;
+      in.params.R = ch.R;
+      (ch.family == "Am" ? in.ref.Am : in.ref.delta) = v;
+      std::vector<std::string> r{io::number(ch.R), ch.family, io::number(v)};
+      const std::optional<Gait> g = terrain_gait(in, guess);
+      if (!g) {
+        r.push_back("0");
+        r.resize(gsn_columns().size(), "nan");
+      } else {
+        guess = g->gait.fp.x;
+        r.push_back("1");
+        r.push_back(io::number(max_multiplier(g->gait)));
+        r.push_back(io::number(g->lin.y_star[0]));
+        r.push_back(io::number(g->lin.y_star[2]));
+        r.push_back(io::number(g->gsn.norm[0]));
+        r.push_back(io::number(g->gsn.norm[1]));
+        for (int ch2 = 0; ch2 < kChannels; ++ch2)
+          for (int i = 0; i < kIndicators; ++i) r.push_back(io::number(g->gsn.gain(i, ch2)));
+      }
+      rows[k].push_back(std::move(r));
+    }
+  });
+  io::Dataset d(gsn_columns());
+  for (auto& chain : rows)
+    for (auto& r : chain) d.add_row(std::move(r));
+  return d;
+}
+
+nlohmann::json gsn_meta(const GsnConfig& c) {
+  nlohmann::json j = model_json(c.model);
+  j["study"] = "gait-sensitivity-norm";
+  j["radii"] = c.radii;
+  j["Am"] = c.Am;
+  j["delta"] = c.delta;
+  j["channels"] = {"h: ground height [m]", "v: hip-velocity kick after heel strike [m/s]"};
+  j["indicators"] = {"T: step period [s]", "L: step length [m]", "v: speed [m/s]"};
+  return j;
+}
+
+VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int steps, std::uint64_t seed) {
+  const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
+  if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
+  const sim::Walker w(in.params, in.ref, in.sim());
+  const std::vector<double> h = terrain_heights(seed, 0, steps, sigma);
+  const TerrainWalk walk = indicator_walk(w, g->lin.x_star, h);
+  if (walk.outcome != sim::Outcome::Walked)
+    throw std::runtime_error("variance check: the walk ended at step " + std::to_string(walk.y.size()) + ": " +
+                             std::string(sim::to_string(walk.outcome)));
+  VarianceCheck v;
+  v.steps = steps;
+  v.simulated = sample_variance(walk.y);
+  v.linear_walk = sample_variance(walk_linearised(g->lin, h));
+  v.predicted = (sigma * g->gsn.gain.col(0)).cwiseAbs2();
+  return v;
+}
+
+namespace {
+std::vector<std::string> mfpt_columns() { return {"walk", "steps", "fell"}; }
+
+nlohmann::json mfpt_run_meta(const MfptConfig& c, const Vec3& fixed_point) {
+  nlohmann::json j = model_json(c.model);
+  j["study"] = "mfpt";
+  j["sigma"] = c.sigma;
+  j["walks"] = c.walks;
+  j["cap"] = c.cap;
+  j["seed"] = c.seed;
+  j["fixed_point"] = {fixed_point[0], fixed_point[1], fixed_point[2]};
+  j["estimate_rule"] = "MFPT = attempted steps / falls (failing steps included), 95 % interval from the Poisson count";
+  return j;
+}
+
+MfptEstimate estimate_of(const io::Dataset& d) {
+  const auto steps = d.numbers("steps"), fell = d.numbers("fell");
+  std::vector<FirstPassage> f(steps.size());
+  for (std::size_t i = 0; i < f.size(); ++i) f[i] = {int(steps[i]), fell[i] != 0.0};
+  return estimate_mfpt(f);
+}
+}  // namespace
+
+nlohmann::json estimate_json(const MfptEstimate& e) {
+  return {{"walks", e.walks}, {"falls", e.falls}, {"capped", e.capped}, {"steps", e.steps},
+          {"mfpt", e.mfpt},   {"lo", e.lo},       {"hi", std::isfinite(e.hi) ? nlohmann::json(e.hi) : nlohmann::json()}};
+}
+
+MfptRun mfpt_run(const MfptConfig& c, bool quiet) {
+  if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
+  const std::optional<Gait> g = terrain_gait(c.model, paper_fixed_point());
+  if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
+  const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
+  const std::vector<std::size_t> idx = shard_indices(static_cast<std::size_t>(c.walks), c.shard);
+  std::vector<FirstPassage> out(idx.size());
+  io::Progress progress(quiet ? std::string() : "mfpt", idx.size());
+  parallel_for(idx.size(), thread_count(c.threads), [&](std::size_t k) {
+    out[k] = first_passage(w, g->lin.x_star, c.seed, idx[k], c.sigma, c.cap);
+    progress.advance();
+  });
+  MfptRun r;
+  r.data = io::Dataset(mfpt_columns());
+  for (std::size_t k = 0; k < idx.size(); ++k)
+    r.data.add_row({std::to_string(idx[k]), std::to_string(out[k].steps), out[k].fell ? "1" : "0"});
+  r.estimate = estimate_mfpt(out);
+  r.meta = mfpt_run_meta(c, g->gait.fp.x);
+  if (c.shard.count > 1)
+    r.meta["shard"] = {{"index", c.shard.index}, {"count", c.shard.count}};
+  else
+    r.meta["estimate"] = estimate_json(r.estimate);
+  return r;
+}
+
+MfptRun mfpt_merge(const std::vector<std::string>& paths) {
+  if (paths.empty()) throw std::runtime_error("mfpt-merge: no parts given");
+  nlohmann::json run;
+  int count = 0;
+  std::vector<std::string> seen;
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& path : paths) {
+    nlohmann::json meta = io::read_sidecar(path);
+    if (!meta.contains("shard")) throw std::runtime_error(path + ": not an mfpt shard (its sidecar has no \"shard\")");
+    const int index = meta["shard"]["index"].get<int>(), n = meta["shard"]["count"].get<int>();
+    for (const char* k : {"shard", "provenance", "data"}) meta.erase(k);
+    if (run.is_null()) {
+      if (meta.value("study", "") != "mfpt") throw std::runtime_error(path + ": not an mfpt dataset");
+      run = meta;
+      count = n;
+      seen.assign(static_cast<std::size_t>(n), "");
+    } else if (meta != run || n != count) {
+      throw std::runtime_error(path + ": from a different run than " + paths.front());
+    }
+    if (index < 0 || index >= count) throw std::runtime_error(path + ": shard index out of range");
+    if (!seen[static_cast<std::size_t>(index)].empty())
+      throw std::runtime_error(path + ": shard " + std::to_string(index) + " given twice");
+    seen[static_cast<std::size_t>(index)] = path;
+    const io::Dataset d = io::read_csv(path);
+    if (d.columns() != mfpt_columns()) throw std::runtime_error(path + ": not an mfpt dataset (columns differ)");
+    for (std::size_t r = 0; r < d.rows(); ++r) rows.push_back({d.cell(r, 0), d.cell(r, 1), d.cell(r, 2)});
+  }
+  for (int k = 0; k < count; ++k)
+    if (seen[static_cast<std::size_t>(k)].empty())
+      throw std::runtime_error("mfpt-merge: shard " + std::to_string(k) + "/" + std::to_string(count) + " is missing");
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return std::stoull(a[0]) < std::stoull(b[0]); });
+  const std::size_t walks = run.at("walks").get<std::size_t>();
+  if (rows.size() != walks)
+    throw std::runtime_error("mfpt-merge: " + std::to_string(rows.size()) + " walks, the run has " + std::to_string(walks));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (std::stoull(rows[r][0]) != r) throw std::runtime_error("mfpt-merge: walk " + rows[r][0] + " appears twice");
+  MfptRun m;
+  m.data = io::Dataset(mfpt_columns());
+  for (auto& r : rows) m.data.add_row(std::move(r));
+  m.estimate = estimate_of(m.data);
+  m.meta = run;
+  m.meta["estimate"] = estimate_json(m.estimate);
+  return m;
+}
+
+MfptSweep mfpt_sweep(const MfptSweepConfig& c, bool quiet) {
+  io::Dataset d({"R", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi", "lambda2", "markov_mfpt",
+                 "markov_from_gait"});
+  nlohmann::json rows = nlohmann::json::array();
+  int within = 0, compared = 0;
+  bool decreasing = true;
+  for (double R : c.radii) {
+    double previous = std::numeric_limits<double>::infinity();
+    sim::WalkerInputs in = c.model;
+    in.params.R = R;
+    const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
+    if (!g) throw std::runtime_error("mfpt sweep: no stable gait at R = " + io::number(R));
+    const sim::Walker w(in.params, in.ref, in.sim());
+    for (double sigma : c.sigmas) {
+      MfptConfig m;
+      m.model = in;
+      m.sigma = sigma;
+      m.walks = c.walks;
+      m.cap = c.cap;
+      m.seed = c.seed;
+      m.threads = c.threads;
+      const MfptRun run = mfpt_run(m, quiet);
+      MarkovOptions mo = c.markov;
+      mo.threads = c.threads;
+      const MarkovResult mk = markov_mfpt(w, g->lin, sigma, mo);
+      const MfptEstimate& e = run.estimate;
+      d.add_row({io::number(R), io::number(sigma), std::to_string(e.walks), std::to_string(e.falls),
+                 std::to_string(e.capped), io::number(e.mfpt), io::number(e.lo), io::number(e.hi),
+                 io::number(mk.lambda2), io::number(mk.mfpt), io::number(mk.mfpt_from_gait)});
+      // The Monte Carlo walks start at the gait: the chain's expected time from the gait's node
+      // is the like-for-like estimate (1/(1 − λ2) starts from the quasi-stationary distribution).
+      const bool in_ci = e.falls >= 10 && mk.mfpt_from_gait >= e.lo && mk.mfpt_from_gait <= e.hi;
+      if (e.falls >= 10) {
+        ++compared;
+        within += in_ci ? 1 : 0;
+      }
+      decreasing = decreasing && e.mfpt <= previous;
+      previous = e.mfpt;
+      rows.push_back({{"R", R}, {"sigma", sigma}, {"mfpt", e.mfpt}, {"lo", e.lo},
+                      {"hi", std::isfinite(e.hi) ? nlohmann::json(e.hi) : nlohmann::json()}, {"falls", e.falls},
+                      {"capped", e.capped}, {"markov_mfpt", mk.mfpt}, {"markov_from_gait", mk.mfpt_from_gait},
+                      {"lambda2", mk.lambda2}, {"markov_within_ci", in_ci}});
+    }
+  }
+  MfptSweep out;
+  out.data = std::move(d);
+  out.summary = {{"rows", rows},
+                 {"compared", compared},
+                 {"markov_within_ci", within},
+                 {"mfpt_decreases_with_sigma", decreasing}};
+  return out;
+}
+
+nlohmann::json mfpt_sweep_meta(const MfptSweepConfig& c) {
+  nlohmann::json j = model_json(c.model);
+  j["study"] = "mfpt-sweep";
+  j["radii"] = c.radii;
+  j["sigmas"] = c.sigmas;
+  j["walks"] = c.walks;
+  j["cap"] = c.cap;
+  j["seed"] = c.seed;
+  j["markov"] = {{"res", c.markov.res}, {"dims", c.markov.dims}, {"span", c.markov.span}, {"nodes", c.markov.nodes}};
+  return j;
+}
+
+}  // namespace kneewalk::study::terrain
