@@ -12,6 +12,7 @@ void register_figure(CLI::App& app);  // figure-data, report
 void register_sweep(CLI::App& app);
 void register_basin(CLI::App& app);  // basin, basin-merge, basin-ball
 void register_optimize(CLI::App& app);
+void register_terrain(CLI::App& app);  // gsn, mfpt, mfpt-merge
 // kneewalk-draw (Cairo, OSMesa, libav):
 void register_figure_render(CLI::App& app);
 void register_video(CLI::App& app);

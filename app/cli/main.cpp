@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   kneewalk::cli::register_sweep(app);
   kneewalk::cli::register_basin(app);
   kneewalk::cli::register_optimize(app);
+  kneewalk::cli::register_terrain(app);
   kneewalk::cli::register_draw_commands_help(app);
   return kneewalk::cli::run_app(app, argc, argv);
 }

@@ -29,6 +29,8 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"orbit_delta", orbit_render},  // paper/extra/orbit_delta.toml
       {"dfc_region", dfc_region_render},    // paper/extra/dfc_region.toml
       {"dfc_compare", dfc_compare_render},  // paper/extra/dfc_compare.toml
+      {"gsn", gsn_render},    // paper/extra/gsn.toml (issue 16)
+      {"mfpt", mfpt_render},  // paper/extra/mfpt.toml
   };
   return stages;
 }

@@ -39,6 +39,8 @@ void fig04_render(const Spec&, const std::string&, const std::string&);  // tele
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
 void optimize_render(const Spec&, const std::string&, const std::string&);  // issue 17 (paper/extra)
+void gsn_render(const Spec&, const std::string&, const std::string&);   // rough ground (issue 16)
+void mfpt_render(const Spec&, const std::string&, const std::string&);  // rough ground (issue 16)
 void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
 // Beyond the paper (issue 15).
 void orbit_render(const Spec&, const std::string&, const std::string&);  // orbit_am, orbit_delta

@@ -33,6 +33,8 @@ void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make
 void orbit_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_region_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_compare_data(const Spec&, const std::string&, const DataOptions&);
+void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground (issue 16)
+void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground (issue 16)
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).

@@ -114,6 +114,24 @@ const std::map<std::string, Table>& tables() {
         {"K_samples", Kind::Count, Range::count(2, 1e5)},
         {"steps", Kind::Count, Range::count(1, 1e5)},
         {"kick", Kind::Number, Range::between(0.0, 1.0)}}},
+      // Rough ground (issue 16): the GSN families and the variance check; MFPT versus σ.
+      {"gsn",
+       {{"radii", Kind::Numbers, up_to(1.0)},
+        {"Am", Kind::Numbers, Range::between(0.0, 3.0)},
+        {"delta", Kind::Numbers, Range::between(0.0, 1e3)},
+        {"check_sigma", Kind::Number, Range::between(0.0, 0.05)},
+        {"check_steps", Kind::Count, Range::count(10, 1e7)},
+        {"check_seed", Kind::Count, Range::count(0, 1e9)}}},
+      {"mfpt",
+       {{"radii", Kind::Numbers, up_to(1.0)},
+        {"sigmas", Kind::Numbers, up_to(0.2)},
+        {"walks", Kind::Count, Range::count(1, 1e9)},
+        {"cap", Kind::Count, Range::count(1, 1e9)},
+        {"seed", Kind::Count, Range::count(0, 1e9)},
+        {"markov_res", Kind::Count, Range::count(2, 41)},
+        {"markov_span", Kind::Number, up_to(10.0)},
+        {"markov_dims", Kind::Count, Range::count(1, 4)},
+        {"markov_nodes", Kind::Count, Range::count(1, 1e4)}}},
       {"schematic",
        {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
@@ -169,6 +187,8 @@ const std::map<std::string, std::vector<std::string>>& figure_tables() {
       {"orbit_delta", {"reference", "bifurcation", "model"}},
       {"dfc_region", {"reference", "dfc", "model"}},
       {"dfc_compare", {"reference", "dfc", "model"}},
+      {"gsn", {"reference", "gsn", "model"}},
+      {"mfpt", {"reference", "mfpt", "model"}},
   };
   return f;
 }
