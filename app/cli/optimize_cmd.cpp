@@ -114,7 +114,7 @@ void run(OptimizeArgs a) {
 
 void register_optimize(CLI::App& app) {
   auto a = std::make_shared<OptimizeArgs>();
-  CLI::App* cmd = app.add_subcommand("optimize", "the knee reference of least specific resistance (issue 17)");
+  CLI::App* cmd = app.add_subcommand("optimize", "the knee reference of least specific resistance: eq. (4) or a Bezier flexion, NLopt");
   add_model_options(*cmd, a->config.model);
   cmd->add_option("--family", a->family,
                   "reference family: eq4 (Am, Tset, delta) or spline (Tset and the Bezier ordinates of the flexion)")
