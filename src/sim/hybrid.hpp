@@ -210,17 +210,17 @@ struct BasicWalk {
   double end_time = 0.0;
 };
 
-// Walks up to n steps of w from `start`, each from the previous one's post-impact state and new
-// stance foot; stops at the first step that fails. Step results have outcome, duration, next and
-// x_foot_next.
-template <class Walker, class State, class SampleT>
-auto walk_steps(const Walker& w, const State& start, int n, BasicSampler<SampleT>* sampler) {
-  BasicWalk<decltype(w.step(start, 0.0, 0.0, sampler))> out;
+// Walks up to n steps from `start`, each from the previous one's post-impact state and new stance
+// foot; stops at the first step that fails. take_step(i, state, x_foot, t) takes step i (a walker's
+// step, or one with that step's ground); its result has outcome, duration, next and x_foot_next.
+template <class State, class SampleT, class TakeStep>
+auto walk_steps_with(const State& start, int n, BasicSampler<SampleT>* sampler, TakeStep take_step) {
+  BasicWalk<decltype(take_step(0, start, 0.0, 0.0))> out;
   State s = start;
   double x_foot = 0.0, t = 0.0;
   for (int i = 0; i < n; ++i) {
     if (sampler) sampler->step = i;
-    auto r = w.step(s, x_foot, t, sampler);
+    auto r = take_step(i, s, x_foot, t);
     t += r.duration;
     out.steps.push_back(r);
     if (r.outcome != Outcome::Walked) {
@@ -232,6 +232,14 @@ auto walk_steps(const Walker& w, const State& start, int n, BasicSampler<SampleT
   }
   out.end_time = t;
   return out;
+}
+
+// The same walk of w's own steps.
+template <class Walker, class State, class SampleT>
+auto walk_steps(const Walker& w, const State& start, int n, BasicSampler<SampleT>* sampler) {
+  return walk_steps_with(start, n, sampler, [&](int, const State& s, double x_foot, double t) {
+    return w.step(s, x_foot, t, sampler);
+  });
 }
 
 }  // namespace kneewalk::sim

@@ -402,24 +402,12 @@ WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sample
 
 WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
                         Sampler* sampler) {
-  WalkResult out;
-  JointState s = start;
-  double x_foot = 0.0, t = 0.0, behind = 0.0;
-  for (std::size_t i = 0; i < heights.size(); ++i) {
-    if (sampler) sampler->step = static_cast<int>(i);
-    const StepResult r = w.step(s, x_foot, t, sampler, Ground{behind, heights[i]});
-    t += r.duration;
-    out.steps.push_back(r);
-    if (r.outcome != Outcome::Walked) {
-      out.outcome = r.outcome;
-      break;
-    }
-    s = r.next;
-    x_foot = r.x_foot_next;
-    behind = -heights[i];
-  }
-  out.end_time = t;
-  return out;
+  // Step i lands at heights[i] above its stance level; the level it leaves lies heights[i−1] below.
+  return walk_steps_with(start, static_cast<int>(heights.size()), sampler,
+                         [&](int i, const JointState& s, double x_foot, double t) {
+                           const double behind = i == 0 ? 0.0 : -heights[static_cast<std::size_t>(i) - 1];
+                           return w.step(s, x_foot, t, sampler, Ground{behind, heights[static_cast<std::size_t>(i)]});
+                         });
 }
 
 JointState from_section(const Vec3& s) {
