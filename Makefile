@@ -114,13 +114,16 @@ figures/%.png: figures/data/%.csv paper/extra/%.toml $(BUILD)/render/figures/lib
 	@echo "render $*"
 	@$(KW) figure-render $* --spec paper/extra/$*.toml $(EXTRA_FLAGS) --data figures/data --out figures/$*
 
-# MP4 animations (1280x720, 60 fps): the nominal gait in both views and Section 4's double pendulum.
+# MP4 animations (1280x720, 60 fps): the nominal gait in both views, Section 4's double pendulum, the
+# telescopic biped, and the gait beyond the flip (A_m = 1.35) with and without delayed feedback control.
 videos: build
 	@mkdir -p figures
 	@echo "video  gait_2d" && $(KW) video --out figures/gait_2d.mp4 --poster figures/gait_2d.poster.png --view 2d --seconds 10
 	@echo "video  gait_3d" && $(KW) video --out figures/gait_3d.mp4 --poster figures/gait_3d.poster.png --view 3d --seconds 10
 	@echo "video  pendulum_2d" && $(KW) video --out figures/pendulum_2d.mp4 --poster figures/pendulum_2d.poster.png --subject pendulum --view 2d --seconds 8
 	@echo "video  telescopic_2d" && $(KW) video --out figures/telescopic_2d.mp4 --poster figures/telescopic_2d.poster.png --subject telescopic --view 2d --seconds 10
+	@echo "video  dfc_controlled" && $(KW) video --out figures/dfc_controlled.mp4 --poster figures/dfc_controlled.poster.png --view 2d --seconds 20 --Am 1.35 --scuffing ignored --dfc-gain 2 --dfc-state th1
+	@echo "video  dfc_uncontrolled" && $(KW) video --out figures/dfc_uncontrolled.mp4 --poster figures/dfc_uncontrolled.poster.png --view 2d --seconds 20 --Am 1.35 --scuffing ignored
 
 # The 3-D basin of attraction (Section 6.3): volume grid, three orthogonal planes through the
 # fixed point plus a projection. Not in `make figures`: it grows as res^3 (see paper/extra/basin3d.toml).

@@ -28,6 +28,7 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
   app.add_option("--cycle-tol", a.rules.cycle_tol, "relative |x_n − x_(n−k)| that counts as a period-k gait (0: off)")
       ->check(in(Range::between(0.0, 1.0)))
       ->capture_default_str();
+  add_dfc_options(app, a.dfc);
 }
 
 analysis::BasinSetup basin_setup(const BasinArgs& a) {
@@ -36,6 +37,7 @@ analysis::BasinSetup basin_setup(const BasinArgs& a) {
   s.ref = a.model.ref;
   s.sim.scuffing = a.model.scuffing;
   s.basin = a.rules;
+  s.control = a.dfc.control();
   return s;
 }
 

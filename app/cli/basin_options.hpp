@@ -26,10 +26,11 @@ struct BasinArgs {
   int threads = 0;
   std::string csv;
   analysis::BasinOptions rules;
+  DfcOptions dfc;
 };
 
 // Adds the positional slice and --volume --res --shard -j --csv --max-steps --capture-tol
-// --cycle-tol and the model options (--scuffing among them). `with_shard` false leaves out --shard.
+// --cycle-tol --dfc-gain --dfc-state and the model options (--scuffing among them). `with_shard` false leaves out --shard.
 void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard = true);
 
 analysis::BasinSetup basin_setup(const BasinArgs& a);

@@ -50,7 +50,8 @@ Vec3 parse_triple(const std::string& text, const std::string& option) {
 }
 
 std::optional<analysis::dfc::Control> DfcOptions::control() const {
-  if (!gain) return std::nullopt;
+  // K = 0 is the uncontrolled walker: the command then writes exactly what it writes without the option.
+  if (!gain || *gain == 0.0) return std::nullopt;
   analysis::dfc::Control c;
   c.gain = *gain;
   c.state = *analysis::dfc::parse_feedback(state);  // the option's check admits the three names only
@@ -60,7 +61,8 @@ std::optional<analysis::dfc::Control> DfcOptions::control() const {
 void add_dfc_options(CLI::App& app, DfcOptions& d) {
   app.add_option("--dfc-gain", d.gain,
                  "delayed feedback control: A_m of step k is A_m + K (x_k - x_k-1), x the state of --dfc-state "
-                 "after heel strikes k and k-1 (clamped to +-0.3 rad); it vanishes on a period-1 gait")
+                 "after heel strikes k and k-1 (clamped to +-0.3 rad; the first step has x_-1 = x_0); it vanishes on a "
+                 "period-1 gait; 0: no control")
       ->check(in(Range{}));
   app.add_option("--dfc-state", d.state, "the state the control feeds back: th1, dth1 or dth2")
       ->check(CLI::IsMember({"th1", "dth1", "dth2"}))

@@ -21,7 +21,7 @@ void add_model_options(CLI::App& app, ModelOptions& m);
 void add_scuffing_option(CLI::App& app, sim::Scuffing& s);
 
 // --dfc-gain K [--dfc-state th1|dth1|dth2]: step-to-step delayed feedback control of A_m
-// (analysis/dfc.hpp); absent gain: no control.
+// (analysis/dfc.hpp); absent or zero gain: no control.
 struct DfcOptions {
   std::optional<double> gain;
   std::string state = "th1";

@@ -14,6 +14,7 @@ struct SimulateArgs {
   study::trajectory::Config config;
   std::string init;
   std::string csv;
+  DfcOptions dfc;
 };
 
 void run(SimulateArgs a) {
@@ -23,6 +24,7 @@ void run(SimulateArgs a) {
                                format_number(a.config.rate) + " may write up to " + format_number(worst) +
                                " rows, over the limit of " + format_number(study::trajectory::kMaxRows));
   if (!a.init.empty()) a.config.init = parse_triple(a.init, "--init");
+  a.config.control = a.dfc.control();
   try {
     study::trajectory::write(a.config, a.csv);
   } catch (const study::trajectory::WalkEnded& e) {
@@ -43,6 +45,7 @@ void register_simulate(CLI::App& app) {
                   "rough ground: step k lands h_k ~ N(0, S^2) above its stance level [m]")
       ->check(in(Range::between(0.0, 0.2)));
   cmd->add_option("--seed", a->config.seed, "terrain seed")->capture_default_str();
+  add_dfc_options(*cmd, a->dfc);
   cmd->add_option("--csv", a->csv, "output CSV file (plus a .json sidecar)")->required();
   cmd->callback([a] { run(*a); });
 }

@@ -31,6 +31,7 @@ struct SweepArgs {
   bool no_fixed_points = false;
   std::string csv;
   bool quiet = false;
+  DfcOptions dfc;
 };
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
@@ -70,6 +71,7 @@ void run(const SweepArgs& a) {
   spec.continuation.scuffing = a.model.scuffing;
   spec.continuation.max_steps = a.max_steps;
   spec.continuation.fixed_points = !a.no_fixed_points;
+  spec.continuation.control = a.dfc.control();
   spec.threads = a.threads;
   const study::sweep::Result r = study::sweep::run(spec, a.quiet);
   if (!a.csv.empty()) io::write_dataset(a.csv, study::sweep::to_dataset(r), study::sweep::meta(r));
@@ -105,6 +107,7 @@ void register_sweep(CLI::App& app) {
   cmd->add_option("--max-steps", a->max_steps, "steps walked per value before giving up on settling")
       ->check(in(Range::count(1, 1e6)))
       ->capture_default_str();
+  add_dfc_options(*cmd, a->dfc);
   cmd->add_flag("--no-fixed-points", a->no_fixed_points, "skip the period-1 fixed points and multipliers");
   cmd->add_option("--csv", a->csv, "write the dataset (CSV + .json sidecar) here");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");

@@ -33,6 +33,7 @@ struct VideoArgs {
   std::string subject = "gait";
   std::string init;
   std::string spec = kDefaults.spec;
+  DfcOptions dfc;
   std::vector<const CLI::Option*> model_options;  // the kneed biped's, refused for the telescopic one
 };
 
@@ -77,6 +78,7 @@ animation::AnimationConfig config(const VideoArgs& a, const CLI::App& cmd) {
   if (cmd.count("--seconds")) cfg.seconds = a.seconds;
   if (!a.init.empty()) cfg.init = parse_triple(a.init, "--init");
   cfg.spec = a.spec;
+  cfg.control = a.dfc.control();
   // The study's limits, its message worded with the flags that set them ("fps 1e-09" -> "--fps 1e-09").
   try {
     if (cfg.steps > 0)
@@ -97,6 +99,8 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
     throw CLI::ValidationError("--steps", "the pendulum takes no steps; give --seconds");
   if (pendulum && cmd.count("--init"))
     throw CLI::ValidationError("--init", "the pendulum starts at rest; --init is for the gait");
+  if ((pendulum || telescopic) && cmd.count("--dfc-gain"))
+    throw CLI::ValidationError("--dfc-gain", "controls the kneed gait; --subject " + a.subject + " takes none");
   if (!telescopic && cmd.count("--spec"))
     throw CLI::ValidationError("--spec", "is for --subject telescopic");
   if (telescopic) {
@@ -163,6 +167,7 @@ void register_video(CLI::App& app) {
   cmd->add_option("--init", a->init, "post-impact start th1,dth1,dth2 (default: the gait's fixed point)");
   cmd->add_option("--spec", a->spec, "the telescopic gait's spec (names its parameter file)")
       ->capture_default_str();
+  add_dfc_options(*cmd, a->dfc);
   cmd->callback([a, cmd] { run(*a, *cmd); });
 }
 

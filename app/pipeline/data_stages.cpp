@@ -29,6 +29,7 @@ const std::map<std::string, figures::DataFn>& data_stages() {
       {"orbit_delta", orbit_data},  // paper/extra/orbit_delta.toml
       {"dfc_region", dfc_region_data},    // paper/extra/dfc_region.toml
       {"dfc_compare", dfc_compare_data},  // paper/extra/dfc_compare.toml
+      {"dfc_basin", dfc_basin_data},      // paper/extra/dfc_basin.toml
       {"gsn", gsn_data},    // paper/extra/gsn.toml (issue 16)
       {"mfpt", mfpt_data},  // paper/extra/mfpt.toml
   };

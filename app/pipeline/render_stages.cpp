@@ -29,6 +29,7 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"orbit_delta", orbit_render},  // paper/extra/orbit_delta.toml
       {"dfc_region", dfc_region_render},    // paper/extra/dfc_region.toml
       {"dfc_compare", dfc_compare_render},  // paper/extra/dfc_compare.toml
+      {"dfc_basin", dfc_basin_render},      // paper/extra/dfc_basin.toml
       {"gsn", gsn_render},    // paper/extra/gsn.toml (issue 16)
       {"mfpt", mfpt_render},  // paper/extra/mfpt.toml
   };

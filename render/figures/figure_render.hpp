@@ -46,6 +46,7 @@ void basin3d_render(const Spec&, const std::string&, const std::string&);  // ma
 void orbit_render(const Spec&, const std::string&, const std::string&);  // orbit_am, orbit_delta
 void dfc_region_render(const Spec&, const std::string&, const std::string&);
 void dfc_compare_render(const Spec&, const std::string&, const std::string&);
+void dfc_basin_render(const Spec&, const std::string&, const std::string&);
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
 void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);

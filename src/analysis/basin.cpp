@@ -53,8 +53,9 @@ double RelativeMetric::distance(const Vec3& a, const Vec3& b) const {
 Vec3 RelativeMetric::along(const Vec3& u, double r) const { return center + r * u.cwiseProduct(scale); }
 
 // ---------------------------------------------------------------------------------------------
-BasinClassifier::BasinClassifier(sim::Walker w, const Vec3& fixed_point, const BasinOptions& opt)
-    : walker_(std::move(w)), metric_(fixed_point), opt_(opt) {
+BasinClassifier::BasinClassifier(sim::Walker w, const Vec3& fixed_point, const BasinOptions& opt,
+                                 std::optional<dfc::Control> control)
+    : walker_(std::move(w)), metric_(fixed_point), opt_(opt), control_(control) {
   if (opt_.max_steps < 1) throw std::invalid_argument("basin: max_steps must be at least 1");
   if (opt_.max_period < 1) throw std::invalid_argument("basin: max_period must be at least 1");
 }
@@ -67,9 +68,9 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
   const int K = opt_.max_period;
   std::vector<Vec3> history(static_cast<std::size_t>(K) + 1);  // ring buffer of the last K + 1 iterates
   std::vector<int> confirm(static_cast<std::size_t>(K) + 1, 0);  // consecutive cycle hits per period
-  Vec3 x = x0;
+  Vec3 x = x0, x_prev = x0;
   for (int n = 0;; ++n) {
-    const double d = metric_.from_center(x);
+    const double d = control_ ? std::max(metric_.from_center(x), metric_.from_center(x_prev)) : metric_.from_center(x);
     if (d <= opt_.capture_tol) return {BasinClass::Basin, n, 1};
     history[static_cast<std::size_t>(n % (K + 1))] = x;
     if (opt_.cycle_tol > 0.0) {
@@ -90,8 +91,9 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
       }
     }
     if (n == opt_.max_steps) return {BasinClass::NotConverged, n, 0};
-    const MapStep m = poincare_map(walker_, x);
+    const MapStep m = control_ ? dfc::controlled_step(walker_, *control_, x, x_prev).map : poincare_map(walker_, x);
     if (!m.next) return {basin_class_of(m.step.outcome), n + 1, 0};
+    x_prev = x;
     x = *m.next;
   }
 }
@@ -105,9 +107,20 @@ BasinSetup::BasinSetup() {
 BasinModel make_basin_model(const BasinSetup& s) {
   const sim::Walker w(s.params, s.ref, s.sim);
   const GaitFixedPoint g = locate_gait(w, paper_fixed_point(), 200);
-  if (!g.fp.converged || !g.fp.stable())
-    throw std::runtime_error("basin: no stable period-1 gait near the printed fixed point for these parameters");
-  return {g, BasinClassifier(w, g.fp.x, s.basin)};
+  if (!s.control) {
+    if (!g.fp.converged || !g.fp.stable())
+      throw std::runtime_error("basin: no stable period-1 gait near the printed fixed point for these parameters");
+    return {g, BasinClassifier(w, g.fp.x, s.basin), {}};
+  }
+  // The controlled gait has the uncontrolled fixed point; the control decides its stability.
+  const auto lin = g.fp.converged ? dfc::linearise(w, g.fp.x) : std::nullopt;
+  if (!lin) throw std::runtime_error("basin: no period-1 gait near the printed fixed point for these parameters");
+  std::vector<std::complex<double>> mu = dfc::controlled_multipliers(*lin, *s.control);
+  if (!(std::abs(mu[0]) < 1.0))
+    throw std::runtime_error("basin: the controlled period-1 gait is unstable for gain " + format_number(s.control->gain) +
+                             " on " + std::string(dfc::to_string(s.control->state)) + " (spectral radius " +
+                             format_number(std::abs(mu[0])) + ")");
+  return {g, BasinClassifier(w, g.fp.x, s.basin, s.control), std::move(mu)};
 }
 
 // ---------------------------------------------------------------------------------------------

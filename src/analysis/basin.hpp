@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/dfc.hpp"
 #include "analysis/gait.hpp"
 #include "analysis/progress.hpp"
 #include "model/fields.hpp"
@@ -89,17 +90,23 @@ struct BasinPoint {
 class BasinClassifier {
  public:
   // `w` should ignore scuffing (Section 6.3); `fixed_point` is the gait's post-impact state.
-  BasinClassifier(sim::Walker w, const Vec3& fixed_point, const BasinOptions& opt = {});
+  // With `control` the points are walked by the controlled map (analysis/dfc.hpp), each from
+  // (x0, x0) so that its control starts at zero, and a member must have both its last two
+  // states in the capture ball (the augmented map's state).
+  BasinClassifier(sim::Walker w, const Vec3& fixed_point, const BasinOptions& opt = {},
+                  std::optional<dfc::Control> control = {});
   BasinPoint classify(const Vec3& x0) const;
   const Vec3& fixed_point() const { return metric_.center; }
   const RelativeMetric& metric() const { return metric_; }
   const BasinOptions& options() const { return opt_; }
   const sim::Walker& walker() const { return walker_; }
+  const std::optional<dfc::Control>& control() const { return control_; }
 
  private:
   sim::Walker walker_;
   RelativeMetric metric_;
   BasinOptions opt_;
+  std::optional<dfc::Control> control_;
 };
 
 // The Section 6.3 set-up: Table I, A_m = 1.2, T_set = 0.8, δ = 0.2 unless given, scuffing
@@ -110,11 +117,13 @@ struct BasinSetup {
   ReferenceParams ref;
   sim::SimOptions sim;  // scuffing ignored, measure_work = false by default
   BasinOptions basin;
+  std::optional<dfc::Control> control;  // the basin of the controlled gait (its stability too)
   BasinSetup();
 };
 struct BasinModel {
-  GaitFixedPoint gait;
+  GaitFixedPoint gait;  // its multipliers are the uncontrolled map's
   BasinClassifier classifier;
+  std::vector<std::complex<double>> controlled_multipliers;  // with a control: the augmented map's
 };
 BasinModel make_basin_model(const BasinSetup& s);
 

@@ -274,6 +274,17 @@ Cascade follow_cascade(const BipedParams& b, const ReferenceParams& r, SweepPara
   }
   if (flip && std::none_of(c.flips.begin(), c.flips.end(), [&](const Flip& f) { return f.value == flip->value; }))
     c.flips.push_back(*flip);
+  Branch& one = c.branches.front();
+  if (start > 0 && !one.values.empty()) {
+    // Below the start: drawn by its multipliers (dashed where unstable); a flip there starts no
+    // branch of its own.
+    std::optional<Flip> below;
+    Branch down = follow_branch(b, r, param, so, 1, grid[start] - h, one.values.front().orbit.points[0], -h,
+                                grid.front(), -1, opt, below);
+    one.below = down.end;
+    one.below_value = down.end_value;
+    one.values.insert(one.values.begin(), down.values.rbegin(), down.values.rend());
+  }
   for (std::size_t k = 1; k + 1 < c.flips.size(); ++k)
     c.ratios.push_back((c.flips[k].value - c.flips[k - 1].value) / (c.flips[k + 1].value - c.flips[k].value));
   return c;

@@ -77,6 +77,10 @@ struct Branch {
   // Why it ends: "grid end", "flip", "fold (Newton failed)", "merges into period n/2", or a step outcome.
   std::string end;
   double end_value = 0.0;
+  // The period-1 branch, also continued downward from the start: why it ends there (as `end`;
+  // empty when it was not continued below).
+  std::string below;
+  double below_value = 0.0;
 };
 struct BranchOptions {
   int max_period = 16;   // the deepest level followed
@@ -89,7 +93,8 @@ struct Cascade {
   // (f_{k} − f_{k−1}) / (f_{k+1} − f_k) over successive flips (Feigenbaum's 4.669… reference).
   std::vector<double> ratios;
 };
-// The cascade upward from grid[start] of one model, from the guess `start_state`.
+// The cascade upward from grid[start] of one model, from the guess `start_state`; the period-1
+// branch is also continued downward to grid[0] (its values then run from low to high).
 Cascade follow_cascade(const BipedParams& b, const ReferenceParams& r, SweepParam param,
                        const std::vector<double>& grid, std::size_t start, const Vec3& start_state,
                        const sim::SimOptions& so, const BranchOptions& opt = {});

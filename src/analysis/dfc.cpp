@@ -21,6 +21,10 @@ std::optional<Feedback> parse_feedback(std::string_view name) {
   return std::nullopt;
 }
 
+nlohmann::json to_json(const Control& c) {
+  return {{"gain", c.gain}, {"state", std::string(to_string(c.state))}, {"max_change", c.max_change}};
+}
+
 namespace {
 
 double raw_change(const Control& c, const Vec3& s, const Vec3& s_prev) {
@@ -50,6 +54,14 @@ ControlledStep controlled_step(const sim::Walker& w, const Control& c, const Vec
   out.amplitude = controlled_amplitude(w.reference().Am, c, s, s_prev);
   out.map = poincare_map(with_amplitude(w, out.amplitude), s);
   return out;
+}
+
+sim::StepResult ControlledStepper::step(const sim::JointState& start, double x_foot, double t0,
+                                        sim::Sampler* sampler, sim::Ground ground) {
+  const Vec3 s = sim::to_section(start);
+  amplitude_ = controlled_amplitude(w_.reference().Am, c_, s, prev_.value_or(s));
+  prev_ = s;
+  return with_amplitude(w_, amplitude_).step(start, x_foot, t0, sampler, ground);
 }
 
 std::optional<Vec6> controlled_map(const sim::Walker& w, const Control& c, const Vec6& z) {

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/gait.hpp"
 
 namespace kneewalk::analysis::dfc {
@@ -31,6 +33,8 @@ struct Control {
   double max_change = 0.3;            // |A_m,k − A_m| ≤ this [rad]
   int index() const { return static_cast<int>(state); }
 };
+// The control as a sidecar records it: {"gain", "state", "max_change"}.
+nlohmann::json to_json(const Control& c);
 
 // The amplitude of the step from s_k with s_{k−1} before it.
 double controlled_amplitude(double Am, const Control& c, const Vec3& s, const Vec3& s_prev);
@@ -41,6 +45,24 @@ struct ControlledStep {
   double amplitude = 0.0;
 };
 ControlledStep controlled_step(const sim::Walker& w, const Control& c, const Vec3& s, const Vec3& s_prev);
+
+// Steps of a walk that samples them (simulate, video): step(start, x_foot, t, sampler, ground)
+// takes the walker's step with A_m,k from the section states it starts from and the one before
+// (the first step: x_{−1} = x_0, so the control starts at zero). One stepper per walk, its steps
+// in order.
+class ControlledStepper {
+ public:
+  ControlledStepper(const sim::Walker& w, const Control& c) : w_(w), c_(c) {}
+  sim::StepResult step(const sim::JointState& start, double x_foot = 0.0, double t0 = 0.0,
+                       sim::Sampler* sampler = nullptr, sim::Ground ground = {});
+  double last_amplitude() const { return amplitude_; }
+
+ private:
+  const sim::Walker& w_;
+  Control c_;
+  std::optional<Vec3> prev_;  // the section state the previous step started from
+  double amplitude_ = 0.0;
+};
 
 // The controlled map on z = (s_k, s_{k−1}); nullopt when the step fails.
 std::optional<Vec6> controlled_map(const sim::Walker& w, const Control& c, const Vec6& z);

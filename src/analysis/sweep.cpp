@@ -104,6 +104,10 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
       v.fp_state = fp.fp.x;
       v.fp_gait = describe(b, fp.step);
       v.multipliers = fp.fp.multipliers;
+      if (opt.control) {
+        const auto lin = dfc::linearise(w, fp.fp.x);
+        v.multipliers = lin ? dfc::controlled_multipliers(*lin, *opt.control) : std::vector<std::complex<double>>{};
+      }
       break;
     }
   }
@@ -134,7 +138,8 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
     });
   };
   for (int n = 0; n < opt.max_steps && !v.settled; ++n) {
-    sim::StepResult s = w.step(sim::from_section(xs.back()));
+    sim::StepResult s = opt.control ? dfc::controlled_step(w, *opt.control, xs.back(), xs[xs.size() > 1 ? xs.size() - 2 : 0]).map.step
+                                    : w.step(sim::from_section(xs.back()));
     v.steps = n + 1;
     if (s.outcome != sim::Outcome::Walked) {
       v.outcome = s.outcome;

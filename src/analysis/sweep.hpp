@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "analysis/dfc.hpp"
 #include "analysis/gait.hpp"
 #include "analysis/progress.hpp"
 
@@ -44,6 +45,9 @@ struct ContinuationOptions {
   double branch_separation = 1e-5; // orbit points closer than this (∞-norm) are one branch
   bool fixed_points = true;        // also the period-1 fixed point and its multipliers
   int max_failures = 3;            // a segment stops after this many non-convergent values in a row
+  // Delayed feedback control of A_m (analysis/dfc.hpp) on every walk, each started with
+  // x_{−1} = x_0; the multipliers are then the controlled map's (six, largest first).
+  std::optional<dfc::Control> control;
 };
 
 // One steady step of a settled orbit.

@@ -33,6 +33,7 @@ void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make
 void orbit_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_region_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_compare_data(const Spec&, const std::string&, const DataOptions&);
+void dfc_basin_data(const Spec&, const std::string&, const DataOptions&);  // the controlled basin, slice (b)
 void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground (issue 16)
 void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground (issue 16)
 void fig10_data(const Spec&, const std::string&, const DataOptions&);

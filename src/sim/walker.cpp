@@ -402,12 +402,15 @@ WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sample
 
 WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
                         Sampler* sampler) {
-  // Step i lands at heights[i] above its stance level; the level it leaves lies heights[i−1] below.
   return walk_steps_with(start, static_cast<int>(heights.size()), sampler,
                          [&](int i, const JointState& s, double x_foot, double t) {
-                           const double behind = i == 0 ? 0.0 : -heights[static_cast<std::size_t>(i) - 1];
-                           return w.step(s, x_foot, t, sampler, Ground{behind, heights[static_cast<std::size_t>(i)]});
+                           return w.step(s, x_foot, t, sampler, terrain_ground(heights, i));
                          });
+}
+
+Ground terrain_ground(std::span<const double> heights, int i) {
+  const double behind = i == 0 ? 0.0 : -heights[static_cast<std::size_t>(i) - 1];
+  return {behind, heights[static_cast<std::size_t>(i)]};
 }
 
 JointState from_section(const Vec3& s) {

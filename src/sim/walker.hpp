@@ -179,6 +179,8 @@ WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sample
 // height, from level ground; stops at the first step that fails.
 WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
                         Sampler* sampler = nullptr);
+// Step i's ground on that terrain: it leaves the level h[i−1] below its stance and lands h[i] above.
+Ground terrain_ground(std::span<const double> heights, int i);
 
 // The post-impact state on the Poincaré section (θ1, θ̇1, θ̇2): θ2 = θ3 = −θ1, θ̇3 = θ̇2.
 JointState from_section(const Vec3& s);

@@ -113,7 +113,8 @@ const std::map<std::string, Table>& tables() {
         {"K_to", Kind::Number, kAny},
         {"K_samples", Kind::Count, Range::count(2, 1e5)},
         {"steps", Kind::Count, Range::count(1, 1e5)},
-        {"kick", Kind::Number, Range::between(0.0, 1.0)}}},
+        {"kick", Kind::Number, Range::between(0.0, 1.0)},
+        {"Am_beyond", Kind::Number, Range::between(0.0, M_PI)}}},
       // Rough ground (issue 16): the GSN families and the variance check; MFPT versus σ.
       {"gsn",
        {{"radii", Kind::Numbers, up_to(1.0)},
@@ -187,6 +188,7 @@ const std::map<std::string, std::vector<std::string>>& figure_tables() {
       {"orbit_delta", {"reference", "bifurcation", "model"}},
       {"dfc_region", {"reference", "dfc", "model"}},
       {"dfc_compare", {"reference", "dfc", "model"}},
+      {"dfc_basin", {"reference", "basin", "dfc", "model"}},
       {"gsn", {"reference", "gsn", "model"}},
       {"mfpt", {"reference", "mfpt", "model"}},
   };

@@ -23,8 +23,8 @@ std::string text(double v) { return format_number(v); }  // %g: no 17-digit numb
 // are there or `steps` steps are walked (steps <= 0: no limit). A step that fails before then
 // ends the walk with an error; one after the last frame is never taken.
 template <class SampleT, class Walker, class State, class ToFrame>
-std::vector<AnimationSample> walk_frames(const AnimationConfig& cfg, int n_frames, const Walker& w,
-                                         State s, ToFrame&& to_frame) {
+std::vector<AnimationSample> walk_frames(const AnimationConfig& cfg, int n_frames, Walker&& w, State s,
+                                         ToFrame&& to_frame) {
   std::vector<AnimationSample> out;
   sim::BasicSampler<SampleT> sampler;
   sampler.dt = 1.0 / cfg.fps;
@@ -49,14 +49,18 @@ std::vector<AnimationSample> walk_frames(const AnimationConfig& cfg, int n_frame
 std::vector<AnimationSample> gait_frames(const AnimationConfig& cfg, int n_frames, const Vec3& init) {
   const sim::Walker w(cfg.model.params, cfg.model.ref, cfg.model.sim());
   const KneedBiped& model = w.model();
-  return walk_frames<sim::Sample>(cfg, n_frames, w, sim::from_section(init), [&](const sim::Sample& s) {
+  auto to_frame = [&](const sim::Sample& s) {
     AnimationSample f;
     f.pose = pose(model, s.state.th, s.x_foot, s.t, s.step);
     f.actuated = (s.state.th[2] - s.state.th[1]) * 180.0 / std::numbers::pi;
     f.energy = s.energy;
     f.effort = s.torque;
     return f;
-  });
+  };
+  if (cfg.control)
+    return walk_frames<sim::Sample>(cfg, n_frames, analysis::dfc::ControlledStepper(w, *cfg.control),
+                                    sim::from_section(init), to_frame);
+  return walk_frames<sim::Sample>(cfg, n_frames, w, sim::from_section(init), to_frame);
 }
 
 // The telescopic gait of Fig. 4: its spec names the parameter file (paper/telescopic.toml) and
@@ -157,6 +161,8 @@ AnimationResult run(const AnimationConfig& cfg) {
   if (!(cfg.fps > 0.0)) throw std::invalid_argument("fps " + text(cfg.fps) + " must be positive");
   if (cfg.subject == Subject::Pendulum && cfg.steps > 0)
     throw std::invalid_argument("steps: the pendulum takes no steps; give seconds");
+  if (cfg.control && cfg.subject != Subject::Gait)
+    throw std::invalid_argument("dfc: the delayed feedback control is for the gait subject only");
   if (cfg.steps > 0) check_steps(cfg);
   const int n_frames = cfg.steps > 0 ? 0 : frame_count(cfg);
   AnimationResult r;
@@ -198,6 +204,7 @@ nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg
       j["reference"] = to_json(cfg.model.ref);
       j["scuffing"] = sim::to_string(cfg.model.scuffing);
       j["init"] = {result.init[0], result.init[1], result.init[2]};
+      if (cfg.control) j["dfc"] = analysis::dfc::to_json(*cfg.control);
       break;
     case Subject::Telescopic:
       j["spec"] = cfg.spec;

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/dfc.hpp"
 #include "geometry/pose.hpp"
 #include "io/dataset.hpp"
 #include "model/kneed_biped.hpp"
@@ -45,6 +46,8 @@ struct AnimationConfig {
   std::string spec = "paper/figures/fig04.toml";  // the telescopic gait's spec (its parameter file)
   double pendulum_theta0 = pendulum::Config{}.theta0;  // [rad] at rest with θ2 = θ3 = this
   double pendulum_lift = 0.05;   // [m] the pendulum's pivot above the leg length, to swing clear
+  // The gait under delayed feedback control of A_m (analysis/dfc.hpp); the gait subject only.
+  std::optional<analysis::dfc::Control> control;
 };
 
 // The defaults for a subject. The pendulum keeps Section 4 / Fig. 6's reference
@@ -64,7 +67,7 @@ struct AnimationResult {
 };
 
 // Throws std::invalid_argument for a config that asks for the impossible (steps of the pendulum,
-// too many frames), std::runtime_error when the walk fails before the frames are there ("the
+// a control of another subject than the gait, too many frames), std::runtime_error when the walk fails before the frames are there ("the
 // walk ended at step N (t = ... s): <outcome>") or the telescopic gait is not found.
 AnimationResult run(const AnimationConfig& cfg);
 

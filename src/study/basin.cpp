@@ -98,7 +98,7 @@ nlohmann::json meta(const BasinSetup& s, const BasinModel& m, const std::vector<
   std::vector<double> mods;
   for (auto mu : m.gait.fp.multipliers) mods.push_back(std::abs(mu));
   const BasinOptions& o = s.basin;
-  return {{"grids", g},
+  nlohmann::json out{{"grids", g},
           {"model", study::to_json(s.params)},
           {"reference", study::to_json(s.ref)},
           {"scuffing", sim::to_string(s.sim.scuffing)},
@@ -112,6 +112,13 @@ nlohmann::json meta(const BasinSetup& s, const BasinModel& m, const std::vector<
                      {"cycle_tol", o.cycle_tol},
                      {"cycle_confirm", o.cycle_confirm},
                      {"max_period", o.max_period}}}};
+  if (s.control) {
+    std::vector<double> controlled;
+    for (auto mu : m.controlled_multipliers) controlled.push_back(std::abs(mu));
+    out["dfc"] = dfc::to_json(*s.control);
+    out["dfc"]["multipliers"] = controlled;
+  }
+  return out;
 }
 
 Summary summarize(const io::Dataset& d, const std::string& grid) {

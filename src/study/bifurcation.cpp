@@ -72,8 +72,7 @@ Result run(const Config& c, bool quiet) {
     if (t < nr) {
       out.orbit = bif::orbit_diagram(b, r, c.param, res.grid, *seeds[k], sim_options(c), c.orbit);
     } else if (c.cascade) {
-      std::vector<double> upper(res.grid.begin() + s, res.grid.end());
-      out.cascade = bif::follow_cascade(b, r, c.param, upper, 0, *seeds[k], sim_options(c), c.branches);
+      out.cascade = bif::follow_cascade(b, r, c.param, res.grid, s, *seeds[k], sim_options(c), c.branches);
     }
     tick();
   });
@@ -170,6 +169,7 @@ nlohmann::json meta(const Result& r) {
     for (const auto& b : rr.cascade.branches) {
       nlohmann::json bj{{"period", b.period}, {"end", b.end}, {"end_value", b.end_value}};
       if (!b.values.empty()) bj["from"] = b.values.front().value, bj["to"] = b.values.back().value;
+      if (!b.below.empty()) bj["below"] = b.below, bj["below_value"] = b.below_value;
       branches.push_back(bj);
     }
     j["flips"] = flips;

@@ -18,7 +18,7 @@ Result run(const Config& c, bool quiet) {
 
 nlohmann::json meta(const Result& r) {
   const Config& s = r.spec;
-  return {{"study", std::string(to_string(s.param))},
+  nlohmann::json j{{"study", std::string(to_string(s.param))},
           {"from", s.from},
           {"to", s.to},
           {"step", s.step},
@@ -30,6 +30,9 @@ nlohmann::json meta(const Result& r) {
           {"settle_tolerance", s.continuation.settle_tolerance},
           {"continuation_start", r.grid[r.start_index]},
           {"summary", summary_json(r)}};
+  // The multiplier columns are then the controlled map's three largest and its spectral radius.
+  if (s.continuation.control) j["dfc"] = dfc::to_json(*s.continuation.control);
+  return j;
 }
 
 io::Dataset to_dataset(const SweepResult& r) {

@@ -32,8 +32,15 @@ void run(const Config& c, const RowFn& row) {
     row(values);
   };
   const sim::JointState start = sim::from_section(c.init.value_or(analysis::paper_fixed_point()));
-  const sim::WalkResult walk =
-      heights.empty() ? sim::walk(w, start, c.steps, &sampler) : sim::walk_terrain(w, start, heights, &sampler);
+  sim::WalkResult walk;
+  if (c.control) {
+    analysis::dfc::ControlledStepper stepper(w, *c.control);
+    walk = sim::walk_steps_with(start, c.steps, &sampler, [&](int i, const sim::JointState& s, double x_foot, double t) {
+      return stepper.step(s, x_foot, t, &sampler, heights.empty() ? sim::Ground{} : sim::terrain_ground(heights, i));
+    });
+  } else {
+    walk = heights.empty() ? sim::walk(w, start, c.steps, &sampler) : sim::walk_terrain(w, start, heights, &sampler);
+  }
   if (walk.outcome != sim::Outcome::Walked)
     throw WalkEnded("the walk ended at step " + std::to_string(walk.steps.size()) + ": " +
                         std::string(sim::to_string(walk.outcome)),
@@ -56,6 +63,7 @@ nlohmann::json meta(const Config& c) {
                    {"rate", c.rate},
                    {"start", {x[0], x[1], x[2]}}};
   if (c.terrain_sigma > 0.0) j["terrain"] = {{"sigma", c.terrain_sigma}, {"seed", c.seed}};
+  if (c.control) j["dfc"] = analysis::dfc::to_json(*c.control);
   return j;
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/dfc.hpp"
 #include "sim/walker.hpp"
 
 namespace kneewalk::study::trajectory {
@@ -26,6 +27,8 @@ struct Config {
   // first stance level.
   double terrain_sigma = 0.0;  // [m]
   std::uint64_t seed = 1;
+  // Delayed feedback control of A_m (analysis/dfc.hpp); none: the walker's own reference.
+  std::optional<analysis::dfc::Control> control;
 };
 
 // Rows a trajectory may hold (about 2.5 GB of CSV): the front ends refuse more before any work.

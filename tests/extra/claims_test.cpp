@@ -11,7 +11,7 @@ using namespace kneewalk::figures;
 TEST(BifurcationClaims, LoadAndEachCanFail) {
   const ClaimsFile f = load_claims_file(std::string(KNEEWALK_SOURCE_DIR) + "/paper/extra/claims/bifurcation.toml");
   ASSERT_FALSE(f.claims.empty());
-  const std::set<std::string> datasets{"orbit_am", "orbit_delta", "dfc_region", "dfc_compare"};
+  const std::set<std::string> datasets{"orbit_am", "orbit_delta", "dfc_region", "dfc_compare", "dfc_basin"};
   for (const Claim& c : f.claims) {
     EXPECT_TRUE(c.where.starts_with("Beyond the paper:")) << c.id;
     EXPECT_TRUE(datasets.count(c.dataset)) << c.id;

@@ -155,4 +155,30 @@ TEST(VideoCli, PosterIsTheFirstFrameAsAPng) {
   EXPECT_EQ(be32(20), 36);  // IHDR height
 }
 
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// `make videos`' dfc_controlled at a reduced size: beyond the flip under delayed feedback
+// control. Its first step is the uncontrolled one's (x_−1 = x_0: no control yet); after it the
+// control acts, so the drawn walks part.
+TEST(VideoCli, ControlledGaitBeyondTheFlipClip) {
+  TempDir dir;
+  const std::string beyond = " --seconds 2 --fps 30 --size 320x180 --Am 1.35 --scuffing ignored";
+  const std::string ctl = dir.file("ctl.mp4"), plain = dir.file("plain.mp4");
+  const CliRun a = run("--out " + ctl + " --data " + dir.file("ctl.csv") + beyond + " --dfc-gain 2 --dfc-state th1");
+  ASSERT_EQ(a.code, 0) << a.out;
+  const CliRun b = run("--out " + plain + " --data " + dir.file("plain.csv") + beyond);
+  ASSERT_EQ(b.code, 0) << b.out;
+  expect_clip(ctl, 60, 30.0);
+  const auto c = lines_of(dir.file("ctl.csv")), p = lines_of(dir.file("plain.csv"));
+  ASSERT_EQ(c.size(), p.size());
+  ASSERT_GT(c.size(), 12u);
+  for (std::size_t k = 0; k < 12; ++k) EXPECT_EQ(c[k], p[k]) << "frame row " << k;  // step 1: 0.4 s
+  EXPECT_NE(c, p);
+}
+
 }  // namespace kneewalk::video
