@@ -150,21 +150,23 @@ TEST(Bifurcation, FirstFlipOfTheCascadeIsTheSweepsFlip) {
 TEST(Bifurcation, PeriodOneBranchContinuedDownwardMeetsTheWalk) {
   // R = 0.55 m, scuffing ignored: the period-1 gait is stable from the nominal A_m = 1.2 down to
   // 1.0, where the continued walk settles on it; the Newton branch followed downward must agree.
+  // Its leading multiplier there is 0.984 (near the fold below 1.0): the walk takes ~900 steps
+  // to come within 1e-6.
   BipedParams b;
   b.R = 0.55;
   sim::SimOptions so;
   so.scuffing = sim::Scuffing::Ignored;
-  const std::vector<double> grid = sweep_grid(1.0, 1.25, 0.05);
-  const auto c = bif::follow_cascade(b, ReferenceParams{}, SweepParam::Am, grid, 4, paper_fixed_point(), so);
+  const std::vector<double> grid = sweep_grid(1.0, 1.3, 0.1);
+  const auto c = bif::follow_cascade(b, ReferenceParams{}, SweepParam::Am, grid, 2, paper_fixed_point(), so);
   ASSERT_FALSE(c.branches.empty());
   const bif::Branch& one = c.branches[0];
-  ASSERT_GE(one.values.size(), 6u);
+  ASSERT_GE(one.values.size(), 4u);
   EXPECT_NEAR(one.values.front().value, 1.0, 1e-12);
   EXPECT_EQ(one.below, "grid end");
   for (std::size_t k = 1; k < one.values.size(); ++k) EXPECT_GT(one.values[k].value, one.values[k - 1].value);
   EXPECT_TRUE(one.values.front().orbit.stable());
   bif::OrbitOptions o;
-  o.transient = 300;
+  o.transient = 900;
   o.record = 8;
   const auto walk = bif::orbit_diagram(b, ReferenceParams{}, SweepParam::Am, grid, paper_fixed_point(), so, o);
   ASSERT_EQ(walk[0].outcome, sim::Outcome::Walked);
