@@ -138,7 +138,9 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
     });
   };
   for (int n = 0; n < opt.max_steps && !v.settled; ++n) {
-    sim::StepResult s = opt.control ? dfc::controlled_step(w, *opt.control, xs.back(), xs[xs.size() > 1 ? xs.size() - 2 : 0]).map.step
+    // Under control, step n's amplitude from x_n and x_{n−1} (x_{−1} = x_0).
+    const Vec3& prev = xs[xs.size() > 1 ? xs.size() - 2 : 0];
+    sim::StepResult s = opt.control ? dfc::controlled_step(w, *opt.control, xs.back(), prev).map.step
                                     : w.step(sim::from_section(xs.back()));
     v.steps = n + 1;
     if (s.outcome != sim::Outcome::Walked) {

@@ -51,7 +51,7 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
                           {"beyond", spec.number("dfc.Am_beyond", 1.35), true}};
   io::Dataset all(study::basin::columns());
   nlohmann::json grids = nlohmann::json::array(), summary = nlohmann::json::object(), rows = nlohmann::json::array(), setup;
-  std::vector<std::vector<std::string>> members;  // each panel's member cells (i) as text, for the overlap
+  std::vector<std::vector<std::size_t>> members;  // each panel's member cells (grid index), ascending
   for (const Panel& p : panels) {
     study::basin::Config c;
     c.setup = base;
@@ -92,14 +92,16 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
                     {"basin_share", s["basin_share"]},
                     {"radius", s["radius"]},
                     {"mean_steps", s["mean_steps"]}});
-    const std::size_t cls = 8;  // columns(): grid,i,ix,iy,iz,theta1,dtheta1,dtheta2,class,...
-    std::vector<std::string> in;
+    // The panel's rows under its own grid name; the rows come in index order.
+    const auto classes = r.data.strings("class");
+    const auto index = r.data.numbers("i");
+    std::vector<std::size_t> in;
     for (std::size_t row = 0; row < r.data.rows(); ++row) {
       std::vector<std::string> cells(r.data.columns().size());
       for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = r.data.cell(row, k);
-      if (cells[cls] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(cells[1]);
-      cells[0] = p.name;
+      cells[0] = p.name;  // column "grid"
       all.add_row(std::move(cells));
+      if (classes[row] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(static_cast<std::size_t>(index[row]));
     }
     members.push_back(std::move(in));
   }
@@ -109,11 +111,8 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
   const auto& plain = members[0];
   const auto& ctl = members[1];
   std::size_t kept = 0;
-  for (const auto& i : plain) kept += std::binary_search(ctl.begin(), ctl.end(), i, [](const std::string& a, const std::string& b) {
-    return std::stoul(a) < std::stoul(b);
-  });
-  nlohmann::json meta = setup;
-  meta.erase("dfc");
+  for (std::size_t i : plain) kept += std::binary_search(ctl.begin(), ctl.end(), i);
+  nlohmann::json meta = setup;  // the uncontrolled panel's run: model, rules, integrator
   meta["figure"] = spec.id();
   meta["grids"] = grids;
   meta["dfc"] = analysis::dfc::to_json(control);
