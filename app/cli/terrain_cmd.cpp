@@ -19,8 +19,9 @@ namespace {
 
 struct GsnArgs {
   ModelOptions model;
-  double sigma = 0.0;  // > 0: also the variance check over `steps` steps
-  int steps = 20000;
+  double sigma = 0.0;  // > 0: also the variance check over `walks` walks of `steps` steps
+  int walks = 50, steps = 2000;
+  int threads = 0;
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -35,15 +36,8 @@ void run_gsn(const GsnArgs& a) {
                    {"gain_v", {n.gain(0, 1), n.gain(1, 1), n.gain(2, 1)}},
                    {"indicators", {"step_period", "step_length", "speed"}}};
   if (a.sigma > 0.0) {
-    const auto v = study::terrain::variance_check(a.model, a.sigma, a.steps, a.seed);
-    nlohmann::json c{{"sigma", a.sigma}, {"steps", a.steps}, {"seed", a.seed}};
-    for (int i = 0; i < 3; ++i) {
-      c["simulated"].push_back(v.simulated[i]);
-      c["linear_walk"].push_back(v.linear_walk[i]);
-      c["predicted"].push_back(v.predicted[i]);
-      c["ratio_simulated_to_predicted"].push_back(v.simulated[i] / v.predicted[i]);
-      c["ratio_simulated_to_linear_walk"].push_back(v.simulated[i] / v.linear_walk[i]);
-    }
+    const auto v = study::terrain::variance_check(a.model, a.sigma, a.walks, a.steps, a.seed, a.threads);
+    const nlohmann::json c = study::terrain::variance_check_json(v, a.sigma, a.seed);
     j["variance_check"] = c;
   }
   if (a.json) {
@@ -57,8 +51,11 @@ void run_gsn(const GsnArgs& a) {
               n.gain(1, 1), n.gain(2, 1));
   if (j.contains("variance_check")) {
     const auto& c = j["variance_check"];
-    std::printf("variance check, sigma = %g m, %d steps: simulated / predicted =", a.sigma, a.steps);
-    for (double r : c["ratio_simulated_to_predicted"]) std::printf(" %.4f", r);
+    std::printf("variance check, sigma = %g m, %d walks of %d steps: simulated / predicted =", a.sigma, a.walks,
+                a.steps);
+    for (int i = 0; i < 3; ++i)
+      std::printf(" %.4f (se %.4f)", c["ratio_simulated_to_predicted"][i].get<double>(),
+                  c["ratio_simulated_to_predicted_se"][i].get<double>());
     std::printf("; simulated / same heights linearised =");
     for (double r : c["ratio_simulated_to_linear_walk"]) std::printf(" %.4f", r);
     std::printf("\n");
@@ -118,7 +115,11 @@ void register_terrain(CLI::App& app) {
   add_model_options(*gsn, g->model);
   gsn->add_option("--check-sigma", g->sigma, "also walk on N(0, sigma^2) ground and compare variances [m]")
       ->check(in(Range::between(0.0, 0.05)));
-  gsn->add_option("--steps", g->steps, "steps of the variance check")->check(in(Range::count(10, 1e7)))->capture_default_str();
+  gsn->add_option("--walks", g->walks, "walks of the variance check (walk i: terrain walk i of --seed)")
+      ->check(in(Range::count(2, 1e6)))->capture_default_str();
+  gsn->add_option("--steps", g->steps, "steps of each walk of the variance check")
+      ->check(in(Range::count(10, 1e7)))->capture_default_str();
+  gsn->add_option("-j,--threads", g->threads, "threads (0: KNEEWALK_THREADS or all cores)")->check(in(Range::count(0, 4096)));
   gsn->add_option("--seed", g->seed, "terrain seed")->capture_default_str();
   gsn->add_flag("--json", g->json, "print one JSON object");
   gsn->callback([g] { run_gsn(*g); });

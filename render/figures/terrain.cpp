@@ -52,8 +52,7 @@ void gsn_render(const Spec& spec, const std::string& data_dir, const std::string
 void mfpt_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = data_dir + "/" + spec.id() + ".csv";
   const io::Dataset d = io::read_csv(path, 1);
-  plot::Figure fig = make_figure(spec, 1, 1, io::read_sidecar(path));
-  fig.set_panel_labels(plot::PanelLabels::None);
+  plot::Figure fig = make_figure(spec, 1, 2, io::read_sidecar(path));
   plot::Axes& ax = fig.add_panel(0, 0);
   const auto R = d.numbers("R"), sigma = d.numbers("sigma"), mfpt = d.numbers("mfpt"), lo = d.numbers("lo"),
              hi = d.numbers("hi"), markov = d.numbers("markov_from_gait"), qsd = d.numbers("markov_mfpt"),
@@ -89,6 +88,35 @@ void mfpt_render(const Spec& spec, const std::string& data_dir, const std::strin
   }
   ax.set_xlabel("Terrain σ [mm]").set_ylabel("log<sub>10</sub> MFPT [steps]");
   ax.legend(legend_loc(spec));
+
+  // (b) The nominal gait against the one of least specific resistance, Monte Carlo.
+  const io::Dataset t = io::read_csv(data_dir + "/" + spec.id() + "_tradeoff.csv", 1);
+  plot::Axes& bx = fig.add_panel(0, 1);
+  const auto ts = t.numbers("sigma"), tm = t.numbers("mfpt"), tlo = t.numbers("lo"), thi = t.numbers("hi"),
+             tmu = t.numbers("mu"), tfalls = t.numbers("falls");
+  const char* names[] = {"nominal", "optimal"};
+  const char* titles[] = {"nominal gait", "least-μ gait"};
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> x, y;
+    double mu = 0.0;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      if (t.cell(r, 0) != names[k]) continue;
+      mu = tmu[r];
+      if (!(tfalls[r] > 0)) continue;
+      const double s_mm = 1e3 * ts[r];
+      x.push_back(s_mm);
+      y.push_back(std::log10(tm[r]));
+      const double top = std::isfinite(thi[r]) ? thi[r] : tm[r];
+      const double bar_x[] = {s_mm, s_mm}, bar_y[] = {std::log10(tlo[r]), std::log10(top)};
+      bx.plot(bar_x, bar_y, {.color = kRadiusColor[2 * k], .width = 0.8});
+    }
+    char label[96];
+    std::snprintf(label, sizeof label, "%s, μ = %.4f", titles[k], mu);
+    bx.plot(x, y, {.color = kRadiusColor[2 * k], .width = 1.0, .marker = plot::Marker::Circle, .marker_size = 3.0,
+                   .label = label});
+  }
+  bx.set_xlabel("Terrain σ [mm]").set_ylabel("log<sub>10</sub> MFPT [steps]");
+  bx.legend(legend_loc(spec));
   save_all(fig, out_base);
 }
 

@@ -276,6 +276,33 @@ double walking_limit(const sim::Walker& w, const Vec4& x, double behind, double 
 
 }  // namespace
 
+namespace {
+
+// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n from Chebyshev guesses).
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& wt) {
+  x.assign(static_cast<std::size_t>(n), 0.0);
+  wt.assign(static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    double z = std::cos(M_PI * (i + 0.75) / (n + 0.5)), dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-15) break;
+    }
+    x[static_cast<std::size_t>(i)] = z;
+    wt[static_cast<std::size_t>(i)] = 2.0 / ((1.0 - z * z) * dp * dp);
+  }
+}
+
+}  // namespace
+
 MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, double sigma,
                          const MarkovOptions& opt) {
   // Mesh axes: the principal axes of the stationary covariance σ² X, scaled to unit deviation.
@@ -293,22 +320,43 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
     for (int k = 0; k < dims; ++k, i /= n) u[k] = -opt.span + spacing * double(i % n);
     return Vec4(lin.x_star + to_x * u);
   };
-  auto nearest = [&](const Vec4& x) {
+  using Link = std::pair<std::size_t, double>;  // (target node, probability)
+  // A landing state shared among the 2^dims nodes of its mesh cell by multilinear weights (the
+  // state projected onto the meshed axes; beyond the mesh, onto its boundary), so that the chain
+  // moves the expected value of every affine function of the state exactly.
+  auto distribute = [&](const Vec4& x, double p, std::vector<Link>& out) {
     const Vec4 u = to_u * (x - lin.x_star);
-    std::size_t i = 0, stride = 1;
+    std::size_t base = 0, stride = 1;
+    double frac[4];
+    std::size_t strides[4];
     for (int k = 0; k < dims; ++k, stride *= n) {
-      const long j = std::lround((u[k] + opt.span) / spacing);
-      i += stride * static_cast<std::size_t>(std::clamp<long>(j, 0, n - 1));  // outside: the boundary
+      const double q = (std::clamp(u[k], -opt.span, opt.span) + opt.span) / spacing;
+      const long j = std::clamp<long>(static_cast<long>(std::floor(q)), 0, n - 2);
+      frac[k] = q - double(j);
+      strides[k] = stride;
+      base += stride * static_cast<std::size_t>(j);
     }
-    return i;
+    for (unsigned corner = 0; corner < (1u << dims); ++corner) {
+      double wgt = p;
+      std::size_t to = base;
+      for (int k = 0; k < dims; ++k) {
+        const bool up = (corner >> k) & 1u;
+        wgt *= up ? frac[k] : 1.0 - frac[k];
+        to += up ? strides[k] : 0;
+      }
+      if (wgt > 0.0) out.emplace_back(to, wgt);
+    }
   };
   // From each node: the walking interval of h (failures beyond, their probability exact from the
-  // normal CDF) and `nodes` equal-probability heights inside it, each to its nearest node.
+  // normal CDF), and inside it a `nodes`-point Gauss–Legendre rule in the probability
+  // u = Φ(h/σ); a quadrature height whose step fails (the walking set need not be an interval)
+  // sends its weight to the failure state.
   constexpr double kLimit = 8.0;  // σ: beyond this the probability is below 1e-15
+  std::vector<double> gl_x, gl_w;
+  gauss_legendre(opt.nodes, gl_x, gl_w);
   struct Row {
     double fall = 0.0;
-    std::vector<std::size_t> to;
-    double weight = 0.0;  // per target
+    std::vector<Link> to;
   };
   std::vector<Row> rows(states);
   parallel_for(states, thread_count(opt.threads), [&](std::size_t i) {
@@ -323,14 +371,14 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
     const double down = walking_limit(w, x, behind, sigma, -1, kLimit);
     const double p_lo = normal_cdf(-down), p_hi = normal_cdf(up);
     r.fall = p_lo + (1.0 - p_hi);
-    r.weight = (p_hi - p_lo) / opt.nodes;
     for (int j = 0; j < opt.nodes; ++j) {
-      const double z = normal_quantile(p_lo + (p_hi - p_lo) * (j + 0.5) / opt.nodes);
+      const double half = 0.5 * (p_hi - p_lo), p = half * gl_w[static_cast<std::size_t>(j)];
+      const double z = normal_quantile(p_lo + half * (1.0 + gl_x[static_cast<std::size_t>(j)]));
       const TerrainStep s = terrain_map(w, x, z * sigma, behind);
       if (s.next)
-        r.to.push_back(nearest(*s.next));
+        distribute(*s.next, p, r.to);
       else
-        r.fall += r.weight;  // a failing height inside the interval (the set is not an interval)
+        r.fall += p;
     }
   });
   MarkovResult out;
@@ -341,7 +389,7 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
   for (int it = 0; it < 100000; ++it) {
     Eigen::VectorXd next = Eigen::VectorXd::Zero(v.size());
     for (std::size_t i = 0; i < states; ++i)
-      for (const std::size_t j : rows[i].to) next[static_cast<Eigen::Index>(j)] += v[static_cast<Eigen::Index>(i)] * rows[i].weight;
+      for (const auto& [j, p] : rows[i].to) next[static_cast<Eigen::Index>(j)] += v[static_cast<Eigen::Index>(i)] * p;
     const double l = next.sum();
     if (l <= 0.0) {
       lambda = 0.0;
@@ -353,17 +401,22 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
     v = next;
     if (done) break;
   }
-  // Expected attempted steps to failure from each node: t = 1 + Q t (Jacobi, contracting as λ2).
+  // Expected attempted steps to failure from each node: t = 1 + Q t (Gauss–Seidel, contracting as λ2).
   Eigen::VectorXd t = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(states));
   for (int it = 0; it < 200000; ++it) {
-    Eigen::VectorXd next = Eigen::VectorXd::Ones(t.size());
-    for (std::size_t i = 0; i < states; ++i)
-      for (const std::size_t j : rows[i].to) next[static_cast<Eigen::Index>(i)] += rows[i].weight * t[static_cast<Eigen::Index>(j)];
-    const double change = (next - t).lpNorm<Eigen::Infinity>();
-    t = next;
+    double change = 0.0;
+    for (std::size_t i = 0; i < states; ++i) {
+      double ti = 1.0;
+      for (const auto& [j, p] : rows[i].to) ti += p * t[static_cast<Eigen::Index>(j)];
+      change = std::max(change, std::abs(ti - t[static_cast<Eigen::Index>(i)]));
+      t[static_cast<Eigen::Index>(i)] = ti;
+    }
     if (change <= 1e-10 * t.lpNorm<Eigen::Infinity>()) break;
   }
-  out.mfpt_from_gait = t[static_cast<Eigen::Index>(nearest(lin.x_star))];
+  // The gait x* is the mesh's centre (u = 0): a node for odd res, else shared among its neighbours.
+  std::vector<Link> gait;
+  distribute(lin.x_star, 1.0, gait);
+  for (const auto& [j, p] : gait) out.mfpt_from_gait += p * t[static_cast<Eigen::Index>(j)];
   double fall = 0.0;
   for (const Row& r : rows) fall += r.fall;
   out.lambda2 = lambda;

@@ -106,15 +106,18 @@ MfptEstimate estimate_mfpt(const std::vector<FirstPassage>& walks);
 
 // Markov chain over a mesh of the post-impact section (Byl and Tedrake): a grid of `res` points
 // per axis along the `dims` leading principal axes of the linearised stationary covariance at σ
-// (± `span` standard deviations; the other principal coordinates at their mean, and a state is
-// sent to the node nearest its projection). From each node, the heights that still walk form an
-// interval found by bisection: the failure probability beyond it is exact from the normal CDF,
-// and `nodes` equal-probability heights inside it carry the transitions to the nearest nodes.
-// λ2 is the largest eigenvalue of the chain's transient part (power iteration): the largest
-// one of the full chain is the absorbing failure state's 1. MFPT ≈ 1/(1 − λ2).
+// (± `span` standard deviations; the other principal coordinates at their mean). The level
+// gait has two slow multipliers (0.89, 0.86 at the nominal gait) and the fast response to the
+// last height, so the walk lives near a three-dimensional set: dims = 3 (a fourth axis moves
+// the result by ~1 %). From each node, the heights that still walk form an interval found by
+// bisection: the failure probability beyond it is exact from the normal CDF, and a `nodes`-point
+// Gauss–Legendre rule in the probability Φ(h/σ) over the interval carries the transitions, each
+// landing state shared among the corners of its mesh cell by multilinear weights. λ2 is the
+// largest eigenvalue of the chain's transient part (power iteration): the largest one of the
+// full chain is the absorbing failure state's 1. MFPT ≈ 1/(1 − λ2).
 struct MarkovOptions {
-  int res = 9;
-  int dims = 2;
+  int res = 11;
+  int dims = 3;
   double span = 3.0;
   int nodes = 8;
   int threads = 0;
@@ -123,7 +126,7 @@ struct MarkovResult {
   std::size_t states = 0;
   double lambda2 = 0.0;
   double mfpt = 0.0;            // 1/(1 − λ2): from the quasi-stationary distribution
-  double mfpt_from_gait = 0.0;  // expected steps to failure from the gait's node, (I − Q) t = 1
+  double mfpt_from_gait = 0.0;  // expected attempted steps to failure from the gait (the mesh's centre), (I − Q) t = 1
   double fall_share = 0.0;  // share of the mesh's transitions (weighted) that fail
 };
 MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, double sigma,

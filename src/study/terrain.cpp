@@ -1,6 +1,7 @@
 #include "study/terrain.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -100,21 +101,75 @@ nlohmann::json gsn_meta(const GsnConfig& c) {
   return j;
 }
 
-VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int steps, std::uint64_t seed) {
+VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walks, int steps, std::uint64_t seed,
+                             int threads) {
+  // Each walk starts at the gait, below the stationary spread: its first steps are left out
+  // (the slowest multiplier, below 0.9 for these gaits, leaves 0.9^100 ≈ 3e-5 of the start).
+  constexpr int kBurnIn = 100;
+  if (walks < 2) throw std::invalid_argument("variance check: walks " + std::to_string(walks) + ": at least 2");
+  if (steps <= kBurnIn)
+    throw std::invalid_argument("variance check: steps " + std::to_string(steps) + ": more than " +
+                                std::to_string(kBurnIn) + " (the burn-in)");
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
   const sim::Walker w(in.params, in.ref, in.sim());
-  const std::vector<double> h = terrain_heights(seed, 0, steps, sigma);
-  const TerrainWalk walk = indicator_walk(w, g->lin.x_star, h);
-  if (walk.outcome != sim::Outcome::Walked)
-    throw std::runtime_error("variance check: the walk ended at step " + std::to_string(walk.y.size()) + ": " +
-                             std::string(sim::to_string(walk.outcome)));
+  std::vector<std::vector<Indicators>> simulated(static_cast<std::size_t>(walks)), linear(simulated.size());
+  std::vector<std::string> failed(simulated.size());
+  parallel_for(simulated.size(), thread_count(threads), [&](std::size_t i) {
+    const std::vector<double> h = terrain_heights(seed, i, steps, sigma);
+    TerrainWalk walk = indicator_walk(w, g->lin.x_star, h);
+    if (walk.outcome != sim::Outcome::Walked) {
+      failed[i] = "variance check: walk " + std::to_string(i) + " ended at step " + std::to_string(walk.y.size()) +
+                  ": " + std::string(sim::to_string(walk.outcome));
+      return;
+    }
+    simulated[i].assign(walk.y.begin() + kBurnIn, walk.y.end());
+    const std::vector<Indicators> l = walk_linearised(g->lin, h);
+    linear[i].assign(l.begin() + kBurnIn, l.end());
+  });
+  for (const std::string& f : failed)
+    if (!f.empty()) throw std::runtime_error(f);
+  // Variances about the mean of all walks' steps (a walk's own mean would take ~τ/steps of the
+  // variance with it, τ the indicators' correlation time); per walk, its mean square about that
+  // mean, whose spread over the walks gives the standard error.
+  const double kept = double(steps - kBurnIn);
+  auto pooled = [&](const std::vector<std::vector<Indicators>>& y, std::vector<Indicators>* per_walk) {
+    Indicators mean = Indicators::Zero(), var = Indicators::Zero();
+    for (const auto& walk : y)
+      for (const Indicators& v : walk) mean += v;
+    mean /= kept * walks;
+    for (const auto& walk : y) {
+      Indicators m2 = Indicators::Zero();
+      for (const Indicators& v : walk) m2 += (v - mean).cwiseAbs2();
+      if (per_walk) per_walk->push_back(m2 / kept);
+      var += m2;
+    }
+    return Indicators(var / (kept * walks - 1.0));
+  };
   VarianceCheck v;
+  v.walks = walks;
   v.steps = steps;
-  v.simulated = sample_variance(walk.y);
-  v.linear_walk = sample_variance(walk_linearised(g->lin, h));
   v.predicted = (sigma * g->gsn.gain.col(0)).cwiseAbs2();
+  std::vector<Indicators> per_walk;
+  v.simulated = pooled(simulated, &per_walk);
+  v.linear_walk = pooled(linear, nullptr);
+  v.se_predicted = Indicators::Zero();
+  for (const Indicators& s : per_walk) v.se_predicted += (s - v.simulated).cwiseQuotient(v.predicted).cwiseAbs2();
+  v.se_predicted = (v.se_predicted / double((walks - 1) * walks)).cwiseSqrt();
   return v;
+}
+
+nlohmann::json variance_check_json(const VarianceCheck& v, double sigma, std::uint64_t seed) {
+  nlohmann::json c{{"sigma", sigma}, {"walks", v.walks}, {"steps", v.steps}, {"seed", seed}};
+  for (int i = 0; i < kIndicators; ++i) {
+    c["simulated"].push_back(v.simulated[i]);
+    c["linear_walk"].push_back(v.linear_walk[i]);
+    c["predicted"].push_back(v.predicted[i]);
+    c["ratio_simulated_to_predicted"].push_back(v.simulated[i] / v.predicted[i]);
+    c["ratio_simulated_to_predicted_se"].push_back(v.se_predicted[i]);
+    c["ratio_simulated_to_linear_walk"].push_back(v.simulated[i] / v.linear_walk[i]);
+  }
+  return c;
 }
 
 namespace {
@@ -239,15 +294,17 @@ MfptSweep mfpt_sweep(const MfptSweepConfig& c, bool quiet) {
       const MfptRun run = mfpt_run(m, quiet);
       MarkovOptions mo = c.markov;
       mo.threads = c.threads;
-      const MarkovResult mk = markov_mfpt(w, g->lin, sigma, mo);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const MarkovResult mk = c.with_markov ? markov_mfpt(w, g->lin, sigma, mo)
+                                            : MarkovResult{.lambda2 = nan, .mfpt = nan, .mfpt_from_gait = nan};
       const MfptEstimate& e = run.estimate;
       d.add_row({io::number(R), io::number(sigma), std::to_string(e.walks), std::to_string(e.falls),
                  std::to_string(e.capped), io::number(e.mfpt), io::number(e.lo), io::number(e.hi),
                  io::number(mk.lambda2), io::number(mk.mfpt), io::number(mk.mfpt_from_gait)});
       // The Monte Carlo walks start at the gait: the chain's expected time from the gait's node
       // is the like-for-like estimate (1/(1 − λ2) starts from the quasi-stationary distribution).
-      const bool in_ci = e.falls >= 10 && mk.mfpt_from_gait >= e.lo && mk.mfpt_from_gait <= e.hi;
-      if (e.falls >= 10) {
+      const bool in_ci = c.with_markov && e.falls >= 10 && mk.mfpt_from_gait >= e.lo && mk.mfpt_from_gait <= e.hi;
+      if (c.with_markov && e.falls >= 10) {
         ++compared;
         within += in_ci ? 1 : 0;
       }
@@ -276,8 +333,27 @@ nlohmann::json mfpt_sweep_meta(const MfptSweepConfig& c) {
   j["walks"] = c.walks;
   j["cap"] = c.cap;
   j["seed"] = c.seed;
-  j["markov"] = {{"res", c.markov.res}, {"dims", c.markov.dims}, {"span", c.markov.span}, {"nodes", c.markov.nodes}};
+  if (c.with_markov)
+    j["markov"] = {{"res", c.markov.res}, {"dims", c.markov.dims}, {"span", c.markov.span}, {"nodes", c.markov.nodes}};
   return j;
+}
+
+nlohmann::json markov_convergence(const sim::WalkerInputs& in, double sigma, const std::vector<int>& res,
+                                  const MarkovOptions& base) {
+  const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
+  if (!g) throw std::runtime_error("markov convergence: no stable gait at these parameters");
+  const sim::Walker w(in.params, in.ref, in.sim());
+  nlohmann::json rows = nlohmann::json::array();
+  for (const int n : res) {
+    MarkovOptions o = base;
+    o.res = n;
+    const auto t0 = std::chrono::steady_clock::now();
+    const MarkovResult mk = markov_mfpt(w, g->lin, sigma, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rows.push_back({{"res", n}, {"dims", o.dims}, {"states", mk.states}, {"from_gait", mk.mfpt_from_gait},
+                    {"qsd", mk.mfpt}, {"lambda2", mk.lambda2}, {"seconds", seconds}});
+  }
+  return rows;
 }
 
 }  // namespace kneewalk::study::terrain

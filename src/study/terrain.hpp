@@ -40,13 +40,20 @@ io::Dataset gsn_run(const GsnConfig& c);
 nlohmann::json gsn_meta(const GsnConfig& c);
 
 // --- linear versus simulated variances ----------------------------------------------------
-// A walk of `steps` steps on heights N(0, σ²) from the gait: the indicators' sample variances
-// against the H2 prediction σ² Y_ii and against the same heights through the linearisation.
+// `walks` walks of `steps` steps each on heights N(0, σ²) from the gait (walk i draws the
+// heights of terrain walk i of `seed`): the indicators' sample variances (the first 100 steps
+// of each walk left out, about the mean of all walks) against the H2 prediction σ² Y_ii and against the same
+// heights through the linearisation. `se_predicted`: the standard error of the ratio
+// simulated / predicted from the spread of the per-walk ratios (its sampling error).
 struct VarianceCheck {
-  int steps = 0;
-  analysis::Indicators simulated, linear_walk, predicted;
+  int walks = 0, steps = 0;
+  analysis::Indicators simulated, linear_walk, predicted, se_predicted;
 };
-VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int steps, std::uint64_t seed);
+VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walks, int steps, std::uint64_t seed,
+                             int threads = 0);
+// Its record (the claims read the ratios): sigma, walks, steps, seed, the variances, the ratios
+// simulated / predicted (with their standard errors) and simulated / same-heights linear walk.
+nlohmann::json variance_check_json(const VarianceCheck& v, double sigma, std::uint64_t seed);
 
 // --- mean first-passage time ---------------------------------------------------------------
 struct MfptConfig {
@@ -81,6 +88,7 @@ struct MfptSweepConfig {
   int cap = 2000;
   std::uint64_t seed = 1;
   analysis::MarkovOptions markov;
+  bool with_markov = true;  // false: the Markov columns are nan (Monte Carlo only)
   int threads = 0;
 };
 // The summary the claims read: per row the two estimates and whether the chain's lies in the
@@ -91,5 +99,10 @@ struct MfptSweep {
 };
 MfptSweep mfpt_sweep(const MfptSweepConfig& c, bool quiet = false);
 nlohmann::json mfpt_sweep_meta(const MfptSweepConfig& c);
+
+// The Markov chain's mesh refinement at one (gait, σ): per mesh size in `res` (each on
+// `base`'s other options), {res, dims, states, from_gait, qsd = 1/(1 − λ2), lambda2, seconds}.
+nlohmann::json markov_convergence(const sim::WalkerInputs& in, double sigma, const std::vector<int>& res,
+                                  const analysis::MarkovOptions& base);
 
 }  // namespace kneewalk::study::terrain

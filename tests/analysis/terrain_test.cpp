@@ -86,6 +86,17 @@ TEST(TerrainMap, LinearisedVarianceMatchesRandomWalkWithinFivePercent) {
   for (int i = 0; i < kIndicators; ++i) EXPECT_NEAR(vs[i] / vl[i], 1.0, 0.05) << i;
 }
 
+// The H2 prediction is the stationary variance of the linearised walk: 1e6 linear steps (cheap;
+// the nonlinear walks' 1e5-step check against it, within 5 %, is the gsn extra's claim
+// gsn-prediction-equals-simulated) give σ² Y_ii within 2 % (sampling error ≈ 0.4 %).
+TEST(TerrainMap, LinearisedWalkVarianceIsTheH2Prediction) {
+  const TerrainLinearisation& lin = nominal_lin();
+  const GaitSensitivityNorm g = gait_sensitivity_norm(lin);
+  const double sigma = 2e-4;
+  const Indicators v = sample_variance(walk_linearised(lin, terrain_heights(1, 0, 1000000, sigma)));
+  for (int i = 0; i < kIndicators; ++i) EXPECT_NEAR(v[i] / (sigma * sigma * g.gain(i, 0) * g.gain(i, 0)), 1.0, 0.02) << i;
+}
+
 TEST(TerrainMap, GaitSensitivityNormIsTheStationaryGain) {
   const TerrainLinearisation& lin = nominal_lin();
   const GaitSensitivityNorm g = gait_sensitivity_norm(lin);
@@ -110,9 +121,11 @@ TEST(Mfpt, EstimateCountsCensoredWalks) {
   EXPECT_GT(e.hi, e.mfpt);
 }
 
-// Reduced size (100 walks, a 7 × 7 mesh on the two leading principal axes): the chain's expected
-// steps to failure from the gait lie in the Monte Carlo 95 % interval, and 1/(1 − λ2) (from the
-// quasi-stationary distribution, which has left the gait's safe start) lies below it.
+// Reduced size (100 walks; the chain's default 11³ mesh on the three leading principal axes):
+// the chain's expected steps to failure from the gait lie in the Monte Carlo 95 % interval, the
+// chain converges from below as the mesh is refined (multilinear transitions add a little
+// spread per step, which shrinks with the spacing), and 1/(1 − λ2) (from the quasi-stationary
+// distribution, which has left the gait's safe start) lies below the expected steps from the gait.
 TEST(Mfpt, MonteCarloAndMarkovChainAgreeAtTwoMillimetres) {
   const sim::Walker w(BipedParams{}, ReferenceParams{}, [] {
     sim::SimOptions o;
@@ -125,10 +138,17 @@ TEST(Mfpt, MonteCarloAndMarkovChainAgreeAtTwoMillimetres) {
   const MfptEstimate mc = estimate_mfpt(walks);
   ASSERT_GE(mc.falls, 10u);
   MarkovOptions o;
-  o.res = 7;
   const MarkovResult mk = markov_mfpt(w, nominal_lin(), sigma, o);
   EXPECT_GE(mk.mfpt_from_gait, mc.lo);
   EXPECT_LE(mk.mfpt_from_gait, mc.hi);
   EXPECT_LT(mk.mfpt, mk.mfpt_from_gait);
-  EXPECT_GT(mk.lambda2, 0.5);
+  EXPECT_GT(mk.lambda2, 0.8);
+  double coarser = 0.0;
+  for (const int n : {7, 9}) {
+    o.res = n;
+    const double t = markov_mfpt(w, nominal_lin(), sigma, o).mfpt_from_gait;
+    EXPECT_GT(t, coarser) << n;
+    coarser = t;
+  }
+  EXPECT_GT(mk.mfpt_from_gait, coarser);
 }
