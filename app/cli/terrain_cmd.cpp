@@ -9,6 +9,7 @@
 
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/mfpt_options.hpp"
 #include "cli/options.hpp"
 #include "study/basin.hpp"
 #include "study/terrain.hpp"
@@ -62,12 +63,6 @@ void run_gsn(const GsnArgs& a) {
   }
 }
 
-struct MfptArgs {
-  study::terrain::MfptConfig config;
-  std::string shard, csv;
-  bool json = false;
-};
-
 void run_mfpt(MfptArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!a.shard.empty()) {
@@ -75,22 +70,7 @@ void run_mfpt(MfptArgs a) {
     if (a.csv.empty()) throw std::invalid_argument("--shard needs --csv (the part file to merge later)");
   }
   const study::terrain::MfptRun r = study::terrain::mfpt_run(a.config);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!a.csv.empty()) {
-    ensure_parent(a.csv);
-    io::write_dataset(a.csv, r.data, r.meta);
-  }
-  const auto& e = r.estimate;
-  if (a.json) {
-    nlohmann::json j = study::terrain::estimate_json(e);
-    j["sigma"] = a.config.sigma;
-    j["cap"] = a.config.cap;
-    j["seconds"] = secs;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::printf("sigma = %g m: %zu walks (cap %d steps, %zu capped), %zu falls; MFPT = %.4g steps, 95 %% [%.4g, %.4g]; %.1f s\n",
-              a.config.sigma, e.walks, a.config.cap, e.capped, e.falls, e.mfpt, e.lo, e.hi, secs);
+  report_mfpt(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 struct MergeArgs {
@@ -126,18 +106,7 @@ void register_terrain(CLI::App& app) {
 
   auto m = std::make_shared<MfptArgs>();
   CLI::App* mfpt = app.add_subcommand("mfpt", "mean first-passage time on i.i.d. normal terrain (Monte Carlo)");
-  add_model_options(*mfpt, m->config.model);
-  mfpt->add_option("--sigma", m->config.sigma, "terrain height standard deviation [m]")
-      ->check(in({.lo = 0.0, .hi = 0.2, .lo_open = true}))->required();
-  mfpt->add_option("--walks", m->config.walks, "walks")->check(in(Range::count(1, 1e9)))->capture_default_str();
-  mfpt->add_option("--cap", m->config.cap, "steps after which a walk counts as censored")
-      ->check(in(Range::count(1, 1e9)))->capture_default_str();
-  mfpt->add_option("--seed", m->config.seed, "terrain seed (walk i draws its own stream)")->capture_default_str();
-  mfpt->add_option("--shard", m->shard, "I/N: only walks i with i % N == I (merge with mfpt-merge)");
-  mfpt->add_option("-j,--threads", m->config.threads, "threads (0: KNEEWALK_THREADS or all cores)")
-      ->check(in(Range::count(0, 4096)));
-  mfpt->add_option("--csv", m->csv, "per-walk dataset (walk, steps, fell) with sidecar");
-  mfpt->add_flag("--json", m->json, "print one JSON object");
+  add_mfpt_options(*mfpt, *m, /*with_shard=*/true);
   mfpt->callback([m] { run_mfpt(*m); });
 
   auto mg = std::make_shared<MergeArgs>();

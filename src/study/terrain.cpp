@@ -200,29 +200,53 @@ nlohmann::json estimate_json(const MfptEstimate& e) {
           {"mfpt", e.mfpt},   {"lo", e.lo},       {"hi", std::isfinite(e.hi) ? nlohmann::json(e.hi) : nlohmann::json()}};
 }
 
-MfptRun mfpt_run(const MfptConfig& c, bool quiet) {
-  if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
-  const std::optional<Gait> g = terrain_gait(c.model, paper_fixed_point());
-  if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
-  const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
-  const std::vector<std::size_t> idx = shard_indices(static_cast<std::size_t>(c.walks), c.shard);
-  std::vector<FirstPassage> out(idx.size());
-  io::Progress progress(quiet ? std::string() : "mfpt", idx.size());
-  parallel_for(idx.size(), thread_count(c.threads), [&](std::size_t k) {
-    out[k] = first_passage(w, g->lin.x_star, c.seed, idx[k], c.sigma, c.cap);
-    progress.advance();
-  });
+namespace {
+// The dataset and meta of walks idx[k] → out[k] of a run (a shard's, or the whole run's).
+MfptRun mfpt_result(const MfptConfig& c, const Vec3& fixed_point, const std::vector<std::size_t>& idx,
+                    const std::vector<FirstPassage>& out) {
   MfptRun r;
   r.data = io::Dataset(mfpt_columns());
   for (std::size_t k = 0; k < idx.size(); ++k)
     r.data.add_row({std::to_string(idx[k]), std::to_string(out[k].steps), out[k].fell ? "1" : "0"});
   r.estimate = estimate_mfpt(out);
-  r.meta = mfpt_run_meta(c, g->gait.fp.x);
+  r.meta = mfpt_run_meta(c, fixed_point);
   if (c.shard.count > 1)
     r.meta["shard"] = {{"index", c.shard.index}, {"count", c.shard.count}};
   else
     r.meta["estimate"] = estimate_json(r.estimate);
   return r;
+}
+
+Gait mfpt_gait(const MfptConfig& c) {
+  if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
+  const std::optional<Gait> g = terrain_gait(c.model, paper_fixed_point());
+  if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
+  return *g;
+}
+}  // namespace
+
+MfptRun mfpt_run(const MfptConfig& c, bool quiet) {
+  const Gait g = mfpt_gait(c);
+  const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
+  const std::vector<std::size_t> idx = shard_indices(static_cast<std::size_t>(c.walks), c.shard);
+  std::vector<FirstPassage> out(idx.size());
+  io::Progress progress(quiet ? std::string() : "mfpt", idx.size());
+  parallel_for(idx.size(), thread_count(c.threads), [&](std::size_t k) {
+    out[k] = first_passage(w, g.lin.x_star, c.seed, idx[k], c.sigma, c.cap);
+    progress.advance();
+  });
+  return mfpt_result(c, g.gait.fp.x, idx, out);
+}
+
+MfptRun mfpt_whole(const MfptConfig& c, const std::vector<FirstPassage>& walks) {
+  if (walks.size() != static_cast<std::size_t>(c.walks))
+    throw std::runtime_error("mfpt: " + std::to_string(walks.size()) + " walks gathered, the run has " +
+                             std::to_string(c.walks));
+  MfptConfig whole = c;
+  whole.shard = {};
+  std::vector<std::size_t> idx(walks.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  return mfpt_result(whole, mfpt_gait(c).gait.fp.x, idx, walks);
 }
 
 MfptRun mfpt_merge(const std::vector<std::string>& paths) {

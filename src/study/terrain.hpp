@@ -73,6 +73,9 @@ struct MfptRun {
   analysis::MfptEstimate estimate;  // of the shard's walks
 };
 MfptRun mfpt_run(const MfptConfig& c, bool quiet = false);
+// The whole run (c.shard ignored) from all its walks in walk order, as mfpt_run returns it for
+// shard {0, 1}: for drivers that gather the walks themselves (kneewalk-mpi-mfpt).
+MfptRun mfpt_whole(const MfptConfig& c, const std::vector<analysis::FirstPassage>& walks);
 // Shards of one run back into the run's dataset and meta, byte for byte; throws
 // std::runtime_error naming the file when parts are missing, repeated or from different runs.
 MfptRun mfpt_merge(const std::vector<std::string>& part_paths);

@@ -238,6 +238,24 @@ TEST(BasinCli, MpiTwoRanksEqualTheSingleRun) {
 #endif
 }
 
+// The MPI driver of `kneewalk mfpt` (issue 16): two ranks give the single-process run's dataset
+// and sidecar byte for byte (the provenance is the same build's).
+TEST(BasinCli, MpiMfptTwoRanksEqualTheSingleRun) {
+#ifndef KNEEWALK_MPI_MFPT
+  GTEST_SKIP() << "kneewalk-mpi-mfpt was not built (no MPI)";
+#else
+  const fs::path d = temp_dir("mpi-mfpt");
+  const std::string args = " --sigma 0.002 --walks 30 --cap 200 --scuffing ignored --csv ";
+  const CmdResult one = sh(kCli + " mfpt -j 2" + args + (d / "one" / "mfpt.csv").string(), d);
+  ASSERT_EQ(one.rc, 0) << one.err;
+  const CmdResult r = sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " + KNEEWALK_MPI_MFPT +
+                         " -j 1" + args + (d / "mpi" / "mfpt.csv").string(), d);
+  ASSERT_EQ(r.rc, 0) << r.out << r.err;
+  EXPECT_EQ(slurp(d / "mpi" / "mfpt.csv"), slurp(d / "one" / "mfpt.csv"));
+  EXPECT_EQ(slurp(d / "mpi" / "mfpt.csv.json"), slurp(d / "one" / "mfpt.csv.json"));
+#endif
+}
+
 TEST(BasinCli, BadInputIsAOneLineError) {
   const fs::path d = temp_dir("bad");
   for (const std::string& args : std::vector<std::string>{"basin b --shard 3/2 --csv x.csv", "basin b --res 0", "basin --volume --res 1",
