@@ -80,11 +80,12 @@ void mfpt_render(const Spec& spec, const std::string& data_dir, const std::strin
       }
     }
     ax.scatter(x, y, {.color = kRadiusColor[k], .marker = plot::Marker::Circle, .marker_size = 4.0,
-                      .label = radius_label(radii[k]) + ", Monte Carlo"});
+                      .label = radius_label(radii[k])});
+    // The chain's two lines are named once: their colour is the radius's.
     ax.plot(xm, ym, {.color = kRadiusColor[k], .width = 1.0, .line = plot::LineStyle::Dashed,
-                     .label = "Markov chain, from the gait"});
+                     .label = k == 0 ? "chain, from the gait" : ""});
     ax.plot(xq, yq, {.color = kRadiusColor[k], .width = 0.8, .line = plot::LineStyle::Dotted,
-                     .label = "Markov chain, 1/(1 − λ<sub>2</sub>)"});
+                     .label = k == 0 ? "chain, 1/(1 − λ<sub>2</sub>)" : ""});
   }
   ax.set_xlabel("Terrain σ [mm]").set_ylabel("log<sub>10</sub> MFPT [steps]");
   ax.legend(legend_loc(spec));

@@ -116,6 +116,14 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   trade_meta["optimiser"] = {{"starts", oc.starts}, {"family", "eq4"}, {"scuffing", "ends-step"},
                              {"limits", "analysis::GaitLimits defaults (as paper/extra/optimize.toml)"}};
   meta["tradeoff"] = tmeta;
+  // Whether the least-μ gait's MFPT lies below the nominal one's at every σ (the upper end of
+  // its 95 % interval below the nominal's lower end).
+  bool sooner = true;
+  const auto& nominal_rows = tmeta[0]["summary"]["rows"];
+  const auto& optimal_rows = tmeta[1]["summary"]["rows"];
+  for (std::size_t r = 0; r < nominal_rows.size(); ++r)
+    sooner = sooner && !optimal_rows[r]["hi"].is_null() && optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
+  meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
   io::write_dataset(dir + "/" + spec.id() + "_tradeoff.csv", trade, trade_meta);
   io::write_dataset(dir + "/" + spec.id() + ".csv", s.data, meta);
 }

@@ -24,6 +24,14 @@ double max_multiplier(const GaitFixedPoint& g) {
   return m;
 }
 
+// The walker of the rough-ground walks: they need no work integral (the trajectories are the
+// same with or without it: `cmp` of the mfpt datasets).
+sim::Walker rough_walker(const sim::WalkerInputs& in) {
+  sim::SimOptions o = in.sim();
+  o.measure_work = false;
+  return sim::Walker(in.params, in.ref, o);
+}
+
 nlohmann::json model_json(const sim::WalkerInputs& in) {
   return {{"model", to_json(in.params)}, {"reference", to_json(in.ref)}, {"scuffing", sim::to_string(in.scuffing)}};
 }
@@ -112,7 +120,7 @@ VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walk
                                 std::to_string(kBurnIn) + " (the burn-in)");
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
-  const sim::Walker w(in.params, in.ref, in.sim());
+  const sim::Walker w = rough_walker(in);
   std::vector<std::vector<Indicators>> simulated(static_cast<std::size_t>(walks)), linear(simulated.size());
   std::vector<std::string> failed(simulated.size());
   parallel_for(simulated.size(), thread_count(threads), [&](std::size_t i) {
@@ -227,7 +235,7 @@ Gait mfpt_gait(const MfptConfig& c) {
 
 MfptRun mfpt_run(const MfptConfig& c, bool quiet) {
   const Gait g = mfpt_gait(c);
-  const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
+  const sim::Walker w = rough_walker(c.model);
   const std::vector<std::size_t> idx = shard_indices(static_cast<std::size_t>(c.walks), c.shard);
   std::vector<FirstPassage> out(idx.size());
   io::Progress progress(quiet ? std::string() : "mfpt", idx.size());
@@ -306,7 +314,7 @@ MfptSweep mfpt_sweep(const MfptSweepConfig& c, bool quiet) {
     in.params.R = R;
     const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
     if (!g) throw std::runtime_error("mfpt sweep: no stable gait at R = " + io::number(R));
-    const sim::Walker w(in.params, in.ref, in.sim());
+    const sim::Walker w = rough_walker(in);
     for (double sigma : c.sigmas) {
       MfptConfig m;
       m.model = in;
@@ -366,7 +374,7 @@ nlohmann::json markov_convergence(const sim::WalkerInputs& in, double sigma, con
                                   const MarkovOptions& base) {
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("markov convergence: no stable gait at these parameters");
-  const sim::Walker w(in.params, in.ref, in.sim());
+  const sim::Walker w = rough_walker(in);
   nlohmann::json rows = nlohmann::json::array();
   for (const int n : res) {
     MarkovOptions o = base;
