@@ -116,8 +116,8 @@ VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walk
   constexpr int kBurnIn = 100;
   if (walks < 2) throw std::invalid_argument("variance check: walks " + std::to_string(walks) + ": at least 2");
   if (steps <= kBurnIn)
-    throw std::invalid_argument("variance check: steps " + std::to_string(steps) + ": more than " +
-                                std::to_string(kBurnIn) + " (the burn-in)");
+    throw std::invalid_argument("variance check: --steps " + std::to_string(steps) + ": must exceed the " +
+                                std::to_string(kBurnIn) + "-step burn-in");
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
   const sim::Walker w = rough_walker(in);
