@@ -130,6 +130,7 @@ TEST(Mfpt, MonteCarloAndMarkovChainAgreeAtTwoMillimetres) {
   const sim::Walker w(BipedParams{}, ReferenceParams{}, [] {
     sim::SimOptions o;
     o.scuffing = sim::Scuffing::Ignored;
+    o.measure_work = false;  // as the mfpt study's walks
     return o;
   }());
   const double sigma = 0.002;
