@@ -363,12 +363,11 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
     const Vec4 x = node_x(i);
     const double behind = ground_behind(w, x);
     Row& r = rows[i];
-    if (!terrain_map(w, x, 0.0, behind).next) {
-      r.fall = 1.0;
-      return;
-    }
-    const double up = walking_limit(w, x, behind, sigma, 1, kLimit);
-    const double down = walking_limit(w, x, behind, sigma, -1, kLimit);
+    // Where the level step fails, no interval is searched: the rule spans ± kLimit and each
+    // height's own outcome decides.
+    const bool level = terrain_map(w, x, 0.0, behind).next.has_value();
+    const double up = level ? walking_limit(w, x, behind, sigma, 1, kLimit) : kLimit;
+    const double down = level ? walking_limit(w, x, behind, sigma, -1, kLimit) : kLimit;
     const double p_lo = normal_cdf(-down), p_hi = normal_cdf(up);
     r.fall = p_lo + (1.0 - p_hi);
     for (int j = 0; j < opt.nodes; ++j) {

@@ -109,9 +109,11 @@ MfptEstimate estimate_mfpt(const std::vector<FirstPassage>& walks);
 // (± `span` standard deviations; the other principal coordinates at their mean). The level
 // gait has two slow multipliers (0.89, 0.86 at the nominal gait) and the fast response to the
 // last height, so the walk lives near a three-dimensional set: dims = 3 (a fourth axis moves
-// the result by ~1 %). From each node, the heights that still walk form an interval found by
+// the result by ~2 %). From each node, the heights that still walk form an interval found by
 // bisection: the failure probability beyond it is exact from the normal CDF, and a `nodes`-point
-// Gauss–Legendre rule in the probability Φ(h/σ) over the interval carries the transitions, each
+// Gauss–Legendre rule in the probability Φ(h/σ) over the interval carries the transitions (from
+// a node whose level step fails, the rule spans ± 8σ and each height's own outcome decides: a
+// step down or up may still walk from there), each
 // landing state shared among the corners of its mesh cell by multilinear weights. λ2 is the
 // largest eigenvalue of the chain's transient part (power iteration): the largest one of the
 // full chain is the absorbing failure state's 1. MFPT ≈ 1/(1 − λ2).
