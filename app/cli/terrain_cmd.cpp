@@ -9,6 +9,7 @@
 
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/mfpt_options.hpp"
 #include "cli/options.hpp"
 #include "study/basin.hpp"
 #include "study/terrain.hpp"
@@ -19,8 +20,9 @@ namespace {
 
 struct GsnArgs {
   ModelOptions model;
-  double sigma = 0.0;  // > 0: also the variance check over `steps` steps
-  int steps = 20000;
+  double sigma = 0.0;  // > 0: also the variance check over `walks` walks of `steps` steps
+  int walks = 50, steps = 2000;
+  int threads = 0;
   std::uint64_t seed = 1;
   bool json = false;
 };
@@ -35,15 +37,8 @@ void run_gsn(const GsnArgs& a) {
                    {"gain_v", {n.gain(0, 1), n.gain(1, 1), n.gain(2, 1)}},
                    {"indicators", {"step_period", "step_length", "speed"}}};
   if (a.sigma > 0.0) {
-    const auto v = study::terrain::variance_check(a.model, a.sigma, a.steps, a.seed);
-    nlohmann::json c{{"sigma", a.sigma}, {"steps", a.steps}, {"seed", a.seed}};
-    for (int i = 0; i < 3; ++i) {
-      c["simulated"].push_back(v.simulated[i]);
-      c["linear_walk"].push_back(v.linear_walk[i]);
-      c["predicted"].push_back(v.predicted[i]);
-      c["ratio_simulated_to_predicted"].push_back(v.simulated[i] / v.predicted[i]);
-      c["ratio_simulated_to_linear_walk"].push_back(v.simulated[i] / v.linear_walk[i]);
-    }
+    const auto v = study::terrain::variance_check(a.model, a.sigma, a.walks, a.steps, a.seed, a.threads);
+    const nlohmann::json c = study::terrain::variance_check_json(v, a.sigma, a.seed);
     j["variance_check"] = c;
   }
   if (a.json) {
@@ -57,19 +52,16 @@ void run_gsn(const GsnArgs& a) {
               n.gain(1, 1), n.gain(2, 1));
   if (j.contains("variance_check")) {
     const auto& c = j["variance_check"];
-    std::printf("variance check, sigma = %g m, %d steps: simulated / predicted =", a.sigma, a.steps);
-    for (double r : c["ratio_simulated_to_predicted"]) std::printf(" %.4f", r);
+    std::printf("variance check, sigma = %g m, %d walks of %d steps: simulated / predicted =", a.sigma, a.walks,
+                a.steps);
+    for (int i = 0; i < 3; ++i)
+      std::printf(" %.4f (se %.4f)", c["ratio_simulated_to_predicted"][i].get<double>(),
+                  c["ratio_simulated_to_predicted_se"][i].get<double>());
     std::printf("; simulated / same heights linearised =");
     for (double r : c["ratio_simulated_to_linear_walk"]) std::printf(" %.4f", r);
     std::printf("\n");
   }
 }
-
-struct MfptArgs {
-  study::terrain::MfptConfig config;
-  std::string shard, csv;
-  bool json = false;
-};
 
 void run_mfpt(MfptArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -78,22 +70,7 @@ void run_mfpt(MfptArgs a) {
     if (a.csv.empty()) throw std::invalid_argument("--shard needs --csv (the part file to merge later)");
   }
   const study::terrain::MfptRun r = study::terrain::mfpt_run(a.config);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!a.csv.empty()) {
-    ensure_parent(a.csv);
-    io::write_dataset(a.csv, r.data, r.meta);
-  }
-  const auto& e = r.estimate;
-  if (a.json) {
-    nlohmann::json j = study::terrain::estimate_json(e);
-    j["sigma"] = a.config.sigma;
-    j["cap"] = a.config.cap;
-    j["seconds"] = secs;
-    std::cout << j.dump(2) << "\n";
-    return;
-  }
-  std::printf("sigma = %g m: %zu walks (cap %d steps, %zu capped), %zu falls; MFPT = %.4g steps, 95 %% [%.4g, %.4g]; %.1f s\n",
-              a.config.sigma, e.walks, a.config.cap, e.capped, e.falls, e.mfpt, e.lo, e.hi, secs);
+  report_mfpt(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 struct MergeArgs {
@@ -118,25 +95,18 @@ void register_terrain(CLI::App& app) {
   add_model_options(*gsn, g->model);
   gsn->add_option("--check-sigma", g->sigma, "also walk on N(0, sigma^2) ground and compare variances [m]")
       ->check(in(Range::between(0.0, 0.05)));
-  gsn->add_option("--steps", g->steps, "steps of the variance check")->check(in(Range::count(10, 1e7)))->capture_default_str();
+  gsn->add_option("--walks", g->walks, "walks of the variance check (walk i: terrain walk i of --seed)")
+      ->check(in(Range::count(2, 1e6)))->capture_default_str();
+  gsn->add_option("--steps", g->steps, "steps of each walk of the variance check")
+      ->check(in(Range::count(10, 1e7)))->capture_default_str();
+  gsn->add_option("-j,--threads", g->threads, "threads (0: KNEEWALK_THREADS or all cores)")->check(in(Range::count(0, 4096)));
   gsn->add_option("--seed", g->seed, "terrain seed")->capture_default_str();
   gsn->add_flag("--json", g->json, "print one JSON object");
   gsn->callback([g] { run_gsn(*g); });
 
   auto m = std::make_shared<MfptArgs>();
   CLI::App* mfpt = app.add_subcommand("mfpt", "mean first-passage time on i.i.d. normal terrain (Monte Carlo)");
-  add_model_options(*mfpt, m->config.model);
-  mfpt->add_option("--sigma", m->config.sigma, "terrain height standard deviation [m]")
-      ->check(in({.lo = 0.0, .hi = 0.2, .lo_open = true}))->required();
-  mfpt->add_option("--walks", m->config.walks, "walks")->check(in(Range::count(1, 1e9)))->capture_default_str();
-  mfpt->add_option("--cap", m->config.cap, "steps after which a walk counts as censored")
-      ->check(in(Range::count(1, 1e9)))->capture_default_str();
-  mfpt->add_option("--seed", m->config.seed, "terrain seed (walk i draws its own stream)")->capture_default_str();
-  mfpt->add_option("--shard", m->shard, "I/N: only walks i with i % N == I (merge with mfpt-merge)");
-  mfpt->add_option("-j,--threads", m->config.threads, "threads (0: KNEEWALK_THREADS or all cores)")
-      ->check(in(Range::count(0, 4096)));
-  mfpt->add_option("--csv", m->csv, "per-walk dataset (walk, steps, fell) with sidecar");
-  mfpt->add_flag("--json", m->json, "print one JSON object");
+  add_mfpt_options(*mfpt, *m, /*with_shard=*/true);
   mfpt->callback([m] { run_mfpt(*m); });
 
   auto mg = std::make_shared<MergeArgs>();
