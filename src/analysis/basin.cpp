@@ -209,6 +209,10 @@ std::vector<Vec3> fibonacci_sphere(int n) {
   return u;
 }
 
+namespace {
+constexpr int kBallRound = 4;  // marches per round with minimum_only
+}  // namespace
+
 BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, const ProgressFn& progress) {
   if (opt.directions < 1) throw std::invalid_argument("basin-ball: at least one direction");
   if (!(opt.march > 0.0) || !(opt.tolerance > 0.0) || !(opt.max_radius > opt.march))
@@ -216,25 +220,37 @@ BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned
   BallResult res;
   const auto dirs = fibonacci_sphere(opt.directions);
   res.directions.resize(dirs.size());
-  parallel_for(dirs.size(), threads, [&](std::size_t k) {
+  const int marches = static_cast<int>(std::ceil(opt.max_radius / opt.march));
+  // A direction's march state between rounds: the last member radius and the next march index.
+  struct March {
+    double in = 0.0;
+    int next = 1;
+    bool done = false;
+  };
+  std::vector<March> state(dirs.size());
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    res.directions[k].direction = dirs[k];
+    res.directions[k].exit = opt.max_radius;
+  }
+  // Marches direction k up to march index `last`, and bisects its first exit.
+  auto advance = [&](std::size_t k, int last) {
     const Vec3& u = dirs[k];
     BallDirection& b = res.directions[k];
-    b.direction = u;
-    b.exit = opt.max_radius;
-    double in = 0.0, out = -1.0;
+    March& m = state[k];
+    double out = -1.0;
     BasinClass out_class = BasinClass::Basin;
-    const int marches = static_cast<int>(std::ceil(opt.max_radius / opt.march));
-    for (int s = 1; s <= marches; ++s) {
-      const double r = std::min(opt.max_radius, s * opt.march);
+    for (; m.next <= last; ++m.next) {
+      const double r = std::min(opt.max_radius, m.next * opt.march);
       const BasinPoint p = c.classify(c.metric().along(u, r));
       if (p.cls != BasinClass::Basin) {
         out = r;
         out_class = p.cls;
         break;
       }
-      in = r;
+      m.in = r;
     }
     if (out > 0.0) {
+      double in = m.in;
       while (out - in > opt.tolerance) {
         const double mid = 0.5 * (in + out);
         const BasinPoint p = c.classify(c.metric().along(u, mid));
@@ -248,8 +264,39 @@ BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned
       b.exit = 0.5 * (in + out);
       b.exit_class = out_class;
     }
-    if (progress) progress();
-  });
+    m.done = out > 0.0 || m.next > marches;
+    if (m.done && progress) progress();
+  };
+  std::vector<std::size_t> open(dirs.size());
+  for (std::size_t k = 0; k < open.size(); ++k) open[k] = k;
+  for (int last = opt.minimum_only ? kBallRound : marches; !open.empty(); last = std::min(marches, last + kBallRound)) {
+    parallel_for(open.size(), threads, [&](std::size_t i) { advance(open[i], last); });
+    // The minima over the directions that exited so far: the radius, then one per gauge.
+    std::vector<double> best(1 + opt.gauges.size(), INFINITY);
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+      if (!state[k].done || res.directions[k].exit_class == BasinClass::Basin) continue;
+      best[0] = std::min(best[0], res.directions[k].exit);
+      for (std::size_t g = 0; g < opt.gauges.size(); ++g)
+        best[g + 1] = std::min(best[g + 1], res.directions[k].exit * opt.gauges[g](dirs[k], c.metric()));
+    }
+    std::vector<std::size_t> still;
+    for (const std::size_t k : open) {
+      if (state[k].done) continue;
+      const double r = state[k].in;
+      bool matters = !(r > best[0]);
+      // A margin for the rounding of r · g(u) against the caller's own g(r u).
+      for (std::size_t g = 0; g < opt.gauges.size() && !matters; ++g)
+        matters = !(r * opt.gauges[g](dirs[k], c.metric()) > best[g + 1] * (1.0 + 1e-12));
+      if (matters) {
+        still.push_back(k);
+      } else {
+        res.directions[k].exit = r;
+        res.directions[k].bounded = true;
+        if (progress) progress();
+      }
+    }
+    open = std::move(still);
+  }
   res.radius = opt.max_radius;
   for (const auto& b : res.directions)
     if (b.exit < res.radius) {

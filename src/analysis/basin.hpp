@@ -171,16 +171,28 @@ std::vector<Vec3> fibonacci_sphere(int n);
 // The largest ball around the fixed point (relative metric) inside the basin: along each
 // direction, march outward in steps of `march` until the first non-member, then bisect to
 // `tolerance`; the radius is the smallest first exit over the directions.
+//
+// With `minimum_only`, only the minima matter: the radius, and for each of `gauges` (g(u) > 0, a
+// norm of the unit direction u, as the caller reads the ball under other norms) the minimum over
+// the directions of exit · g(u). The marches then go out in rounds of 4 marches;
+// after each, a direction whose last member radius r already has r > radius and r · g(u) > that
+// minimum for every gauge, over the directions that exited, is stopped: its exit can lower none
+// of them (a march only goes further out). Each direction's probes are those of the full march,
+// so the radius, the worst direction and the minima are the full march's to the bit, for any
+// thread count; a stopped direction reports r as its exit, marked `bounded`.
 struct BallOptions {
   int directions = 500;
   double march = 0.005;     // 0.5 % in the relative metric
   double max_radius = 0.6;  // give up on a direction beyond this
   double tolerance = 1e-4;
+  bool minimum_only = false;
+  std::vector<double (*)(const Vec3& u, const RelativeMetric& m)> gauges;
 };
 struct BallDirection {
   Vec3 direction;
   double exit = 0.0;  // first exit radius (max_radius when none found)
   BasinClass exit_class = BasinClass::Basin;
+  bool bounded = false;  // minimum_only stopped the march: the exit lies beyond `exit`
 };
 struct BallResult {
   double radius = 0.0;

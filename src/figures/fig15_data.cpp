@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
+#include <utility>
 
 #include "analysis/basin.hpp"
 #include "study/basin.hpp"
@@ -26,12 +28,11 @@ double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetri
 // "5.38 % in relative error" is not defined in the print: the ball's radius under each plain
 // reading, from the same first exits along the directions (for any norm N the largest ball is
 // min over rays of N(exit point − x*), since N scales along a ray).
-nlohmann::json ball_readings(const analysis::BallResult& ball, const analysis::RelativeMetric& m) {
-  struct Reading {
-    const char* name;
-    double (*norm)(const Vec3& y, const Vec3& dx, const Vec3& x);  // y: relative, dx: absolute deviation
-  };
-  static const Reading readings[] = {
+struct Reading {
+  const char* name;
+  double (*norm)(const Vec3& y, const Vec3& dx, const Vec3& x);  // y: relative, dx: absolute deviation
+};
+const Reading readings[] = {
       {"component-wise relative, Euclidean norm (ours): sqrt(Σ(Δx_i/x*_i)²)", [](const Vec3& y, const Vec3&, const Vec3&) { return y.norm(); }},
       {"component-wise relative, max-norm: max|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().maxCoeff(); }},
       {"component-wise relative, 1-norm: Σ|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().sum(); }},
@@ -41,7 +42,20 @@ nlohmann::json ball_readings(const analysis::BallResult& ball, const analysis::R
          auto n6 = [](const Vec3& v) { return std::sqrt(3 * v[0] * v[0] + v[1] * v[1] + 2 * v[2] * v[2]); };
          return n6(dx) / n6(x);
        }},
-  };
+};
+constexpr std::size_t kReadings = std::size(readings);
+
+// Reading I of the unit direction u: the ball search's gauge (BallOptions::gauges).
+template <std::size_t I>
+double gauge(const Vec3& u, const analysis::RelativeMetric& m) {
+  return readings[I].norm(u, u.cwiseProduct(m.scale), m.center);
+}
+template <std::size_t... I>
+std::vector<double (*)(const Vec3&, const analysis::RelativeMetric&)> gauges(std::index_sequence<I...>) {
+  return {&gauge<I>...};
+}
+
+nlohmann::json ball_readings(const analysis::BallResult& ball, const analysis::RelativeMetric& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (const Reading& r : readings) {
     double best = INFINITY;
@@ -85,6 +99,8 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   // The paper's 5.38 % ball, by bisection along evenly spread directions (spec: ball.directions).
   analysis::BallOptions bo;
   bo.directions = spec.integer("ball.directions", bo.directions);
+  bo.minimum_only = true;  // only the minima under the readings below are kept
+  bo.gauges = gauges(std::make_index_sequence<kReadings>{});
   const analysis::BallResult ball = study::basin::ball(m, bo, opt.threads);
   meta["ball"] = {{"radius_percent", 100.0 * ball.radius},
                   {"directions", bo.directions},

@@ -5,6 +5,7 @@
 // θ2: swing thigh, θ3: swing shank. Knee flexion is θ3 − θ2 ≥ 0 (the shank swings back).
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -167,18 +168,38 @@ DynamicsT<S> dynamics_t(const KneedBiped& model, const S th[3], const S dth[3]) 
 //   h_i = Σ_j K_ij sin(θ_i − θ_j) θ̇_j² − [i = 0] R Σ_j k_j sin θ_j θ̇_j²,  g_i = −g k_i sin θ_i,
 // with the differences from one sine and cosine per angle. On a slope γ the gravity terms are
 //   g_i = −g k_i sin(θ_i + γ) − [i = 0] g R m sin γ  (the potential m g (z cos γ − x sin γ)).
+//
+// The sines and cosines of the angles, taken once per state: the dynamics and the witnesses share
+// them. With the knee locked (θ3 = θ2 to the bit) the swing shank's are the thigh's.
 template <class S>
-DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S dth[3]) {
-  using std::cos;
-  using std::sin;
+struct AngleTrigT {
+  S sn[3], cs[3];
+  explicit AngleTrigT(const S th[3]) {
+    using std::cos;
+    using std::sin;
+    for (int j = 0; j < 3; ++j) {
+      if constexpr (std::is_same_v<S, double>) {
+        if (j == 2 && th[2] == th[1] && std::signbit(th[2]) == std::signbit(th[1])) {
+          sn[2] = sn[1];
+          cs[2] = cs[1];
+          continue;
+        }
+      }
+      sn[j] = sin(th[j]);
+      cs[j] = cos(th[j]);
+    }
+  }
+};
+using AngleTrig = AngleTrigT<double>;
+
+template <class S>
+DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const AngleTrigT<S>& tr, const S dth[3]) {
   const KneedBiped::MassSums& q = model.mass_sums();
   const double R = model.params().R, grav = model.params().g;
-  S sn[3], cs[3], w[3];
-  for (int j = 0; j < 3; ++j) {
-    sn[j] = sin(th[j]);
-    cs[j] = cos(th[j]);
-    w[j] = dth[j] * dth[j];
-  }
+  const S* sn = tr.sn;
+  const S* cs = tr.cs;
+  S w[3];
+  for (int j = 0; j < 3; ++j) w[j] = dth[j] * dth[j];
   DynamicsT<S> d;
   for (int i = 0; i < 3; ++i) d.h[i] = S(0.0);
   for (int i = 0; i < 3; ++i) {
@@ -201,6 +222,10 @@ DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S d
   for (int j = 1; j < 3; ++j) d.M[0][j] = d.M[j][0] = d.M[0][j] + R * q.k[j] * cs[j];
   d.h[0] -= R * (q.k[0] * sn[0] * w[0] + q.k[1] * sn[1] * w[1] + q.k[2] * sn[2] * w[2]);
   return d;
+}
+template <class S>
+DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const S th[3], const S dth[3]) {
+  return dynamics_closed_t(model, AngleTrigT<S>(th), dth);
 }
 
 // M(θ), the velocity-product vector h = C(θ, θ̇) θ̇, and the gravity vector g(θ) of eq. (1).
@@ -235,6 +260,10 @@ S clearance_t(const KneedBiped& model, const S th[3]) {
   return (p.l - p.R) * cos(th[0]) - p.a2 * cos(th[1]) - (p.a3 - p.R) * cos(th[2]);
 }
 double clearance(const KneedBiped& model, const Vec3& th);
+inline double clearance(const KneedBiped& model, const AngleTrig& tr) {
+  const BipedParams& p = model.params();
+  return (p.l - p.R) * tr.cs[0] - p.a2 * tr.cs[1] - (p.a3 - p.R) * tr.cs[2];
+}
 // Rate of change of clearance.
 template <class S>
 S clearance_rate_t(const KneedBiped& model, const S th[3], const S dth[3]) {
@@ -244,6 +273,10 @@ S clearance_rate_t(const KneedBiped& model, const S th[3], const S dth[3]) {
          (p.a3 - p.R) * sin(th[2]) * dth[2];
 }
 double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth);
+inline double clearance_rate(const KneedBiped& model, const AngleTrig& tr, const double dth[3]) {
+  const BipedParams& p = model.params();
+  return -(p.l - p.R) * tr.sn[0] * dth[0] + p.a2 * tr.sn[1] * dth[1] + (p.a3 - p.R) * tr.sn[2] * dth[2];
+}
 // Horizontal offset of the swing-foot centre ahead of the stance-foot centre.
 template <class S>
 S swing_foot_lead_t(const KneedBiped& model, const S th[3]) {
@@ -252,6 +285,10 @@ S swing_foot_lead_t(const KneedBiped& model, const S th[3]) {
   return (p.l - p.R) * sin(th[0]) - p.a2 * sin(th[1]) - (p.a3 - p.R) * sin(th[2]);
 }
 double swing_foot_lead(const KneedBiped& model, const Vec3& th);
+inline double swing_foot_lead(const KneedBiped& model, const AngleTrig& tr) {
+  const BipedParams& p = model.params();
+  return (p.l - p.R) * tr.sn[0] - p.a2 * tr.sn[1] - (p.a3 - p.R) * tr.sn[2];
+}
 // Distance between the hip and the centre of mass of the swing leg (Fig. 10(f)).
 double hip_to_swing_com(const KneedBiped& model, const Vec3& th);
 
@@ -270,12 +307,12 @@ struct ConstrainedMotionT {
 };
 using ConstrainedMotion = ConstrainedMotionT<double>;
 
+// The same from the angles' trig (AngleTrigT of θ1, θ2, θ2 + f) and the velocities θ̇1, θ̇2.
 template <class S>
-ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1, const S& th2,
-                                           const S& dth1, const S& dth2, const KneeReferenceT<S>& f) {
-  const S th[3] = {th1, th2, th2 + f.f};
+ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const AngleTrigT<S>& tr, const S& dth1,
+                                           const S& dth2, const KneeReferenceT<S>& f) {
   const S dth[3] = {dth1, dth2, dth2 + f.df};
-  const DynamicsT<S> d = dynamics_closed_t(model, th, dth);
+  const DynamicsT<S> d = dynamics_closed_t(model, tr, dth);
   // Project eq. (1) onto the directions the knee torque cannot act on: θ = T q + e3 f with
   // T = [e1, e2 + e3]; T^T S = 0 removes u_K. The 2 × 2 system is solved in closed form.
   const S A11 = d.M[0][0];
@@ -291,6 +328,12 @@ ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1
   out.u = d.M[2][0] * out.ddth1 + d.M[2][1] * out.ddth2 + d.M[2][2] * (out.ddth2 + f.ddf) + d.h[2] +
           d.g[2];
   return out;
+}
+template <class S>
+ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1, const S& th2,
+                                           const S& dth1, const S& dth2, const KneeReferenceT<S>& f) {
+  const S th[3] = {th1, th2, th2 + f.f};
+  return constrained_motion_t(model, AngleTrigT<S>(th), dth1, dth2, f);
 }
 ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
                                      double dth2, const KneeReference& f);

@@ -15,7 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <functional>
+#include <memory>
 #include <limits>
 #include <utility>
 
@@ -154,20 +154,26 @@ class Dop853DenseOutput {
   template <class System>
   std::pair<double, double> do_step(System& sys) {
     using namespace dop853;
-    rhs_ = [&sys](const State& y, State& dy, double t) { sys(y, dy, t); };
-    if (!have_k0_) rhs_(y_, K_[0], t_);
+    // The system outlives the step and its dense output (calc_state forms the latter lazily).
+    sys_ = const_cast<void*>(static_cast<const void*>(std::addressof(sys)));
+    rhs_ = [](void* s, const State& y, State& dy, double t) { (*static_cast<System*>(s))(y, dy, t); };
+    if (!have_k0_) rhs(y_, K_[0], t_);
     have_k0_ = true;
     double h = std::min({dt_, max_dt_, t_limit_ - t_});
     bool rejected = false;
     for (int fails = 0;; ++fails) {
       if (fails == 500 || !(h > 16 * std::numeric_limits<double>::epsilon() * std::abs(t_)))
         throw boost::numeric::odeint::step_adjustment_error("DOP853: no acceptable step size");
-      State ys;
-      for (int s = 1; s <= kStages; ++s) {  // stage 12 at c = 1 with the weights: y_new, then f
-        combine(A[s], s, K_.data(), h, ys);
-        if (s == kStages) y_new_ = ys;
-        rhs_(ys, K_[s], t_ + C[s] * h);
-      }
+      // Stages 1..12, unrolled (the tableau's zeros drop out at compile time); stage 12 at c = 1
+      // with the weights: y_new, then f.
+      [&]<int... S>(std::integer_sequence<int, S...>) {
+        ([&] {
+          State ys;
+          combine_stage<S + 1>(y_, K_.data(), h, ys);
+          if constexpr (S + 1 == kStages) y_new_ = ys;
+          rhs(ys, K_[S + 1], t_ + C[S + 1] * h);
+        }(), ...);
+      }(std::make_integer_sequence<int, kStages>{});
       double e5 = 0.0, e3 = 0.0;
       for (std::size_t i = 0; i < N; ++i) {
         const double sk = abs_ + rel_ * std::max(std::abs(y_[i]), std::abs(y_new_[i]));
@@ -232,8 +238,17 @@ class Dop853DenseOutput {
     }
     for (std::size_t i = 0; i < N; ++i) out[i] = y[i] + h * acc[i];
   }
-  void combine(const double* a, int s, const State* K, double h, State& out) const {
-    combine_from(y_, a, s, K, h, out);
+  // The same for stage S of the tableau, in the same order of operations.
+  template <int S>
+  static void combine_stage(const State& y, const State* K, double h, State& out) {
+    State acc{};
+    [&]<int... J>(std::integer_sequence<int, J...>) {
+      ([&] {
+        if constexpr (dop853::A[S][J] != 0.0)
+          for (std::size_t i = 0; i < N; ++i) acc[i] += dop853::A[S][J] * K[J][i];
+      }(), ...);
+    }(std::make_integer_sequence<int, S>{});
+    for (std::size_t i = 0; i < N; ++i) out[i] = y[i] + h * acc[i];
   }
 
   void form_dense() const {
@@ -245,7 +260,7 @@ class Dop853DenseOutput {
     for (int s = kStages + 1; s < kExtended; ++s) {
       State ys;
       combine_from(y_old_, A[s], s, K.data(), h_, ys);
-      rhs_(ys, K[s], t_old_ + C[s] * h_);
+      rhs(ys, K[s], t_old_ + C[s] * h_);
     }
     for (std::size_t i = 0; i < N; ++i) {
       const double dy = y_[i] - y_old_[i];
@@ -268,7 +283,11 @@ class Dop853DenseOutput {
   bool have_k0_ = false;
   std::array<State, dop853::kStages + 1> K_{};
   State K_old0_{};
-  std::function<void(const State&, State&, double)> rhs_;
+  // The right-hand side as a plain function pointer on the system (no std::function: it is
+  // called twelve times a step, and its copy and indirection showed in the profile).
+  void rhs(const State& y, State& dy, double t) const { rhs_(sys_, y, dy, t); }
+  void* sys_ = nullptr;
+  void (*rhs_)(void*, const State&, State&, double) = nullptr;
   mutable std::array<State, 7> F_{};
   mutable bool dense_ready_ = false;
 };

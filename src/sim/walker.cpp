@@ -47,7 +47,7 @@ struct Flow {
   void operator()(const StateK<K>& y, StateK<K>& dy, double t) const {
     if constexpr (K == 0) {
       const KneeReference f = knee_reference(ref, t);
-      const ConstrainedMotion m = constrained_motion(model, y[0], y[1], y[2], y[3], f);
+      const ConstrainedMotion m = constrained_motion_t(model, y[0], y[1], y[2], y[3], f);
       dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
     } else {
       // Variational equations: the same right-hand side in dual numbers seeded with Φ's rows.
@@ -142,17 +142,25 @@ JointState KneedSystem<K>::joint_state(double t, const State& y) const {
 
 template <int K>
 double KneedSystem<K>::touchdown(const Vec3& th) const {
-  const double c = clearance(model_, th);
+  const double a[3] = {th[0], th[1], th[2]};
+  return touchdown(AngleTrig(a));
+}
+
+template <int K>
+double KneedSystem<K>::touchdown(const AngleTrig& tr) const {
+  const double c = clearance(model_, tr);
   if (ground_.ahead == ground_.behind) return c - ground_.ahead;
-  return c - (swing_foot_lead(model_, th) > 0.0 ? ground_.ahead : ground_.behind);
+  return c - (swing_foot_lead(model_, tr) > 0.0 ? ground_.ahead : ground_.behind);
 }
 
 template <int K>
 std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
+  // One sine and cosine per angle for all six (each witness alone is the same expression).
   const KneeReference f = knee_reference(ref_, t);
-  const JointState js{full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
-  return {touchdown(js.th), swing_foot_lead(model_, js.th), y[2], M_PI / 2 - std::abs(y[0]),
-          clearance_rate(model_, js.th, js.dth), constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1};
+  const double th[3] = {y[0], y[1], y[1] + f.f}, dth[3] = {y[2], y[3], y[3] + f.df};
+  const AngleTrig tr(th);
+  return {touchdown(tr), swing_foot_lead(model_, tr), y[2], M_PI / 2 - std::abs(y[0]),
+          clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[2], y[3], f).ddth1};
 }
 
 template <int K>

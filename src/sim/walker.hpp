@@ -131,6 +131,7 @@ class KneedSystem {
   JointState joint_state(double t, const State& y) const;
   // The touchdown witness: the swing foot's height above the ground under it.
   double touchdown(const Vec3& th) const;
+  double touchdown(const AngleTrig& tr) const;  // the same from the angles' sines and cosines
 
  private:
   const KneedBiped& model_;
