@@ -181,7 +181,8 @@ void bind_gait(py::module_& m) {
         const study::gait::Config c{.model = model(p, r, scuffing),
                                     .guess = guess,
                                     .settle = static_cast<int>(checked_count("settle", settle, Range::count(0, 1e6))),
-                                    .sensitivities = sensitivities};
+                                    .sensitivities = sensitivities,
+                                    .control = std::nullopt};
         try {
           py::gil_scoped_release unlocked;
           return study::gait::run(c);
@@ -239,7 +240,7 @@ void bind_gait(py::module_& m) {
       "simulate",
       [](int steps, double rate, const std::optional<Vec3>& init, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r, const std::string& scuffing) {
-        return simulate({.model = model(p, r, scuffing), .steps = steps, .rate = rate, .init = init});
+        return simulate({.model = model(p, r, scuffing), .steps = steps, .rate = rate, .init = init, .control = std::nullopt});
       },
       py::arg("steps") = study::trajectory::Config{}.steps, py::arg("rate") = study::trajectory::Config{}.rate, py::arg("init") = py::none(), MODEL_ARGS,
       (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"

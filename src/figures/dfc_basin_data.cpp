@@ -57,7 +57,7 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
     c.setup = base;
     c.setup.ref.Am = p.Am;
     if (p.controlled) c.setup.control = control;
-    c.slices = "b";
+    c.slices = std::string("b");  // a move: GCC 12 warns -Wrestrict (falsely) on assigning the literal
     c.res = spec.integer("basin.res", study::basin::kDefaultSliceRes);
     c.threads = opt.threads;
     const study::basin::Result r = study::basin::run(c, true);
