@@ -19,17 +19,6 @@ namespace kneewalk::figures {
 
 namespace {
 
-// One grid cell's diagonal in the relative metric (as Fig. 15's summary): a fixed point whose
-// nearest non-member is farther than this lies inside its basin on the grid.
-double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m) {
-  double d2 = 0.0;
-  for (const auto& a : g.axes) {
-    const double step = std::abs(a.hi - a.lo) / (a.n - 1) / m.scale[a.coord];
-    d2 += step * step;
-  }
-  return std::sqrt(d2);
-}
-
 nlohmann::json moduli(const std::vector<std::complex<double>>& mu) {
   nlohmann::json out = nlohmann::json::array();
   for (auto m : mu) out.push_back(std::abs(m));

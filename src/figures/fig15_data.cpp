@@ -14,17 +14,6 @@ namespace kneewalk::figures {
 
 namespace {
 
-// One grid cell's diagonal in the relative metric: a fixed point whose nearest non-member on
-// the grid is farther than this sits inside a black region, not on its edge.
-double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m) {
-  double d2 = 0.0;
-  for (const auto& a : g.axes) {
-    const double step = std::abs(a.hi - a.lo) / (a.n - 1) / m.scale[a.coord];
-    d2 += step * step;
-  }
-  return std::sqrt(d2);
-}
-
 // "5.38 % in relative error" is not defined in the print: the ball's radius under each plain
 // reading, from the same first exits along the directions (for any norm N the largest ball is
 // min over rays of N(exit point − x*), since N scales along a ray).

@@ -19,6 +19,7 @@
 #include "analysis/basin.hpp"
 #include "analysis/parallel.hpp"
 #include "cli/basin_options.hpp"
+#include "cli/mpi/mpi_main.hpp"
 #include "io/progress.hpp"
 
 using namespace kneewalk;
@@ -163,22 +164,4 @@ int run(int argc, char** argv, int rank, int size) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  int rc = 0;
-  try {
-    rc = run(argc, argv, rank, size);
-  } catch (const std::invalid_argument& e) {  // bad arguments: every rank sees the same, none waits
-    if (rank == 0) std::cerr << "kneewalk-mpi-basin: " << e.what() << "\n";
-    rc = cli::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "kneewalk-mpi-basin (rank " << rank << "): " << e.what() << "\n";
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  MPI_Finalize();
-  return rc;
-}
+int main(int argc, char** argv) { return cli::mpi_main("kneewalk-mpi-basin", argc, argv, run); }

@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "cli/mfpt_options.hpp"
+#include "cli/mpi/mpi_main.hpp"
 #include "cli/options.hpp"
 
 using namespace kneewalk;
@@ -64,21 +65,4 @@ int run(int argc, char** argv, int rank, int size) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  int rc = 0;
-  try {
-    rc = run(argc, argv, rank, size);
-  } catch (const std::invalid_argument& e) {  // bad arguments: every rank sees the same, none waits
-    if (rank == 0) std::cerr << "kneewalk-mpi-mfpt: " << e.what() << "\n";
-    rc = cli::kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "kneewalk-mpi-mfpt (rank " << rank << "): " << e.what() << "\n";
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  MPI_Finalize();
-  return rc;
-}
+int main(int argc, char** argv) { return cli::mpi_main("kneewalk-mpi-mfpt", argc, argv, run); }
