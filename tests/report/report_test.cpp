@@ -212,9 +212,11 @@ value = 0.0
   auto summary = kneewalk::figures::write_report(in);
   EXPECT_EQ(summary.extras.size(), 2u);
   EXPECT_EQ(summary.extras_totals(), "beyond the paper: 0 hold, 0 fail, 2 not computed, of 2 results");
-  EXPECT_TRUE(std::none_of(summary.problems().begin(), summary.problems().end(),
-                           [](const std::string& p) { return p.find("extra") != std::string::npos; }))
-      << "extras not built are not a failure of `make figures`";
+  std::vector<std::string> extra_problems;
+  for (const std::string& p : summary.problems())
+    if (p.find("extra") != std::string::npos) extra_problems.push_back(p);
+  EXPECT_TRUE(extra_problems.empty()) << "extras not built are not a failure of `make figures`: "
+                                      << ::testing::PrintToString(extra_problems);
   std::string page = slurp(dir_ / "index.html");
   ASSERT_NE(page.find("id=\"beyond\""), std::string::npos);
   EXPECT_LT(page.find("id=\"figures\""), page.find("id=\"beyond\""));
