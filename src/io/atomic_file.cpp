@@ -66,7 +66,6 @@ void install_handlers() {
 }
 
 int arm(const std::string& path) {
-  install_handlers();
   if (path.size() >= PATH_MAX) return -1;
   for (std::size_t i = 0; i < g_slots.size(); ++i) {
     bool expected = false;
@@ -138,6 +137,10 @@ TempFile::TempFile(std::string target) : target_(std::move(target)) {
   static std::atomic<unsigned> counter{0};
   const fs::path dir = dir_of(target_);
   // Hidden and *.tmp, unique per process and call: concurrent writers never share one.
+  // The name is armed before the file exists: a signal between open() and arming would
+  // otherwise kill the process with the temporary left behind (a loaded machine preempts
+  // there). Unlinking a name not yet created is harmless.
+  install_handlers();
   while (fd_ < 0) {
     std::string name(1, '.');  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + std::string
     for (const std::string& part : {fs::path(target_).filename().string(), std::to_string(::getpid()),
@@ -147,10 +150,15 @@ TempFile::TempFile(std::string target) : target_(std::move(target)) {
     }
     name += "tmp";
     tmp_ = (dir / name).string();
+    slot_ = arm(tmp_);
     fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd_ < 0 && errno != EEXIST) fail_write(target_, errno_text());
+    if (fd_ >= 0) break;
+    const bool taken = errno == EEXIST;  // a stale temporary of a dead process with our pid
+    const std::string why = errno_text();
+    disarm(slot_);  // the name is not ours to remove
+    slot_ = -1;
+    if (!taken) fail_write(target_, why);
   }
-  slot_ = arm(tmp_);
   if (mode >= 0 && ::fchmod(fd_, static_cast<mode_t>(mode)) != 0) {
     const std::string why = errno_text();
     ::close(fd_);

@@ -2,9 +2,13 @@
 // and its sidecar stay a pair under concurrent writers.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
+
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -153,6 +157,37 @@ TEST(AtomicFile, AFailedAddRemovesTheTemporariesAlreadyWritten) {
     EXPECT_THROW(set.add(dir.file("busy.svg"), "svg"), std::runtime_error);
   }
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"busy.svg"});
+}
+
+// A signal may land at any instant of a temporary's life, the instant its file is created
+// among them: a child creates and removes temporaries without pause and is killed after a
+// different delay each round. Whatever the instant, nothing is left. (With the file created
+// before its name was armed, a signal delivered on open()'s return left it behind.)
+TEST(AtomicFile, ASignalAtAnyInstantLeavesNoTemporary) {
+  TempDir dir;
+  const std::string target = dir.file("a.csv");
+  for (int round = 0; round < 60; ++round) {
+    int ready[2];
+    ASSERT_EQ(::pipe(ready), 0);
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::close(ready[0]);
+      { TempFile first(target); }  // the handlers are installed from here on
+      if (::write(ready[1], "r", 1) != 1) ::_exit(2);
+      for (;;) TempFile churn(target);
+    }
+    ::close(ready[1]);
+    char byte = 0;
+    ASSERT_EQ(::read(ready[0], &byte, 1), 1);
+    ::close(ready[0]);
+    std::this_thread::sleep_for(std::chrono::microseconds(100 + 37 * round));
+    ::kill(pid, round % 2 ? SIGINT : SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "round " << round << ", status " << status;
+    ASSERT_TRUE(dir.entries().empty()) << "round " << round << " left " << dir.entries()[0];
+  }
 }
 
 TEST(Dataset, ReadsWindowsLineEnds) {
