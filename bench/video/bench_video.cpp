@@ -36,6 +36,7 @@ struct Setting {
   const char* name;
   EncoderOptions encoder;
   int supersample;
+  Supersampling supersampling = VideoOptions{}.supersampling;
 };
 
 // Every field the old defaults had, spelled out: the struct's defaults are the new ones.
@@ -63,7 +64,7 @@ EncoderOptions with(const char* preset, EncoderOptions::Converter c, int threads
 // arg 1 of the benchmarks below indexes this table: the old and the new defaults, then the
 // alternatives the new ones were chosen from.
 const Setting kSettings[] = {
-    {"before (veryfast crf 23, swscale, supersample 2)", before_encoder(), 2},
+    {"before (veryfast crf 23, swscale, supersample 2)", before_encoder(), 2, Supersampling::Whole},
     {"after (defaults)", EncoderOptions{}, VideoOptions{}.supersample},
     {"veryfast crf 23, native conversion", with("veryfast", EncoderOptions::Converter::Native, 1, "", 23), 2},
     {"superfast crf 23", with("superfast", EncoderOptions::Converter::Native, 1, "", 23), 2},
@@ -72,6 +73,7 @@ const Setting kSettings[] = {
      with("superfast", EncoderOptions::Converter::Native, 2, "zerolatency", 23), 2},
     {"ultrafast crf 23", with("ultrafast", EncoderOptions::Converter::Native, 1, "", 23), 2},
     {"defaults, supersample 1", EncoderOptions{}, 1},
+    {"defaults, supersample 2 over the whole frame", EncoderOptions{}, 2, Supersampling::Whole},
 };
 
 // arg 0: view (0 = 2-D, 1 = 3-D); arg 1: the setting.
@@ -86,16 +88,18 @@ void BM_Render(benchmark::State& state) {
   if (state.range(0) == 0)
     renderer = std::make_unique<Renderer2D>(walk(), kWidth, kHeight);
   else
-    renderer = std::make_unique<Renderer3D>(walk(), kWidth, kHeight, s.supersample);
+    renderer = std::make_unique<Renderer3D>(walk(), kWidth, kHeight, s.supersample, s.supersampling);
   std::vector<std::uint8_t> frame(std::size_t(4) * kWidth * kHeight);
   std::size_t k = 0;
+  const std::clock_t c0 = std::clock();  // process CPU time: llvmpipe rasterises on threads of its own
   for (auto _ : state) {
     renderer->render(k, frame.data(), 4 * kWidth);
     k = (k + 1) % renderer->size();
     benchmark::DoNotOptimize(frame.data());
   }
+  state.counters["cpu_ms/frame"] = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC / double(state.iterations());
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.SetLabel(state.range(0) == 0 ? "2-D" : "3-D supersample " + std::to_string(s.supersample));
+  state.SetLabel(state.range(0) == 0 ? "2-D" : "3-D, " + std::string(s.name));
 }
 
 // PSNR [dB] of decoded frames of `path` against the same frames rendered anew.
@@ -104,7 +108,7 @@ double psnr(const std::string& path, const std::vector<AnimationSample>& clip, c
   if (opt.view == VideoOptions::TwoD)
     renderer = std::make_unique<Renderer2D>(clip, kWidth, kHeight);
   else
-    renderer = std::make_unique<Renderer3D>(clip, kWidth, kHeight, opt.supersample);
+    renderer = std::make_unique<Renderer3D>(clip, kWidth, kHeight, opt.supersample, opt.supersampling);
   std::vector<std::uint8_t> frame(std::size_t(4) * kWidth * kHeight);
   double sse = 0.0, n = 0.0;
   for (int k : {15, 60, 105}) {
@@ -132,6 +136,7 @@ void BM_Video(benchmark::State& state) {
   opt.fps = kFps;
   opt.view = state.range(0) == 0 ? VideoOptions::TwoD : VideoOptions::ThreeD;
   opt.supersample = s.supersample;
+  opt.supersampling = s.supersampling;
   opt.encoder = s.encoder;
   // Process CPU time, all threads: on a busy machine the wall-clock fps understates what the
   // pipeline can do; cpu_ms/frame is the work per frame whoever else runs.
@@ -147,7 +152,7 @@ void BM_Video(benchmark::State& state) {
   state.SetLabel(name_of(state));
 }
 
-BENCHMARK(BM_Render)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Args({1, 7})->Args({1, 8})->Unit(benchmark::kMillisecond)->UseRealTime();
 // The before/after rows first, so a short run (--benchmark_filter='BM_Video/./[01]/') has them.
 BENCHMARK(BM_Video)
     ->Args({0, 0})
@@ -160,6 +165,7 @@ BENCHMARK(BM_Video)
     ->Args({0, 5})
     ->Args({0, 6})
     ->Args({1, 7})
+    ->Args({1, 8})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

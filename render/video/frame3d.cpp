@@ -1,6 +1,8 @@
 #include "frame3d.hpp"
 
+#define GL_GLEXT_PROTOTYPES  // glBlendFuncSeparate (GL 1.4), exported by libOSMesa
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include <algorithm>
@@ -269,6 +271,36 @@ void box_filter(const std::uint8_t* in, int in_w, std::uint8_t* out, std::ptrdif
   }
 }
 
+// Output pixels [x0, x1) x [y0, y1), rows counted from the top.
+struct PixelBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// Lays the supersampled layer (premultiplied RGBA, transparent where nothing was drawn) over the
+// frame within `box`: out = layer + (1 - layer alpha) * out, each a mean over S x S samples.
+// Where the layer covers every sample the result rounds as box_filter does, to the same bytes.
+template <int S>
+void composite(const std::uint8_t* in, int in_w, PixelBox box, std::uint8_t* out,
+               std::ptrdiff_t stride) {
+  constexpr unsigned kFull = 255 * S * S;  // alpha sum of a fully covered pixel
+  for (int y = box.y0; y < box.y1; ++y) {
+    std::uint8_t* o = out + std::ptrdiff_t(y) * stride + std::ptrdiff_t(box.x0) * 4;
+    const std::uint8_t* row = in + std::size_t(y) * S * in_w * 4;
+    for (int x = box.x0; x < box.x1; ++x, o += 4) {
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int dy = 0; dy < S; ++dy) {
+        const std::uint8_t* p = row + (std::size_t(dy) * in_w + std::size_t(x) * S) * 4;
+        for (int dx = 0; dx < S; ++dx, p += 4)
+          for (int c = 0; c < 4; ++c) sum[c] += p[c];
+      }
+      if (sum[3] == 0) continue;  // nothing of the layer here
+      for (int c = 0; c < 3; ++c)
+        o[c] = std::uint8_t((255 * sum[c] + (kFull - sum[3]) * o[c] + kFull / 2) / kFull);
+    }
+  }
+}
+
 // The shadow is a blurred silhouette in a texture laid on the ground: kShadowTexels across
 // 2 * kShadowHalf metres around the point below the hip.
 constexpr int kShadowTexels = 256;
@@ -315,11 +347,11 @@ void draw_sky() {
   glEnd();
 }
 
-void set_camera_and_lights(V3 eye, V3 target, double aspect) {
+void set_camera_and_lights(const Mat4& projection, const Mat4& view) {
   glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(perspective(kFovY, aspect, kNear, kFar).data());
+  glLoadMatrixd(projection.data());
   glMatrixMode(GL_MODELVIEW);
-  glLoadMatrixd(look_at(eye, target, {0, 0, 1}).data());
+  glLoadMatrixd(view.data());
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -366,16 +398,31 @@ void draw_ground(GLuint texture, double cam_x) {
   glEnd();
 }
 
-// The shadow texture and the footprints, blended over the ground without writing depth.
-void draw_decals(GLuint shadow_texture, double shadow_x, double shadow_y,
-                 const std::vector<Footprint>& footprints, std::size_t index) {
+// Decals are blended over the ground without writing depth. The alpha channel accumulates as
+// "over" does, so on a transparent layer the colour comes out premultiplied (see composite).
+void begin_decals() {
   glDisable(GL_LIGHTING);
   glDepthMask(GL_FALSE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(-1.0f, -4.0f);
+}
+void end_decals() {
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+}
 
+// The corners of a footprint, on that foot's side.
+std::array<V3, 4> footprint_corners(const Footprint& f) {
+  const double y = Renderer3D::leg_y(0, f.step);
+  return {V3{f.x - 0.09, y - 0.035, 0}, V3{f.x + 0.09, y - 0.035, 0}, V3{f.x + 0.09, y + 0.035, 0},
+          V3{f.x - 0.09, y + 0.035, 0}};
+}
+
+void draw_shadow_decal(GLuint shadow_texture, double shadow_x, double shadow_y) {
+  begin_decals();
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, shadow_texture);
   glColor4f(0.05f, 0.05f, 0.08f, kShadowDarkness);
@@ -389,20 +436,60 @@ void draw_decals(GLuint shadow_texture, double shadow_x, double shadow_y,
   glEnd();
   glBindTexture(GL_TEXTURE_2D, 0);
   glDisable(GL_TEXTURE_2D);
+  end_decals();
+}
 
-  // Where each support foot touched, on that foot's side.
+// Where each support foot touched, up to sample `index`.
+void draw_footprints(const std::vector<Footprint>& footprints, std::size_t index) {
+  begin_decals();
   glColor4f(0.25f, 0.20f, 0.15f, 0.35f);
   glBegin(GL_QUADS);
   for (const Footprint& f : footprints) {
     if (f.first_sample > index) break;
-    const double y = Renderer3D::leg_y(0, f.step);
-    glVertex3d(f.x - 0.09, y - 0.035, 0), glVertex3d(f.x + 0.09, y - 0.035, 0);
-    glVertex3d(f.x + 0.09, y + 0.035, 0), glVertex3d(f.x - 0.09, y + 0.035, 0);
+    for (const V3& c : footprint_corners(f)) glVertex3d(c.x, c.y, c.z);
   }
   glEnd();
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
+  end_decals();
+}
+
+// The output pixels that points seen through `view_projection` fall in, widened by a pixel for
+// rounding; the whole frame if a point is not in front of the camera.
+class PixelBounds {
+ public:
+  PixelBounds(const Mat4& view_projection, int width, int height)
+      : m_(view_projection), width_(width), height_(height) {}
+  void add(V3 p) {
+    auto row = [&](int i) { return m_[i] * p.x + m_[4 + i] * p.y + m_[8 + i] * p.z + m_[12 + i]; };
+    const double w = row(3);
+    if (!(w > 1e-9)) {
+      behind_ = true;
+      return;
+    }
+    const double x = 0.5 * (row(0) / w + 1.0) * width_, y = 0.5 * (1.0 - row(1) / w) * height_;
+    lo_x_ = std::min(lo_x_, x), hi_x_ = std::max(hi_x_, x);
+    lo_y_ = std::min(lo_y_, y), hi_y_ = std::max(hi_y_, y);
+  }
+  PixelBox box() const {
+    if (behind_) return {0, 0, width_, height_};
+    if (lo_x_ > hi_x_) return {};
+    auto clamp = [](double v, int n) { return int(std::clamp(v, 0.0, double(n))); };
+    return {clamp(std::floor(lo_x_) - 1, width_), clamp(std::floor(lo_y_) - 1, height_),
+            clamp(std::ceil(hi_x_) + 1, width_), clamp(std::ceil(hi_y_) + 1, height_)};
+  }
+
+ private:
+  Mat4 m_;
+  int width_, height_;
+  bool behind_ = false;
+  double lo_x_ = 1e300, hi_x_ = -1e300, lo_y_ = 1e300, hi_y_ = -1e300;
+};
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {  // column-major a * b
+  Mat4 m{};
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) m[4 * c + r] += a[4 * k + r] * b[4 * c + k];
+  return m;
 }
 
 }  // namespace
@@ -465,8 +552,11 @@ struct Renderer3D::Gl {
   // blurs it and keeps it as an alpha texture; the frame is cleared afterwards.
   void make_shadow(double cx, double cy) {
     glViewport(0, 0, kShadowTexels, kShadowTexels);
+    glEnable(GL_SCISSOR_TEST);  // clears only what is read back
+    glScissor(0, 0, kShadowTexels, kShadowTexels);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_LIGHTING);
     glDisable(GL_FOG);
@@ -499,8 +589,13 @@ double Renderer3D::leg_y(int role, int step) {
   return ((step + role) & 1) ? kLegOffset : -kLegOffset;
 }
 
-Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample)
-    : samples_(std::move(samples)), width_(width), height_(height), supersample_(supersample) {
+Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample,
+                       Supersampling mode)
+    : samples_(std::move(samples)),
+      width_(width),
+      height_(height),
+      supersample_(supersample),
+      mode_(mode) {
   if (samples_.empty()) throw std::invalid_argument("Renderer3D: the sample sequence is empty");
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("Renderer3D: size " + std::to_string(width) + "x" +
@@ -508,10 +603,22 @@ Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int heig
   if (supersample < 1 || supersample > 4 || std::max(width, height) * supersample > 8192)
     throw std::invalid_argument("Renderer3D: supersample " + std::to_string(supersample) +
                                 " must be in [1, 4] with the supersampled size <= 8192");
+  if (mode != Supersampling::Whole && mode != Supersampling::Edges)
+    throw std::invalid_argument("Renderer3D: supersampling mode " + std::to_string(int(mode)) +
+                                " is neither Whole nor Edges");
   camera_x_ = follow_camera(samples_);
   footprints_ = video::footprints(samples_);
   gl_ = std::make_unique<Gl>(std::max(width * supersample, kShadowTexels),
                              std::max(height * supersample, kShadowTexels));
+  if (supersample > 1 && mode == Supersampling::Edges) {
+    // One ground sample per pixel, taken from the mipmap level Whole's supersamples use and
+    // blended between levels: against supersample-4 frames this comes closer than Whole at
+    // supersample 2 does (45.0 vs 44.0 dB at 1280x720; the plain 1x lookup: 37.0).
+    glBindTexture(GL_TEXTURE_2D, gl_->ground_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, -float(std::log2(supersample)));
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
 }
 
 Renderer3D::~Renderer3D() = default;
@@ -534,26 +641,39 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   const double shadow_y = -kKeyLight.y / kKeyLight.z * 0.5 * hip.z;
   g.make_shadow(shadow_x, shadow_y);
 
-  // The frame occupies the top rows of the buffer (memory row 0, as OSMESA_Y_UP = 0 stores
-  // it), which is larger than the frame only when the shadow texture needs more room.
-  const int vw = width_ * supersample_, vh = height_ * supersample_;
-  glViewport(0, g.h - vh, vw, vh);
-  glClearColor(kHorizon.r, kHorizon.g, kHorizon.b, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  draw_sky();
-
   const V3 target{camera_x_[index] + 0.15, 0.0, 0.5};
   const V3 eye =
       target + kCamDistance * V3{std::sin(kCamYaw) * std::cos(kCamPitch),
                                  -std::cos(kCamYaw) * std::cos(kCamPitch), std::sin(kCamPitch)};
-  set_camera_and_lights(eye, target, double(width_) / height_);
+  const Mat4 projection = perspective(kFovY, double(width_) / height_, kNear, kFar);
+  const Mat4 view = look_at(eye, target, {0, 0, 1});
+  const bool edges = supersample_ > 1 && mode_ == Supersampling::Edges;
+
+  // The frame occupies the top rows of the buffer (memory row 0, as OSMESA_Y_UP = 0 stores
+  // it), which is larger than the frame when the shadow texture needs more room or when only
+  // the edge layer is supersampled. The scissor keeps clears to the frame.
+  auto frame_viewport = [&](int s) {
+    glViewport(0, g.h - s * height_, s * width_, s * height_);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, g.h - s * height_, s * width_, s * height_);
+  };
+  const int scene_samples = edges ? 1 : supersample_;
+  frame_viewport(scene_samples);
+  glClearColor(kHorizon.r, kHorizon.g, kHorizon.b, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw_sky();
+  set_camera_and_lights(projection, view);
   draw_ground(g.ground_tex, camera_x_[index]);
-  draw_decals(g.shadow_tex, shadow_x, shadow_y, footprints_, index);
-  glEnable(GL_LIGHTING);
-  g.draw_walker();
+  draw_shadow_decal(g.shadow_tex, shadow_x, shadow_y);
+  if (!edges) {
+    draw_footprints(footprints_, index);
+    glEnable(GL_LIGHTING);
+    g.draw_walker();
+  }
+  glDisable(GL_SCISSOR_TEST);
   glFinish();
 
-  switch (supersample_) {
+  switch (scene_samples) {
     case 1:
       box_filter<1>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
       break;
@@ -565,6 +685,48 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
       break;
     default:
       box_filter<4>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
+      break;
+  }
+  if (!edges) return;
+
+  // The edge layer, supersampled on a transparent background within the box it can cover. The
+  // ground is not drawn here; a clip plane hides what of the walker it would.
+  PixelBounds bounds(multiply(projection, view), width_, height_);
+  for (std::size_t v = 0; v < g.walker.vertices(); ++v) {
+    const float* p = g.walker.data() + 10 * v + 7;
+    bounds.add({p[0], p[1], p[2]});
+  }
+  for (const Footprint& f : footprints_) {
+    if (f.first_sample > index) break;
+    for (const V3& c : footprint_corners(f)) bounds.add(c);
+  }
+  const PixelBox box = bounds.box();
+  if (box.empty()) return;
+  const int S = supersample_;
+  frame_viewport(S);
+  glScissor(S * box.x0, g.h - S * box.y1, S * (box.x1 - box.x0), S * (box.y1 - box.y0));
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  set_camera_and_lights(projection, view);
+  glDisable(GL_TEXTURE_2D);
+  draw_footprints(footprints_, index);
+  glEnable(GL_LIGHTING);
+  const GLdouble above_ground[4] = {0, 0, 1, 0};  // in world coordinates: the view is loaded
+  glClipPlane(GL_CLIP_PLANE0, above_ground);
+  glEnable(GL_CLIP_PLANE0);
+  g.draw_walker();
+  glDisable(GL_CLIP_PLANE0);
+  glDisable(GL_SCISSOR_TEST);
+  glFinish();
+  switch (S) {
+    case 2:
+      composite<2>(g.pixels.data(), g.w, box, out_rgba, stride);
+      break;
+    case 3:
+      composite<3>(g.pixels.data(), g.w, box, out_rgba, stride);
+      break;
+    default:
+      composite<4>(g.pixels.data(), g.w, box, out_rgba, stride);
       break;
   }
 }

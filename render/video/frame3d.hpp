@@ -12,14 +12,27 @@
 
 namespace kneewalk::video {
 
+// Where the samples of supersampling go (supersample > 1).
+enum class Supersampling {
+  // Every pixel at supersample x supersample samples, box-filtered: the renderer before issue 14.
+  Whole,
+  // Only the layer with geometric edges, the walker and the footprints, is supersampled and
+  // composited by its coverage over a background (sky gradient, mipmapped ground, blurred
+  // shadow) drawn at one sample per pixel: the background has no edges to alias, and on 2
+  // cores it was 3/4 of the cost of Whole at supersample 2. Pixels the walker covers fully
+  // are the bytes Whole gives; edges get the same coverage levels.
+  Edges,
+};
+
 class Renderer3D final : public FrameRenderer {
  public:
   static constexpr double kLegOffset = 0.1;  // m, lateral distance of each leg from the centre
 
   // supersample: render at that many times the size in each direction and box-filter down
-  // (1 = no anti-aliasing). Throws std::invalid_argument for an empty sequence or a bad size,
-  // std::runtime_error if OSMesa cannot create a context.
-  Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample = 2);
+  // (1 = no anti-aliasing), where `mode` says. Throws std::invalid_argument for an empty
+  // sequence, a bad size or mode, std::runtime_error if OSMesa cannot create a context.
+  Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample = 2,
+             Supersampling mode = Supersampling::Edges);
   ~Renderer3D() override;
 
   int width() const override { return width_; }
@@ -35,6 +48,7 @@ class Renderer3D final : public FrameRenderer {
 
   std::vector<AnimationSample> samples_;
   int width_, height_, supersample_;
+  Supersampling mode_;
   std::vector<double> camera_x_;
   std::vector<Footprint> footprints_;
   std::unique_ptr<Gl> gl_;

@@ -136,7 +136,8 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
 
   std::unique_ptr<FrameRenderer> renderer;
   if (opt.view == VideoOptions::ThreeD)
-    renderer = std::make_unique<Renderer3D>(samples, opt.width, opt.height, opt.supersample);
+    renderer = std::make_unique<Renderer3D>(samples, opt.width, opt.height, opt.supersample,
+                                            opt.supersampling);
   else
     renderer = std::make_unique<Renderer2D>(samples, opt.width, opt.height, opt.traces);
 

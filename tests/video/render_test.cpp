@@ -1,7 +1,9 @@
 // The frame renderers and what they derive from the sequence: camera path, footprints, feet.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -142,6 +144,67 @@ TEST(Renderer3D, DrawsTheSameFrameTheSameWay) {
   EXPECT_NE(a, c);
   EXPECT_CONTAINS(what_of([&] { r.render(99, a.data(), 160 * 4); }), "frame 99");
   EXPECT_CONTAINS(what_of([&] { Renderer3D(s, 160, 90, 7); }), "supersample 7");
+}
+
+// Anti-aliasing quality against a supersample-4 rendering of the same frames (over the whole
+// frame, Whole mode), in dB: all pixels, and the pixels on geometric edges only (where that
+// reference and a one-sample-per-pixel frame differ by more than 24 levels).
+struct AaError {
+  double all_db, edges_db;
+};
+AaError aa_error(int supersample, Supersampling mode) {
+  constexpr int kW = 320, kH = 180;
+  const auto s = synthetic_walk(2.0, 30.0);
+  Renderer3D reference(s, kW, kH, 4, Supersampling::Whole), one(s, kW, kH, 1),
+      tested(s, kW, kH, supersample, mode);
+  std::vector<std::uint8_t> ref(kW * kH * 4), plain(ref.size()), got(ref.size());
+  double sse_all = 0, sse_edges = 0, n_all = 0, n_edges = 0;
+  for (int k : {10, 30, 50}) {
+    reference.render(k, ref.data(), kW * 4);
+    one.render(k, plain.data(), kW * 4);
+    tested.render(k, got.data(), kW * 4);
+    for (int p = 0; p < kW * kH; ++p) {
+      int edge = 0;
+      double sse = 0;
+      for (int c = 0; c < 3; ++c) {
+        edge = std::max(edge, std::abs(int(plain[4 * p + c]) - int(ref[4 * p + c])));
+        const double d = double(got[4 * p + c]) - double(ref[4 * p + c]);
+        sse += d * d;
+      }
+      sse_all += sse, n_all += 3;
+      if (edge > 24) sse_edges += sse, n_edges += 3;
+    }
+  }
+  auto db = [](double sse, double n) { return 10 * std::log10(255.0 * 255.0 * n / sse); };
+  return {db(sse_all, n_all), db(sse_edges, n_edges)};
+}
+
+// Edges mode supersamples the walker and footprints only, yet anti-aliases at least as well as
+// supersampling the whole frame (measured at 320x180, dB vs supersample 4: whole frame
+// Whole 2 40.75, Edges 2 41.80, one sample 33.62; edge pixels 24.67, 25.15, 17.16).
+TEST(Renderer3D, EdgesModeAntiAliasesAsWellAsWholeFrameSupersampling) {
+  const AaError whole = aa_error(2, Supersampling::Whole), edges = aa_error(2, Supersampling::Edges),
+                none = aa_error(1, Supersampling::Edges);
+  EXPECT_GE(edges.all_db, whole.all_db - 0.25);
+  EXPECT_GE(edges.edges_db, whole.edges_db - 0.25);
+  EXPECT_GE(edges.edges_db, none.edges_db + 4.0);  // the edges really are anti-aliased
+  std::printf("dB vs supersample 4 (all, edges): Whole 2 %.2f %.2f, Edges 2 %.2f %.2f, 1 %.2f %.2f\n",
+              whole.all_db, whole.edges_db, edges.all_db, edges.edges_db, none.all_db, none.edges_db);
+}
+
+// Edges mode differs from Whole mode only in how the background is sampled, by little.
+TEST(Renderer3D, EdgesModeStaysCloseToWholeFrameSupersampling) {
+  const auto s = synthetic_walk(1.0, 30.0);
+  Renderer3D whole(s, 320, 180, 2, Supersampling::Whole), edges(s, 320, 180, 2, Supersampling::Edges);
+  std::vector<std::uint8_t> a(320 * 180 * 4), b(a.size());
+  whole.render(12, a.data(), 320 * 4);
+  edges.render(12, b.data(), 320 * 4);
+  double sse = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (i % 4 != 3) sse += std::pow(double(a[i]) - double(b[i]), 2);
+  const double psnr = 10 * std::log10(255.0 * 255.0 * 0.75 * double(a.size()) / sse);
+  EXPECT_GT(psnr, 42.0) << psnr;  // measured 46.39 dB; at 1280x720 47.9
+  EXPECT_CONTAINS(what_of([&] { Renderer3D(s, 160, 90, 2, Supersampling(7)); }), "supersampling mode 7");
 }
 
 TEST(WalkVideo, OneFramePerSampleWithProgress) {
