@@ -280,14 +280,15 @@ struct PixelBox {
 // Lays the supersampled layer (premultiplied RGBA, transparent where nothing was drawn) over the
 // frame within `box`: out = layer + (1 - layer alpha) * out, each a mean over S x S samples.
 // Where the layer covers every sample the result rounds as box_filter does, to the same bytes.
+// `in` holds just the box's samples as glReadPixels returns them: bottom row first.
 template <int S>
-void composite(const std::uint8_t* in, int in_w, PixelBox box, std::uint8_t* out,
-               std::ptrdiff_t stride) {
+void composite(const std::uint8_t* in, PixelBox box, std::uint8_t* out, std::ptrdiff_t stride) {
   constexpr unsigned kFull = 255 * S * S;  // alpha sum of a fully covered pixel
+  const std::size_t in_w = std::size_t(S) * (box.x1 - box.x0);
   for (int y = box.y0; y < box.y1; ++y) {
     std::uint8_t* o = out + std::ptrdiff_t(y) * stride + std::ptrdiff_t(box.x0) * 4;
-    const std::uint8_t* row = in + std::size_t(y) * S * in_w * 4;
-    for (int x = box.x0; x < box.x1; ++x, o += 4) {
+    const std::uint8_t* row = in + std::size_t(S) * (box.y1 - 1 - y) * in_w * 4;
+    for (int x = 0; x < box.x1 - box.x0; ++x, o += 4) {
       unsigned sum[4] = {0, 0, 0, 0};
       for (int dy = 0; dy < S; ++dy) {
         const std::uint8_t* p = row + (std::size_t(dy) * in_w + std::size_t(x) * S) * 4;
@@ -496,11 +497,14 @@ Mat4 multiply(const Mat4& a, const Mat4& b) {  // column-major a * b
 
 struct Renderer3D::Gl {
   OSMesaContext ctx = nullptr;
-  int w = 0, h = 0;  // supersampled size
+  int w = 0, h = 0;  // of the OSMesa buffer: the scene's samples, at least the shadow texture's
   std::vector<std::uint8_t> pixels;
   std::vector<std::uint8_t> shadow;  // silhouette read back, then blurred
   Mesh walker;
   GLuint ground_tex = 0, shadow_tex = 0;
+  // Edges mode's layer: a framebuffer object at the supersampled size, read back by the box.
+  GLuint layer_fbo = 0, layer_rb[2] = {0, 0};
+  std::vector<std::uint8_t> layer;
 
   Gl(int width, int height) : w(width), h(height), pixels(std::size_t(4) * width * height) {
     ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
@@ -527,11 +531,33 @@ struct Renderer3D::Gl {
     if (OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, w, h)) {
       glDeleteTextures(1, &ground_tex);
       glDeleteTextures(1, &shadow_tex);
+      glDeleteFramebuffers(1, &layer_fbo);
+      glDeleteRenderbuffers(2, layer_rb);
     }
     OSMesaDestroyContext(ctx);
   }
   Gl(const Gl&) = delete;
   Gl& operator=(const Gl&) = delete;
+
+  // Colour and depth at width x height samples (the context is current).
+  void make_layer(int width, int height) {
+    glGenRenderbuffers(2, layer_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, layer_rb[0]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, layer_rb[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glGenFramebuffers(1, &layer_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, layer_fbo);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, layer_rb[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, layer_rb[1]);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("Renderer3D: OSMesa cannot render a " + std::to_string(width) + "x" +
+                               std::to_string(height) + " layer (framebuffer status " +
+                               std::to_string(status) + ")");
+  }
 
   void make_current() {
     if (!OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, w, h))
@@ -608,9 +634,12 @@ Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int heig
                                 " is neither Whole nor Edges");
   camera_x_ = follow_camera(samples_);
   footprints_ = video::footprints(samples_);
-  gl_ = std::make_unique<Gl>(std::max(width * supersample, kShadowTexels),
-                             std::max(height * supersample, kShadowTexels));
-  if (supersample > 1 && mode == Supersampling::Edges) {
+  const bool edges = supersample > 1 && mode == Supersampling::Edges;
+  const int scene_samples = edges ? 1 : supersample;
+  gl_ = std::make_unique<Gl>(std::max(width * scene_samples, kShadowTexels),
+                             std::max(height * scene_samples, kShadowTexels));
+  if (edges) {
+    gl_->make_layer(width * supersample, height * supersample);
     // One ground sample per pixel, taken from the mipmap level Whole's supersamples use and
     // blended between levels: against supersample-4 frames this comes closer than Whole at
     // supersample 2 does (45.0 vs 44.0 dB at 1280x720; the plain 1x lookup: 37.0).
@@ -650,15 +679,13 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   const bool edges = supersample_ > 1 && mode_ == Supersampling::Edges;
 
   // The frame occupies the top rows of the buffer (memory row 0, as OSMESA_Y_UP = 0 stores
-  // it), which is larger than the frame when the shadow texture needs more room or when only
-  // the edge layer is supersampled. The scissor keeps clears to the frame.
-  auto frame_viewport = [&](int s) {
-    glViewport(0, g.h - s * height_, s * width_, s * height_);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, g.h - s * height_, s * width_, s * height_);
-  };
+  // it), which is larger than the frame only when the shadow texture needs more room. The
+  // scissor keeps clears to the frame.
   const int scene_samples = edges ? 1 : supersample_;
-  frame_viewport(scene_samples);
+  const int sw = scene_samples * width_, sh = scene_samples * height_;
+  glViewport(0, g.h - sh, sw, sh);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, g.h - sh, sw, sh);
   glClearColor(kHorizon.r, kHorizon.g, kHorizon.b, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   draw_sky();
@@ -702,9 +729,12 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   }
   const PixelBox box = bounds.box();
   if (box.empty()) return;
-  const int S = supersample_;
-  frame_viewport(S);
-  glScissor(S * box.x0, g.h - S * box.y1, S * (box.x1 - box.x0), S * (box.y1 - box.y0));
+  const int S = supersample_, bw = S * (box.x1 - box.x0), bh = S * (box.y1 - box.y0);
+  const int vh = S * height_;
+  glBindFramebuffer(GL_FRAMEBUFFER, g.layer_fbo);
+  glViewport(0, 0, S * width_, vh);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(S * box.x0, vh - S * box.y1, bw, bh);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   set_camera_and_lights(projection, view);
@@ -717,16 +747,19 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   g.draw_walker();
   glDisable(GL_CLIP_PLANE0);
   glDisable(GL_SCISSOR_TEST);
-  glFinish();
+  g.layer.resize(std::size_t(4) * bw * bh);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(S * box.x0, vh - S * box.y1, bw, bh, GL_RGBA, GL_UNSIGNED_BYTE, g.layer.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   switch (S) {
     case 2:
-      composite<2>(g.pixels.data(), g.w, box, out_rgba, stride);
+      composite<2>(g.layer.data(), box, out_rgba, stride);
       break;
     case 3:
-      composite<3>(g.pixels.data(), g.w, box, out_rgba, stride);
+      composite<3>(g.layer.data(), box, out_rgba, stride);
       break;
     default:
-      composite<4>(g.pixels.data(), g.w, box, out_rgba, stride);
+      composite<4>(g.layer.data(), box, out_rgba, stride);
       break;
   }
 }
