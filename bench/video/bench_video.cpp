@@ -2,7 +2,8 @@
 // ones now in force, in one run: rendering alone, and the whole driver (render_walk_video:
 // rendering, RGB->YUV conversion and H.264 encoding of two-second clips, set-up and flush
 // included). Each encoded row also reports the bit rate and the PSNR of decoded frames against
-// the rendered ones, so a faster setting that costs quality shows it.
+// the rendered ones, so a faster setting that costs quality shows it; each 3-D rendering row the
+// PSNR of its frames against supersampling 4 over the whole frame (anti-aliasing quality).
 //   bench_video --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -99,6 +100,20 @@ void BM_Render(benchmark::State& state) {
   }
   state.counters["cpu_ms/frame"] = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC / double(state.iterations());
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  if (state.range(0) == 1) {
+    // Anti-aliasing quality (after the timed loop): RGB PSNR against supersampling 4 over the
+    // whole frame.
+    Renderer3D reference(walk(), kWidth, kHeight, 4, Supersampling::Whole);
+    std::vector<std::uint8_t> ref(frame.size());
+    double sse = 0.0, n = 0.0;
+    for (int i : {15, 60, 105, 300, 500}) {
+      renderer->render(std::size_t(i), frame.data(), 4 * kWidth);
+      reference.render(std::size_t(i), ref.data(), 4 * kWidth);
+      for (std::size_t j = 0; j < frame.size(); ++j)
+        if (j % 4 != 3) sse += std::pow(double(frame[j]) - double(ref[j]), 2), n += 1.0;
+    }
+    state.counters["PSNR_vs_ss4_dB"] = 10.0 * std::log10(255.0 * 255.0 * n / sse);
+  }
   state.SetLabel(state.range(0) == 0 ? "2-D" : "3-D, " + std::string(s.name));
 }
 
