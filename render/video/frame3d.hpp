@@ -18,9 +18,10 @@ enum class Supersampling {
   Whole,
   // Only the layer with geometric edges, the walker and the footprints, is supersampled and
   // composited by its coverage over a background (sky gradient, mipmapped ground, blurred
-  // shadow) drawn at one sample per pixel: the background has no edges to alias, and on 2
-  // cores it was 3/4 of the cost of Whole at supersample 2. Pixels the walker covers fully
-  // are the bytes Whole gives; edges get the same coverage levels.
+  // shadow) drawn at one sample per pixel: the background has no edges to alias, yet filling
+  // it was most of the cost of Whole at supersample 2. Pixels the walker covers fully are the
+  // bytes Whole gives; its edges get the same coverage samples. The ground is looked up at the
+  // mipmap level Whole's samples use, blended between levels.
   Edges,
 };
 
