@@ -53,6 +53,10 @@ class Mesh {
   void clear() { data_.clear(); }
   std::size_t vertices() const { return data_.size() / 10; }
   const float* data() const { return data_.data(); }
+  V3 position(std::size_t v) const {  // each vertex is colour (4), normal (3), position (3)
+    const float* p = data_.data() + 10 * v + 7;
+    return {p[0], p[1], p[2]};
+  }
 
   void vertex(V3 p, V3 n, Rgba c) {
     data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x), float(n.y), float(n.z), float(p.x),
@@ -719,10 +723,7 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   // The edge layer, supersampled on a transparent background within the box it can cover. The
   // ground is not drawn here; a clip plane hides what of the walker it would.
   PixelBounds bounds(multiply(projection, view), width_, height_);
-  for (std::size_t v = 0; v < g.walker.vertices(); ++v) {
-    const float* p = g.walker.data() + 10 * v + 7;
-    bounds.add({p[0], p[1], p[2]});
-  }
+  for (std::size_t v = 0; v < g.walker.vertices(); ++v) bounds.add(g.walker.position(v));
   for (const Footprint& f : footprints_) {
     if (f.first_sample > index) break;
     for (const V3& c : footprint_corners(f)) bounds.add(c);
