@@ -94,19 +94,20 @@ Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot) {
   return k;
 }
 
+// Through AngleTrig, as the simulator's witnesses, so that each agrees with them to the bit.
 double clearance(const KneedBiped& model, const Vec3& th) {
   const double a[3] = {th[0], th[1], th[2]};
-  return clearance_t(model, a);
+  return clearance(model, AngleTrig(a));
 }
 
 double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
   const double a[3] = {th[0], th[1], th[2]}, da[3] = {dth[0], dth[1], dth[2]};
-  return clearance_rate_t(model, a, da);
+  return clearance_rate(model, AngleTrig(a), da);
 }
 
 double swing_foot_lead(const KneedBiped& model, const Vec3& th) {
   const double a[3] = {th[0], th[1], th[2]};
-  return swing_foot_lead_t(model, a);
+  return swing_foot_lead(model, AngleTrig(a));
 }
 
 double hip_to_swing_com(const KneedBiped& model, const Vec3& th) {

@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "model/params.hpp"
+#include "model/trig.hpp"
 #include "geometry/pose.hpp"
 
 namespace kneewalk {
@@ -27,6 +28,11 @@ struct KneeReferenceT {
 };
 using KneeReference = KneeReferenceT<double>;
 
+// Eq. (4) inside [δ, T_set] from the sine s and cosine c of its phase w (t − δ), w = π/(T_set − δ).
+template <class S>
+KneeReferenceT<S> knee_reference_from(const S& Am, const S& w, const S& s, const S& c) {
+  return {Am * s * s * s, 3.0 * Am * w * s * s * c, Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
+}
 template <class S>
 KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, const S& t) {
   using std::cos;
@@ -35,9 +41,13 @@ KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, c
   // so the branch is continuous to first order in every argument.
   if (t < delta || t > Tset) return {};
   const S w = M_PI / (Tset - delta);
-  const S s = sin(w * (t - delta));
-  const S c = cos(w * (t - delta));
-  return {Am * s * s * s, 3.0 * Am * w * s * s * c, Am * w * w * (6.0 * s * c * c - 3.0 * s * s * s)};
+  const S phase = w * (t - delta);
+  if constexpr (std::is_same_v<S, double>) {
+    const SinCos sc = sincos_of(phase);
+    return knee_reference_from(Am, w, sc.s, sc.c);
+  } else {
+    return knee_reference_from(Am, w, S(sin(phase)), S(cos(phase)));
+  }
 }
 // The rich flexion family (issue 17): a Bézier curve of degree N = m + 3 on s = t/T_set ∈ [0, 1]
 // whose ordinates are 0, 0, c_1..c_m, 0, 0, so that f = ḟ = 0 at both ends (the step starts with
@@ -78,6 +88,18 @@ KneeReferenceT<S> knee_reference_t(const ReferenceParams& ref, const S& Am, cons
 }
 // The reference of `ref`'s family at t.
 KneeReference knee_reference(const ReferenceParams& ref, double t);
+// The same at two times, eq. (4)'s two phases in one sincos2 call (each result is
+// knee_reference's at its time to the bit: the lanes are independent).
+inline std::array<KneeReference, 2> knee_reference_pair(const ReferenceParams& ref, double ta, double tb) {
+  if (!ref.shape.empty()) return {knee_reference(ref, ta), knee_reference(ref, tb)};
+  const double w = M_PI / (ref.Tset - ref.delta);
+  const bool outside[2] = {ta < ref.delta || ta > ref.Tset, tb < ref.delta || tb > ref.Tset};
+  const SinCos2 sc = sincos2(outside[0] ? 0.0 : w * (ta - ref.delta), outside[1] ? 0.0 : w * (tb - ref.delta));
+  std::array<KneeReference, 2> out{};
+  for (int i = 0; i < 2; ++i)
+    if (!outside[i]) out[i] = knee_reference_from(ref.Am, w, sc.s[i], sc.c[i]);
+  return out;
+}
 
 // The model: parameters plus the constants derived from them once (the point-mass table).
 // Immutable after construction; every function below is pure in it.
@@ -174,23 +196,52 @@ DynamicsT<S> dynamics_t(const KneedBiped& model, const S th[3], const S dth[3]) 
 template <class S>
 struct AngleTrigT {
   S sn[3], cs[3];
+  AngleTrigT() = default;
   explicit AngleTrigT(const S th[3]) {
-    using std::cos;
-    using std::sin;
-    for (int j = 0; j < 3; ++j) {
-      if constexpr (std::is_same_v<S, double>) {
-        if (j == 2 && th[2] == th[1] && std::signbit(th[2]) == std::signbit(th[1])) {
-          sn[2] = sn[1];
-          cs[2] = cs[1];
-          continue;
-        }
+    if constexpr (std::is_same_v<S, double>) {
+      const SinCos2 legs = sincos2(th[0], th[1]);
+      for (int j = 0; j < 2; ++j) {
+        sn[j] = legs.s[j];
+        cs[j] = legs.c[j];
       }
-      sn[j] = sin(th[j]);
-      cs[j] = cos(th[j]);
+      if (th[2] == th[1] && std::signbit(th[2]) == std::signbit(th[1])) {
+        sn[2] = sn[1];
+        cs[2] = cs[1];
+      } else {
+        const SinCos shank = sincos_of(th[2]);
+        sn[2] = shank.s;
+        cs[2] = shank.c;
+      }
+    } else {
+      using std::cos;
+      using std::sin;
+      for (int j = 0; j < 3; ++j) {
+        sn[j] = sin(th[j]);
+        cs[j] = cos(th[j]);
+      }
     }
   }
 };
 using AngleTrig = AngleTrigT<double>;
+
+// The trig of angles th from that of nearby angles `from` (at_from = AngleTrig(from)) by the
+// angle-addition formulas over d = th − from: sin(a + d) = sin a + (sin a (cos d − 1) + cos a sin d),
+// cos(a + d) = cos a + (cos a (cos d − 1) − sin a sin d), with sin d and cos d − 1 from
+// sin_cosm1_small. Within 2^-52 absolute of the exact values of th (tests/model/trig_test.cpp).
+// False, and `out` untouched, where some |d| exceeds kSmallAngle or is not a number.
+inline bool trig_near(const double from[3], const AngleTrig& at_from, const double th[3], AngleTrig& out) {
+  const double d[3] = {th[0] - from[0], th[1] - from[1], th[2] - from[2]};
+  if (!(std::abs(d[0]) <= kSmallAngle && std::abs(d[1]) <= kSmallAngle && std::abs(d[2]) <= kSmallAngle))
+    return false;
+  const SinCosm1 legs = sin_cosm1_small(Double2{d[0], d[1]}), shank = sin_cosm1_small(Double2{d[2], d[2]});
+  const double sd[3] = {legs.s[0], legs.s[1], shank.s[0]}, cm1[3] = {legs.cm1[0], legs.cm1[1], shank.cm1[0]};
+  for (int j = 0; j < 3; ++j) {
+    const double s = at_from.sn[j], c = at_from.cs[j];
+    out.sn[j] = s + (s * cm1[j] + c * sd[j]);
+    out.cs[j] = c + (c * cm1[j] - s * sd[j]);
+  }
+  return true;
+}
 
 template <class S>
 DynamicsT<S> dynamics_closed_t(const KneedBiped& model, const AngleTrigT<S>& tr, const S dth[3]) {

@@ -15,14 +15,46 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <memory>
 #include <limits>
+#include <memory>
+#include <type_traits>
 #include <utility>
 
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 
 namespace kneewalk::sim {
+
+namespace detail {
+// The split right-hand side a system may offer (sim/hybrid.hpp's FlowOf): TimePart, the part
+// that depends on time alone, evaluated for all stage times at once by time_parts; Anchor, what
+// a full evaluation leaves for the stages of the step it starts, so that they start from it
+// (sys(y, dy, t, part, anchor)) rather than from scratch; anchor_flow(y, dy, t, part, anchor), the
+// full evaluation, equal to sys(y, dy, t) to the bit.
+struct NoAnchor {};
+template <class System>
+struct AnchorOfT {
+  using type = NoAnchor;
+};
+template <class System>
+  requires requires { typename System::TimePart; typename System::Anchor; }
+struct AnchorOfT<System> {
+  using type = typename System::Anchor;
+};
+template <class System>
+using AnchorOf = typename AnchorOfT<std::remove_cvref_t<System>>::type;
+template <class System>
+struct TimePartOfT {
+  using type = char;
+};
+template <class System>
+  requires requires { typename System::TimePart; }
+struct TimePartOfT<System> {
+  using type = typename System::TimePart;
+};
+template <class System>
+using TimePartOf = typename TimePartOfT<System>::type;
+}  // namespace detail
 
 namespace dop853 {
 constexpr int kStages = 12;    // K[0..11]; K[12] = f(t + h, y_new) is the next step's K[0]
@@ -127,8 +159,10 @@ constexpr double D[4][kExtended] = {
      -0.39177261675615439165231486172e2, -0.14972683625798562581422125276e3}};
 }  // namespace dop853
 
-// State: std::array<double, N>.
-template <class State>
+// State: std::array<double, N>. Anchor: the system's (detail::AnchorOf), for systems with a
+// split right-hand side; its stages 1..11 start from the anchor of the step's start, and stage
+// 12, whose state starts the next step, is evaluated in full and leaves the next anchor.
+template <class State, class Anchor = detail::NoAnchor>
 class Dop853DenseOutput {
  public:
   using state_type = State;
@@ -157,7 +191,17 @@ class Dop853DenseOutput {
     // The system outlives the step and its dense output (calc_state forms the latter lazily).
     sys_ = const_cast<void*>(static_cast<const void*>(std::addressof(sys)));
     rhs_ = [](void* s, const State& y, State& dy, double t) { (*static_cast<System*>(s))(y, dy, t); };
-    if (!have_k0_) rhs(y_, K_[0], t_);
+    constexpr bool split = !std::is_same_v<Anchor, detail::NoAnchor>;
+    if constexpr (split) static_assert(std::is_same_v<detail::AnchorOf<System>, Anchor>);
+    if (!have_k0_) {
+      if constexpr (split) {
+        typename System::TimePart part;
+        sys.time_parts(&t_, &part, 1);
+        sys.anchor_flow(y_, K_[0], t_, part, anchor_);
+      } else {
+        sys(y_, K_[0], t_);
+      }
+    }
     have_k0_ = true;
     double h = std::min({dt_, max_dt_, t_limit_ - t_});
     bool rejected = false;
@@ -165,13 +209,23 @@ class Dop853DenseOutput {
       if (fails == 500 || !(h > 16 * std::numeric_limits<double>::epsilon() * std::abs(t_)))
         throw boost::numeric::odeint::step_adjustment_error("DOP853: no acceptable step size");
       // Stages 1..12, unrolled (the tableau's zeros drop out at compile time); stage 12 at c = 1
-      // with the weights: y_new, then f.
+      // with the weights: y_new, then f. A split system's time parts are evaluated for all twelve
+      // stage times first: they then wait on no stage, and no stage on them.
+      std::array<double, kStages> ts;
+      for (int s = 0; s < kStages; ++s) ts[s] = t_ + C[s + 1] * h;
+      [[maybe_unused]] std::array<detail::TimePartOf<System>, split ? kStages : 1> parts;
+      if constexpr (split) sys.time_parts(ts.data(), parts.data(), kStages);
       [&]<int... S>(std::integer_sequence<int, S...>) {
         ([&] {
           State ys;
           combine_stage<S + 1>(y_, K_.data(), h, ys);
           if constexpr (S + 1 == kStages) y_new_ = ys;
-          rhs(ys, K_[S + 1], t_ + C[S + 1] * h);
+          if constexpr (!split)
+            sys(ys, K_[S + 1], ts[S]);
+          else if constexpr (S + 1 == kStages)
+            sys.anchor_flow(ys, K_[S + 1], ts[S], parts[S], next_anchor_);
+          else
+            sys(ys, K_[S + 1], ts[S], parts[S], anchor_);
         }(), ...);
       }(std::make_integer_sequence<int, kStages>{});
       double e5 = 0.0, e3 = 0.0;
@@ -198,6 +252,7 @@ class Dop853DenseOutput {
         t_ = h == t_limit_ - t_old_ ? t_limit_ : t_old_ + h;
         K_old0_ = K_[0];
         K_[0] = K_[kStages];  // first same as last
+        if constexpr (split) anchor_ = next_anchor_;
         dense_ready_ = false;
         dt_ = std::min(h * fac, max_dt_);
         return {t_old_, t_};
@@ -283,13 +338,14 @@ class Dop853DenseOutput {
   bool have_k0_ = false;
   std::array<State, dop853::kStages + 1> K_{};
   State K_old0_{};
-  // The right-hand side as a plain function pointer on the system (no std::function: it is
-  // called twelve times a step, and its copy and indirection showed in the profile).
+  // The right-hand side as a plain function pointer on the system, for the dense output's extra
+  // stages (calc_state does not know the system's type; do_step calls the system directly).
   void rhs(const State& y, State& dy, double t) const { rhs_(sys_, y, dy, t); }
   void* sys_ = nullptr;
   void (*rhs_)(void*, const State&, State&, double) = nullptr;
   mutable std::array<State, 7> F_{};
   mutable bool dense_ready_ = false;
+  Anchor anchor_{}, next_anchor_{};  // at the step's start (y_), and at y_new_
 };
 
 }  // namespace kneewalk::sim

@@ -179,7 +179,7 @@ SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, do
                                     OnEvent&& on_event, Observer&& observer, const Tolerances& tol) {
   namespace odeint = boost::numeric::odeint;
   if (tol.method == Method::Dop853) {
-    Dop853DenseOutput<State> stepper(tol.abs, tol.rel, tol.max_dt);
+    Dop853DenseOutput<State, detail::AnchorOf<System>> stepper(tol.abs, tol.rel, tol.max_dt);
     return integrate_segment_with(stepper, sys, y0, t0, t1, witness, dirs, on_event, observer, tol);
   }
   auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt,

@@ -3,6 +3,7 @@
 // walker, Section 4's double pendulum), and the model-agnostic machinery built on it:
 //
 //   HybridSystem   flow(y, dy, t)            the continuous right-hand side of a phase
+//                  time_parts, flow(…, anchor), anchor_flow   optional: the split flow (FlowOf)
 //                  witness_specs             the event functions, each named, with its direction
 //                  witnesses(t, y)           their values, evaluated together
 //                  witness(i, t, y)          optional: one of them alone (root searches)
@@ -146,6 +147,30 @@ struct WitnessSet {
   }
 };
 
+// The flow of h as the steppers call it. Where h splits its right-hand side (a time-only part,
+// and stages that start from an anchor: sim/dop853.hpp), so does this, and DOP853 uses it.
+template <class H>
+struct FlowOf {
+  const H& h;
+  void operator()(const typename H::State& y, typename H::State& dy, double t) const { h.flow(y, dy, t); }
+};
+template <class H>
+  requires requires(const H& s, const double* t, typename H::TimePart* out) { s.time_parts(t, out, std::size_t{1}); }
+struct FlowOf<H> {
+  using State = typename H::State;
+  using TimePart = typename H::TimePart;
+  using Anchor = typename H::Anchor;
+  const H& h;
+  void operator()(const State& y, State& dy, double t) const { h.flow(y, dy, t); }
+  void operator()(const State& y, State& dy, double t, const TimePart& part, const Anchor& from) const {
+    h.flow(y, dy, t, part, from);
+  }
+  void anchor_flow(const State& y, State& dy, double t, const TimePart& part, Anchor& at) const {
+    h.anchor_flow(y, dy, t, part, at);
+  }
+  void time_parts(const double* t, TimePart* out, std::size_t n) const { h.time_parts(t, out, n); }
+};
+
 // Runs h from (0, y0): phase after phase up to each break, where at_break may reset the state,
 // stopping at the first terminal event or stall. observer(ta, tb, interp) sees the dense output
 // of every accepted piece (sampling).
@@ -153,7 +178,7 @@ template <HybridSystem H, class Observer>
 SegmentEnd<typename H::State> integrate_hybrid(const H& h, const typename H::State& y0,
                                                typename H::Record& rec, Observer&& observer) {
   using State = typename H::State;
-  return integrate_piecewise([&h](const State& y, State& dy, double t) { h.flow(y, dy, t); }, y0, h.breaks(),
+  return integrate_piecewise(FlowOf<H>{h}, y0, h.breaks(),
                              WitnessSet<H>{h},
                              directions(H::witness_specs),
                              [&](int which, double t, const State& y) { return h.on_event(which, t, y, rec); },

@@ -44,11 +44,18 @@ struct Flow {
   const KneedBiped& model;
   const ReferenceParams& ref;
   bool measure_work;
+  // The right-hand side (K = 0) from the reference at t and the trig of (θ1, θ2, θ2 + f).
+  void with_trig(const State& y, State& dy, const KneeReference& f, const AngleTrig& tr) const {
+    const ConstrainedMotion m = constrained_motion_t(model, tr, y[2], y[3], f);
+    dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+  }
+  void with_reference(const State& y, State& dy, const KneeReference& f) const {
+    const double th[3] = {y[0], y[1], y[1] + f.f};
+    with_trig(y, dy, f, AngleTrig(th));
+  }
   void operator()(const StateK<K>& y, StateK<K>& dy, double t) const {
     if constexpr (K == 0) {
-      const KneeReference f = knee_reference(ref, t);
-      const ConstrainedMotion m = constrained_motion_t(model, y[0], y[1], y[2], y[3], f);
-      dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+      with_reference(y, dy, knee_reference(ref, t));
     } else {
       // Variational equations: the same right-hand side in dual numbers seeded with Φ's rows.
       using A = Ad<K>;
@@ -133,6 +140,38 @@ struct EventSensitivity {
 template <int K>
 void KneedSystem<K>::flow(const State& y, State& dy, double t) const {
   Flow<K>{model_, ref_, opt_.measure_work}(y, dy, t);
+}
+
+template <int K>
+void KneedSystem<K>::time_parts(const double* t, TimePart* out, std::size_t n) const
+  requires(K == 0)
+{
+  std::size_t i = 0;
+  for (; i + 1 < n; i += 2) {
+    const auto both = knee_reference_pair(ref_, t[i], t[i + 1]);
+    out[i] = both[0];
+    out[i + 1] = both[1];
+  }
+  if (i < n) out[i] = knee_reference(ref_, t[i]);
+}
+
+template <int K>
+void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, const Anchor& from) const
+  requires(K == 0)
+{
+  const double th[3] = {y[0], y[1], y[1] + f.f};
+  AngleTrig tr;
+  if (!trig_near(from.th, from.tr, th, tr)) tr = AngleTrig(th);
+  Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, tr);
+}
+
+template <int K>
+void KneedSystem<K>::anchor_flow(const State& y, State& dy, double, const TimePart& f, Anchor& at) const
+  requires(K == 0)
+{
+  at = {{y[0], y[1], y[1] + f.f}, {}};
+  at.tr = AngleTrig(at.th);
+  Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, at.tr);
 }
 
 template <int K>

@@ -106,6 +106,22 @@ class KneedSystem {
 
   // HybridSystem
   void flow(const State& y, State& dy, double t) const;
+  // The split flow (K = 0; sim/dop853.hpp). The time part is the reference f(t), for all of a
+  // step's stage times at once (two phases per sincos2), off the stages' critical path. Within a
+  // stepper step the angles move little: a stage's sines and cosines follow from those at the
+  // step's start, its anchor, by trig_near, with a shorter wait than a full evaluation (the
+  // stages wait on one another, so latency is the step's cost). anchor_flow evaluates in full,
+  // equal to flow(y, dy, t) to the bit, and leaves the anchor at (y, t).
+  using TimePart = KneeReference;
+  struct Anchor {
+    double th[3];
+    AngleTrig tr;
+  };
+  void time_parts(const double* t, TimePart* out, std::size_t n) const requires(K == 0);
+  void flow(const State& y, State& dy, double t, const TimePart& part, const Anchor& from) const
+    requires(K == 0);
+  void anchor_flow(const State& y, State& dy, double t, const TimePart& part, Anchor& at) const
+    requires(K == 0);
   std::array<double, witness_specs.size()> witnesses(double t, const State& y) const;
   // Witness `which` alone, equal to witnesses(t, y)[which] to the bit: the event integrator's
   // root searches call it, so that locating the touchdown costs no dynamics evaluation.

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "analysis/gait.hpp"
 #include "sim/walker.hpp"
@@ -207,4 +210,80 @@ TEST(Walker, BriefTurnBackWithinOneStepIsStillSteppedBack) {
     EXPECT_EQ(r.outcome, Outcome::SteppedBack);
     EXPECT_NEAR(r.duration, 0.4326, 1e-3);
   }
+}
+
+// The split flow DOP853 runs (sim/dop853.hpp): each part against the plain flow it stands for.
+namespace {
+KneedSystem<>::State some_state(std::mt19937_64& gen) {
+  std::uniform_real_distribution<double> angle(-0.6, 0.6), rate(-3.0, 3.0);
+  return {angle(gen), angle(gen), rate(gen), rate(gen), 0.0};
+}
+bool same_bits(const KneedSystem<>::State& a, const KneedSystem<>::State& b) {
+  return std::memcmp(a.data(), b.data(), sizeof a) == 0;
+}
+}  // namespace
+
+TEST(SplitFlow, TimePartsAreTheReferenceToTheBit) {
+  const ReferenceParams ref;
+  const Walker w(BipedParams{}, ref);
+  const auto sys = w.system();
+  std::vector<double> ts = {0.0, ref.delta, std::nextafter(ref.delta, 0.0), std::nextafter(ref.delta, 1.0),
+                            ref.Tset, std::nextafter(ref.Tset, 0.0), std::nextafter(ref.Tset, 2.0)};
+  for (int i = 0; i <= 120; ++i) ts.push_back(i * 0.01);  // an odd count: the last one alone
+  std::vector<KneeReference> parts(ts.size());
+  sys.time_parts(ts.data(), parts.data(), ts.size());
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const KneeReference f = knee_reference(ref, ts[i]);
+    EXPECT_TRUE(parts[i].f == f.f && parts[i].df == f.df && parts[i].ddf == f.ddf) << ts[i];
+  }
+}
+
+TEST(SplitFlow, AnchorFlowIsTheFlowToTheBitAndLeavesTheAnchorThere) {
+  const Walker w(BipedParams{}, ReferenceParams{});
+  const auto sys = w.system();
+  std::mt19937_64 gen(7);
+  for (int i = 0; i < 200; ++i) {
+    const auto y = some_state(gen);
+    const double t = 0.005 * i;
+    KneedSystem<>::State plain, split;
+    sys.flow(y, plain, t);
+    KneedSystem<>::Anchor at;
+    sys.anchor_flow(y, split, t, knee_reference(w.reference(), t), at);
+    ASSERT_TRUE(same_bits(plain, split)) << t;
+    const double th[3] = {y[0], y[1], y[1] + knee_reference(w.reference(), t).f};
+    const AngleTrig tr(th);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(at.th[j], th[j]);
+      EXPECT_EQ(at.tr.sn[j], tr.sn[j]);
+      EXPECT_EQ(at.tr.cs[j], tr.cs[j]);
+    }
+  }
+}
+
+// From an anchor, a nearby stage's flow agrees with the plain flow to rounding (the trig within
+// 2^-52 absolute, amplified by the 2 × 2 solve); a stage too far from it is the plain flow.
+TEST(SplitFlow, AnchoredFlowIsThePlainFlowWithinRoundingAndFarStagesArePlain) {
+  const Walker w(BipedParams{}, ReferenceParams{});
+  const auto sys = w.system();
+  std::mt19937_64 gen(8);
+  std::uniform_real_distribution<double> near(-0.3, 0.3);
+  double worst = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const auto y0 = some_state(gen);
+    const double t0 = 0.004 * i, t = t0 + 0.01;
+    KneedSystem<>::State k0, plain, anchored;
+    KneedSystem<>::Anchor at;
+    sys.anchor_flow(y0, k0, t0, knee_reference(w.reference(), t0), at);
+    auto y = y0;
+    y[0] += near(gen);
+    y[1] += near(gen);
+    sys.flow(y, plain, t);
+    sys.flow(y, anchored, t, knee_reference(w.reference(), t), at);
+    for (int r = 2; r < 4; ++r) worst = std::max(worst, std::abs(anchored[r] - plain[r]) / (1.0 + std::abs(plain[r])));
+    y[0] = y0[0] + 0.6;  // beyond kSmallAngle
+    sys.flow(y, plain, t);
+    sys.flow(y, anchored, t, knee_reference(w.reference(), t), at);
+    ASSERT_TRUE(same_bits(plain, anchored));
+  }
+  EXPECT_LT(worst, 1e-13);
 }
