@@ -245,6 +245,14 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
           rec.d_midswing = e.at_event(clearance_t(model_, e.th), swing_foot_lead_t(model_, e.th));
         }
       }
+      // The foot reaches the edge between the levels below the upper one: it hits the riser of a
+      // step up. The touchdown witness jumps below zero at this same instant; judged here too, the
+      // outcome does not hang on which of the two simultaneous events is handled first.
+      if (ground_.ahead > ground_.behind && clearance(model_, js.th) < ground_.ahead - 1e-9) {
+        r.scuffed = true;
+        r.outcome = Outcome::Scuffed;
+        return true;
+      }
       return false;
     case kDip: {
       const double c = clearance(model_, js.th);

@@ -20,7 +20,8 @@ double total_mass(const KneedBiped& m) { return m.mass_sums().m; }
 
 TEST(Terrain, HeelStrikeOntoAStepUpOrDownKeepsTheImpactInvariants) {
   const Walker w(BipedParams{}, ReferenceParams{});
-  for (const double h : {-0.02, -0.005, 0.005, 0.02}) {
+  // Steps up below the swing foot's 11.1 mm clearance where it passes the stance foot (the edge).
+  for (const double h : {-0.02, -0.005, 0.005, 0.01}) {
     const StepResult r = w.step(from_section(kFixed), 0.0, 0.0, nullptr, Ground{0.0, h});
     ASSERT_EQ(r.outcome, Outcome::Walked) << h;
     const Vec3& th = r.before_impact.th;
@@ -43,6 +44,25 @@ TEST(Terrain, HeelStrikeOntoAStepUpOrDownKeepsTheImpactInvariants) {
                 potential_energy(w.model(), r.next.th) + total_mass(w.model()) * w.params().g * h, 1e-11)
         << h;
   }
+}
+
+// A step up is met at the edge, where the swing foot passes the stance foot: taller than the
+// foot's clearance there, the foot hits the riser (scuffed, at the passing time); lower, it walks.
+// At the edge the touchdown witness jumps below zero as the passing witness crosses: the outcome
+// must not depend on which of the two is handled first.
+TEST(Terrain, AStepUpTallerThanTheClearanceAtTheEdgeIsARiserHit) {
+  const Walker w(BipedParams{}, ReferenceParams{});
+  const StepResult level = w.step(from_section(kFixed));
+  ASSERT_TRUE(level.midswing_clearance.has_value());
+  const double c = *level.midswing_clearance;
+  EXPECT_NEAR(c, 0.0111, 1e-4);
+  for (const double h : {c + 1e-4, 0.02, 0.05}) {
+    const StepResult r = w.step(from_section(kFixed), 0.0, 0.0, nullptr, Ground{0.0, h});
+    EXPECT_EQ(r.outcome, Outcome::Scuffed) << h;
+    EXPECT_TRUE(r.scuffed) << h;
+    EXPECT_LT(r.duration, 0.5) << h;  // at the edge, mid-swing, not at a later touchdown
+  }
+  EXPECT_EQ(w.step(from_section(kFixed), 0.0, 0.0, nullptr, Ground{0.0, c - 1e-4}).outcome, Outcome::Walked);
 }
 
 TEST(Terrain, PassiveWalkDownAStaircaseLosesItsImpactLossesInAbsoluteEnergy) {
