@@ -249,10 +249,13 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"simulate --init 1,nan,2 --csv {out}", "--init"}, std::pair{"simulate --bogus --csv {out}", "--bogus"}));
 
 // An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
-// bounded now and the physics answers: the kick throws the stance leg back.
+// bounded now and the physics answers: the kick throws the stance leg back. T_set is 0.3 s, so the
+// kick comes before mid-swing: with T_set 0.8 the knee stays locked until then and the straight
+// swing leg grazes the ground at 0.43 s (3 µm deep, where it passes the stance foot), an outcome
+// that depends on the step sizes (max_dt) in every version.
 TEST(BoundedWork, AnAbruptFlexionEndsPromptlyWithItsOutcome) {
   const auto t0 = std::chrono::steady_clock::now();
-  expect_error(kw("fixed-point --delta 0.79999999"), kFailure, "no gait for these parameters: stepped-back");
+  expect_error(kw("fixed-point --Tset 0.3 --delta 0.29999999"), kFailure, "no gait for these parameters: stepped-back");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
 }
 
