@@ -263,7 +263,11 @@ Optimum optimize(const Problem& p, Solver solver, const GaitPoint& start_gait, c
   for (unsigned k = 0; k < n; ++k) x[k] = std::clamp(x[k], lb[k], ub[k]);
   nlopt_opt o = nlopt_create(solver == Solver::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LN_COBYLA, n);
   Context ctx{&ev, &on_evaluation, nullptr};
-  const std::vector<double> tol(kConstraints, 1e-9);
+  // Feasible to 1e-8: the tightest constraint, the clearance, is accurate to about 1e-10 m of its
+  // 5 mm (2e-8) at the walking tolerance. A tighter test left the choice of the returned point
+  // to the last digits: SLSQP's final iterate, 1.2e-9 over, was refused for an earlier one 2e-3
+  // away in A_m (NLopt returns the best feasible point).
+  const std::vector<double> tol(kConstraints, 1e-8);
   nlopt_set_lower_bounds(o, lb.data());
   nlopt_set_upper_bounds(o, ub.data());
   nlopt_set_min_objective(o, objective, &ctx);
