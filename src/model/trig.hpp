@@ -11,7 +11,7 @@
 // sincos_of(b), whatever the pairing, which lets callers pair angles freely.
 //
 // sincos2 is within 1 ulp of the exact values for |x| ≤ 64 (tests/model/trig_test.cpp measures
-// the error against long double: 0.79 ulp at most, libm's 0.56); beyond that, and for non-finite
+// the error against long double: 0.85 ulp at most, libm's 0.52); beyond that, and for non-finite
 // x, it is libm's sin and cos.
 //
 // How: x = k π/2 + r with |r| ≤ π/4, k the nearest integer to x·2/π. π/2 is taken in three
