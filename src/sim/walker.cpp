@@ -223,15 +223,17 @@ template <int K>
 bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) const {
   StepResult& r = rec.step;
   const JointState js = joint_state(t, y);
+  // Met where the levels change, below the upper one: the foot hits the riser of a step up.
+  auto below_upper_level = [&] { return clearance(model_, js.th) < ground_.ahead - 1e-9; };
+  auto end_scuffed = [&] {
+    r.scuffed = true;
+    r.outcome = Outcome::Scuffed;
+    return true;
+  };
   switch (which) {
     case kTouchdown: {
       const bool ahead = swing_foot_lead(model_, js.th) > 0.0;
-      // Met where the levels change, below the upper one: the foot hits the riser of a step up.
-      if (ahead && clearance(model_, js.th) < ground_.ahead - 1e-9) {
-        r.scuffed = true;
-        r.outcome = Outcome::Scuffed;
-        return true;
-      }
+      if (ahead && below_upper_level()) return end_scuffed();
       r.scuffed = r.scuffed || !ahead;
       const std::optional<Outcome> end = touchdown_outcome(ahead, t, ref_.Tset, opt_);
       if (end) r.outcome = *end;
@@ -245,14 +247,10 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
           rec.d_midswing = e.at_event(clearance_t(model_, e.th), swing_foot_lead_t(model_, e.th));
         }
       }
-      // The foot reaches the edge between the levels below the upper one: it hits the riser of a
-      // step up. The touchdown witness jumps below zero at this same instant; judged here too, the
-      // outcome does not hang on which of the two simultaneous events is handled first.
-      if (ground_.ahead > ground_.behind && clearance(model_, js.th) < ground_.ahead - 1e-9) {
-        r.scuffed = true;
-        r.outcome = Outcome::Scuffed;
-        return true;
-      }
+      // The foot reaches the edge of a step up. The touchdown witness jumps below zero at this
+      // same instant; judged here too, the outcome does not hang on which of the two simultaneous
+      // events is handled first.
+      if (ground_.ahead > ground_.behind && below_upper_level()) return end_scuffed();
       return false;
     case kDip: {
       const double c = clearance(model_, js.th);
@@ -266,11 +264,8 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
       r.min_clearance = std::min(r.min_clearance, c);
       // A dip below the ground is a scuff whose two crossings fell within one step.
       if (c < ground_.behind && swing_foot_lead(model_, js.th) <= 0.0) {
+        if (opt_.scuffing == Scuffing::EndsStep) return end_scuffed();
         r.scuffed = true;
-        if (opt_.scuffing == Scuffing::EndsStep) {
-          r.outcome = Outcome::Scuffed;
-          return true;
-        }
       }
       return false;
     }
