@@ -1,5 +1,7 @@
 // Fig. 15's basin at 101 × 101 per slice (30 603 initial conditions) on all cores (or
-// $KNEEWALK_THREADS): wall time per figure and mean walking steps simulated per point.
+// $KNEEWALK_THREADS): wall time per figure and mean steps per point (the walk's step counts,
+// predicted tail steps included). /1 predicts each member's tail (the default), /0 walks every
+// step: the same classes and counts, the old path beside the new in one run.
 //   build/bench/basin/bench_basin [--res=N] [--benchmark_min_time=...]
 #include <benchmark/benchmark.h>
 
@@ -16,7 +18,9 @@ namespace {
 int g_res = 101;
 
 void BM_Fig15Basin(benchmark::State& state) {
-  const BasinModel m = make_basin_model(BasinSetup{});
+  BasinSetup setup;
+  setup.basin.predict_tail = state.range(0) != 0;
+  const BasinModel m = make_basin_model(setup);
   std::vector<BasinGrid> grids;
   for (char c : {'a', 'b', 'c'}) grids.push_back(paper_slice(c, m.gait.fp.x, g_res));
   const unsigned threads = thread_count(0);
@@ -36,10 +40,8 @@ void BM_Fig15Basin(benchmark::State& state) {
   state.counters["steps_per_point"] = steps / points;
   state.counters["basin_share"] = members / points;
   state.counters["threads"] = threads;
-  state.counters["us_per_step"] =
-      benchmark::Counter(steps * state.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Fig15Basin)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Fig15Basin)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 }  // namespace
 
 int main(int argc, char** argv) {

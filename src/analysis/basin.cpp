@@ -53,48 +53,100 @@ double RelativeMetric::distance(const Vec3& a, const Vec3& b) const {
 Vec3 RelativeMetric::along(const Vec3& u, double r) const { return center + r * u.cwiseProduct(scale); }
 
 // ---------------------------------------------------------------------------------------------
+namespace {
+// Where a walk hands over to the tail's model: 0.5 % of x* in the tail's norm. The cubic
+// remainder (measured ≈ 4.3 s³) sets the bound's width at the capture ball, ~1 % of capture_tol
+// from here; Fig. 15 took as long from 1e-2 (more tests undecided) and from 3e-3 (fewer steps
+// predicted).
+constexpr double kTailEntry = 5e-3;
+constexpr double kMinimalPeriodRatio = 1000.0;  // ≥ 1 / |1 + μ| for any multiplier μ > −0.999
+}  // namespace
+
 BasinClassifier::BasinClassifier(sim::Walker w, const Vec3& fixed_point, const BasinOptions& opt,
                                  std::optional<dfc::Control> control)
     : walker_(std::move(w)), metric_(fixed_point), opt_(opt), control_(control) {
   if (opt_.max_steps < 1) throw std::invalid_argument("basin: max_steps must be at least 1");
   if (opt_.max_period < 1) throw std::invalid_argument("basin: max_period must be at least 1");
+  if (opt_.predict_tail && !control_) tail_ = BasinTail::fit(walker_, metric_.center, metric_.scale, kTailEntry);
 }
-
-namespace {
-constexpr double kMinimalPeriodRatio = 1000.0;  // ≥ 1 / |1 + μ| for any multiplier μ > −0.999
-}  // namespace
 
 BasinPoint BasinClassifier::classify(const Vec3& x0) const {
   const int K = opt_.max_period;
-  std::vector<Vec3> history(static_cast<std::size_t>(K) + 1);  // ring buffer of the last K + 1 iterates
-  std::vector<int> confirm(static_cast<std::size_t>(K) + 1, 0);  // consecutive cycle hits per period
-  Vec3 x = x0, x_prev = x0;
-  for (int n = 0;; ++n) {
-    const double d = control_ ? std::max(metric_.from_center(x), metric_.from_center(x_prev)) : metric_.from_center(x);
-    if (d <= opt_.capture_tol) return {BasinClass::Basin, n, 1};
-    history[static_cast<std::size_t>(n % (K + 1))] = x;
-    if (opt_.cycle_tol > 0.0) {
-      std::vector<double> r(static_cast<std::size_t>(K) + 1, 0.0);  // r[k] = |x_n − x_{n−k}|_rel
-      for (int k = 1; k <= K && k <= n; ++k) {
-        r[static_cast<std::size_t>(k)] = metric_.distance(x, history[static_cast<std::size_t>((n - k) % (K + 1))]);
-        auto& c = confirm[static_cast<std::size_t>(k)];
-        c = r[static_cast<std::size_t>(k)] <= opt_.cycle_tol ? c + 1 : 0;
+  const auto slot = [K](int n) { return static_cast<std::size_t>(n % (K + 1)); };
+  // The walk so far. Where the tail's prediction begins it is copied, so that a test the
+  // prediction cannot decide resumes the walk from there.
+  struct Walk {
+    int n = 0;
+    Vec3 x, x_prev;
+    double bound = 0.0;           // |x − the walked iterate|_rel (0 while walking)
+    double z_bound = 0.0;         // the same in the tail's own norm
+    std::vector<Vec3> history;    // ring buffer of the last K + 1 iterates
+    std::vector<double> bounds;   // and of their bounds
+    std::vector<int> confirm;     // consecutive cycle hits per period
+  } w{0, x0, x0, 0.0, 0.0, std::vector<Vec3>(static_cast<std::size_t>(K) + 1),
+      std::vector<double>(static_cast<std::size_t>(K) + 1, 0.0), std::vector<int>(static_cast<std::size_t>(K) + 1, 0)};
+  std::optional<Walk> handover;  // set while the tail is predicted
+  bool may_predict = tail_.has_value();
+  std::vector<double> r(static_cast<std::size_t>(K) + 1, 0.0);  // r[k] = |x_n − x_{n−k}|_rel
+  for (;; ++w.n) {
+    // The tests on x_n. A predicted iterate decides one only with its bound's margin; else
+    // `undecided`, and the walk resumes from the handover.
+    bool undecided = false;
+    const double d = control_ ? std::max(metric_.from_center(w.x), metric_.from_center(w.x_prev)) : metric_.from_center(w.x);
+    if (d + w.bound <= opt_.capture_tol) return {BasinClass::Basin, w.n, 1};
+    undecided = handover && !(d - w.bound > opt_.capture_tol);
+    w.history[slot(w.n)] = w.x;
+    w.bounds[slot(w.n)] = w.bound;
+    if (opt_.cycle_tol > 0.0 && !undecided) {
+      for (int k = 1; k <= K && k <= w.n; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        r[i] = metric_.distance(w.x, w.history[slot(w.n - k)]);
+        int& c = w.confirm[i];
+        if (handover) {  // a predicted iterate must miss every period by its margin
+          if (!(r[i] - w.bound - w.bounds[slot(w.n - k)] > opt_.cycle_tol)) {
+            undecided = true;
+            break;
+          }
+          c = 0;
+          continue;
+        }
+        c = r[i] <= opt_.cycle_tol ? c + 1 : 0;
         if (c < opt_.cycle_confirm) continue;
         // Period k is minimal only if every proper divisor d leaves a residual far above r_k. A
         // period-1 orbit approached along a negative multiplier μ also repeats after 2 steps,
         // with r_1 / r_2 = 1 / |1 + μ| (≈ 9 here) that stays bounded; a true period-2 orbit
         // keeps r_1 at its size while r_2 → 0.
         bool minimal = true;
-        for (int d = 1; d < k; ++d)
-          if (k % d == 0 && r[static_cast<std::size_t>(d)] < kMinimalPeriodRatio * r[static_cast<std::size_t>(k)]) minimal = false;
-        if (minimal) return {BasinClass::OtherGait, n, k};
+        for (int dv = 1; dv < k; ++dv)
+          if (k % dv == 0 && r[static_cast<std::size_t>(dv)] < kMinimalPeriodRatio * r[i]) minimal = false;
+        if (minimal) return {BasinClass::OtherGait, w.n, k};
       }
     }
-    if (n == opt_.max_steps) return {BasinClass::NotConverged, n, 0};
-    const MapStep m = control_ ? dfc::controlled_step(walker_, *control_, x, x_prev).map : poincare_map(walker_, x);
-    if (!m.next) return {basin_class_of(m.step.outcome), n + 1, 0};
-    x_prev = x;
-    x = *m.next;
+    if (undecided) {
+      w = *handover;
+      handover.reset();
+      may_predict = false;
+    } else if (w.n == opt_.max_steps) {
+      return {BasinClass::NotConverged, w.n, 0};
+    }
+    // The step to x_{n+1}: predicted once within the tail's reach, else walked.
+    if (!handover && may_predict && tail_->contains(w.x)) handover = w;
+    if (handover) {
+      if (const auto next = tail_->next({w.x, w.z_bound})) {
+        w.x_prev = w.x;
+        w.x = next->x;
+        w.z_bound = next->z_bound;
+        w.bound = tail_->metric_bound(*next);
+        continue;
+      }
+      w = *handover;  // it would leave the region the model was measured in
+      handover.reset();
+      may_predict = false;
+    }
+    const MapStep m = control_ ? dfc::controlled_step(walker_, *control_, w.x, w.x_prev).map : poincare_map(walker_, w.x);
+    if (!m.next) return {basin_class_of(m.step.outcome), w.n + 1, 0};
+    w.x_prev = w.x;
+    w.x = *m.next;
   }
 }
 

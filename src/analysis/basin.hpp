@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/basin_tail.hpp"
 #include "analysis/dfc.hpp"
 #include "analysis/gait.hpp"
 #include "analysis/progress.hpp"
@@ -77,6 +78,10 @@ struct BasinOptions {
   double cycle_tol = 1e-5;
   int cycle_confirm = 3;
   int max_period = 8;
+  // Predict a walk's last steps once it is within 0.5 % of x* (analysis/basin_tail.hpp) instead
+  // of walking them: the same classes and step counts, about 30 fewer steps per member. Without
+  // a control only (the controlled map's state is (x_k, x_k−1)).
+  bool predict_tail = true;
 };
 
 struct BasinPoint {
@@ -101,12 +106,14 @@ class BasinClassifier {
   const BasinOptions& options() const { return opt_; }
   const sim::Walker& walker() const { return walker_; }
   const std::optional<dfc::Control>& control() const { return control_; }
+  const std::optional<BasinTail>& tail() const { return tail_; }  // absent: every step is walked
 
  private:
   sim::Walker walker_;
   RelativeMetric metric_;
   BasinOptions opt_;
   std::optional<dfc::Control> control_;
+  std::optional<BasinTail> tail_;
 };
 
 // The Section 6.3 set-up: Table I, A_m = 1.2, T_set = 0.8, δ = 0.2 unless given, scuffing

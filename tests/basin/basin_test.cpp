@@ -157,6 +157,108 @@ TEST(BasinClassify, EarlyStopsAgreeWithFull200StepRuns) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The predicted tail (BasinOptions::predict_tail, analysis/basin_tail.hpp).
+namespace {
+BasinClassifier walking_only(const BasinOptions& base = {}) {
+  BasinOptions o = base;
+  o.predict_tail = false;
+  return BasinClassifier(model().classifier.walker(), model().gait.fp.x, o);
+}
+}  // namespace
+
+TEST(BasinTail, FittedAtTheGaitAndNowhereItCannotBe) {
+  const auto& t = model().classifier.tail();
+  ASSERT_TRUE(t);
+  // The walked map's cubic remainder (≈ 4.3 s³ measured, doubled) and its noise (the floor).
+  EXPECT_GT(t->cubic_constant(), 4.0);
+  EXPECT_LT(t->cubic_constant(), 20.0);
+  EXPECT_LE(t->noise(), 1e-8);
+  EXPECT_FALSE(walking_only().tail());
+  BasinSetup controlled;
+  controlled.control = dfc::Control{2.0, dfc::Feedback::Th1};
+  EXPECT_FALSE(make_basin_model(controlled).classifier.tail());
+}
+
+TEST(BasinTail, TheBoundHoldsAlongWalkedOrbits) {
+  // From points just inside the tail's reach, the walk and the prediction side by side: the
+  // bound covers the distance at every step and is still narrow at the capture ball.
+  const auto& c = model().classifier;
+  const BasinTail& t = *c.tail();
+  const auto& m = c.metric();
+  int crossings = 0;
+  for (const Vec3& u : fibonacci_sphere(12)) {
+    double r = 0.02;
+    while (!t.contains(m.along(u, r))) r *= 0.9;
+    Vec3 walked = m.along(u, r);
+    BasinTail::Iterate predicted{walked, 0.0};
+    for (int n = 1; n <= 60; ++n) {
+      const MapStep s = poincare_map(c.walker(), walked);
+      ASSERT_TRUE(s.next);
+      const auto p = t.next(predicted);
+      ASSERT_TRUE(p) << "the orbit contracts, so it stays where the model was measured";
+      walked = *s.next;
+      predicted = *p;
+      const double gap = m.distance(walked, predicted.x), bound = t.metric_bound(predicted);
+      EXPECT_LE(gap, bound) << "direction " << u.transpose() << ", step " << n;
+      const double d = m.from_center(predicted.x);
+      // Measured 1.1 % of capture_tol there: with the 11 % a step contracts, most crossings are
+      // decided by the prediction.
+      if (d > 0.9e-4 && d < 1.2e-4) {
+        EXPECT_LT(bound, 0.02 * 1e-4) << "a bound this wide would leave most captures undecided";
+        ++crossings;
+      }
+    }
+  }
+  EXPECT_GT(crossings, 0);
+}
+
+TEST(BasinTail, PredictedTailsGiveTheWalksClassesAndSteps) {
+  // A coarse slice (members and every failure class near the basin's edge) and rays from the
+  // fixed point: the same BasinPoint with and without the prediction.
+  const BasinClassifier walk = walking_only();
+  const auto& c = model().classifier;
+  std::vector<Vec3> points;
+  const BasinGrid g = paper_slice('b', c.fixed_point(), 21);
+  for (std::size_t i = 0; i < g.size(); ++i) points.push_back(g.point(i));
+  for (const Vec3& u : fibonacci_sphere(12))
+    for (double r : {0.004, 0.02, 0.05}) points.push_back(c.metric().along(u, r));
+  int members = 0;
+  for (const Vec3& x : points) {
+    const BasinPoint a = c.classify(x), b = walk.classify(x);
+    EXPECT_EQ(a, b) << "at " << x.transpose() << ": " << to_string(a.cls) << " " << a.steps << " against "
+                    << to_string(b.cls) << " " << b.steps;
+    members += b.cls == BasinClass::Basin;
+  }
+  EXPECT_GT(members, 30);
+}
+
+TEST(BasinTail, AnUndecidableTestResumesTheWalk) {
+  // A capture radius equal to the least distance among the first 15 predicted iterates: no
+  // iterate before it is captured with its bound's margin, and no bound > 0 decides that one, so
+  // the classifier walks from the handover and must give the walk's answer.
+  const auto& base = model().classifier;
+  const BasinTail& t = *base.tail();
+  const auto& m = base.metric();
+  const Vec3 u = Vec3(1, -1, 1).normalized();
+  double r = 0.02;
+  while (!t.contains(m.along(u, r))) r *= 0.9;
+  const Vec3 x0 = m.along(u, r);
+  BasinTail::Iterate it{x0, 0.0};
+  double nearest = INFINITY;
+  for (int n = 0; n < 15; ++n) {
+    it = *t.next(it);
+    nearest = std::min(nearest, m.from_center(it.x));
+  }
+  BasinOptions o;
+  o.capture_tol = nearest;
+  const BasinClassifier predicting(base.walker(), base.fixed_point(), o);
+  ASSERT_TRUE(predicting.tail());
+  const BasinPoint p = predicting.classify(x0), w = walking_only(o).classify(x0);
+  EXPECT_EQ(p, w);
+  EXPECT_EQ(p.cls, BasinClass::Basin);
+}
+
+// ---------------------------------------------------------------------------------------------
 TEST(BasinGridTest, SlicesFollowThePaper) {
   const Vec3 fp = model().gait.fp.x;
   const BasinGrid a = paper_slice('a', fp, 101), b = paper_slice('b', fp, 101);

@@ -1,0 +1,69 @@
+#pragma once
+// The last steps of a basin walk, predicted instead of walked (BasinClassifier::classify).
+//
+// A member's walk spends most of its steps near the fixed point x*, where the map is nearly
+// linear: from 0.5 % of x* to the 1e-4 capture ball alone takes about 30 of its ~50 steps. There
+// the walked map is its second-order Taylor model plus a cubic remainder. The model is fitted once
+// (the exact Jacobian, its central differences, samples of the remainder), and each predicted
+// iterate carries a bound on its distance from the iterate the walk would give. The classifier
+// lets a test on a predicted iterate decide only when no point within the bound could answer it
+// otherwise; when one could, it walks from where the prediction began. So the classes and step
+// counts are the walk's, as long as the bound holds; the bound's terms are measured at set-up
+// with a factor of two to spare.
+//
+// Coordinates: e = (x − x*) / |x*| component-wise (the basin's relative metric); the bound is
+// kept in the max-norm of z = V⁻¹ e, V the eigenvectors of the map's Jacobian A there, where A
+// is diagonal and shrinks any z by its spectral radius λ.
+#include <optional>
+
+#include <Eigen/Dense>
+
+#include "sim/walker.hpp"
+
+namespace kneewalk::analysis {
+
+class BasinTail {
+ public:
+  struct Iterate {
+    Vec3 x;                // the predicted section state
+    double z_bound = 0.0;  // its distance from the walked iterate, at most, in the z max-norm
+  };
+
+  // The model of w's map about `center` (a stable fixed point: the metric's centre, `scale` its
+  // |x*_i|), valid within z max-norm `entry`. nullopt where it cannot be built: multipliers not
+  // real and distinct inside the unit circle, or a sample step that is not walked.
+  static std::optional<BasinTail> fit(const sim::Walker& w, const Vec3& center, const Vec3& scale,
+                                      double entry);
+
+  // Whether a walk at x may hand over to the model.
+  bool contains(const Vec3& x) const;
+  // The model's next iterate from a walked one (bound 0) or a predicted one; nullopt when the
+  // prediction would leave the region where the remainder was measured.
+  std::optional<Iterate> next(const Iterate& it) const;
+
+  // The bound in the basin's relative metric.
+  double metric_bound(const Iterate& it) const { return z_to_metric_ * it.z_bound; }
+
+  double entry() const { return entry_; }
+  double cubic_constant() const { return k3_; }  // remainder ≤ k3 s³ + noise, s the z max-norm
+  double noise() const { return eta_; }
+
+ private:
+  Vec3 relative(const Vec3& x) const { return (x - center_).cwiseQuotient(scale_); }
+  double z_norm(const Vec3& e) const { return (v_inv_ * e).cwiseAbs().maxCoeff(); }
+  Vec3 model(const Vec3& e) const;  // the Taylor model in relative coordinates
+
+  Vec3 center_, scale_;
+  Vec3 c0_;                  // P(x*) − x*, relative (the walk's own fixed point is not x*'s to the bit)
+  Mat3 a_;                   // ∂P in relative coordinates
+  Mat3 h_[3];                // ∂A/∂e_j: the model's quadratic term is ½ Σ_j e_j h_j e
+  Mat3 v_, v_inv_;
+  double lambda_ = 1.0;      // spectral radius of A: its z max-norm
+  double kq_ = 0.0;          // |½ H[a, b]| ≤ kq |a| |b| in the z max-norm
+  double k3_ = 0.0;
+  double eta_ = 0.0;         // the walk's own noise per step, z max-norm
+  double z_to_metric_ = 0.0; // relative metric ≤ z_to_metric · z max-norm
+  double entry_ = 0.0;
+};
+
+}  // namespace kneewalk::analysis
