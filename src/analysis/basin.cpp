@@ -54,11 +54,9 @@ Vec3 RelativeMetric::along(const Vec3& u, double r) const { return center + r * 
 
 // ---------------------------------------------------------------------------------------------
 namespace {
-// Where a walk hands over to the tail's model: 0.5 % of x* in the tail's norm. The cubic
-// remainder (measured ≈ 4.3 s³) sets the bound's width at the capture ball, ~1 % of capture_tol
-// from here; Fig. 15 took as long from 1e-2 (more tests undecided) and from 3e-3 (fewer steps
-// predicted).
-constexpr double kTailEntry = 5e-3;
+// Where a walk hands over to the tail's model: 2 % of x* in the tail's norm. The quartic
+// remainder (measured ≈ 11 s⁴) sets the bound's width at the capture ball.
+constexpr double kTailEntry = 2e-2;
 constexpr double kMinimalPeriodRatio = 1000.0;  // ≥ 1 / |1 + μ| for any multiplier μ > −0.999
 }  // namespace
 

@@ -10,7 +10,10 @@
 namespace kneewalk::analysis {
 
 namespace {
-constexpr double kJacobianStep = 1e-3;  // central differences of the exact Jacobian: O(h²) ≈ 1e-6 of H
+// Differences of the exact Jacobian: central for H (O(h²) ≈ 1e-6 of it), second for T, whose
+// step trades the O(h²) truncation against the Jacobian's noise over h² (both ≈ 1e-9 here).
+constexpr double kJacobianStep = 1e-3;
+constexpr double kSecondStep = 3e-3;
 constexpr double kSafety = 2.0;         // on the measured remainder and noise
 constexpr double kNoiseFloor = 1e-9;    // the integrator's relative tolerance is 1e-10
 
@@ -52,6 +55,16 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
     if (!plus || !minus) return std::nullopt;
     t.h_[j] = (plus->second - minus->second) / (2.0 * kJacobianStep);
   }
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k <= j; ++k) {
+      Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+      a[j] = kSecondStep;
+      b[k] = kSecondStep;
+      const auto pp = jacobian(a + b), pm = jacobian(a - b), mp = jacobian(b - a), mm = jacobian(-a - b);
+      if (!pp || !pm || !mp || !mm) return std::nullopt;
+      t.t_[j][k] = t.t_[k][j] =
+          (pp->second - pm->second - mp->second + mm->second) / (4.0 * kSecondStep * kSecondStep);
+    }
 
   const Eigen::EigenSolver<Mat3> es(t.a_);
   const Eigen::Vector3cd mu = es.eigenvalues();
@@ -74,9 +87,21 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
       row_sums += (0.5 * t.v_inv_ * (hb * b)).cwiseAbs();
     }
   t.kq_ = row_sums.maxCoeff();
+  // kc: the same for the trilinear form ⅙ T.
+  row_sums.setZero();
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        const Vec3 a = t.v_.col(j), b = t.v_.col(k), c = t.v_.col(l);
+        Mat3 tab = Mat3::Zero();
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q < 3; ++q) tab += a[p] * b[q] * t.t_[p][q];
+        row_sums += (t.v_inv_ * (tab * c) / 6.0).cwiseAbs();
+      }
+  t.kc_ = row_sums.maxCoeff();
 
   // The remainder: at a tiny radius it is the walk's noise, at the entry radius and half of it
-  // the cubic term.
+  // the quartic term.
   const auto remainder = [&](const Vec3& z) -> std::optional<double> {
     const Vec3 e = t.v_ * z;
     const MapStep m = poincare_map(w, center + e.cwiseProduct(scale));
@@ -90,20 +115,33 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
     noise = std::max(noise, *r);
   }
   t.eta_ = kSafety * std::max(noise, kNoiseFloor);
-  double k3 = 0.0;
-  for (const double s : {0.5 * entry, entry})
+  const auto largest = [&](double s) -> std::optional<double> {
+    double r = 0.0;
     for (const Vec3& u : cube_samples()) {
-      const auto r = remainder(s * u);
-      if (!r) return std::nullopt;
-      k3 = std::max(k3, *r / (s * s * s));
+      const auto ru = remainder(s * u);
+      if (!ru) return std::nullopt;
+      r = std::max(r, *ru);
     }
-  t.k3_ = kSafety * k3;
-  return t;
+    return r;
+  };
+  for (int halvings = 0; halvings < 4; ++halvings, t.entry_ *= 0.5) {
+    const auto outer = largest(t.entry_), inner = largest(0.5 * t.entry_);
+    if (!outer || !inner) continue;
+    // A quartic remainder halves 16-fold with the radius; one growing faster than s⁵ between
+    // the two is not yet in its Taylor regime there.
+    if (*outer > 32.0 * std::max(*inner, noise)) continue;
+    t.k4_ = kSafety * std::max(*outer / std::pow(t.entry_, 4), *inner / std::pow(0.5 * t.entry_, 4));
+    return t;
+  }
+  return std::nullopt;
 }
 
 Vec3 BasinTail::model(const Vec3& e) const {
   const Mat3 he = e[0] * h_[0] + e[1] * h_[1] + e[2] * h_[2];
-  return c0_ + a_ * e + 0.5 * (he * e);
+  Mat3 tee = Mat3::Zero();
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) tee += e[j] * e[k] * t_[j][k];
+  return c0_ + a_ * e + 0.5 * (he * e) + (tee * e) / 6.0;
 }
 
 bool BasinTail::contains(const Vec3& x) const { return z_norm(relative(x)) <= entry_; }
@@ -112,9 +150,13 @@ std::optional<BasinTail::Iterate> BasinTail::next(const Iterate& it) const {
   const Vec3 e = relative(it.x);
   const double s = z_norm(e), eps = it.z_bound;
   if (!(s + eps <= entry_)) return std::nullopt;
-  // walk − model = A (e_w − e) + ½ (H[e_w, e_w] − H[e, e]) + remainder(e_w), with |e_w − e| ≤ eps:
-  // the quadratic difference is ½ H[e_w − e, e_w + e], at most kq eps (2 s + eps).
-  const double grown = lambda_ * eps + kq_ * (2.0 * s + eps) * eps + k3_ * std::pow(s + eps, 3) + eta_;
+  // walk − model = A δ + ½ (H[e_w, e_w] − H[e, e]) + ⅙ (T[e_w, e_w, e_w] − T[e, e, e]) +
+  // remainder(e_w), δ = e_w − e, |δ| ≤ eps. The quadratic difference is ½ H[δ, e_w + e], at most
+  // kq eps (2 s + eps); the cubic one T[δ, e_w, e_w] + T[e, δ, e_w] + T[e, e, δ] over 6, at most
+  // kc eps ((s + eps)² + (s + eps) s + s²).
+  const double w = s + eps;
+  const double grown = lambda_ * eps + kq_ * (2.0 * s + eps) * eps + kc_ * eps * (w * w + w * s + s * s) +
+                       k4_ * std::pow(w, 4) + eta_;
   return Iterate{center_ + model(e).cwiseProduct(scale_), grown};
 }
 

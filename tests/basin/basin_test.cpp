@@ -169,9 +169,11 @@ BasinClassifier walking_only(const BasinOptions& base = {}) {
 TEST(BasinTail, FittedAtTheGaitAndNowhereItCannotBe) {
   const auto& t = model().classifier.tail();
   ASSERT_TRUE(t);
-  // The walked map's cubic remainder (≈ 4.3 s³ measured, doubled) and its noise (the floor).
-  EXPECT_GT(t->cubic_constant(), 4.0);
-  EXPECT_LT(t->cubic_constant(), 20.0);
+  // The walked map's quartic remainder (≈ 11 s⁴ measured, doubled) and its noise (the floor),
+  // at the full entry radius (the remainder shrinks like s⁴ there).
+  EXPECT_GT(t->quartic_constant(), 10.0);
+  EXPECT_LT(t->quartic_constant(), 60.0);
+  EXPECT_EQ(t->entry(), 2e-2);
   EXPECT_LE(t->noise(), 1e-8);
   EXPECT_FALSE(walking_only().tail());
   BasinSetup controlled;
