@@ -11,14 +11,15 @@ namespace kneewalk::analysis {
 
 namespace {
 // Differences of the exact Jacobian: central for H (O(h²) ≈ 1e-6 of it), second for T, whose
-// step trades the O(h²) truncation against the Jacobian's noise over h² (both ≈ 1e-9 here).
+// step trades its O(h²) truncation against the Jacobian's noise over h² (3e-3 left a remainder
+// of 11 s⁴, 1e-2 one of 13 s⁴).
 constexpr double kJacobianStep = 1e-3;
 constexpr double kSecondStep = 3e-3;
 constexpr double kSafety = 2.0;         // on the measured remainder and noise
 constexpr double kNoiseFloor = 1e-9;    // the integrator's relative tolerance is 1e-10
 
-// Evenly spread points on the unit cube's surface (the z max-norm sphere): its corners, where a
-// cubic form in the max-norm peaks, and the Fibonacci sphere pushed out to the faces.
+// Points on the unit cube's surface (the z max-norm sphere): its corners, where a form of the
+// state peaks in the max-norm, and the Fibonacci sphere pushed out to the faces.
 std::vector<Vec3> cube_samples() {
   std::vector<Vec3> u;
   for (int k = 0; k < 8; ++k) u.emplace_back(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0);
