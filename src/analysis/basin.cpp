@@ -85,14 +85,18 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
       std::vector<double>(static_cast<std::size_t>(K) + 1, 0.0), std::vector<int>(static_cast<std::size_t>(K) + 1, 0)};
   std::optional<Walk> handover;  // set while the tail is predicted
   bool may_predict = tail_.has_value();
+  const auto walk_from_handover = [&] {
+    w = *handover;
+    handover.reset();
+    may_predict = false;
+  };
   std::vector<double> r(static_cast<std::size_t>(K) + 1, 0.0);  // r[k] = |x_n − x_{n−k}|_rel
   for (;; ++w.n) {
     // The tests on x_n. A predicted iterate decides one only with its bound's margin; else
     // `undecided`, and the walk resumes from the handover.
-    bool undecided = false;
     const double d = control_ ? std::max(metric_.from_center(w.x), metric_.from_center(w.x_prev)) : metric_.from_center(w.x);
     if (d + w.bound <= opt_.capture_tol) return {BasinClass::Basin, w.n, 1};
-    undecided = handover && !(d - w.bound > opt_.capture_tol);
+    bool undecided = handover && !(d - w.bound > opt_.capture_tol);
     w.history[slot(w.n)] = w.x;
     w.bounds[slot(w.n)] = w.bound;
     if (opt_.cycle_tol > 0.0 && !undecided) {
@@ -121,9 +125,7 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
       }
     }
     if (undecided) {
-      w = *handover;
-      handover.reset();
-      may_predict = false;
+      walk_from_handover();
     } else if (w.n == opt_.max_steps) {
       return {BasinClass::NotConverged, w.n, 0};
     }
@@ -137,9 +139,7 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
         w.bound = tail_->metric_bound(*next);
         continue;
       }
-      w = *handover;  // it would leave the region the model was measured in
-      handover.reset();
-      may_predict = false;
+      walk_from_handover();  // the prediction would leave the region the model was measured in
     }
     const MapStep m = control_ ? dfc::controlled_step(walker_, *control_, w.x, w.x_prev).map : poincare_map(walker_, w.x);
     if (!m.next) return {basin_class_of(m.step.outcome), w.n + 1, 0};

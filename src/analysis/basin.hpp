@@ -78,9 +78,9 @@ struct BasinOptions {
   double cycle_tol = 1e-5;
   int cycle_confirm = 3;
   int max_period = 8;
-  // Predict a walk's last steps once it is within 0.5 % of x* (analysis/basin_tail.hpp) instead
-  // of walking them: the same classes and step counts, about 30 fewer steps per member. Without
-  // a control only (the controlled map's state is (x_k, x_k−1)).
+  // Predict a walk's last steps once it is within 2 % of x* (analysis/basin_tail.hpp) instead of
+  // walking them: the same classes and step counts, about 38 of a member's 52 steps predicted.
+  // Without a control only (the controlled map's state is (x_k, x_k−1)).
   bool predict_tail = true;
 };
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "analysis/basin.hpp"
 #include "analysis/gait.hpp"
 
 namespace kneewalk::analysis {
@@ -19,17 +20,11 @@ constexpr double kSafety = 2.0;         // on the measured remainder and noise
 constexpr double kNoiseFloor = 1e-9;    // the integrator's relative tolerance is 1e-10
 
 // Points on the unit cube's surface (the z max-norm sphere): its corners, where a form of the
-// state peaks in the max-norm, and the Fibonacci sphere pushed out to the faces.
+// state peaks in the max-norm, and 26 Fibonacci directions pushed out to the faces.
 std::vector<Vec3> cube_samples() {
   std::vector<Vec3> u;
   for (int k = 0; k < 8; ++k) u.emplace_back(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0);
-  const int n = 26;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int k = 0; k < n; ++k) {
-    const double zc = 1.0 - (2.0 * k + 1.0) / n, r = std::sqrt(std::max(0.0, 1.0 - zc * zc));
-    const Vec3 d(r * std::cos(golden * k), r * std::sin(golden * k), zc);
-    u.push_back(d / d.cwiseAbs().maxCoeff());
-  }
+  for (const Vec3& d : fibonacci_sphere(26)) u.push_back(d / d.cwiseAbs().maxCoeff());
   return u;
 }
 }  // namespace
@@ -61,7 +56,9 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
       Vec3 a = Vec3::Zero(), b = Vec3::Zero();
       a[j] = kSecondStep;
       b[k] = kSecondStep;
-      const auto pp = jacobian(a + b), pm = jacobian(a - b), mp = jacobian(b - a), mm = jacobian(-a - b);
+      // On the diagonal a − b = 0: the Jacobian there is `at`'s.
+      const auto pp = jacobian(a + b), mm = jacobian(-a - b);
+      const auto pm = j == k ? at : jacobian(a - b), mp = j == k ? at : jacobian(b - a);
       if (!pp || !pm || !mp || !mm) return std::nullopt;
       t.t_[j][k] = t.t_[k][j] =
           (pp->second - pm->second - mp->second + mm->second) / (4.0 * kSecondStep * kSecondStep);
@@ -77,8 +74,9 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
   t.v_ = es.eigenvectors().real();
   t.v_inv_ = t.v_.inverse();
   t.lambda_ = mu.cwiseAbs().maxCoeff();
+  const std::vector<Vec3> cube = cube_samples();
   // |V z|₂ over the unit cube peaks at a corner.
-  for (const Vec3& c : cube_samples()) t.z_to_metric_ = std::max(t.z_to_metric_, (t.v_ * c).norm());
+  for (const Vec3& c : cube) t.z_to_metric_ = std::max(t.z_to_metric_, (t.v_ * c).norm());
   // kq: max_i Σ_jk |(V⁻¹ ½H[V e_j, V e_k])_i|, the bilinear form's bound in the max-norm.
   Vec3 row_sums = Vec3::Zero();
   for (int j = 0; j < 3; ++j)
@@ -110,7 +108,7 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
     return t.z_norm(t.relative(*m.next) - t.model(e));
   };
   double noise = 0.0;
-  for (const Vec3& u : cube_samples()) {
+  for (const Vec3& u : cube) {
     const auto r = remainder(1e-5 * u);
     if (!r) return std::nullopt;
     noise = std::max(noise, *r);
@@ -118,7 +116,7 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
   t.eta_ = kSafety * std::max(noise, kNoiseFloor);
   const auto largest = [&](double s) -> std::optional<double> {
     double r = 0.0;
-    for (const Vec3& u : cube_samples()) {
+    for (const Vec3& u : cube) {
       const auto ru = remainder(s * u);
       if (!ru) return std::nullopt;
       r = std::max(r, *ru);

@@ -1,12 +1,11 @@
 #pragma once
 // The last steps of a basin walk, predicted instead of walked (BasinClassifier::classify).
 //
-// A member's walk spends most of its steps near the fixed point x*, where the map is nearly
-// smooth: from 2 % of x* to the 1e-4 capture ball alone takes about 40 of its ~50 steps. There
-// the walked map is its third-order Taylor model plus a quartic remainder. The model is fitted
-// once (the exact Jacobian, its first and second central differences, samples of the
-// remainder), and each predicted
-// iterate carries a bound on its distance from the iterate the walk would give. The classifier
+// A member's walk spends most of its steps near the fixed point x*: from 2 % of x* to the 1e-4
+// capture ball takes about 38 of its ~52 steps (Fig. 15's grid). There the walked map is its
+// third-order Taylor model plus a quartic remainder. The model is fitted once (the exact
+// Jacobian, its first and second central differences, samples of the remainder), and each
+// predicted iterate carries a bound on its distance from the iterate the walk would give. The classifier
 // lets a test on a predicted iterate decide only when no point within the bound could answer it
 // otherwise; when one could, it walks from where the prediction began. So the classes and step
 // counts are the walk's, as long as the bound holds; the bound's terms are measured at set-up
