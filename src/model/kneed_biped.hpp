@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "model/knee_table.hpp"
 #include "model/params.hpp"
 #include "model/trig.hpp"
 #include "geometry/pose.hpp"
@@ -49,7 +50,7 @@ KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, c
     return knee_reference_from(Am, w, S(sin(phase)), S(cos(phase)));
   }
 }
-// The rich flexion family (issue 17): a Bézier curve of degree N = m + 3 on s = t/T_set ∈ [0, 1]
+// The rich flexion family: a Bézier curve of degree N = m + 3 on s = t/T_set ∈ [0, 1]
 // whose ordinates are 0, 0, c_1..c_m, 0, 0, so that f = ḟ = 0 at both ends (the step starts with
 // the knee locked and the lock at T_set stays lossless); m = shape.size() ≤ kMaxShape. Generic in
 // the scalar like eq. (4), with the ordinates constant; f̈ may jump at 0 and T_set.
@@ -77,12 +78,30 @@ KneeReferenceT<S> bezier_reference_t(const std::vector<double>& shape, const S& 
   return {curve(0), curve(1) * (n1 / Tset), curve(2) * (n2 / (Tset * Tset))};
 }
 
-// The reference of `ref`'s family at t: eq. (4) in (A_m, T_set, δ), or the Bézier flexion when
-// ref.shape is set (A_m and δ then unused). The parameters come apart so that a caller can seed
-// their derivatives.
+// One's own sampled flexion (model/knee_table.hpp) on s = t/T_set, generic in the scalar like
+// eq. (4): the interval is chosen on the value of s, the cubic carries the derivatives.
+template <class S>
+KneeReferenceT<S> table_reference_t(const KneeTable& table, const S& Tset, const S& t) {
+  if (t < 0.0 || t > Tset) return {};
+  const S s = t / Tset;
+  double s_value;
+  if constexpr (std::is_arithmetic_v<S>) {
+    s_value = s;
+  } else {
+    s_value = s.value();
+  }
+  S f, fs, fss;
+  table.at(table.interval(s_value), s, f, fs, fss);
+  return {f, fs / Tset, fss / (Tset * Tset)};
+}
+
+// The reference of `ref`'s family at t: eq. (4) in (A_m, T_set, δ), the Bézier flexion when
+// ref.shape is set or the sampled one when ref.table is (A_m and δ then unused). The parameters
+// come apart so that a caller can seed their derivatives.
 template <class S>
 KneeReferenceT<S> knee_reference_t(const ReferenceParams& ref, const S& Am, const S& Tset, const S& delta,
                                    const S& t) {
+  if (ref.table) return table_reference_t(*ref.table, Tset, t);
   if (!ref.shape.empty()) return bezier_reference_t(ref.shape, Tset, t);
   return knee_reference_t(Am, Tset, delta, t);
 }
@@ -91,7 +110,7 @@ KneeReference knee_reference(const ReferenceParams& ref, double t);
 // The same at two times, eq. (4)'s two phases in one sincos2 call (each result is
 // knee_reference's at its time to the bit: the lanes are independent).
 inline std::array<KneeReference, 2> knee_reference_pair(const ReferenceParams& ref, double ta, double tb) {
-  if (!ref.shape.empty()) return {knee_reference(ref, ta), knee_reference(ref, tb)};
+  if (!ref.shape.empty() || ref.table) return {knee_reference(ref, ta), knee_reference(ref, tb)};
   const double w = M_PI / (ref.Tset - ref.delta);
   const bool outside[2] = {ta < ref.delta || ta > ref.Tset, tb < ref.delta || tb > ref.Tset};
   const SinCos2 sc = sincos2(outside[0] ? 0.0 : w * (ta - ref.delta), outside[1] ? 0.0 : w * (tb - ref.delta));

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model/fields.hpp"
+#include "model/knee_table.hpp"
 
 namespace kneewalk {
 
@@ -41,6 +42,12 @@ void BipedParams::validate() const {
 void ReferenceParams::validate() const {
   for (const auto& f : reference_fields()) checked(f.name, this->*f.member, f.range);
   require(delta < Tset, "delta", delta, "must satisfy 0 <= delta < Tset");
+  if (table) {
+    require(delta == 0.0, "delta", delta, "must be 0 with a knee table (it starts at t = 0)");
+    require(shape.empty(), "shape", static_cast<double>(shape.size()), "must be empty with a knee table");
+    require(Tset == table->period(), "Tset", Tset, "must equal the knee table's period (its last sample's time)");
+    return;
+  }
   if (shape.empty()) return;
   require(delta == 0.0, "delta", delta, "must be 0 with a Bezier flexion (it starts at t = 0)");
   require(shape.size() <= 12, "shape", static_cast<double>(shape.size()), "must hold at most 12 ordinates");

@@ -1,13 +1,16 @@
 #pragma once
-#include <vector>
 // Physical and reference-trajectory parameters of the kneed biped (Table I, eq. 4).
 // Plain data: the stance leg's m1, r1, I are derived from the swing-leg segments so that
 // changing a segment keeps the two legs the same body.
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace kneewalk {
+
+class KneeTable;  // model/knee_table.hpp
 
 // Thrown when a parameter set is physically impossible; what() names the culprit.
 struct ParameterError : std::invalid_argument {
@@ -55,8 +58,11 @@ struct ReferenceParams {
   double Tset = 0.8;  // settling time [s]
   double delta = 0.2; // bending delay [s]; 0 gives eq. (3)
   // Empty: eq. (4). Otherwise the knee follows the Bézier flexion of these ordinates [rad] on
-  // [0, T_set] instead (bezier_reference_t, issue 17); Am is then unused and δ must be 0.
+  // [0, T_set] instead (bezier_reference_t); Am is then unused and δ must be 0.
   std::vector<double> shape{};
+  // Set: the knee follows this sampled flexion instead (model/knee_table.hpp); T_set must be its
+  // period, Am is unused, δ must be 0 and shape empty. Shared: the table is immutable.
+  std::shared_ptr<const KneeTable> table{};
   void validate() const;
 };
 

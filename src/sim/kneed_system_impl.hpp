@@ -284,9 +284,14 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
 }
 
 template <int K>
-std::array<double, 3> KneedSystem<K>::breaks() const {
+std::vector<double> KneedSystem<K>::breaks() const {
   const double t_max = opt_.max_step_time;
-  return {std::min(ref_.delta, t_max), std::min(ref_.Tset, t_max), t_max};
+  std::vector<double> out{std::min(ref_.delta, t_max)};
+  if (ref_.table)
+    for (std::size_t i = 1; i + 1 < ref_.table->knots().size(); ++i)
+      out.push_back(std::min(ref_.table->knots()[i] * ref_.Tset, t_max));
+  out.insert(out.end(), {std::min(ref_.Tset, t_max), t_max});
+  return out;
 }
 
 template <int K>
@@ -298,10 +303,26 @@ template <int K>
 void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
   if (t != ref_.Tset) return;
   // The reference arrives with zero relative velocity, so the lock is the identity up to
-  // rounding; the loss is recorded to show it. Φ passes unchanged (variational.hpp).
+  // rounding; the loss is recorded to show it. Φ passes through it (variational.hpp).
   const JointState js = joint_state(t, y);
   const Vec3 after = knee_lock(js);
   rec.step.knee_lock_loss = kinetic_energy(model_, js.th, js.dth) - kinetic_energy(model_, js.th, after);
+  if constexpr (K > kSectionColumns) {
+    // Eq. (4)'s f̈ vanishes at T_set, so the flow is continuous across the lock. A Bézier or a
+    // sampled flexion arrives with f̈ ≠ 0: the lock at τ = T_set then moves Φ's T_set column by
+    // the saltation (F⁻ − F⁺) ∂τ/∂T_set, F⁺ the flow of the locked knee (f = ḟ = f̈ = 0).
+    if (!ref_.shape.empty() || ref_.table) {
+      const kneed_detail::Flow<0> plain{model_, ref_, opt_.measure_work};
+      kneed_detail::State before, locked, rate_before, rate_after;
+      std::copy_n(y.begin(), kRows, before.begin());
+      plain(before, rate_before, t);
+      locked = before;
+      locked[2] = after[0];
+      locked[3] = after[1];
+      plain.with_reference(locked, rate_after, KneeReference{});
+      for (int r = 0; r < kRows; ++r) kneed_detail::phi<K>(y, r, kSectionColumns + 1) += rate_before[r] - rate_after[r];
+    }
+  }
   y[2] = after[0];
   y[3] = after[1];
 }

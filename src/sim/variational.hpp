@@ -11,7 +11,8 @@
 // Discontinuities:
 // - the kinks of f at δ and T_set are time events whose times depend on p, but f, ḟ, f̈ are
 //   continuous there (sin³), so F⁻ = F⁺ and the saltation (F⁻ − F⁺) ∂τ/∂p vanishes: Φ is
-//   continuous; only its rate jumps, which the break points keep inside no stepper step;
+//   continuous; only its rate jumps, which the break points keep inside no stepper step. A
+//   Bézier or sampled flexion arrives at T_set with f̈ ≠ 0: there the saltation is applied;
 // - the knee lock at T_set maps θ̇ ↦ (I − M⁻¹Jᵀ(JM⁻¹Jᵀ)⁻¹J) θ̇ with J = [0 1 −1]; on velocities
 //   θ̇ = T q̇ + e3 ḟ (T = [e1, e2 + e3], JT = 0) it is q̇ ↦ q̇ + (first rows of) P e3 ḟ, and
 //   ḟ(T_set) = 0 for every parameter value: its Jacobian is the identity in every column;

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "model/impact.hpp"
 #include "model/kneed_biped.hpp"
@@ -127,7 +128,9 @@ class KneedSystem {
   // root searches call it, so that locating the touchdown costs no dynamics evaluation.
   double witness(std::size_t which, double t, const State& y) const;
   bool on_event(int which, double t, const State& y, Record& rec) const;
-  std::array<double, 3> breaks() const;                  // δ, T_set, the time limit
+  // δ, T_set and the time limit; with a sampled flexion also its sample times, so that no
+  // stepper step straddles a jump of the spline's third derivative.
+  std::vector<double> breaks() const;
   void at_break(double t, State& y, Record& rec) const;  // the knee lock at T_set
   const Tolerances& tolerances() const { return opt_.tol; }
 

@@ -1,4 +1,4 @@
-add_executable(analysis_tests gait_test.cpp sensitivity_test.cpp terrain_test.cpp ball_test.cpp)
+add_executable(analysis_tests gait_test.cpp sensitivity_test.cpp terrain_test.cpp ball_test.cpp knee_table_test.cpp)
 target_link_libraries(analysis_tests PRIVATE kneewalk_study GTest::gtest_main)
 gtest_discover_tests(analysis_tests PROPERTIES LABELS unit)
 
