@@ -7,6 +7,8 @@
 
 #include "io/atomic_file.hpp"
 #include "io/stdout.hpp"
+#include "model/kneed_biped.hpp"
+#include "spec/knee_table_file.hpp"
 
 namespace kneewalk::cli {
 
@@ -125,6 +127,29 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
       ->check(in(Range::between(-0.5, 0.5)))
       ->capture_default_str();
   add_scuffing_option(app, m.scuffing);
+  // One's own flexion instead of eq. (4). The callbacks run after those of the eq. (4) flags, so
+  // a --delta or --t-set given beside them is kept (and must then agree with the flexion).
+  CLI::Option* bezier =
+      app.add_option_function<std::vector<double>>(
+             "--knee-bezier",
+             [&m, &app](const std::vector<double>& c) {
+               m.ref.shape = c;
+               if (app.count("--delta") == 0) m.ref.delta = 0.0;
+             },
+             "own knee flexion: the Bezier ordinates c1,...,cm [rad] (at most 12) of the curve on [0, Tset] with 0, 0 "
+             "at both ends; Am is unused, delta 0")
+          ->delimiter(',')
+          ->expected(1, static_cast<int>(kMaxShape))
+          ->check(in(Range::between(-M_PI, M_PI)));
+  app.add_option_function<std::string>(
+         "--knee-table",
+         [&m, &app](const std::string& path) {
+           m.ref = figures::with_knee_table(m.ref, figures::read_knee_table(path), app.count("--t-set") > 0,
+                                            app.count("--delta") > 0);
+         },
+         "own knee flexion: a CSV of samples (columns t [s], angle [rad]; the first at t = 0, the last at Tset, "
+         "both 0) through a periodic cubic spline; Tset is its last time, Am unused, delta 0")
+      ->excludes(bezier);
 }
 
 void add_scuffing_option(CLI::App& app, sim::Scuffing& s) {

@@ -1,12 +1,14 @@
 #include "spec/spec.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <stdexcept>
 
 #include "model/fields.hpp"
+#include "spec/knee_table_file.hpp"
 
 namespace kneewalk::figures {
 
@@ -38,6 +40,10 @@ Table model_table() {
 Table reference_table() {
   Table t;
   for (const auto& f : reference_fields()) t.push_back({f.name, Kind::Number, f.range});
+  // One's own flexion instead of eq. (4): the Bézier ordinates c_1..c_m, or a CSV of samples
+  // (t, angle) relative to the spec's folder.
+  t.push_back({"bezier", Kind::Numbers, Range::between(-M_PI, M_PI)});
+  t.push_back({"table", Kind::Text});
   return t;
 }
 
@@ -401,6 +407,16 @@ BipedParams Spec::biped() const {
 ReferenceParams Spec::reference() const {
   ReferenceParams r;
   for (const auto& f : reference_fields()) r.*f.member = number(std::string("reference.") + f.name, r.*f.member);
+  if (has("reference.bezier") && has("reference.table"))
+    fail("reference.table", "give either a Bezier flexion (bezier) or a sampled one (table), not both");
+  if (has("reference.bezier")) {
+    r.shape = numbers("reference.bezier");
+    if (!has("reference.delta")) r.delta = 0.0;
+  }
+  if (has("reference.table")) {
+    const std::filesystem::path file = std::filesystem::path(path_).parent_path() / text("reference.table");
+    r = with_knee_table(r, read_knee_table(file.string()), has("reference.Tset"), has("reference.delta"));
+  }
   validated(r);
   return r;
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/fields.hpp"
+#include "model/knee_table.hpp"
 
 namespace kneewalk::study {
 
@@ -17,6 +18,8 @@ nlohmann::json to_json(const BipedParams& p) {
 nlohmann::json to_json(const ReferenceParams& r) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& f : reference_fields()) j[f.name] = r.*f.member;
+  if (!r.shape.empty()) j["bezier"] = r.shape;
+  if (r.table) j["table"] = {{"t", r.table->times()}, {"angle", r.table->angles()}};
   return j;
 }
 
