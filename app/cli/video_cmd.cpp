@@ -22,20 +22,17 @@ namespace {
 
 namespace animation = study::animation;
 
-// The study's defaults, read once (a temporary per field would copy the whole config each time).
-const animation::AnimationConfig kDefaults{};
-
 struct VideoArgs {
   ModelOptions model;
   std::string out, data, poster;
   int steps = 0;
-  double seconds = kDefaults.seconds;
-  double fps = kDefaults.fps;
+  double seconds = animation::kDefaultSeconds;
+  double fps = animation::kDefaultFps;
   std::string size = "1280x720";
   std::string view = "2d";
   std::string subject = "gait";
   std::string init;
-  std::string spec = kDefaults.spec;
+  std::string spec = animation::kTelescopicSpec;
   bool quiet = false;
   DfcOptions dfc;
   std::vector<const CLI::Option*> model_options;  // the kneed biped's, refused for the telescopic one

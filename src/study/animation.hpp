@@ -33,17 +33,21 @@ const char* to_string(Subject s);  // "gait", "pendulum", "telescopic"
 // Frames a video may hold: 100 minutes at 60 fps. Refused before any work.
 inline constexpr double kMaxFrames = 360000;
 
+// The defaults a front end shows before it has a config.
+inline constexpr double kDefaultFps = 60.0, kDefaultSeconds = 10.0;
+inline constexpr const char* kTelescopicSpec = "paper/figures/fig04.toml";
+
 struct AnimationConfig {
   Subject subject = Subject::Gait;
-  sim::WalkerInputs model;  // the kneed biped's parameters (gait, pendulum)
-  double fps = 60.0;        // frames per second: samples are taken at t = k / fps
+  sim::WalkerInputs model;     // the kneed biped's parameters (gait, pendulum)
+  double fps = kDefaultFps;    // frames per second: samples are taken at t = k / fps
   // steps > 0: exactly that many whole steps (gait, telescopic), the last frame at or before the
   // last heel strike; otherwise round(seconds * fps) frames, as many steps as that takes (a walk
   // that fails only after the last frame is no failure).
   int steps = 0;
-  double seconds = 10.0;
+  double seconds = kDefaultSeconds;
   std::optional<Vec3> init;  // post-impact start (θ1, θ̇1, θ̇2); default: the subject's gait
-  std::string spec = "paper/figures/fig04.toml";  // the telescopic gait's spec (its parameter file)
+  std::string spec = kTelescopicSpec;  // the telescopic gait's spec (its parameter file)
   double pendulum_theta0 = pendulum::Config{}.theta0;  // [rad] at rest with θ2 = θ3 = this
   double pendulum_lift = 0.05;   // [m] the pendulum's pivot above the leg length, to swing clear
   // The gait under delayed feedback control of A_m (analysis/dfc.hpp); the gait subject only.
