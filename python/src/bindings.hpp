@@ -11,10 +11,15 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "analysis/basin.hpp"
+#include "analysis/dfc.hpp"
 #include "study/basin.hpp"
 #include "io/dataset.hpp"
+#include "model/telescopic_biped.hpp"
 #include "sim/hybrid.hpp"
+#include "sim/walker.hpp"
 
 namespace kneewalk::python {
 
@@ -31,6 +36,31 @@ py::array_t<T> to_numpy(std::vector<T>&& v) {
 // A dataset as {column: array}: numeric columns as float64 (the CSV's %.17g text parsed back,
 // so equal to the file's numbers bit for bit; empty cells NaN), text columns as str arrays.
 py::dict dataset_to_dict(const io::Dataset& d);
+
+// A JSON value as the equal Python object (json.loads of its text, so floats keep every bit).
+py::object json_to_python(const nlohmann::json& j);
+
+// A study's result: the object the CLI's --json prints (a JSON study) and, for a study that
+// writes datasets, its tables ({column: array}) and sidecar. One Python class for all, named
+// by `study`.
+struct StudyResult {
+  StudyResult(std::string study_, std::string headline_, py::object json_, py::object meta_ = py::none())
+      : study(std::move(study_)), headline(std::move(headline_)), json(std::move(json_)), meta(std::move(meta_)) {}
+  std::string study;     // the CLI command or figure stage, e.g. "basin-ball"
+  std::string headline;  // the repr's numbers
+  py::object json;       // dict: the --json object; None for a dataset-only study
+  py::object meta;       // dict: the datasets' sidecar; None for a JSON-only study
+  py::dict tables;       // name -> {column: array}, in the CLI's order of files
+  py::dict extras;       // convenient attributes beyond the JSON (optimize: `reference`)
+};
+
+// The model every kneed-biped function takes: params and reference (defaults Table I and the
+// Section 5.2 reference), the --scuffing word and the --slope [rad], validated.
+sim::WalkerInputs walker_inputs(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
+                                const std::string& scuffing, double slope);
+// --dfc-gain / --dfc-state: none (or gain 0) is no control, as DfcOptions::control().
+std::optional<analysis::dfc::Control> dfc_arg(const std::optional<double>& gain, const std::string& state);
+unsigned threads_of(int threads);
 
 // The Python enum classes, created at import (module.cpp); the casters below convert to them.
 py::handle outcome_enum();
@@ -52,6 +82,9 @@ inline sim::Scuffing scuffing_arg(const std::string& text) {
 void bind_params(py::module_& m);
 void bind_gait(py::module_& m);
 void bind_studies(py::module_& m);
+void bind_terrain(py::module_& m);
+void bind_optimize(py::module_& m);
+void bind_bifurcation(py::module_& m);
 void bind_other_models(py::module_& m);
 
 }  // namespace kneewalk::python
@@ -75,5 +108,39 @@ namespace pybind11::detail {
 KNEEWALK_INT_ENUM_CASTER(kneewalk::sim::Outcome, "Outcome", kneewalk::python::outcome_enum)
 KNEEWALK_INT_ENUM_CASTER(kneewalk::analysis::BasinClass, "BasinClass", kneewalk::python::basin_class_enum)
 #undef KNEEWALK_INT_ENUM_CASTER
+
+// params= and reference= arguments: None (the default), the parameter object, or a plain dict
+// of its keyword arguments, validated by the class's own constructor (ValueError naming the
+// parameter, TypeError for an unknown name).
+template <class P>
+struct params_arg_caster {
+  PYBIND11_TYPE_CASTER(std::optional<P>, const_name("Optional[") + make_caster<P>::name + const_name(" | dict]"));
+  bool load(handle src, bool convert) {
+    if (src.is_none()) {
+      value = std::nullopt;
+      return true;
+    }
+    make_caster<P> inner;
+    if (inner.load(src, convert)) {
+      value = cast_op<const P&>(inner);
+      return true;
+    }
+    if (!PyDict_Check(src.ptr())) return false;
+    value = type::of<P>()(**reinterpret_borrow<dict>(src)).template cast<P>();
+    return true;
+  }
+  static handle cast(const std::optional<P>& v, return_value_policy policy, handle parent) {
+    if (!v) return none().release();
+    return make_caster<P>::cast(*v, policy, parent);
+  }
+};
+template <>
+struct type_caster<std::optional<kneewalk::BipedParams>> : params_arg_caster<kneewalk::BipedParams> {};
+template <>
+struct type_caster<std::optional<kneewalk::ReferenceParams>> : params_arg_caster<kneewalk::ReferenceParams> {};
+template <>
+struct type_caster<std::optional<kneewalk::TelescopicParams>> : params_arg_caster<kneewalk::TelescopicParams> {};
+template <>
+struct type_caster<std::optional<kneewalk::TelescopicReference>> : params_arg_caster<kneewalk::TelescopicReference> {};
 
 }  // namespace pybind11::detail

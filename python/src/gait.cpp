@@ -1,6 +1,7 @@
 // The kneed biped's gait: fixed point, Poincaré map, walk and sampled trajectory, set up as
 // `kneewalk fixed-point` and `kneewalk simulate` set them up: through the studies (src/study).
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -15,17 +16,19 @@ namespace kneewalk::python {
 namespace {
 
 using Model = sim::WalkerInputs;
-Model model(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing) {
-  return {p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), scuffing_arg(scuffing)};
-}
 
 // The keyword arguments every kneed-biped function takes, with their documentation.
-#define MODEL_ARGS                                                              \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step"
+#define MODEL_ARGS                                                                                        \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step", \
+      py::arg("slope") = 0.0
 constexpr const char* kModelArgsDoc =
-    "params: BipedParams (default Table I); reference: ReferenceParams (default Am = 1.2, Tset = 0.8,\n"
-    "delta = 0.2); scuffing: 'ends-step' (a swing foot below the ground mid-swing ends the step) or\n"
-    "'ignored' (Sections 6.2-6.3), as the CLI's --scuffing.";
+    "params: BipedParams or a dict of its keywords (default Table I); reference: ReferenceParams or a\n"
+    "dict (default Am = 1.2, Tset = 0.8, delta = 0.2); scuffing: 'ends-step' (a swing foot below the\n"
+    "ground mid-swing ends the step) or 'ignored' (Sections 6.2-6.3), as the CLI's --scuffing; slope:\n"
+    "the ground's slope, downhill toward +x [rad], as --slope.";
+constexpr const char* kDfcArgsDoc =
+    "dfc_gain, dfc_state: delayed feedback control A_m,k = A_m + K (x_k - x_k-1) of the state\n"
+    "'th1', 'dth1' or 'dth2' (clamped to +-0.3 rad), as --dfc-gain K --dfc-state; None or 0: none.";
 
 py::array_t<double> state6(const sim::JointState& s) {
   return to_numpy(std::vector<double>{s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]});
@@ -37,13 +40,13 @@ struct Step {
 };
 Step describe_step(const BipedParams& p, const sim::StepResult& s) { return {s, analysis::describe(p, s)}; }
 
-using Gait = study::gait::Result;
+// The gait with the configuration that found it (its control is part of the JSON form).
+struct Gait : study::gait::Result {
+  study::gait::Config config;
+};
 
 // The dictionary `kneewalk fixed-point --json` prints: the library's one JSON form of a gait.
-py::dict cli_json(const Gait& r) {
-  const nlohmann::json j = study::gait::to_json(r);
-  return py::module_::import("json").attr("loads")(j.dump()).cast<py::dict>();
-}
+py::dict cli_json(const Gait& r) { return json_to_python(study::gait::to_json(r, r.config)).cast<py::dict>(); }
 
 py::dict simulate(const study::trajectory::Config& c) {
   checked_count("steps", c.steps, Range::count(1, 1e6));
@@ -89,7 +92,7 @@ void bind_gait(py::module_& m) {
       .def_readonly("impact_loss", &GaitDescriptors::impact_loss, "kinetic energy lost at heel strike [J]")
       .def_readonly("scuffed", &GaitDescriptors::scuffed, "the swing foot went below the ground mid-swing")
       .def(
-          "as_dict",
+          "to_dict",
           [](const GaitDescriptors& d) {
             return py::dict(py::arg("step_period") = d.step_period, py::arg("step_length") = d.step_length,
                             py::arg("speed") = d.speed, py::arg("specific_resistance") = d.specific_resistance,
@@ -164,11 +167,21 @@ void bind_gait(py::module_& m) {
       .def_property_readonly("residual", [](const Gait& r) { return r.gait.fp.residual; }, "|P(x) - x|")
       .def_property_readonly("descriptors", [](const Gait& r) { return r.descriptors; },
                              "GaitDescriptors of the step from the fixed point")
+      .def_property_readonly(
+          "controlled_multipliers",
+          [](const Gait& r) -> py::object {
+            if (!r.config.control) return py::none();
+            return to_numpy(std::vector<std::complex<double>>(r.controlled_multipliers));
+          },
+          "With dfc_gain: the multipliers of the controlled (augmented) map, largest modulus first; None otherwise")
       .def("to_dict", &cli_json, "The object `kneewalk fixed-point --json` prints, with the same keys and values.")
       .def("__repr__", [](const Gait& r) {
         const Vec3& x = r.gait.fp.x;
         return "GaitFixedPoint(section=[" + format_number(x[0]) + ", " + format_number(x[1]) + ", " +
                format_number(x[2]) + "], spectral_radius=" + format_number(r.gait.fp.spectral_radius()) +
+               (r.config.control && !r.controlled_multipliers.empty()
+                    ? ", controlled_spectral_radius=" + format_number(std::abs(r.controlled_multipliers[0]))
+                    : std::string()) +
                ", step_period=" + format_number(r.descriptors.step_period) + ")";
       });
 
@@ -178,34 +191,38 @@ void bind_gait(py::module_& m) {
   m.def(
       "fixed_point",
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
-         const std::optional<Vec3>& guess, int settle, bool sensitivities) {
-        const study::gait::Config c{.model = model(p, r, scuffing),
-                                    .guess = guess,
-                                    .settle = static_cast<int>(checked_count("settle", settle, Range::count(0, 1e6))),
-                                    .sensitivities = sensitivities,
-                                    .control = std::nullopt};
+         double slope, const std::optional<Vec3>& guess, int settle, bool sensitivities,
+         const std::optional<double>& dfc_gain, const std::string& dfc_state) {
+        Gait g;
+        g.config = {.model = walker_inputs(p, r, scuffing, slope),
+                    .guess = guess,
+                    .settle = static_cast<int>(checked_count("settle", settle, Range::count(0, 1e6))),
+                    .sensitivities = sensitivities,
+                    .control = dfc_arg(dfc_gain, dfc_state)};
         try {
           py::gil_scoped_release unlocked;
-          return study::gait::run(c);
+          static_cast<study::gait::Result&>(g) = study::gait::run(g.config);
         } catch (const study::gait::NoGait& e) {
           throw WalkFailure(e.what(), e.outcome);
         }
+        return g;
       },
       MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = study::gait::Config{}.settle,
-      py::arg("sensitivities") = false,
+      py::arg("sensitivities") = false, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1",
       (std::string("The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
                    "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`; with\n"
                    "sensitivities=True also the derivatives in (Am, Tset, delta) of the fixed point and of T,\n"
                    "step length, speed, specific resistance and clearance (exact, by the implicit-function theorem), as\n"
                    "`kneewalk fixed-point --sensitivities`.\n\n") +
-       kModelArgsDoc + "\n\nReturns GaitFixedPoint; raises WalkError when there is no gait.")
+       kModelArgsDoc + "\n" + kDfcArgsDoc +
+       "\n\nReturns GaitFixedPoint (to_dict() is `fixed-point --json`); raises WalkError when there is no gait.")
           .c_str());
 
   m.def(
       "poincare_map",
       [](const Vec3& x, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-         const std::string& scuffing) {
-        const Model mdl = model(p, r, scuffing);
+         const std::string& scuffing, double slope) {
+        const Model mdl = walker_inputs(p, r, scuffing, slope);
         const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
         py::gil_scoped_release unlocked;
         return describe_step(mdl.params, analysis::poincare_map(w, x).step);
@@ -218,9 +235,9 @@ void bind_gait(py::module_& m) {
   m.def(
       "walk",
       [](const Vec3& x, int steps, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-         const std::string& scuffing) {
+         const std::string& scuffing, double slope) {
         checked_count("steps", steps, Range::count(1, 1e6));
-        const Model mdl = model(p, r, scuffing);
+        const Model mdl = walker_inputs(p, r, scuffing, slope);
         const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
         sim::WalkResult res;
         {
@@ -240,14 +257,24 @@ void bind_gait(py::module_& m) {
   m.def(
       "simulate",
       [](int steps, double rate, const std::optional<Vec3>& init, const std::optional<BipedParams>& p,
-         const std::optional<ReferenceParams>& r, const std::string& scuffing) {
-        return simulate({.model = model(p, r, scuffing), .steps = steps, .rate = rate, .init = init, .control = std::nullopt});
+         const std::optional<ReferenceParams>& r, const std::string& scuffing, double slope, double terrain_sigma,
+         std::uint64_t seed, const std::optional<double>& dfc_gain, const std::string& dfc_state) {
+        return simulate({.model = walker_inputs(p, r, scuffing, slope),
+                         .steps = steps,
+                         .rate = rate,
+                         .init = init,
+                         .terrain_sigma = checked("terrain_sigma", terrain_sigma, Range::between(0.0, 0.2)),
+                         .seed = seed,
+                         .control = dfc_arg(dfc_gain, dfc_state)});
       },
-      py::arg("steps") = study::trajectory::Config{}.steps, py::arg("rate") = study::trajectory::Config{}.rate, py::arg("init") = py::none(), MODEL_ARGS,
+      py::arg("steps") = study::trajectory::Config{}.steps, py::arg("rate") = study::trajectory::Config{}.rate,
+      py::arg("init") = py::none(), MODEL_ARGS, py::kw_only(), py::arg("terrain_sigma") = 0.0,
+      py::arg("seed") = study::trajectory::Config{}.seed, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1",
       (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"
                    "`kneewalk simulate --steps N --rate HZ --init th1,dth1,dth2` (init default: the paper's\n"
-                   "fixed point).\n\n") +
-       kModelArgsDoc +
+                   "fixed point). On rough ground (terrain_sigma > 0, as --terrain-sigma) step k lands\n"
+                   "h_k ~ N(0, terrain_sigma^2) above its stance level, the heights of terrain walk 0 of `seed`.\n\n") +
+       kModelArgsDoc + "\n" + kDfcArgsDoc +
        "\n\nReturns {column: 1-D array} with the CLI's columns: t, step, phase, theta1..3, dtheta1..3,\n"
        "energy, torque, clearance, knee_angle, hip_x, hip_z, hip_swing_com. The arrays own the\n"
        "simulator's buffers (no copy). Raises WalkError when a step fails, as the CLI does.")

@@ -4,8 +4,12 @@
 #include <cstdlib>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/parallel.hpp"
 #include "bindings.hpp"
 #include "io/build_info.hpp"
+#include "model/fields.hpp"
 
 namespace kneewalk::python {
 
@@ -41,6 +45,80 @@ py::object make_enum(py::module_& m, const char* name, const char* doc,
 py::handle outcome_enum() { return outcome_type(); }
 py::handle basin_class_enum() { return basin_class_type(); }
 
+py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, Range::count(0, 1024))); }
+
+sim::WalkerInputs walker_inputs(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
+                                const std::string& scuffing, double slope) {
+  sim::WalkerInputs in{p.value_or(BipedParams{}), r.value_or(ReferenceParams{}), scuffing_arg(scuffing)};
+  in.params.slope = slope;
+  in.params.validate();  // the slope's range, in the model's words
+  return in;
+}
+
+std::optional<analysis::dfc::Control> dfc_arg(const std::optional<double>& gain, const std::string& state) {
+  const auto s = analysis::dfc::parse_feedback(state);
+  if (!s) throw std::invalid_argument("dfc_state = '" + state + "': expected 'th1', 'dth1' or 'dth2'");
+  if (!gain || *gain == 0.0) return std::nullopt;
+  analysis::dfc::Control c;
+  c.gain = checked("dfc_gain", *gain, Range{});
+  c.state = *s;
+  return c;
+}
+
+namespace {
+py::object deep_copy(const py::handle& o) { return py::module_::import("copy").attr("deepcopy")(o); }
+// A convenient attribute, else a key of the JSON object, else of the sidecar; nullopt when none has it.
+std::optional<py::object> key_of(const StudyResult& r, const std::string& key) {
+  if (r.extras.contains(key)) return r.extras[py::str(key)];
+  for (const py::object& o : {r.json, r.meta})
+    if (!o.is_none() && o.cast<py::dict>().contains(key)) return deep_copy(o[py::str(key)]);
+  return std::nullopt;
+}
+}  // namespace
+
+void bind_result(py::module_& m) {
+  py::class_<StudyResult>(
+      m, "StudyResult",
+      "The result of a study: `study` names it (the CLI command or figure stage). to_dict() is the\n"
+      "object the CLI's --json prints; a study without --json (the figure stages) gives\n"
+      "{'tables': {name: {column: array}}, 'meta': sidecar}. Keys of the JSON object (else of the\n"
+      "sidecar) read as attributes (r.radius); r['name'] is a column of the first table, else a key.")
+      .def_readonly("study", &StudyResult::study, "the CLI command or figure stage this is the result of")
+      .def_property_readonly("meta", [](const StudyResult& r) { return deep_copy(r.meta); },
+                             "the sidecar the CLI writes beside the datasets (None without datasets)")
+      .def_property_readonly("tables", [](const StudyResult& r) { return py::dict(r.tables); },
+                             "{name: {column: array}}: the datasets' columns, as the CLI's CSV (empty without)")
+      .def(
+          "to_dict",
+          [](const StudyResult& r) -> py::object {
+            if (!r.json.is_none()) return deep_copy(r.json);
+            return py::dict(py::arg("tables") = py::dict(r.tables), py::arg("meta") = deep_copy(r.meta));
+          },
+          "The CLI's --json object; without one, {'tables': ..., 'meta': ...}.")
+      .def(
+          "__getitem__",
+          [](const StudyResult& r, const std::string& key) -> py::object {
+            for (const auto& [name, table] : r.tables) {
+              const py::dict first = py::reinterpret_borrow<py::dict>(table);
+              if (first.contains(key)) return first[py::str(key)];
+              break;
+            }
+            if (auto v = key_of(r, key)) return *v;
+            throw py::key_error(key);
+          },
+          "A column of the first table, else a key of the JSON object or the sidecar.")
+      .def(
+          "__getattr__",
+          [](const StudyResult& r, const std::string& key) -> py::object {
+            if (auto v = key_of(r, key)) return *v;
+            throw py::attribute_error("StudyResult (" + r.study + ") has no attribute '" + key + "'");
+          },
+          "A key of the JSON object, else of the sidecar.")
+      .def("__repr__", [](const StudyResult& r) { return "StudyResult(" + r.study + ": " + r.headline + ")"; });
+}
+
 py::dict dataset_to_dict(const io::Dataset& d) {
   py::dict out;
   for (std::size_t c = 0; c < d.columns().size(); ++c) {
@@ -73,22 +151,33 @@ PYBIND11_MODULE(kneewalk, m) {
 The C++ library behind the `kneewalk` command line, called exactly as the command line calls it,
 so every number here is the command line's to the last bit.
 
-Parameters (validated on construction; a bad value raises ValueError naming the parameter):
-    BipedParams          Table I: masses, segment lengths, foot radius R, g
-    ReferenceParams      eq. (4): knee flexion amplitude Am, settling time Tset, delay delta
+Parameters (validated on construction; a bad value raises ValueError naming the parameter;
+every params= / reference= argument also takes a plain dict of the class's keywords):
+    BipedParams          Table I: masses, segment lengths, foot radius R, g (l = a2 + a3 unless given)
+    ReferenceParams      eq. (4): knee flexion amplitude Am, settling time Tset, delay delta; or
+                         shape=[...], the Bezier ordinates of the flexion
     TelescopicParams, TelescopicReference   the telescopic-leg biped of Figs. 3-4
 
-The gait (Sections 5-6):
+The gait (Sections 5-6); `slope` [rad] as the CLI's --slope, dfc_gain/dfc_state as --dfc-gain:
     paper_fixed_point()  the printed post-impact state (theta1, dtheta1, dtheta2)
-    fixed_point(...)     the period-1 gait: state, Floquet multipliers, Jacobian, descriptors
+    fixed_point(...)     the period-1 gait (`kneewalk fixed-point`): state, multipliers, descriptors
     poincare_map(x, ...) one step from a post-impact state -> StepResult (outcome, next, ...)
     walk(x, steps, ...)  several steps -> list of StepResult
-    simulate(...)        sampled trajectory: dict of NumPy arrays, the columns of `kneewalk simulate`
+    simulate(...)        sampled trajectory (`kneewalk simulate`), on rough ground with terrain_sigma
 
-Studies (threads; the GIL is released while they run):
-    sweep(param, start, stop, step, ...)   Figs. 12-14: continuation and fixed points per radius
-    basin(slice, res, ...)                 Fig. 15: basin slices a, b, c or the volume
+Studies, named as the CLI's commands (threads; the GIL is released while they run; the numbers
+do not depend on the thread count). Each result has to_dict(): the command's --json object, or
+a dataset's columns with its sidecar:
+    sweep(param, start, stop, step, ...)   Figs. 12-14 (`kneewalk sweep`) -> SweepResult
+    basin(slice, res, ...)                 Fig. 15 (`kneewalk basin`): slices a, b, c or the volume
     basin_points(points, ...)              classify any (n, 3) array of post-impact states
+    basin_ball(...)                        the largest ball in the basin (`kneewalk basin-ball`)
+    optimize(...)                          least specific resistance (`kneewalk optimize`)
+    gsn(...)                               gait sensitivity norm (`kneewalk gsn`)
+    mfpt(sigma, ...), mfpt_markov(sigma, ...)   mean first-passage time: Monte Carlo
+                                           (`kneewalk mfpt`) and the Markov chain
+    orbit(...)                             orbit diagram and Newton cascade (figure stage orbit_am)
+    dfc_region(...), dfc_compare(...)      delayed feedback control (figure stages dfc_*)
 
 Other models:
     telescopic_fixed_point(...), telescopic_simulate(...), telescopic_spec(path)
@@ -144,8 +233,12 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
     }
   });
 
+  bind_result(m);
   bind_params(m);
   bind_gait(m);
   bind_studies(m);
+  bind_terrain(m);
+  bind_optimize(m);
+  bind_bifurcation(m);
   bind_other_models(m);
 }

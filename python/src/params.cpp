@@ -3,6 +3,7 @@
 // Objects are immutable and always valid: replace(**kw) returns a validated copy.
 #include <span>
 #include <sstream>
+#include <type_traits>
 
 #include "bindings.hpp"
 #include "model/fields.hpp"
@@ -13,10 +14,39 @@ namespace kneewalk::python {
 
 namespace {
 
+// The members outside the field tables, by type: ReferenceParams' Bezier ordinates `shape`.
+bool assign_extra(BipedParams&, const std::string&, const py::handle&) { return false; }
+bool assign_extra(ReferenceParams& r, const std::string& name, const py::handle& value) {
+  if (name != "shape") return false;
+  if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value))
+    throw py::type_error("ReferenceParams: parameter shape must be a sequence of numbers (the Bezier ordinates [rad])");
+  r.shape.clear();
+  for (const py::handle c : value.cast<py::sequence>()) {
+    if (py::isinstance<py::bool_>(c) || !PyNumber_Check(c.ptr()))
+      throw py::type_error("ReferenceParams: parameter shape must hold numbers, not " +
+                           std::string(py::str(py::type::handle_of(c).attr("__name__"))));
+    r.shape.push_back(c.cast<double>());
+  }
+  return true;
+}
 template <class P>
-void assign(P& p, const py::kwargs& kw, std::span<const Field<P>> fields, const char* cls) {
+bool assign_extra(P&, const std::string&, const py::handle&) {
+  return false;
+}
+
+// l is a2 + a3 by definition: naming a segment without l keeps the leg whole, so that
+// BipedParams(a2=0.5) is the leg of thigh 0.5 m rather than an error.
+void derive(BipedParams& p, const py::dict& kw) {
+  if (!kw.contains("l") && (kw.contains("a2") || kw.contains("a3"))) p.l = p.a2 + p.a3;
+}
+template <class P>
+void derive(P&, const py::dict&) {}
+
+template <class P>
+void assign(P& p, const py::dict& kw, std::span<const Field<P>> fields, const char* cls) {
   for (const auto& [key, value] : kw) {
     const std::string name = py::str(key);
+    if (assign_extra(p, name, value)) continue;
     const Field<P>* f = nullptr;
     for (const auto& candidate : fields)
       if (name == candidate.name) f = &candidate;
@@ -26,7 +56,18 @@ void assign(P& p, const py::kwargs& kw, std::span<const Field<P>> fields, const 
                            std::string(py::str(py::type::handle_of(value).attr("__name__"))));
     p.*(f->member) = value.template cast<double>();
   }
+  derive(p, kw);
   p.validate();  // ParameterError is a std::invalid_argument: ValueError naming the parameter
+}
+
+// {name: value} of the field table, and the extra members.
+template <class P>
+py::dict to_dict(const P& p, std::span<const Field<P>> fields) {
+  py::dict d;
+  for (const auto& f : fields) d[f.name] = p.*f.member;
+  if constexpr (std::is_same_v<P, ReferenceParams>)
+    if (!p.shape.empty()) d["shape"] = py::cast(p.shape);  // a Bezier flexion; eq. (4) has none
+  return d;
 }
 
 template <class P>
@@ -41,9 +82,10 @@ std::string field_list(std::span<const Field<P>> fields) {
 }
 
 template <class P>
-py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& what, std::span<const Field<P>> fields) {
+py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& what, std::span<const Field<P>> fields,
+                         const std::string& more = "") {
   const std::string doc = what + "\n\nKeyword construction; unnamed parameters keep their defaults:\n" +
-                          field_list(fields) +
+                          field_list(fields) + more +
                           "\nInvalid values raise ValueError naming the parameter. Immutable: use replace().";
   py::class_<P> c(m, cls, doc.c_str());
   c.def(py::init([fields, cls](const py::kwargs& kw) {
@@ -66,32 +108,29 @@ py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& wh
       },
       "A copy with the named parameters changed (validated).");
   c.def(
-      "as_dict",
-      [fields](const P& p) {
-        py::dict d;
-        for (const auto& f : fields) d[f.name] = p.*f.member;
-        return d;
-      },
-      "{name: value} of every parameter, in the field table's order.");
+      "to_dict", [fields](const P& p) { return to_dict(p, fields); },
+      std::is_same_v<P, ReferenceParams> ? "{name: value} of every parameter, in the field table's order; 'shape' too when it is set."
+                                         : "{name: value} of every parameter, in the field table's order.");
   c.def("__repr__", [fields, cls](const P& p) {
     std::string s = std::string(cls) + "(";
     for (const auto& f : fields)
       s += std::string(&f == fields.data() ? "" : ", ") + f.name + "=" + std::string(py::repr(py::float_(p.*f.member)));
+    if constexpr (std::is_same_v<P, ReferenceParams>)
+      if (!p.shape.empty()) s += ", shape=" + std::string(py::repr(py::cast(p.shape)));
     return s + ")";
   });
   auto values = [fields](const P& p) {
     py::list v;
     for (const auto& f : fields) v.append(p.*f.member);
+    if constexpr (std::is_same_v<P, ReferenceParams>) v.append(py::tuple(py::cast(p.shape)));
     return py::tuple(v);
   };
   c.def("__eq__", [values](const P& a, const P& b) { return values(a).equal(values(b)); }, py::is_operator());
   c.def("__hash__", [values](const P& p) { return py::hash(values(p)); });
-  c.def(py::pickle([values](const P& p) { return values(p); },
-                   [fields, cls](const py::tuple& t) {
-                     py::kwargs kw;
-                     for (std::size_t i = 0; i < fields.size(); ++i) kw[fields[i].name] = t[i];
+  c.def(py::pickle([fields](const P& p) { return to_dict(p, fields); },
+                   [fields, cls](const py::dict& d) {
                      P p;
-                     assign(p, kw, fields, cls);
+                     assign(p, d, fields, cls);
                      return p;
                    }));
   return c;
@@ -103,7 +142,7 @@ void bind_params(py::module_& m) {
   bind_fields<BipedParams>(m, "BipedParams",
                     "Physical parameters of the kneed biped (Table I). The stance leg is one rigid body whose\n"
                     "m1, r1, I are derived from the swing leg's segments.",
-                    biped_fields())
+                    biped_fields(), "\nl defaults to a2 + a3 when a segment is named without it.")
       .def_property_readonly("m1", &BipedParams::m1, "stance leg mass m2 + m3 [kg] (derived)")
       .def_property_readonly("r1", &BipedParams::r1, "stance leg centre of mass from the sole end [m] (derived)")
       .def_property_readonly("I", &BipedParams::I, "stance leg inertia about its centre of mass [kg m^2] (derived)")
@@ -119,7 +158,11 @@ void bind_params(py::module_& m) {
            "The Section 6.1 family: thigh length a2 with a2 + a3 = l, r2 = a2/2, r3 = a3/2.");
   bind_fields<ReferenceParams>(m, "ReferenceParams",
                         "The knee flexion reference of eq. (4): bending from delta to Tset, amplitude Am.",
-                        reference_fields());
+                        reference_fields(),
+                        "    shape = []: Bezier ordinates [rad] of the flexion on [0, Tset] instead of eq. (4)\n"
+                        "      (Am unused, delta must be 0); at most 12, each in [-pi, pi]\n")
+      .def_property_readonly("shape", [](const ReferenceParams& r) { return r.shape; },
+                             "Bezier ordinates of the flexion [rad]; empty: eq. (4)");
   bind_fields<TelescopicParams>(m, "TelescopicParams",
                          "The telescopic-leg biped of Fig. 3 (point masses, point feet). The paper does not print\n"
                          "its parameters: paper/telescopic.toml holds the assumed ones (see telescopic_spec()).",

@@ -1,6 +1,8 @@
 // The studies of Section 6: parameter sweeps (Figs. 12-14) and the basin of attraction (Fig. 15),
 // set up as `kneewalk sweep` and `kneewalk basin` set them up. Both run on threads with the GIL
 // released; their results do not depend on the thread count.
+#include <chrono>
+#include <cmath>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -17,37 +19,42 @@ struct Sweep {
   py::dict table;
   py::object summary;
   py::array_t<double> grid;
+  py::object meta;
+  std::string headline;
 };
 
-py::object json_to_python(const nlohmann::json& j) {
-  return py::module_::import("json").attr("loads")(j.dump());
-}
-
-unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, Range::count(0, 1024))); }
-
+// As the CLI's basin_setup (app/cli/basin_options.cpp): the model, its scuffing, the rules, the control.
 analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
-                                 const std::string& scuffing, int max_steps, double capture_tol, double cycle_tol) {
+                                 const std::string& scuffing, double slope, int max_steps, double capture_tol,
+                                 double cycle_tol, const std::optional<double>& dfc_gain, const std::string& dfc_state) {
+  const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
   analysis::BasinSetup s;
-  if (p) s.params = *p;
-  if (r) s.ref = *r;
-  s.sim.scuffing = scuffing_arg(scuffing);
+  s.params = in.params;
+  s.ref = in.ref;
+  s.sim.scuffing = in.scuffing;
   s.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
   s.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
   s.basin.cycle_tol = checked("cycle_tol", cycle_tol, Range::between(0.0, 1.0));
+  s.control = dfc_arg(dfc_gain, dfc_state);
   return s;
 }
 
-#define BASIN_ARGS                                                                                       \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",   \
-  py::arg("max_steps") = analysis::BasinOptions{}.max_steps,                                            \
-  py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,                                        \
-  py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol, py::arg("threads") = 0
+// scuffing defaults to 'ends-step' as the CLI's --scuffing does everywhere, so that the same
+// call gives the same numbers as `kneewalk basin`; Fig. 15 itself has scuffing='ignored'.
+#define BASIN_ARGS                                                                                         \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",   \
+  py::arg("max_steps") = analysis::BasinOptions{}.max_steps,                                              \
+  py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,                                          \
+  py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol, py::arg("threads") = 0, py::kw_only(),       \
+  py::arg("slope") = 0.0, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1"
 constexpr const char* kBasinArgsDoc =
-    "params, reference: the model (default Table I and the Section 6.3 reference); scuffing:\n"
-    "'ignored' (the paper's choice here) or 'ends-step'; max_steps, capture_tol, cycle_tol: the\n"
-    "membership rules of analysis/basin.hpp (as the CLI's --max-steps --capture-tol --cycle-tol);\n"
-    "threads: 0 for KNEEWALK_THREADS or all cores. The fixed point is found first by Newton from\n"
-    "the printed one.";
+    "params, reference: the model, objects or dicts (default Table I and the Section 6.3 reference);\n"
+    "scuffing: 'ends-step' (the CLI's default) or 'ignored' (the paper's choice for Fig. 15); max_steps,\n"
+    "capture_tol, cycle_tol: the membership rules of analysis/basin.hpp (as the CLI's --max-steps\n"
+    "--capture-tol --cycle-tol); threads: 0 for KNEEWALK_THREADS or all cores; slope [rad] as --slope;\n"
+    "dfc_gain, dfc_state: the basin of the gait under delayed feedback control, as --dfc-gain\n"
+    "--dfc-state (each point walked by the controlled map from (x0, x0)). The fixed point is found\n"
+    "first by Newton from the printed one.";
 
 }  // namespace
 
@@ -59,14 +66,24 @@ void bind_studies(py::module_& m) {
       .def_readonly("summary", &Sweep::summary,
                     "per radius: convergence range, least specific resistance, period doublings (the sidecar's summary)")
       .def_readonly("grid", &Sweep::grid, "the swept values")
+      .def_readonly("meta", &Sweep::meta, "the sidecar `kneewalk sweep -o` writes beside the CSV (summary included)")
       .def("__getitem__", [](const Sweep& s, const std::string& c) -> py::object { return s.table[py::str(c)]; },
-           "A column of the table.");
+           "A column of the table.")
+      .def(
+          "to_dict",
+          [](const Sweep& s) {
+            return py::dict(py::arg("table") = py::dict(s.table),
+                            py::arg("meta") = py::module_::import("copy").attr("deepcopy")(s.meta));
+          },
+          "{'table': {column: array}, 'meta': sidecar}: the CSV and sidecar of `kneewalk sweep -o`.")
+      .def("__repr__", [](const Sweep& s) { return "SweepResult(" + s.headline + ")"; });
 
   m.def(
       "sweep",
       [](const std::string& param, double start, double stop, double step, const std::vector<double>& radii,
          const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
-         int max_steps, bool fixed_points, int threads) {
+         int max_steps, bool fixed_points, int threads, double slope, const std::optional<double>& dfc_gain,
+         const std::string& dfc_state) {
         analysis::SweepSpec spec;
         const auto which = analysis::parse_sweep_param(param);
         if (!which) throw std::invalid_argument("unknown parameter '" + param + "' (expected Am, delta or a2)");
@@ -78,9 +95,11 @@ void bind_studies(py::module_& m) {
           throw std::invalid_argument("stop = " + format_number(stop) + " is below start = " + format_number(start));
         if (radii.empty()) throw std::invalid_argument("radii: expected at least one foot radius");
         spec.radii = radii;
-        if (p) spec.base = *p;
-        if (r) spec.ref = *r;
-        spec.continuation.scuffing = scuffing_arg(scuffing);
+        const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
+        spec.base = in.params;
+        spec.ref = in.ref;
+        spec.continuation.scuffing = in.scuffing;
+        spec.continuation.control = dfc_arg(dfc_gain, dfc_state);
         spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
@@ -90,31 +109,40 @@ void bind_studies(py::module_& m) {
           res = study::sweep::run(spec, /*quiet=*/true);
         }
         std::vector<double> grid = res.grid;
-        return Sweep{dataset_to_dict(study::sweep::to_dataset(res)), json_to_python(study::sweep::summary_json(res)),
-                     to_numpy(std::move(grid))};
+        const io::Dataset table = study::sweep::to_dataset(res);
+        std::string headline = param + " from " + format_number(start) + " to " + format_number(stop) + " by " +
+                               format_number(step) + ", " + std::to_string(res.grid.size()) + " values x " +
+                               std::to_string(radii.size()) + " radii, " + std::to_string(table.rows()) + " rows";
+        for (const auto& rs : res.summary)
+          if (rs.any) headline += "; R=" + format_number(rs.R) + " converges";
+        return Sweep{dataset_to_dict(table), json_to_python(study::sweep::summary_json(res)), to_numpy(std::move(grid)),
+                     json_to_python(study::sweep::meta(res)), headline};
       },
       py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = study::sweep::Config{}.step,
       py::arg("radii") = study::sweep::Config{}.radii, py::arg("params") = py::none(),
       py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",
       py::arg("max_steps") = analysis::ContinuationOptions{}.max_steps, py::arg("fixed_points") = true,
-      py::arg("threads") = 0,
+      py::arg("threads") = 0, py::kw_only(), py::arg("slope") = 0.0, py::arg("dfc_gain") = py::none(),
+      py::arg("dfc_state") = "th1",
       "Parameter study along param ('Am', 'delta' or 'a2', the Section 6.1 family) from start to stop\n"
       "by step, for each foot radius in radii, as `kneewalk sweep`: continuation from the base model's\n"
       "value outward, and the period-1 fixed point with its multipliers at every value.\n\n"
       "params, reference: the base model (R and the swept parameter replaced); scuffing: 'ends-step' or\n"
       "'ignored' (Figs. 13-14); max_steps: steps walked per value before giving up on settling; fixed_points:\n"
-      "False skips Newton; threads: 0 for KNEEWALK_THREADS or all cores.\n\n"
+      "False skips Newton; threads: 0 for KNEEWALK_THREADS or all cores; slope [rad] as --slope; dfc_gain,\n"
+      "dfc_state: the walk under delayed feedback control, as --dfc-gain --dfc-state.\n\n"
       "Returns SweepResult (table, summary, grid). Fig. 13 is sweep('Am', 1.0, 1.5, scuffing='ignored').");
 
   m.def(
       "basin",
       [](const std::string& slice, int res, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r, const std::string& scuffing, int max_steps, double capture_tol,
-         double cycle_tol, int threads) {
+         double cycle_tol, int threads, double slope, const std::optional<double>& dfc_gain,
+         const std::string& dfc_state) {
         if (slice != "a" && slice != "b" && slice != "c" && slice != "volume")
           throw std::invalid_argument("slice = '" + slice + "': expected 'a', 'b', 'c' or 'volume'");
         study::basin::Config c;
-        c.setup = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
+        c.setup = basin_setup(p, r, scuffing, slope, max_steps, capture_tol, cycle_tol, dfc_gain, dfc_state);
         c.volume = slice == "volume";
         if (!c.volume) c.slices = slice;
         c.res = res;
@@ -141,10 +169,12 @@ void bind_studies(py::module_& m) {
       "basin_points",
       [](const py::array_t<double>& points, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r, const std::string& scuffing, int max_steps, double capture_tol,
-         double cycle_tol, int threads) {
+         double cycle_tol, int threads, double slope, const std::optional<double>& dfc_gain,
+         const std::string& dfc_state) {
         if (points.ndim() != 2 || points.shape(1) != 3)
           throw std::invalid_argument("points: expected an (n, 3) array of (theta1, dtheta1, dtheta2)");
-        const analysis::BasinSetup s = basin_setup(p, r, scuffing, max_steps, capture_tol, cycle_tol);
+        const analysis::BasinSetup s =
+            basin_setup(p, r, scuffing, slope, max_steps, capture_tol, cycle_tol, dfc_gain, dfc_state);
         const unsigned n = threads_of(threads);
         const auto x = points.unchecked<2>();  // reads the caller's buffer in place, any strides
         const std::size_t count = static_cast<std::size_t>(points.shape(0));
@@ -172,6 +202,66 @@ void bind_studies(py::module_& m) {
        kBasinArgsDoc +
        "\n\nReturns {'class': int8 (BasinClass values), 'steps': int32, 'period': int32}, each of length n.")
           .c_str());
+
+  m.def(
+      "basin_ball",
+      [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
+         double slope, int directions, double march, double max_radius, double tolerance, double capture_tol,
+         const std::optional<std::string>& slices, int threads) {
+        const auto t0 = std::chrono::steady_clock::now();
+        // As `kneewalk basin-ball`: the basin's default rules but --capture-tol, no control.
+        const analysis::BasinSetup s = basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps,
+                                                   capture_tol, analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
+        analysis::BallOptions o;
+        o.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
+        o.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        o.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
+        o.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        const int n = static_cast<int>(threads_of(threads));
+        nlohmann::json j;
+        {
+          py::gil_scoped_release unlocked;
+          const analysis::BasinModel model = analysis::make_basin_model(s);
+          const analysis::BallResult b = study::basin::ball(model, o, n, /*quiet=*/true);
+          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          nlohmann::json radii = nlohmann::json::object();
+          if (slices) {
+            const io::Dataset d = io::read_csv(*slices);
+            for (const char* g : {"a", "b", "c"}) {
+              const double sr = study::basin::slice_ball_radius(d, model.classifier.metric(), g);
+              if (std::isfinite(sr)) radii[g] = sr;
+            }
+          }
+          const Vec3 worst = model.classifier.metric().along(b.worst_direction, b.radius);
+          // The keys and order of `kneewalk basin-ball --json` (app/cli/basin_cmd.cpp).
+          j = {{"radius", b.radius},
+               {"paper", 0.0538},
+               {"directions", o.directions},
+               {"worst_direction", {b.worst_direction[0], b.worst_direction[1], b.worst_direction[2]}},
+               {"worst_point", {worst[0], worst[1], worst[2]}},
+               {"exit_class", analysis::to_string(b.worst_class)},
+               {"slice_radii", radii},
+               {"seconds", secs}};
+        }
+        return StudyResult{"basin-ball",
+                           "radius " + format_number(100.0 * j["radius"].get<double>()) + " % (paper 5.38 %), " +
+                               std::to_string(o.directions) + " directions, nearest exit " +
+                               j["exit_class"].get<std::string>(),
+                           json_to_python(j)};
+      },
+      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",
+      py::kw_only(), py::arg("slope") = 0.0, py::arg("directions") = analysis::BallOptions{}.directions,
+      py::arg("march") = analysis::BallOptions{}.march, py::arg("max_radius") = analysis::BallOptions{}.max_radius,
+      py::arg("tolerance") = analysis::BallOptions{}.tolerance,
+      py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol, py::arg("slices") = py::none(),
+      py::arg("threads") = 0,
+      "The largest ball (relative metric) around the fixed point inside the basin, as `kneewalk\n"
+      "basin-ball`: `directions` rays on a Fibonacci sphere, each marched out by `march` to `max_radius`\n"
+      "and bisected to `tolerance`. The paper's 5.38 % has scuffing='ignored' (Section 6.3).\n\n"
+      "params, reference: objects or dicts; slope [rad]; capture_tol as --capture-tol; slices: the path\n"
+      "of a basin dataset (CSV) whose slices verify the radius, as --slices; threads as -j.\n\n"
+      "Returns StudyResult; to_dict() is the `basin-ball --json` object (radius, paper, directions,\n"
+      "worst_direction, worst_point, exit_class, slice_radii, seconds).");
 }
 
 }  // namespace kneewalk::python

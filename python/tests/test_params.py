@@ -12,14 +12,14 @@ def test_keyword_construction_keeps_the_other_defaults():
     p = kw.BipedParams(R=0.45)
     assert p.R == 0.45
     assert p.replace(R=0.5) == kw.BipedParams()
-    assert kw.ReferenceParams(Am=1.3).as_dict() == {"Am": 1.3, "Tset": 0.8, "delta": 0.2}
+    assert kw.ReferenceParams(Am=1.3).to_dict() == {"Am": 1.3, "Tset": 0.8, "delta": 0.2}
 
 
 def test_fields_are_the_cli_flags(cli):
     # One field table names each parameter: the module's keywords are the CLI's model flags.
     flags = set(re.findall(r"--(\w+)", cli("fixed-point", "--help").stdout))
     for cls in (kw.BipedParams, kw.ReferenceParams):
-        assert set(cls().as_dict()) <= flags
+        assert set(cls().to_dict()) <= flags
 
 
 def test_immutable_hashable_picklable_and_repr_round_trips():
@@ -27,7 +27,7 @@ def test_immutable_hashable_picklable_and_repr_round_trips():
     with pytest.raises(AttributeError):
         p.R = 0.4
     assert pickle.loads(pickle.dumps(p)) == p
-    assert hash(p) == hash(kw.BipedParams(**p.as_dict()))
+    assert hash(p) == hash(kw.BipedParams(**p.to_dict()))
     assert eval(repr(p), {"BipedParams": kw.BipedParams}) == p
 
 
@@ -45,7 +45,7 @@ def test_derived_stance_leg_follows_the_segments():
     [
         (lambda: kw.BipedParams(m2=-1.0), "m2"),
         (lambda: kw.BipedParams(g=math.nan), "g"),
-        (lambda: kw.BipedParams(a2=0.5), "l"),  # l must equal a2 + a3
+        (lambda: kw.BipedParams(a2=0.5, l=1.0), "l"),  # l must equal a2 + a3
         (lambda: kw.BipedParams(R=1.5), "R"),
         (lambda: kw.BipedParams().replace(r3=0.7), "r3"),
         (lambda: kw.ReferenceParams(delta=0.9), "delta"),
@@ -81,3 +81,54 @@ def test_unknown_keywords_and_non_numbers_are_type_errors():
         kw.BipedParams(R="0.5")
     with pytest.raises(TypeError):
         kw.BipedParams(R=True)
+
+
+def test_l_is_derived_from_the_segments_unless_given():
+    p = kw.BipedParams(a2=0.5)
+    assert (p.a2, p.a3, p.l) == (0.5, 0.6, 0.5 + 0.6)
+    assert kw.BipedParams(a3=0.5).l == 0.4 + 0.5
+    assert kw.BipedParams().replace(a2=0.45).l == 0.45 + 0.6
+    assert kw.BipedParams(a2=0.45, a3=0.55, l=1.0).l == 1.0
+
+
+def test_reference_shape_is_the_bezier_flexion():
+    r = kw.ReferenceParams(Tset=0.8, delta=0.0, shape=[0.3, 1.0, 0.5])
+    assert r.shape == [0.3, 1.0, 0.5]
+    assert r.to_dict() == {"Am": 1.2, "Tset": 0.8, "delta": 0.0, "shape": [0.3, 1.0, 0.5]}
+    assert repr(r) == "ReferenceParams(Am=1.2, Tset=0.8, delta=0.0, shape=[0.3, 1.0, 0.5])"
+    assert eval(repr(r), {"ReferenceParams": kw.ReferenceParams}) == r
+    assert pickle.loads(pickle.dumps(r)) == r and hash(r) != hash(kw.ReferenceParams(delta=0.0))
+    assert kw.ReferenceParams().shape == [] and "shape" not in kw.ReferenceParams().to_dict()
+    with pytest.raises(ValueError, match=r"\bdelta = 0.2: must be 0 with a Bezier flexion"):
+        kw.ReferenceParams(shape=[0.5])
+    with pytest.raises(ValueError, match=r"\bshape = 4: must hold ordinates in \[-pi, pi\]"):
+        kw.ReferenceParams(delta=0.0, shape=[4.0])
+    with pytest.raises(TypeError, match="shape must be a sequence"):
+        kw.ReferenceParams(delta=0.0, shape=1.0)
+
+
+def test_params_as_plain_dicts(cli, root):
+    assert kw.fixed_point(params={"R": 0.45}).to_dict() == kw.fixed_point(params=kw.BipedParams(R=0.45)).to_dict()
+    assert kw.fixed_point(params={"R": 0.45}, reference={"Am": 1.25}).to_dict() == \
+        cli.json("fixed-point", "--foot-radius", "0.45", "--am", "1.25", "--json")
+    # The CLI's range errors, one line naming the parameter; unknown names as Python's own.
+    with pytest.raises(ValueError, match=r"^invalid parameter R = 1.5: ") as e:
+        kw.fixed_point(params={"R": 1.5})
+    assert "\n" not in str(e.value)
+    with pytest.raises(ValueError, match=r"\bdelta = "):
+        kw.basin("a", 3, reference={"delta": 0.9})
+    with pytest.raises(TypeError, match="unexpected keyword argument 'radius'"):
+        kw.simulate(params={"radius": 0.5})
+    with pytest.raises(ValueError, match=r"\bslope = 0.7"):
+        kw.fixed_point(slope=0.7)
+    with pytest.raises(ValueError, match="dfc_state = 'x'"):
+        kw.fixed_point(dfc_gain=1.0, dfc_state="x")
+    t = kw.telescopic_spec(str(root / "paper/figures/fig04.toml"))
+    assert kw.telescopic_fixed_point(t[2], params=t[0].to_dict(), reference=t[1].to_dict()).section.tolist() == \
+        kw.telescopic_fixed_point(t[2], params=t[0], reference=t[1]).section.tolist()
+
+
+def test_descriptors_and_results_have_one_to_dict():
+    g = kw.fixed_point()
+    assert g.descriptors.to_dict()["step_period"] == g.descriptors.step_period
+    assert not any(hasattr(o, "as_dict") for o in (kw.BipedParams(), kw.ReferenceParams(), g.descriptors))

@@ -28,11 +28,11 @@ def assert_table_equals_csv(table, path):
 
 @pytest.fixture(scope="module")
 def basin_1_thread():
-    return kw.basin("b", res=5, threads=1)
+    return kw.basin("b", res=5, scuffing="ignored", threads=1)
 
 
 def test_basin_with_2_threads_is_identical_to_1(basin_1_thread):
-    two = kw.basin("b", res=5, threads=2)
+    two = kw.basin("b", res=5, scuffing="ignored", threads=2)
     assert list(two) == list(basin_1_thread)
     for name, col in basin_1_thread.items():
         assert np.array_equal(np.asarray(two[name]), np.asarray(col)), name
@@ -48,7 +48,7 @@ def test_basin_equals_the_cli_dataset(cli, tmp_path, basin_1_thread):
 
 def test_basin_points_reads_any_layout_and_classifies_as_the_grid(basin_1_thread):
     pts = np.column_stack([basin_1_thread[c] for c in ("theta1", "dtheta1", "dtheta2")])
-    got = kw.basin_points(pts, threads=2)
+    got = kw.basin_points(pts, scuffing="ignored", threads=2)
     labels = [str(kw.BasinClass(c)) for c in got["class"]]
     assert labels == basin_1_thread["class"].tolist()
     assert got["steps"].tolist() == basin_1_thread["steps"].astype(int).tolist()
@@ -58,7 +58,7 @@ def test_basin_points_reads_any_layout_and_classifies_as_the_grid(basin_1_thread
     wide[:, ::2] = pts
     for view in (fortran, wide[:, ::2]):
         assert not view.flags.c_contiguous
-        assert np.array_equal(kw.basin_points(view, threads=1)["class"], got["class"])
+        assert np.array_equal(kw.basin_points(view, scuffing="ignored", threads=1)["class"], got["class"])
     with pytest.raises(ValueError, match="points"):
         kw.basin_points(np.zeros((3, 2)))
 
