@@ -20,6 +20,16 @@ target_include_directories(kneewalk_python PRIVATE ${KW_ALL_INCLUDES})
 target_link_libraries(kneewalk_python PRIVATE kneewalk_figures kneewalk_base)
 # GCC 12 false positive inside pybind11's Eigen caster (a fixed-size vector built as Type(3, 1)).
 target_compile_options(kneewalk_python PRIVATE -Wno-maybe-uninitialized)
+# figure() and video(): the figure pipeline's stages (app/pipeline, with the spec lookup of
+# app/cli) and the renderers, when the build has them; without, both raise (python/src/render.cpp).
+if(KNEEWALK_BUILD_RENDER AND KNEEWALK_BUILD_CLI)
+  target_compile_definitions(kneewalk_python PRIVATE KNEEWALK_PY_RENDER)
+  target_include_directories(kneewalk_python PRIVATE ${CMAKE_SOURCE_DIR}/app)
+  target_link_libraries(kneewalk_python PRIVATE kneewalk_pipeline kneewalk_cli_options kneewalk_video)
+  # Linked into a shared module: position-independent, as the compute layers already are.
+  set_target_properties(kneewalk_pipeline kneewalk_pipeline_data kneewalk_pipeline_render kneewalk_cli_options
+    kneewalk_figrender kneewalk_plot kneewalk_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # The installed form is the package the wheel holds (setup.py): site-packages/kneewalk/ with
 # __init__.py re-exporting the module, its stubs (__init__.pyi) and py.typed.

@@ -315,3 +315,13 @@ def telescopic_simulate(init: npt.ArrayLike, steps: int = 4, rate: float = 500.0
 def telescopic_spec(path: str = "paper/figures/fig04.toml") -> tuple[TelescopicParams, TelescopicReference, _Section]: ...
 def double_pendulum(theta0: float = 0.4, t_end: float = 3.0, dt: float = 0.002, params: _Biped = None,
                     reference: _Reference = None) -> _Columns: ...
+
+renderers: bool  # whether this build has the renderers; without, figure() and video() raise RuntimeError
+
+def figure(id: str, out_dir: str = "figures", *, spec: Optional[str] = None, ci: bool = False,
+           data_dir: Optional[str] = None, dpi: Optional[float] = None, threads: int = 0) -> list[str]: ...
+def video(path: str, *, subject: str = "gait", params: _Biped = None, reference: _Reference = None,
+          scuffing: str = "ends-step", slope: float = 0.0, steps: int = 0, seconds: Optional[float] = None,
+          fps: float = 60.0, size: tuple[int, int] = (1280, 720), view: str = "2d",
+          init: Optional[npt.ArrayLike] = None, spec: Optional[str] = None, keep_data: Optional[str] = None,
+          poster: Optional[str] = None, dfc_gain: Optional[float] = None, dfc_state: str = "th1") -> None: ...

@@ -179,6 +179,10 @@ a dataset's columns with its sidecar:
     orbit(...)                             orbit diagram and Newton cascade (figure stage orbit_am)
     dfc_region(...), dfc_compare(...)      delayed feedback control (figure stages dfc_*)
 
+Rendering (kneewalk.renderers: whether this build has the renderers; without, these raise):
+    figure(id, out_dir)   a figure's datasets and PNG/PDF/SVG, as figure-data + figure-render
+    video(path, ...)      an MP4 of the gait, the double pendulum or the telescopic biped
+
 Other models:
     telescopic_fixed_point(...), telescopic_simulate(...), telescopic_spec(path)
     double_pendulum(...)   Section 4's double pendulum (Figs. 6-8)
@@ -240,5 +244,6 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
   bind_terrain(m);
   bind_optimize(m);
   bind_bifurcation(m);
+  bind_render(m);
   bind_other_models(m);
 }
