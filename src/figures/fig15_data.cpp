@@ -78,7 +78,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
     for (int k = 0; k < analysis::kBasinClassCount; ++k)
       if (sum.counts[k]) shares[std::string(analysis::to_string(static_cast<analysis::BasinClass>(k)))] = sum.share(static_cast<analysis::BasinClass>(k));
     const double nearest = study::basin::slice_ball_radius(d, m.classifier.metric(), g.name);
-    const double cell = cell_diagonal(g, m.classifier.metric());
+    const double cell = study::basin::cell_diagonal(g, m.classifier.metric());
     meta["summary"][g.name] = {{"points", sum.points},
                                {"shares", shares},
                                {"mean_steps", sum.mean_steps},

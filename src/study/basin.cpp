@@ -248,4 +248,13 @@ double slice_ball_radius(const io::Dataset& d, const RelativeMetric& m, const st
   return r;
 }
 
+double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m) {
+  double d2 = 0.0;
+  for (const auto& a : g.axes) {
+    const double step = std::abs(a.hi - a.lo) / (a.n - 1) / m.scale[a.coord];
+    d2 += step * step;
+  }
+  return std::sqrt(d2);
+}
+
 }  // namespace kneewalk::study::basin

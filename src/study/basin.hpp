@@ -85,4 +85,8 @@ Merged merge_parts(const std::vector<std::string>& part_paths);
 // on the slices: it must be ≥ the ball radius (up to the grid spacing).
 double slice_ball_radius(const io::Dataset& d, const analysis::RelativeMetric& m, const std::string& grid);
 
+// One grid cell's diagonal in the relative metric: a fixed point whose nearest non-member on
+// the grid is farther than this sits inside a black region, not on its edge.
+double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m);
+
 }  // namespace kneewalk::study::basin

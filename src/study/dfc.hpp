@@ -4,11 +4,13 @@
 // controlled walker against the uncontrolled one beyond the flip.
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
+#include "analysis/basin.hpp"
 #include "analysis/bifurcation.hpp"
 #include "analysis/dfc.hpp"
 #include "io/dataset.hpp"
+#include "study/basin.hpp"
 
 namespace kneewalk::study::dfc {
 
@@ -63,5 +65,23 @@ Compare run_compare(const CompareConfig& c);
 // (|s_k − s*|∞ to the period-1 fixed point s*).
 io::Dataset compare_dataset(const Compare& r);
 nlohmann::json compare_meta(const Compare& r);
+
+// The basin of the controlled gait on Fig. 15's slice (b) (paper/extra/dfc_basin.toml). Three
+// panels, each its own basin run through its own fixed point: Fig. 15(b)'s uncontrolled basin
+// at the reference A_m, the controlled one at the same A_m, and the controlled one at am_beyond
+// (past the flip, where the uncontrolled gait is unstable and has no basin). Each cell is walked
+// by the controlled map from (x0, x0).
+struct BasinConfig {
+  analysis::BasinSetup setup;  // the model at the reference A_m and the membership rules; no control
+  analysis::dfc::Control control;
+  double am_beyond = 1.35;
+  int res = basin::kDefaultSliceRes;  // points per axis of the slice
+  int threads = 0;  // 0: KNEEWALK_THREADS or all cores
+};
+struct Basin {
+  io::Dataset data;    // the panels' rows (study::basin::columns()), the grid column naming the panel
+  nlohmann::json meta;  // the uncontrolled panel's run, the grids, the control, per-panel summaries, the comparison
+};
+Basin run_basin(const BasinConfig& c);
 
 }  // namespace kneewalk::study::dfc
