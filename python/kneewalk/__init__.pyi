@@ -307,6 +307,10 @@ def dfc_region(params: _Biped = None, reference: _Reference = None, scuffing: st
 def dfc_compare(params: _Biped = None, reference: _Reference = None, scuffing: str = "ignored", *,
                 slope: float = 0.0, dfc_gain: float = 2.0, dfc_state: str = "th1", max_change: float = 0.3,
                 steps: int = 200, kick: float = 0.01) -> StudyResult: ...
+def dfc_basin(params: _Biped = None, reference: _Reference = None, scuffing: str = "ignored", *,
+              slope: float = 0.0, dfc_gain: float = 2.0, dfc_state: str = "th1", max_change: float = 0.3,
+              am_beyond: float = 1.35, res: int = 101, max_steps: int = 200, capture_tol: float = 0.0001,
+              cycle_tol: float = 1e-05, max_period: int = 8, threads: int = 0) -> StudyResult: ...
 def telescopic_fixed_point(guess: npt.ArrayLike, params: Optional[TelescopicParams | dict[str, float]] = None,
                            reference: Optional[TelescopicReference | dict[str, float]] = None) -> TelescopicGait: ...
 def telescopic_simulate(init: npt.ArrayLike, steps: int = 4, rate: float = 500.0,

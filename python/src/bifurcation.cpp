@@ -1,7 +1,8 @@
 // The studies beyond the paper that only the figure pipeline runs (no CLI command): the orbit
 // diagram with the Newton cascade (study/bifurcation.hpp) and delayed feedback control
 // (study/dfc.hpp), set up as their figure stages set them up (src/figures/orbit_data.cpp,
-// dfc_region_data.cpp, dfc_compare_data.cpp), so `kneewalk figure-data` writes the same numbers.
+// dfc_region_data.cpp, dfc_compare_data.cpp, dfc_basin_data.cpp), so `kneewalk figure-data`
+// writes the same numbers.
 #include <cmath>
 #include <complex>
 #include <optional>
@@ -190,6 +191,55 @@ void bind_bifurcation(py::module_& m) {
        kFigureModelDoc +
        "\n\nReturns StudyResult: tables['dfc_compare'] (k, dth1_uncontrolled, dth1_controlled, Am_controlled,\n"
        "error_uncontrolled, error_controlled), meta its sidecar (multipliers, the period-2 orbit).")
+          .c_str());
+
+  m.def(
+      "dfc_basin",
+      [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
+         double slope, double dfc_gain, const std::string& dfc_state, double max_change, double am_beyond, int res,
+         int max_steps, double capture_tol, double cycle_tol, int max_period, int threads) {
+        study::dfc::BasinConfig c;
+        const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
+        c.setup.params = in.params;
+        c.setup.ref = in.ref;
+        c.setup.sim.scuffing = in.scuffing;
+        c.setup.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
+        c.setup.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        c.setup.basin.cycle_tol = checked("cycle_tol", cycle_tol, Range::between(0.0, 1.0));
+        c.setup.basin.max_period = static_cast<int>(checked_count("max_period", max_period, Range::count(1, 1024)));
+        c.control = control_of(dfc_gain, dfc_state, max_change);
+        c.am_beyond = checked("am_beyond", am_beyond, {});
+        c.res = static_cast<int>(checked_count("res", res, Range::count(2, kMaxBasinRes)));
+        c.threads = static_cast<int>(threads_of(threads));
+        std::optional<study::dfc::Basin> b;
+        {
+          py::gil_scoped_release unlocked;
+          b = study::dfc::run_basin(c);
+        }
+        const nlohmann::json& sum = b->meta["summary"];
+        std::string headline = std::to_string(c.res) + "x" + std::to_string(c.res) + " slice (b), basin share";
+        for (const char* panel : {"uncontrolled", "controlled", "beyond"})
+          headline += std::string(" ") + panel + " " + format_number(100.0 * sum[panel]["basin_share"].get<double>()) + " %";
+        StudyResult out{"dfc_basin", headline, py::none(), json_to_python(b->meta)};
+        out.tables["dfc_basin"] = dataset_to_dict(b->data);
+        return out;
+      },
+      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",
+      py::kw_only(), py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
+      py::arg("max_change") = analysis::dfc::Control{}.max_change,
+      py::arg("am_beyond") = study::dfc::BasinConfig{}.am_beyond, py::arg("res") = study::basin::kDefaultSliceRes,
+      py::arg("max_steps") = analysis::BasinOptions{}.max_steps,
+      py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,
+      py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol,
+      py::arg("max_period") = analysis::BasinOptions{}.max_period, py::arg("threads") = 0,
+      (std::string("The basin of the controlled gait on Fig. 15's slice (b) in three panels, as the figure\n"
+                   "stage dfc_basin (`kneewalk figure-data dfc_basin`; its [basin] keys res, max_steps,\n"
+                   "capture_tol, cycle_tol, max_period and [dfc] gain, state, max_change, Am_beyond): the\n"
+                   "uncontrolled basin at the reference's Am, the controlled one at the same Am, and the\n"
+                   "controlled one at am_beyond, each cell walked by the controlled map from (x0, x0).\n\n") +
+       kFigureModelDoc +
+       "\n\nReturns StudyResult: tables['dfc_basin'] (the basin columns, `grid` naming the panel), meta the\n"
+       "sidecar (per-panel summary, the comparison with the uncontrolled basin).")
           .c_str());
 }
 

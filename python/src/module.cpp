@@ -177,7 +177,8 @@ a dataset's columns with its sidecar:
     mfpt(sigma, ...), mfpt_markov(sigma, ...)   mean first-passage time: Monte Carlo
                                            (`kneewalk mfpt`) and the Markov chain
     orbit(...)                             orbit diagram and Newton cascade (figure stage orbit_am)
-    dfc_region(...), dfc_compare(...)      delayed feedback control (figure stages dfc_*)
+    dfc_region(...), dfc_compare(...), dfc_basin(...)   delayed feedback control (figure
+                                           stages dfc_*)
 
 Rendering (kneewalk.renderers: whether this build has the renderers; without, these raise):
     figure(id, out_dir)   a figure's datasets and PNG/PDF/SVG, as figure-data + figure-render

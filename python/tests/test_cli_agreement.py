@@ -157,14 +157,18 @@ def reduced_spec(root, tmp_path, rel, table, values):
     return spec
 
 
-def test_orbit(cli, root, tmp_path):
-    values = {"from": 1.28, "to": 1.34, "step": 0.03, "radii": [0.5], "transient": 20, "record": 8}
-    spec = reduced_spec(root, tmp_path, "paper/extra/orbit_am.toml", "bifurcation", values)
-    cli("figure-data", "orbit_am", "--spec", spec, "-o", tmp_path, "-q")
-    py = kw.orbit("Am", 1.28, 1.34, 0.03, radii=[0.5], transient=20, record=8)
-    assert_same_columns(py.tables["orbit"], read_dataset(tmp_path / "orbit_am.csv"))
-    assert_same_columns(py.tables["branches"], read_dataset(tmp_path / "orbit_am_branches.csv"))
-    assert py.meta == read_sidecar(tmp_path / "orbit_am.csv")
+@pytest.mark.parametrize("stage, param, start, stop, step", [
+    ("orbit_am", "Am", 1.28, 1.34, 0.03),
+    ("orbit_delta", "delta", 0.2, 0.3, 0.05),
+])
+def test_orbit(cli, root, tmp_path, stage, param, start, stop, step):
+    values = {"from": start, "to": stop, "step": step, "radii": [0.5], "transient": 20, "record": 8}
+    spec = reduced_spec(root, tmp_path, f"paper/extra/{stage}.toml", "bifurcation", values)
+    cli("figure-data", stage, "--spec", spec, "-o", tmp_path, "-q")
+    py = kw.orbit(param, start, stop, step, radii=[0.5], transient=20, record=8)
+    assert_same_columns(py.tables["orbit"], read_dataset(tmp_path / f"{stage}.csv"))
+    assert_same_columns(py.tables["branches"], read_dataset(tmp_path / f"{stage}_branches.csv"))
+    assert py.meta == read_sidecar(tmp_path / f"{stage}.csv")
     assert py.to_dict() == {"tables": py.tables, "meta": py.meta}
 
 
@@ -185,6 +189,14 @@ def test_dfc_compare(cli, root, tmp_path):
     assert_same_columns(py.tables["dfc_compare"], read_dataset(tmp_path / "dfc_compare.csv"))
     assert py.meta == read_sidecar(tmp_path / "dfc_compare.csv")
     assert re.match(r"StudyResult\(dfc_compare: Am=1.35, K=2 on th1, 12 steps", repr(py))
+
+
+def test_dfc_basin(cli, root, tmp_path):
+    spec = reduced_spec(root, tmp_path, "paper/extra/dfc_basin.toml", "basin", {"res": 7})
+    cli("figure-data", "dfc_basin", "--spec", spec, "-o", tmp_path, "-q")
+    py = kw.dfc_basin(res=7, max_period=8)
+    assert_same_columns(py.tables["dfc_basin"], read_dataset(tmp_path / "dfc_basin.csv"))
+    assert py.meta == {k: v for k, v in read_sidecar(tmp_path / "dfc_basin.csv").items() if k != "figure"}
 
 
 def test_results_do_not_depend_on_the_thread_count():
