@@ -1,6 +1,7 @@
 // Parameter objects from the field tables (model/fields.hpp): each parameter is named, described
 // and range-checked there once; here they become keyword arguments and read-only attributes.
-// Objects are immutable and always valid: replace(**kw) returns a validated copy.
+// Objects are immutable and always valid: replace(**kw) returns a validated copy. The members
+// outside the tables (ReferenceParams::shape) and l's derivation are handled here by type.
 #include <span>
 #include <sstream>
 #include <type_traits>
@@ -15,7 +16,10 @@ namespace kneewalk::python {
 namespace {
 
 // The members outside the field tables, by type: ReferenceParams' Bezier ordinates `shape`.
-bool assign_extra(BipedParams&, const std::string&, const py::handle&) { return false; }
+template <class P>
+bool assign_extra(P&, const std::string&, const py::handle&) {
+  return false;
+}
 bool assign_extra(ReferenceParams& r, const std::string& name, const py::handle& value) {
   if (name != "shape") return false;
   if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value))
@@ -28,10 +32,6 @@ bool assign_extra(ReferenceParams& r, const std::string& name, const py::handle&
     r.shape.push_back(c.cast<double>());
   }
   return true;
-}
-template <class P>
-bool assign_extra(P&, const std::string&, const py::handle&) {
-  return false;
 }
 
 // l is a2 + a3 by definition: naming a segment without l keeps the leg whole, so that

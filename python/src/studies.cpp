@@ -1,6 +1,7 @@
-// The studies of Section 6: parameter sweeps (Figs. 12-14) and the basin of attraction (Fig. 15),
-// set up as `kneewalk sweep` and `kneewalk basin` set them up. Both run on threads with the GIL
-// released; their results do not depend on the thread count.
+// The studies of Section 6: parameter sweeps (Figs. 12-14), the basin of attraction (Fig. 15)
+// and its largest ball, set up as `kneewalk sweep`, `kneewalk basin` and `kneewalk basin-ball`
+// set them up. They run on threads with the GIL released; their results do not depend on the
+// thread count.
 #include <chrono>
 #include <cmath>
 #include <optional>

@@ -106,14 +106,19 @@ def test_basin_ball(cli):
     assert repr(py).startswith("StudyResult(basin-ball: radius ")
 
 
-def test_optimize(cli):
-    args = ["--starts", 1, "--fix", "Tset", "--fix", "delta", "--pareto", "0.3"]
-    py = kw.optimize(starts=1, fix=["Tset", "delta"], pareto=[0.3])
+@pytest.mark.parametrize("args, kwargs", [
+    (["--starts", 1, "--fix", "Tset", "--fix", "delta", "--pareto", "0.3"],
+     {"starts": 1, "fix": ["Tset", "delta"], "pareto": [0.3]}),
+    (["--family", "spline", "--starts", 2, "--seed", 3], {"family": "spline", "starts": 2, "seed": 3}),
+])
+def test_optimize(cli, args, kwargs):
+    py = kw.optimize(**kwargs)
     printed = cli.json("optimize", *args, "--json", "-q")
     assert without_seconds(py.to_dict()) == without_seconds(printed)
     best = printed["best"]["SLSQP"] or printed["best"]["COBYLA"]
-    assert py.reference.Am == best["optimum"]["Am"]
     assert py.specific_resistance == best["optimum"]["specific_resistance"]
+    assert py.reference.Tset == best["optimum"]["Tset"]
+    assert py.reference.shape == best["optimum"].get("shape", [])
 
 
 def test_gsn_with_the_variance_check(cli):
