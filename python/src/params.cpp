@@ -1,13 +1,14 @@
 // Parameter objects from the field tables (model/fields.hpp): each parameter is named, described
 // and range-checked there once; here they become keyword arguments and read-only attributes.
 // Objects are immutable and always valid: replace(**kw) returns a validated copy. The members
-// outside the tables (ReferenceParams::shape) and l's derivation are handled here by type.
+// outside the tables (ReferenceParams::shape and table) and l's derivation are handled here by type.
 #include <span>
 #include <sstream>
 #include <type_traits>
 
 #include "bindings.hpp"
 #include "model/fields.hpp"
+#include "model/knee_table.hpp"
 #include "model/params.hpp"
 #include "model/telescopic_biped.hpp"
 
@@ -20,7 +21,38 @@ template <class P>
 bool assign_extra(P&, const std::string&, const py::handle&) {
   return false;
 }
+// table: (t, angle), two sequences of equal length, or an (n, 2) array of rows; None removes it.
+std::shared_ptr<const KneeTable> table_of(const py::handle& value) {
+  if (value.is_none()) return nullptr;
+  const char* what = "ReferenceParams: parameter table must be (t, angle), two sequences of numbers, or an (n, 2) array";
+  std::vector<double> t, f;
+  try {
+    const py::array_t<double, py::array::forcecast> a = py::array_t<double, py::array::forcecast>::ensure(value);
+    if (!a) throw py::type_error(what);
+    if (a.ndim() == 2 && a.shape(1) == 2 && a.shape(0) != 2) {
+      for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+        t.push_back(a.at(i, 0));
+        f.push_back(a.at(i, 1));
+      }
+    } else if (a.ndim() == 2 && a.shape(0) == 2) {
+      for (py::ssize_t i = 0; i < a.shape(1); ++i) {
+        t.push_back(a.at(0, i));
+        f.push_back(a.at(1, i));
+      }
+    } else {
+      throw py::type_error(what);
+    }
+  } catch (const py::error_already_set&) {
+    throw py::type_error(what);
+  }
+  return std::make_shared<const KneeTable>(std::move(t), std::move(f));  // ParameterError: ValueError
+}
+
 bool assign_extra(ReferenceParams& r, const std::string& name, const py::handle& value) {
+  if (name == "table") {
+    r.table = table_of(value);
+    return true;
+  }
   if (name != "shape") return false;
   if (py::isinstance<py::str>(value) || !py::isinstance<py::sequence>(value))
     throw py::type_error("ReferenceParams: parameter shape must be a sequence of numbers (the Bezier ordinates [rad])");
@@ -38,6 +70,12 @@ bool assign_extra(ReferenceParams& r, const std::string& name, const py::handle&
 // BipedParams(a2=0.5) is the leg of thigh 0.5 m rather than an error.
 void derive(BipedParams& p, const py::dict& kw) {
   if (!kw.contains("l") && (kw.contains("a2") || kw.contains("a3"))) p.l = p.a2 + p.a3;
+}
+// An own flexion starts at t = 0 (δ = 0) and a table fixes T_set to its period, unless named.
+void derive(ReferenceParams& r, const py::dict& kw) {
+  const bool own = (kw.contains("shape") && !r.shape.empty()) || (kw.contains("table") && r.table);
+  if (own && !kw.contains("delta")) r.delta = 0.0;
+  if (kw.contains("table") && r.table && !kw.contains("Tset")) r.Tset = r.table->period();
 }
 template <class P>
 void derive(P&, const py::dict&) {}
@@ -65,8 +103,10 @@ template <class P>
 py::dict to_dict(const P& p, std::span<const Field<P>> fields) {
   py::dict d;
   for (const auto& f : fields) d[f.name] = p.*f.member;
-  if constexpr (std::is_same_v<P, ReferenceParams>)
+  if constexpr (std::is_same_v<P, ReferenceParams>) {
     if (!p.shape.empty()) d["shape"] = py::cast(p.shape);  // a Bezier flexion; eq. (4) has none
+    if (p.table) d["table"] = py::make_tuple(py::cast(p.table->times()), py::cast(p.table->angles()));
+  }
   return d;
 }
 
@@ -109,20 +149,26 @@ py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& wh
       "A copy with the named parameters changed (validated).");
   c.def(
       "to_dict", [fields](const P& p) { return to_dict(p, fields); },
-      std::is_same_v<P, ReferenceParams> ? "{name: value} of every parameter, in the field table's order; 'shape' too when it is set."
+      std::is_same_v<P, ReferenceParams> ? "{name: value} of every parameter, in the field table's order; 'shape' and 'table' ((t, angle)) too when set."
                                          : "{name: value} of every parameter, in the field table's order.");
   c.def("__repr__", [fields, cls](const P& p) {
     std::string s = std::string(cls) + "(";
     for (const auto& f : fields)
       s += std::string(&f == fields.data() ? "" : ", ") + f.name + "=" + std::string(py::repr(py::float_(p.*f.member)));
-    if constexpr (std::is_same_v<P, ReferenceParams>)
+    if constexpr (std::is_same_v<P, ReferenceParams>) {
       if (!p.shape.empty()) s += ", shape=" + std::string(py::repr(py::cast(p.shape)));
+      if (p.table) s += ", table=<" + std::to_string(p.table->times().size()) + " samples>";
+    }
     return s + ")";
   });
   auto values = [fields](const P& p) {
     py::list v;
     for (const auto& f : fields) v.append(p.*f.member);
-    if constexpr (std::is_same_v<P, ReferenceParams>) v.append(py::tuple(py::cast(p.shape)));
+    if constexpr (std::is_same_v<P, ReferenceParams>) {
+      v.append(py::tuple(py::cast(p.shape)));
+      v.append(p.table ? py::make_tuple(py::tuple(py::cast(p.table->times())), py::tuple(py::cast(p.table->angles())))
+                       : py::tuple());
+    }
     return py::tuple(v);
   };
   c.def("__eq__", [values](const P& a, const P& b) { return values(a).equal(values(b)); }, py::is_operator());
@@ -160,9 +206,20 @@ void bind_params(py::module_& m) {
                         "The knee flexion reference of eq. (4): bending from delta to Tset, amplitude Am.",
                         reference_fields(),
                         "    shape = []: Bezier ordinates [rad] of the flexion on [0, Tset] instead of eq. (4)\n"
-                        "      (Am unused, delta must be 0); at most 12, each in [-pi, pi]\n")
+                        "      (Am unused, delta 0 unless given); at most 12, each in [-pi, pi]\n"
+                        "    table = None: an own sampled flexion, (t, angle) or an (n, 2) array [s, rad], through a\n"
+                        "      periodic cubic spline: t from 0 to Tset (Tset its last time unless given), angle 0 at\n"
+                        "      both ends; Am unused, delta 0 unless given. A bad sample raises ValueError naming it\n")
       .def_property_readonly("shape", [](const ReferenceParams& r) { return r.shape; },
-                             "Bezier ordinates of the flexion [rad]; empty: eq. (4)");
+                             "Bezier ordinates of the flexion [rad]; empty: eq. (4)")
+      .def_property_readonly(
+          "table",
+          [](const ReferenceParams& r) -> py::object {
+            if (!r.table) return py::none();
+            std::vector<double> t = r.table->times(), f = r.table->angles();
+            return py::make_tuple(to_numpy(std::move(t)), to_numpy(std::move(f)));
+          },
+          "the sampled flexion (t, angle) as NumPy arrays; None: eq. (4) or a Bezier flexion");
   bind_fields<TelescopicParams>(m, "TelescopicParams",
                          "The telescopic-leg biped of Fig. 3 (point masses, point feet). The paper does not print\n"
                          "its parameters: paper/telescopic.toml holds the assumed ones (see telescopic_spec()).",

@@ -99,8 +99,9 @@ def test_reference_shape_is_the_bezier_flexion():
     assert eval(repr(r), {"ReferenceParams": kw.ReferenceParams}) == r
     assert pickle.loads(pickle.dumps(r)) == r and hash(r) != hash(kw.ReferenceParams(delta=0.0))
     assert kw.ReferenceParams().shape == [] and "shape" not in kw.ReferenceParams().to_dict()
+    assert kw.ReferenceParams(shape=[0.5]).delta == 0.0  # an own flexion starts at t = 0, as --knee-bezier
     with pytest.raises(ValueError, match=r"\bdelta = 0.2: must be 0 with a Bezier flexion"):
-        kw.ReferenceParams(shape=[0.5])
+        kw.ReferenceParams(shape=[0.5], delta=0.2)
     with pytest.raises(ValueError, match=r"\bshape = 4: must hold ordinates in \[-pi, pi\]"):
         kw.ReferenceParams(delta=0.0, shape=[4.0])
     with pytest.raises(TypeError, match="shape must be a sequence"):
