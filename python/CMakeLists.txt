@@ -49,13 +49,24 @@ add_test(NAME python_tests
 set_tests_properties(python_tests PROPERTIES LABELS python
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};KNEEWALK_CLI=$<TARGET_FILE:kneewalk>")
 
-# examples/fig13.py against the dataset `make figures` wrote (`make test` computes the figures
+# examples/python/fig13.py against the dataset `make figures` wrote (`make test` computes the figures
 # before CTest runs); without the dataset it exits 77, which CTest reports as skipped.
 add_test(NAME python_example_fig13
-  COMMAND ${Python_EXECUTABLE} examples/fig13.py --no-plot --data figures/data/fig13.csv
+  COMMAND ${Python_EXECUTABLE} examples/python/fig13.py --no-plot --data figures/data/fig13.csv
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(python_example_fig13 PROPERTIES LABELS python SKIP_RETURN_CODE 77
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+
+# examples/python, as a user runs them: each must finish (their own asserts hold), writing what
+# it writes into the build tree.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples)
+foreach(example fixed_point own_knee_table optimize plot_gait)
+  add_test(NAME python_example_${example}
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/python/${example}.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples)
+  set_tests_properties(python_example_${example} PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
+endforeach()
 
 # The package pip installs, into a fresh venv from a staging copy of its sources, with this
 # module (nothing compiles again); imported from elsewhere, its fixed point is the CLI's.

@@ -9,7 +9,7 @@ core=(cmake ninja-build g++ make pkg-config git
       openmpi-bin libopenmpi-dev
       pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-pip python3-setuptools python3-wheel
       libnlopt-dev libnlopt-cxx-dev
-      python3-jsonschema help2man
+      python3-jsonschema help2man python3-matplotlib
       poppler-utils)  # pdffonts: the PDF figures embed their fonts (tests/figures)
 browser=(chromium)
 want=("${core[@]}")

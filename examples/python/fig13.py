@@ -5,7 +5,7 @@ Computes the study of paper/figures/fig13.toml with kneewalk.sweep, checks that 
 equals the dataset `make figures` wrote (figures/data/fig13.csv), and draws the figure with
 matplotlib when it is installed (the check runs either way). From the repository root:
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/fig13.py [--out fig13.png] [--no-plot]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/fig13.py [--out fig13.png] [--no-plot]
 
 Exit status: 0 when the numbers agree, 1 when they differ, 77 when the dataset is missing
 (which CTest reports as skipped).
