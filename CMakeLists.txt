@@ -42,18 +42,18 @@ if(KNEEWALK_UNITY_BUILD)
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
 endif()
 
-# What to build. Everything is on by default; the library alone (all five OFF) needs only Eigen,
-# Boost, nlohmann-json, toml++ and NLopt (docs/cpp.md). The command line comes with the renderers
-# and MPI: `kneewalk` hands figure-render and video to `kneewalk-draw`, built beside it, and the
-# MPI drivers share its option adapters. The test suites drive both binaries; the benchmarks use
-# the tests' demo figure.
+# What to build. Everything is on by default; the library alone (all six OFF) needs only Eigen,
+# Boost, nlohmann-json, toml++ and NLopt (docs/cpp.md), and with the command line CLI11 too. The
+# command line's drawing half (`kneewalk-draw`: figure-render, video) comes with the renderers,
+# its MPI drivers with MPI. The test suites drive all of them; the benchmarks use the tests'
+# demo figure.
 include(CMakeDependentOption)
 option(KNEEWALK_BUILD_RENDER "build the renderers (Cairo/Pango figures, libav/OSMesa videos)" ON)
 option(KNEEWALK_BUILD_MPI "build the MPI drivers (Open MPI)" ON)
 option(KNEEWALK_BUILD_PYTHON "build the Python module (pybind11)" ON)
-cmake_dependent_option(KNEEWALK_BUILD_CLI "build the command line (kneewalk, kneewalk-draw; CLI11)" ON
-  "KNEEWALK_BUILD_RENDER;KNEEWALK_BUILD_MPI" OFF)
-cmake_dependent_option(KNEEWALK_BUILD_TESTS "build the test suites (GoogleTest)" ON "KNEEWALK_BUILD_CLI" OFF)
+option(KNEEWALK_BUILD_CLI "build the command line (kneewalk; kneewalk-draw with the renderers; CLI11)" ON)
+cmake_dependent_option(KNEEWALK_BUILD_TESTS "build the test suites (GoogleTest)" ON
+  "KNEEWALK_BUILD_CLI;KNEEWALK_BUILD_RENDER;KNEEWALK_BUILD_MPI" OFF)
 cmake_dependent_option(KNEEWALK_BUILD_BENCH "build the benchmarks (Google Benchmark)" ON "KNEEWALK_BUILD_TESTS" OFF)
 
 # Every dependency is a Debian package (see scripts/deps.sh); nothing is downloaded.

@@ -43,7 +43,7 @@ class CMakeBuild(build_ext):
         build = Path(self.build_temp).resolve() / "cmake"
         configure = ["cmake", "-S", str(ROOT), "-B", str(build), "-DCMAKE_BUILD_TYPE=Release",
                      "-DKNEEWALK_BUILD_PYTHON=ON", "-DKNEEWALK_BUILD_TESTS=OFF", "-DKNEEWALK_BUILD_BENCH=OFF",
-                     "-DKNEEWALK_BUILD_RENDER=OFF", "-DKNEEWALK_BUILD_MPI=OFF",
+                     "-DKNEEWALK_BUILD_RENDER=OFF", "-DKNEEWALK_BUILD_MPI=OFF", "-DKNEEWALK_BUILD_CLI=OFF",
                      f"-DPython_EXECUTABLE={sys.executable}"]
         if not (build / "CMakeCache.txt").exists() and shutil.which("ninja"):
             configure += ["-G", "Ninja"]

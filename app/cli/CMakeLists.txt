@@ -20,17 +20,26 @@ target_link_libraries(kneewalk PRIVATE kneewalk_cli_options kneewalk_pipeline_da
   kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
   tomlplusplus::tomlplusplus)
 
-add_executable(kneewalk-draw ${KNEEWALK_DRAW_SOURCES})
-target_include_directories(kneewalk-draw PRIVATE ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(kneewalk-draw PRIVATE kneewalk_cli_options kneewalk_pipeline_render kneewalk_figrender kneewalk_video kneewalk_plot
-  kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
-  tomlplusplus::tomlplusplus)
-set_target_properties(kneewalk kneewalk-draw PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# `kneewalk video` and `figure-render` need their other half built.
-add_dependencies(kneewalk kneewalk-draw)
+set(KNEEWALK_CLI_BINARIES kneewalk)
+if(KNEEWALK_BUILD_RENDER)
+  add_executable(kneewalk-draw ${KNEEWALK_DRAW_SOURCES})
+  target_include_directories(kneewalk-draw PRIVATE ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
+  target_link_libraries(kneewalk-draw PRIVATE kneewalk_cli_options kneewalk_pipeline_render kneewalk_figrender kneewalk_video kneewalk_plot
+    kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
+    tomlplusplus::tomlplusplus)
+  # `kneewalk video` and `figure-render` need their other half built.
+  add_dependencies(kneewalk kneewalk-draw)
+  list(APPEND KNEEWALK_CLI_BINARIES kneewalk-draw)
+else()
+  # Without the renderers `kneewalk` says so instead of failing to start its drawing half.
+  target_compile_definitions(kneewalk PRIVATE KNEEWALK_NO_DRAW)
+endif()
+set_target_properties(${KNEEWALK_CLI_BINARIES} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# The MPI basin driver (only when MPI is found).
-add_subdirectory(mpi)
+# The MPI drivers.
+if(KNEEWALK_BUILD_MPI)
+  add_subdirectory(mpi)
+endif()
 
 # The command line's own documentation, generated from its --help text on every build: the man
 # page kneewalk(1) (help2man) and the bash completion, both installed.
@@ -42,7 +51,7 @@ if(Python3_Interpreter_FOUND AND KNEEWALK_HELP2MAN)
   add_custom_command(OUTPUT ${KNEEWALK_MAN} ${KNEEWALK_COMPLETION}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/cli_docs.py $<TARGET_FILE:kneewalk>
             --man ${KNEEWALK_MAN} --completion ${KNEEWALK_COMPLETION} --help2man ${KNEEWALK_HELP2MAN}
-    DEPENDS kneewalk kneewalk-draw ${CMAKE_SOURCE_DIR}/scripts/cli_docs.py
+    DEPENDS ${KNEEWALK_CLI_BINARIES} ${CMAKE_SOURCE_DIR}/scripts/cli_docs.py
     COMMENT "kneewalk.1 and bash completion from --help")
   add_custom_target(kneewalk_cli_docs ALL DEPENDS ${KNEEWALK_MAN} ${KNEEWALK_COMPLETION})
   install(FILES ${KNEEWALK_MAN} DESTINATION share/man/man1 COMPONENT cli)
@@ -53,7 +62,7 @@ endif()
 
 # Installed, the commands find the project's specs and claims in <prefix>/share/kneewalk/paper
 # (cli/paths.hpp), and the JSON schemas of their outputs beside them.
-install(TARGETS kneewalk kneewalk-draw RUNTIME DESTINATION bin COMPONENT cli)
+install(TARGETS ${KNEEWALK_CLI_BINARIES} RUNTIME DESTINATION bin COMPONENT cli)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/paper DESTINATION share/kneewalk COMPONENT cli)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/schemas DESTINATION share/kneewalk COMPONENT cli)
 

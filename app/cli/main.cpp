@@ -16,6 +16,10 @@ namespace {
 
 // Replaces this process by kneewalk-draw with the same arguments; returns only on failure.
 int forward_to_draw(char** argv) {
+#ifdef KNEEWALK_NO_DRAW
+  std::cerr << "kneewalk: " << argv[1] << " needs the renderers, and this build has none (KNEEWALK_BUILD_RENDER=OFF)\n";
+  return kneewalk::cli::kExitFailure;
+#endif
   char self[4096];
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
   std::string draw = "kneewalk-draw";
