@@ -70,7 +70,10 @@ has its own `--help`.
 | `gsn`, `mfpt`, `mfpt-merge` | beyond the paper: the gait sensitivity norm (ground height, hip kick), the mean first-passage time on random ground (Monte Carlo, in shards that merge) |
 
 Every model command takes the Table I parameters and the reference of eq. (4) as options
-(defaults: the paper's). The stance leg's m1, r1 and I are derived from the segments. A ground
+(defaults: the paper's). The stance leg's m1, r1 and I are derived from the segments. A knee
+flexion of one's own replaces eq. (4): `--knee-bezier c1,...,cm` (Bézier ordinates) or
+`--knee-table FILE` (a CSV of samples `t,angle` through a periodic cubic spline; its rules and
+accuracy are in [python.md](python.md#ones-own-knee-flexion)). A ground
 slope, random ground and delayed feedback control (beyond the paper) are options of the commands
 that walk. The control A_m,k = A_m + K (x_k − x_{k−1}) vanishes on a period-1 gait, so
 `fixed-point` finds the same gait and prints the controlled map's multipliers beside the
