@@ -140,8 +140,21 @@ def test_mfpt(cli, tmp_path, shard):
     assert py.meta == read_sidecar(out)
 
 
-def test_mfpt_markov_is_the_figure_stage_study():
-    # No command prints the chain's estimate; the figure stage's markov_convergence rows are these.
+def test_mfpt_markov_is_the_figure_stages_chain(cli, tmp_path):
+    # No command prints the chain's estimate alone: the mfpt figure stage's rows carry it (its CI
+    # profile: a 7^3 mesh, scuffing ignored as the spec says).
+    cli("figure-data", "mfpt", "--ci", "-o", tmp_path, "-q")
+    rows = read_dataset(tmp_path / "mfpt.csv")
+    for i in (0, 1):  # R = 0.45 at both sigmas
+        d = kw.mfpt_markov(rows["sigma"][i], params={"R": rows["R"][i]}, scuffing="ignored", res=7).to_dict()
+        assert (d["lambda2"], d["from_gait"], d["qsd"]) == (
+            rows["lambda2"][i], rows["markov_from_gait"][i], rows["markov_mfpt"][i])
+    convergence = read_sidecar(tmp_path / "mfpt.csv")["markov_convergence"]
+    d = kw.mfpt_markov(convergence["sigma"], params={"R": convergence["R"]}, scuffing="ignored", res=7).to_dict()
+    assert without_seconds(d) == {"sigma": convergence["sigma"], **without_seconds(convergence["rows"][0])}
+
+
+def test_mfpt_markov_threads_and_dict_parameters():
     a = kw.mfpt_markov(0.02, scuffing="ignored", res=5, threads=1)
     b = kw.mfpt_markov(0.02, reference=kw.ReferenceParams().to_dict(), scuffing="ignored", res=5, threads=2)
     assert without_seconds(a.to_dict()) == without_seconds(b.to_dict())
