@@ -24,11 +24,9 @@ def test_telescopic_gait_is_a_stable_fixed_point_that_walks(telescopic):
     assert traj["b2"].min() == pytest.approx(p.b1 - r.Am, abs=1e-4)
 
 
-def test_telescopic_gait_equals_fig04_when_built(telescopic, root):
-    meta = root / "figures/data/fig04.csv.json"
-    if not meta.exists():
-        pytest.skip("figures/data/fig04.csv.json not computed (make figures)")
-    m = json.loads(meta.read_text())
+def test_telescopic_gait_equals_fig04s(telescopic, cli, tmp_path):
+    cli("figure-data", "fig04", "-q", "-o", tmp_path)
+    m = json.loads((tmp_path / "fig04.csv.json").read_text())
     _, _, g = telescopic
     assert g.section.tolist() == m["fixed_point"]
     assert g.step_period == m["period"]
