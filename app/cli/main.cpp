@@ -44,6 +44,8 @@ int main(int argc, char** argv) {
   kneewalk::cli::register_basin(app);
   kneewalk::cli::register_optimize(app);
   kneewalk::cli::register_terrain(app);
+#ifndef KNEEWALK_NO_DRAW
   kneewalk::cli::register_draw_commands_help(app);
+#endif
   return kneewalk::cli::run_app(app, argc, argv);
 }
