@@ -17,7 +17,10 @@ namespace kneed_detail {
 
 // Reduced state (θ1, θ2, θ̇1, θ̇2, W): θ3 follows the reference; W accumulates |u_K ḟ|. With
 // K > 0 columns the state carries its sensitivity Φ (kRows × K) after it, column after column.
-constexpr int kRows = 5;
+// Its rows by name (Φ's rows too):
+enum Row : int { kTheta1, kTheta2, kDtheta1, kDtheta2, kWork, kRows };
+// Φ's columns by name: the section state (θ1, θ̇1, θ̇2), then (A_m, T_set, δ) when K = 6.
+enum Column : int { kOnTheta1, kOnDtheta1, kOnDtheta2, kOnAm, kOnTset, kOnDelta };
 template <int K>
 using StateK = std::array<double, kRows * (1 + K)>;
 using State = StateK<0>;
@@ -47,11 +50,11 @@ struct Flow {
   bool measure_work;
   // The right-hand side (K = 0) from the reference at t and the trig of (θ1, θ2, θ2 + f).
   void with_trig(const State& y, State& dy, const KneeReference& f, const AngleTrig& tr) const {
-    const ConstrainedMotion m = constrained_motion_t(model, tr, y[2], y[3], f);
-    dy = {y[2], y[3], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+    const ConstrainedMotion m = constrained_motion_t(model, tr, y[kDtheta1], y[kDtheta2], f);
+    dy = {y[kDtheta1], y[kDtheta2], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
   }
   void with_reference(const State& y, State& dy, const KneeReference& f) const {
-    const double th[3] = {y[0], y[1], y[1] + f.f};
+    const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f};
     with_trig(y, dy, f, AngleTrig(th));
   }
   void operator()(const StateK<K>& y, StateK<K>& dy, double t) const {
@@ -72,17 +75,17 @@ struct Flow {
       // d|P| = sign(P) dP; the kinks of |P| are isolated in time, so W stays differentiable.
       const double v = power.value();
       const double sign = !measure_work ? 0.0 : v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0;
-      dy[0] = y[2];
-      dy[1] = y[3];
-      dy[2] = m.ddth1.value();
-      dy[3] = m.ddth2.value();
-      dy[4] = sign * v;
+      dy[kTheta1] = y[kDtheta1];
+      dy[kTheta2] = y[kDtheta2];
+      dy[kDtheta1] = m.ddth1.value();
+      dy[kDtheta2] = m.ddth2.value();
+      dy[kWork] = sign * v;
       for (int k = 0; k < K; ++k) {
-        phi<K>(dy, 0, k) = phi<K>(y, 2, k);
-        phi<K>(dy, 1, k) = phi<K>(y, 3, k);
-        phi<K>(dy, 2, k) = m.ddth1.derivatives()[k];
-        phi<K>(dy, 3, k) = m.ddth2.derivatives()[k];
-        phi<K>(dy, 4, k) = sign * power.derivatives()[k];
+        phi<K>(dy, kTheta1, k) = phi<K>(y, kDtheta1, k);
+        phi<K>(dy, kTheta2, k) = phi<K>(y, kDtheta2, k);
+        phi<K>(dy, kDtheta1, k) = m.ddth1.derivatives()[k];
+        phi<K>(dy, kDtheta2, k) = m.ddth2.derivatives()[k];
+        phi<K>(dy, kWork, k) = sign * power.derivatives()[k];
       }
     }
   }
@@ -91,7 +94,7 @@ struct Flow {
 template <class StateT>
 JointState joint_state(const ReferenceParams& ref, const StateT& y, double t) {
   const KneeReference f = knee_reference(ref, t);
-  return {full_angles(y[0], y[1], f.f), {y[2], y[3], y[3] + f.df}};
+  return {full_angles(y[kTheta1], y[kTheta2], f.f), {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df}};
 }
 
 // The step's sensitivity at an event: its quantities as functions of (θ1, θ2, θ̇1, θ̇2, t, A_m,
@@ -162,7 +165,7 @@ template <int K>
 void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, const Anchor& from) const
   requires(K == 0)
 {
-  const double th[3] = {y[0], y[1], y[1] + f.f};
+  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f};
   AngleTrig tr;
   if (!trig_near(from.th, from.tr, th, tr)) tr = AngleTrig(th);
   Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, tr);
@@ -172,7 +175,7 @@ template <int K>
 void KneedSystem<K>::anchor_flow(const State& y, State& dy, double, const TimePart& f, Anchor& at) const
   requires(K == 0)
 {
-  at = {{y[0], y[1], y[1] + f.f}, {}};
+  at = {{y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, {}};
   at.tr = AngleTrig(at.th);
   Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, at.tr);
 }
@@ -199,26 +202,26 @@ template <int K>
 std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
   // One sine and cosine per angle for all six (each witness alone is the same expression).
   const KneeReference f = knee_reference(ref_, t);
-  const double th[3] = {y[0], y[1], y[1] + f.f}, dth[3] = {y[2], y[3], y[3] + f.df};
+  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, dth[3] = {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df};
   const AngleTrig tr(th);
-  return {touchdown(tr), swing_foot_lead(model_, tr), y[2], M_PI / 2 - std::abs(y[0]),
-          clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[2], y[3], f).ddth1};
+  return {touchdown(tr), swing_foot_lead(model_, tr), y[kDtheta1], M_PI / 2 - std::abs(y[kTheta1]),
+          clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[kDtheta1], y[kDtheta2], f).ddth1};
 }
 
 template <int K>
 double KneedSystem<K>::witness(std::size_t which, double t, const State& y) const {
   switch (which) {
-    case kTurnBack: return y[2];
-    case kFall: return M_PI / 2 - std::abs(y[0]);
+    case kTurnBack: return y[kDtheta1];
+    case kFall: return M_PI / 2 - std::abs(y[kTheta1]);
     default: break;
   }
   const KneeReference f = knee_reference(ref_, t);
-  const Vec3 th = full_angles(y[0], y[1], f.f);
+  const Vec3 th = full_angles(y[kTheta1], y[kTheta2], f.f);
   switch (which) {
     case kTouchdown: return touchdown(th);
     case kPassing: return swing_foot_lead(model_, th);
-    case kDip: return clearance_rate(model_, th, Vec3{y[2], y[3], y[3] + f.df});
-    default: return constrained_motion(model_, y[0], y[1], y[2], y[3], f).ddth1;
+    case kDip: return clearance_rate(model_, th, Vec3{y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df});
+    default: return constrained_motion(model_, y[kTheta1], y[kTheta2], y[kDtheta1], y[kDtheta2], f).ddth1;
   }
 }
 
@@ -317,14 +320,14 @@ void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
       std::copy_n(y.begin(), kRows, before.begin());
       plain(before, rate_before, t);
       locked = before;
-      locked[2] = after[0];
-      locked[3] = after[1];
+      locked[kDtheta1] = after[0];
+      locked[kDtheta2] = after[1];
       plain.with_reference(locked, rate_after, KneeReference{});
-      for (int r = 0; r < kRows; ++r) kneed_detail::phi<K>(y, r, kSectionColumns + 1) += rate_before[r] - rate_after[r];
+      for (int r = 0; r < kRows; ++r) kneed_detail::phi<K>(y, r, kneed_detail::kOnTset) += rate_before[r] - rate_after[r];
     }
   }
-  y[2] = after[0];
-  y[3] = after[1];
+  y[kDtheta1] = after[0];
+  y[kDtheta2] = after[1];
 }
 
 template <int K>
@@ -362,16 +365,16 @@ bool KneedSystem<K>::refuse(const JointState& start, Record& rec) const {
 template <int K>
 typename KneedSystem<K>::State KneedSystem<K>::initial_state(const JointState& start) const {
   State y0{};
-  y0[0] = start.th[0];
-  y0[1] = start.th[1];
-  y0[2] = start.dth[0];
-  y0[3] = start.dth[1];
+  y0[kTheta1] = start.th[0];
+  y0[kTheta2] = start.th[1];
+  y0[kDtheta1] = start.dth[0];
+  y0[kDtheta2] = start.dth[1];
   if constexpr (K > 0) {
     // Φ(0) = ∂x0/∂s on the section, where θ2 = −θ1.
-    phi<K>(y0, 0, 0) = 1.0;
-    phi<K>(y0, 1, 0) = -1.0;
-    phi<K>(y0, 2, 1) = 1.0;
-    phi<K>(y0, 3, 2) = 1.0;
+    phi<K>(y0, kTheta1, kOnTheta1) = 1.0;
+    phi<K>(y0, kTheta2, kOnTheta1) = -1.0;
+    phi<K>(y0, kDtheta1, kOnDtheta1) = 1.0;
+    phi<K>(y0, kDtheta2, kOnDtheta2) = 1.0;
   }
   return y0;
 }
@@ -383,7 +386,7 @@ Sample KneedSystem<K>::sample(double t, const State& s, double x_foot) const {
   smp.phase = t < ref_.Tset ? 1 : 2;
   smp.state = joint_state(t, s);
   smp.x_foot = x_foot;
-  smp.torque = constrained_motion(model_, s[0], s[1], s[2], s[3], f).u;
+  smp.torque = constrained_motion(model_, s[kTheta1], s[kTheta2], s[kDtheta1], s[kDtheta2], f).u;
   smp.energy = total_energy(model_, smp.state.th, smp.state.dth);
   smp.clearance = clearance(model_, smp.state.th);
   return smp;
@@ -393,7 +396,7 @@ template <int K>
 void KneedSystem<K>::close(const JointState& start, double x_foot, const SegmentEnd<State>& end,
                            Record& rec) const {
   StepResult& r = rec.step;
-  r.knee_work = end.y[4];
+  r.knee_work = end.y[kWork];
   r.before_impact = joint_state(end.t, end.y);
   if (!std::isfinite(r.min_clearance)) r.min_clearance = r.midswing_clearance.value_or(0.0);
   const Kinematics k0 = kinematics(model_, start.th, x_foot);
@@ -438,7 +441,7 @@ void KneedSystem<K>::land(double x_foot, const SegmentEnd<State>& end, Record& r
     const double L = p.l - p.R;
     Eigen::Matrix<double, 1, K> d_start = Eigen::Matrix<double, 1, K>::Zero();
     d_start[0] = p.R + L * std::cos(r.start.th[0]);  // the hip's x at the start moves with θ1(0)
-    sens->hip_advance = (p.R + L * std::cos(y[0])) * before.row(0) - d_start;
+    sens->hip_advance = (p.R + L * std::cos(y[kTheta1])) * before.row(0) - d_start;
     sens->midswing_clearance = rec.d_midswing;
     sens->min_clearance = rec.d_min;
     // Saltation matrix; the flow after the strike is the next step's at its time 0.
