@@ -32,6 +32,7 @@ const std::map<std::string, figures::DataFn>& data_stages() {
       {"dfc_basin", dfc_basin_data},      // paper/extra/dfc_basin.toml
       {"gsn", gsn_data},    // paper/extra/gsn.toml (issue 16)
       {"mfpt", mfpt_data},  // paper/extra/mfpt.toml
+      {"speed_radius", speed_radius_data},  // paper/extra/speed_radius.toml
   };
   return stages;
 }

@@ -32,6 +32,7 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"dfc_basin", dfc_basin_render},      // paper/extra/dfc_basin.toml
       {"gsn", gsn_render},    // paper/extra/gsn.toml (issue 16)
       {"mfpt", mfpt_render},  // paper/extra/mfpt.toml
+      {"speed_radius", speed_radius_render},  // paper/extra/speed_radius.toml
   };
   return stages;
 }

@@ -310,6 +310,8 @@ def dfc_region(params: _Biped = None, reference: _Reference = None, scuffing: st
 def dfc_compare(params: _Biped = None, reference: _Reference = None, scuffing: str = "ignored", *,
                 slope: float = 0.0, dfc_gain: float = 2.0, dfc_state: str = "th1", max_change: float = 0.3,
                 steps: int = 200, kick: float = 0.01) -> StudyResult: ...
+def speed_radius(start: float = 0.3, stop: float = 0.6, step: float = 0.01, params: _Biped = None,
+                 reference: _Reference = None, scuffing: str = "ends-step", *, slope: float = 0.0) -> StudyResult: ...
 def dfc_basin(params: _Biped = None, reference: _Reference = None, scuffing: str = "ignored", *,
               slope: float = 0.0, dfc_gain: float = 2.0, dfc_state: str = "th1", max_change: float = 0.3,
               am_beyond: float = 1.35, res: int = 101, max_steps: int = 200, capture_tol: float = 0.0001,

@@ -85,6 +85,7 @@ void bind_studies(py::module_& m);
 void bind_terrain(py::module_& m);
 void bind_optimize(py::module_& m);
 void bind_bifurcation(py::module_& m);
+void bind_speed_radius(py::module_& m);
 void bind_render(py::module_& m);
 void bind_other_models(py::module_& m);
 

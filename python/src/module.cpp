@@ -245,6 +245,7 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
   bind_terrain(m);
   bind_optimize(m);
   bind_bifurcation(m);
+  bind_speed_radius(m);
   bind_render(m);
   bind_other_models(m);
 }

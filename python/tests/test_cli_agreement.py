@@ -217,6 +217,18 @@ def test_dfc_basin(cli, root, tmp_path):
     assert py.meta == {k: v for k, v in read_sidecar(tmp_path / "dfc_basin.csv").items() if k != "figure"}
 
 
+def test_speed_radius(cli, root, tmp_path):
+    spec = reduced_spec(root, tmp_path, "paper/extra/speed_radius.toml", "speed_radius",
+                        {"from": 0.4, "to": 0.6, "step": 0.05})
+    cli("figure-data", "speed_radius", "--spec", spec, "-o", tmp_path, "-q")
+    py = kw.speed_radius(0.4, 0.6, 0.05)
+    assert_same_columns(py.tables["speed_radius"], read_dataset(tmp_path / "speed_radius.csv"))
+    assert py.meta == read_sidecar(tmp_path / "speed_radius.csv")
+    # The paper's radius is the paper's gait: its speed is fixed-point's, to the bit.
+    assert py["speed"][2] == kw.fixed_point().descriptors.speed
+    assert re.match(r"StudyResult\(speed_radius: 5 radii from 0.4 to 0.6 m, 4 with a gait", repr(py))
+
+
 def test_results_do_not_depend_on_the_thread_count():
     one = kw.basin_ball(directions=3, march=0.1, tolerance=0.02, threads=1).to_dict()
     two = kw.basin_ball(directions=3, march=0.1, tolerance=0.02, threads=2).to_dict()

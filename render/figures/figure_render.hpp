@@ -49,6 +49,7 @@ void dfc_compare_render(const Spec&, const std::string&, const std::string&);
 void dfc_basin_render(const Spec&, const std::string&, const std::string&);
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
+void speed_radius_render(const Spec&, const std::string&, const std::string&);  // beyond the paper
 void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);
 
 }  // namespace kneewalk::figures

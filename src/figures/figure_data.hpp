@@ -39,6 +39,7 @@ void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough g
 void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground (issue 16)
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
+void speed_radius_data(const Spec&, const std::string&, const DataOptions&);  // beyond the paper
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).
 void fig01_data(const Spec&, const std::string&, const DataOptions&);  // kneed biped
 void fig03_data(const Spec&, const std::string&, const DataOptions&);  // telescopic-leg biped

@@ -108,6 +108,8 @@ const std::map<std::string, Table>& tables() {
         {"transient", Kind::Count, Range::count(0, 1e6)},
         {"record", Kind::Count, Range::count(1, 1e6)},
         {"max_period", Kind::Count, Range::count(1, 1024)}}},
+      // Walking speed against the foot radius: the grid of R.
+      {"speed_radius", {{"from", Kind::Number, up_to(1.0)}, {"to", Kind::Number, up_to(1.0)}, {"step", Kind::Number, kPositive}}},
       {"dfc",
        {{"gain", Kind::Number, kAny},
         {"state", Kind::Text, {}, {"th1", "dth1", "dth2"}},
@@ -200,6 +202,7 @@ const std::map<std::string, std::vector<std::string>>& figure_tables() {
       {"orbit_delta", {"reference", "bifurcation", "model"}},
       {"dfc_region", {"reference", "dfc", "model"}},
       {"dfc_compare", {"reference", "dfc", "model"}},
+      {"speed_radius", {"reference", "speed_radius", "model"}},
       {"dfc_basin", {"reference", "basin", "dfc", "model"}},
       {"gsn", {"reference", "gsn", "model"}},
       {"mfpt", {"reference", "mfpt", "model"}},
