@@ -32,8 +32,8 @@ void register_figure_render(CLI::App& app) {
   render->callback([r] {
     require_out(r->out);
     check_out(r->out, Output::Figure);
-    const figures::Spec spec = load_figure_spec(r->id, r->spec, r->ci);
-    figures::set_dpi_override(r->dpi);
+    const figures::Spec loaded = load_figure_spec(r->id, r->spec, r->ci);
+    const figures::Spec spec = r->dpi > 0 ? loaded.with_dpi(r->dpi) : loaded;
     const auto t0 = std::chrono::steady_clock::now();
     pipeline::render_stage(r->id)(spec, r->data, r->out);
     if (r->dpi == 0) record_time(r->out + ".timing.json", "render_s", t0, spec);

@@ -49,12 +49,8 @@ std::vector<std::string> figure(const std::string& id, const std::string& out_di
       throw std::runtime_error(spec.path() + ": " + e.what());
     }
     cli::record_time(data + "/" + id + ".timing.json", "data_s", t0, spec);
-    figures::set_dpi_override(dpi.value_or(0.0));
-    struct Reset {  // the override is the renderers' global: never left behind for the next call
-      ~Reset() { figures::set_dpi_override(0.0); }
-    } reset;
     t0 = std::chrono::steady_clock::now();
-    pipeline::render_stage(id)(spec, data, prefix);
+    pipeline::render_stage(id)(dpi ? spec.with_dpi(*dpi) : spec, data, prefix);
     if (!dpi) cli::record_time(prefix + ".timing.json", "render_s", t0, spec);
   }
   return {prefix + ".png", prefix + ".pdf", prefix + ".svg"};

@@ -6,18 +6,12 @@
 
 namespace kneewalk::figures {
 
-namespace {
-double g_dpi_override = 0.0;
-}
-
-void set_dpi_override(double dpi) { g_dpi_override = dpi; }
-
 plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar) {
   const std::vector<double> size = spec.has("plot.size_mm") ? spec.numbers("plot.size_mm")
                                                             : std::vector<double>{170, 120};
   if (size.size() != 2) throw std::runtime_error(spec.path() + ": plot.size_mm must hold two numbers");
   plot::Figure fig(plot::PhysicalSize::mm(size[0], size[1]), rows, cols);
-  fig.set_dpi(g_dpi_override > 0 ? g_dpi_override : spec.number("plot.dpi", 300));
+  fig.set_dpi(spec.number("plot.dpi", 300));
   fig.set_metadata(plot::meta::figure_id, spec.id());
   nlohmann::json params = sidecar;
   params.erase("provenance");

@@ -13,10 +13,6 @@ namespace kneewalk::figures {
 
 using RenderFn = std::function<void(const Spec&, const std::string& data_dir, const std::string& out_base)>;
 
-// PNG resolution for every figure from now on, overriding the specs' plot.dpi (0: use the spec).
-// For thumbnails and image tests.
-void set_dpi_override(double dpi);
-
 // Figure sized by the spec's plot.size_mm, provenance (figure id, parameters, commit) attached.
 plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar);
 // Writes out_base + .png/.pdf/.svg.

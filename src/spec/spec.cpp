@@ -259,6 +259,14 @@ Spec Spec::load(const std::string& path, Profile profile) {
   return s;
 }
 
+Spec Spec::with_dpi(double dpi) const {
+  if (!(dpi > 0.0 && dpi <= 2400.0)) throw std::invalid_argument("dpi = " + format_number(dpi) + ": must be in (0, 2400]");
+  Spec s = *this;
+  if (!s.table_.contains("plot")) s.table_.insert("plot", toml::table{});
+  s.table_.get("plot")->as_table()->insert_or_assign("dpi", dpi);
+  return s;
+}
+
 void Spec::apply_overrides(const toml::table& ci) {
   for (const auto& [name, node] : ci) {
     const std::string top(name.str());

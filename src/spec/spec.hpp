@@ -33,6 +33,11 @@ class Spec {
   std::vector<double> numbers(const std::string& key) const;
   std::vector<std::string> texts(const std::string& key) const;
 
+  // The same spec drawn at another PNG resolution (a front end's --dpi): [plot] dpi replaced,
+  // so the renderer reads it from the spec it is given. Throws std::invalid_argument unless
+  // 0 < dpi <= 2400.
+  Spec with_dpi(double dpi) const;
+
   // [model] and [reference] tables override Table I and the Section 5.2 reference.
   BipedParams biped() const;
   ReferenceParams reference() const;

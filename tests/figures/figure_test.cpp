@@ -27,9 +27,8 @@ class FigureImage : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FigureImage, MatchesGolden) {
   const std::string id = GetParam();
-  const figures::Spec spec = paper_spec(id);
+  const figures::Spec spec = paper_spec(id).with_dpi(40);  // small goldens
   data_of(id);
-  figures::set_dpi_override(40);  // small goldens
   const fs::path out = work_dir() / id;
   pipeline::figure_stages(id).render(spec, work_dir().string(), out.string());
   for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(fs::exists(out.string() + ext)) << ext;

@@ -64,14 +64,14 @@ Rendered render(const std::string& id) {
   } else {
     r.data_dir = data_of(id).parent_path().string();
   }
-  figures::set_dpi_override(20);  // the geometry is in points; the PNG only has to be written
   figures::set_figure_observer([&](const std::string& out, const plot::Figure& fig) {
     r.figures.emplace_back(out, fig.geometry());
     if (r.pdf_twice.empty()) r.pdf_twice = {fig.render(plot::Format::Pdf), fig.render(plot::Format::Pdf)};
   });
   const fs::path out_dir = work_dir() / "placement";
   fs::create_directories(out_dir);
-  pipeline::figure_stages(id).render(spec, r.data_dir, (out_dir / id).string());
+  // The geometry is in points; the PNG only has to be written.
+  pipeline::figure_stages(id).render(spec.with_dpi(20), r.data_dir, (out_dir / id).string());
   figures::set_figure_observer({});
   return r;
 }
@@ -182,7 +182,7 @@ plot::Rect label_box(const std::string& markup, const figures::Spec& spec) {
     for (std::size_t i = 0; i < g.labels.size(); ++i)
       if (g.label_text[i] == markup) box = g.labels[i];
   });
-  pipeline::figure_stages("fig16").render(spec, data_of("fig16").parent_path().string(),
+  pipeline::figure_stages("fig16").render(spec.with_dpi(20), data_of("fig16").parent_path().string(),
                                                 (work_dir() / "placement" / "fig16_pinned").string());
   figures::set_figure_observer({});
   return box;
