@@ -117,10 +117,7 @@ int orbit_period(const std::vector<Vec3>& points, double tol, int max_period) {
 }
 
 std::optional<PeriodicOrbit> find_orbit(const sim::Walker& w, const Vec3& guess, int period, sim::Outcome* failure) {
-  sim::SimOptions o = w.options();
-  o.tol.abs = o.tol.rel = kNewtonTolerance;
-  o.measure_work = false;
-  const sim::Walker precise(w.params(), w.reference(), o);
+  const sim::Walker precise = newton_walker(w);
   sim::Outcome last = sim::Outcome::Walked;
   auto PJ = [&](const Vec3& x) -> std::optional<MapValue<3>> {
     MapValue<3> out{x, Eigen::Matrix3d::Identity()};

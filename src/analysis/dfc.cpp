@@ -97,10 +97,7 @@ std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, co
 }
 
 std::optional<Linearisation> linearise(const sim::Walker& w, const Vec3& x) {
-  sim::SimOptions o = w.options();
-  o.tol.abs = o.tol.rel = kNewtonTolerance;
-  o.measure_work = false;
-  const MapSensitivity m = poincare_map_with_sensitivity(sim::Walker(w.params(), w.reference(), o), x, true);
+  const MapSensitivity m = poincare_map_with_sensitivity(newton_walker(w), x, true);
   if (!m.map.next) return std::nullopt;
   return Linearisation{m.d.next.leftCols<3>(), m.d.next.col(3)};
 }
@@ -160,10 +157,7 @@ ControlledWalk controlled_walk(const sim::Walker& w, const Control& c, const Vec
 
 FixedPoint<6> find_controlled_gait(const sim::Walker& w, const Control& c, const Vec3& guess,
                                    const NewtonOptions& opt) {
-  sim::SimOptions o = w.options();
-  o.tol.abs = o.tol.rel = kNewtonTolerance;
-  o.measure_work = false;
-  const sim::Walker precise(w.params(), w.reference(), o);
+  const sim::Walker precise = newton_walker(w);
   auto PJ = [&](const Vec6& z) { return controlled_map_with_jacobian(precise, c, z); };
   return newton_fixed_point_exact<6>(PJ, join(guess, guess), opt);
 }

@@ -35,12 +35,16 @@ GaitDescriptors describe(const BipedParams& p, const sim::StepResult& s) {
   return d;
 }
 
+sim::Walker newton_walker(const sim::Walker& w, bool measure_work) {
+  sim::SimOptions o = w.options();
+  o.tol.abs = o.tol.rel = kNewtonTolerance;
+  o.measure_work = measure_work;
+  return w.with_options(o);
+}
+
 GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOptions& opt) {
   GaitFixedPoint g;
-  sim::SimOptions precise_opt = w.options();
-  precise_opt.tol.abs = precise_opt.tol.rel = kNewtonTolerance;
-  precise_opt.measure_work = false;
-  const sim::Walker precise(w.params(), w.reference(), precise_opt);
+  const sim::Walker precise = newton_walker(w);
   auto PJ = [&precise](const Vec3& x) -> std::optional<MapValue<3>> {
     const MapSensitivity m = poincare_map_with_sensitivity(precise, x, false);
     if (!m.map.next) return std::nullopt;
@@ -57,19 +61,13 @@ GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOp
     g.failure = poincare_map(precise, g.fp.x).step.outcome;
     return g;
   }
-  sim::SimOptions measured = precise_opt;
-  measured.measure_work = true;
-  g.step = sim::Walker(w.params(), w.reference(), measured).step(sim::from_section(g.fp.x));
+  g.step = newton_walker(w, true).step(sim::from_section(g.fp.x));
   return g;
 }
 
 std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const GaitFixedPoint& g) {
   if (!g.fp.converged) return std::nullopt;
-  sim::SimOptions opt = w.options();
-  opt.tol.abs = opt.tol.rel = kNewtonTolerance;
-  opt.measure_work = true;
-  const MapSensitivity m =
-      poincare_map_with_sensitivity(sim::Walker(w.params(), w.reference(), opt), g.fp.x, true);
+  const MapSensitivity m = poincare_map_with_sensitivity(newton_walker(w, true), g.fp.x, true);
   if (!m.map.next) return std::nullopt;
   const sim::StepSensitivity& d = m.d;
   const Eigen::Matrix3d Ps = d.next.leftCols<3>(), Pp = d.next.rightCols<3>();

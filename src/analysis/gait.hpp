@@ -49,6 +49,9 @@ struct GaitFixedPoint {
 // Integration tolerance of the maps inside Newton: tight, so that the fixed point is good to
 // Newton's residual (1e-11) and its exact Jacobian to ~1e-11.
 constexpr double kNewtonTolerance = 1e-12;
+// `w` integrating at kNewtonTolerance, the knee work measured only when asked (it is not part of
+// the map): the walker every Newton search and every exact Jacobian uses.
+sim::Walker newton_walker(const sim::Walker& w, bool measure_work = false);
 
 // Newton from `guess` on the exact Jacobian; when the map fails at the guess, the failing
 // outcome is reported. The multipliers are the eigenvalues of the exact Jacobian.

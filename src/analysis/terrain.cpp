@@ -29,13 +29,6 @@ TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double be
 
 namespace {
 
-// The walker with Newton's tolerances, for differences that must resolve 1e-6 perturbations.
-sim::Walker tight_walker(const sim::Walker& w) {
-  sim::SimOptions o = w.options();
-  o.tol.abs = o.tol.rel = kNewtonTolerance;
-  o.measure_work = false;
-  return sim::Walker(w.params(), w.reference(), o);
-}
 
 // Where the swing foot stands at a post-impact state: the ground behind the stance foot.
 double ground_behind(const sim::Walker& w, const Vec4& x) {
@@ -46,7 +39,7 @@ double ground_behind(const sim::Walker& w, const Vec4& x) {
 
 std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& walker, const Vec3& fixed_point,
                                                            double eps) {
-  const sim::Walker w = tight_walker(walker);
+  const sim::Walker w = newton_walker(walker);  // differences must resolve 1e-6 perturbations
   TerrainLinearisation lin;
   lin.x_star = section_to_post_impact(fixed_point);
   const TerrainStep s0 = terrain_map(w, lin.x_star, 0.0, 0.0);

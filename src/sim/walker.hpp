@@ -179,6 +179,14 @@ class Walker {
   // values agree with step()'s to the integration tolerance, not to the last bit.
   StepResult step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const;
 
+  // The same walker integrating with other options (tolerances, the knee work measured or
+  // not): the model and reference as they are, nothing validated again.
+  Walker with_options(const SimOptions& opt) const {
+    Walker w = *this;
+    w.opt_ = opt;
+    return w;
+  }
+
   const KneedBiped& model() const { return model_; }
   const BipedParams& params() const { return model_.params(); }
   const ReferenceParams& reference() const { return ref_; }
