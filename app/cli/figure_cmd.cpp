@@ -83,6 +83,7 @@ void register_figure(CLI::App& app) {
   rep->specs_dir = project_file(rep->specs_dir);
   rep->extra_specs_dir = project_file(rep->extra_specs_dir);
   rep->extra_claims_dir = project_file(rep->extra_claims_dir);
+  rep->source_root = project_file(rep->source_root);
   rep->out_dir = figures_dir();
   rep->data_dir = rep->out_dir + "/data";
   auto check = std::make_shared<bool>(false);

@@ -18,6 +18,9 @@ struct ReportInputs {
   // of the paper's format. Shown in a section of their own and counted apart.
   std::string extra_specs_dir = "paper/extra";
   std::string extra_claims_dir = "paper/extra/claims";
+  // The checkout the captions link into (each figure's spec, compute and render source), as
+  // paths relative to out_dir so that they work from figures/index.html in the checkout.
+  std::string source_root = ".";
 };
 
 struct ReportSummary {
@@ -36,6 +39,17 @@ struct ReportSummary {
   // Problems CI fails on: missing figures, claims worse than expected, unexplained failures.
   std::vector<std::string> problems() const;
 };
+
+// The verdicts on one figure's claims (those whose dataset is the figure's id), as its thumbnail
+// shows them: the worst, and how many of each ("3 reproduced · 1 differs (explained)").
+struct FigureBadge {
+  Verdict worst = Verdict::Reproduced;
+  std::vector<std::pair<std::string, int>> counts;  // by label, best verdict first
+  int claims() const;
+  std::string text() const;  // "no claims" when it has none
+};
+// `extra`: results beyond the paper, which hold or fail like consistency checks.
+FigureBadge figure_badge(const std::string& id, const std::vector<ClaimResult>& results, bool extra = false);
 
 // Writes out_dir/index.html and out_dir/REPORT.md (atomically) and returns what it found.
 ReportSummary write_report(const ReportInputs& in);

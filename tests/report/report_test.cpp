@@ -1,7 +1,9 @@
 // Loads figures/index.html (written by `make figures`) in headless Chromium, checks that every
 // image loaded, every embedded video loaded and played its first frame, and every claim of
-// paper/claims.toml has its row, and takes a screenshot. Also, without a browser: the page's
-// thumbnails, alt texts, videos (or the note saying how to make them) and numbers for people.
+// paper/claims.toml has its row; then, at 1400 and 390 px wide, that the verdict comes first and
+// stays in view, and saves both screenshots into the build tree. Also, without a browser: the
+// page's thumbnails and their badges, alt texts, videos (or the note saying how to make them),
+// the captions' links and commands, and numbers for people.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,11 +11,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <string>
 #include <nlohmann/json.hpp>
 
 #include "report/claims.hpp"
+#include "report/figure_sources.hpp"
 #include "report/report.hpp"
 #include "spec/spec.hpp"
 
@@ -54,7 +58,8 @@ class Report : public ::testing::Test {
 }  // namespace
 
 TEST_F(Report, EveryImageLoadsAndEveryClaimHasARow) {
-  const std::string dom = run(chromium("--virtual-time-budget=15000 --dump-dom file://" + page_.string()));
+  // The page plays no video by itself; #play-videos asks its test hook to load and play each.
+  const std::string dom = run(chromium("--virtual-time-budget=15000 --dump-dom file://" + page_.string() + "#play-videos"));
   ASSERT_NE(dom.find("</html>"), std::string::npos) << "no page dumped";
 
   const std::regex img(R"re(<img[^>]*>)re");
@@ -94,14 +99,74 @@ TEST_F(Report, EveryImageLoadsAndEveryClaimHasARow) {
     EXPECT_NE(dom.find("id=\"claim-" + c.id + "\""), std::string::npos) << "no row for claim " << c.id;
 }
 
-TEST_F(Report, ScreenshotsOnPhoneAndDesktop) {
-  for (const char* size : {"390,2400", "1280,2400"}) {
-    const fs::path shot = fs::temp_directory_path() / (std::string("kneewalk_report_") + (size[0] == '3' ? "phone" : "desktop") + ".png");
+namespace {
+
+// What the test hook measured on the page (data-* of <body>): -1 when absent.
+double measured(const std::string& dom, const std::string& name) {
+  std::smatch m;
+  if (!std::regex_search(dom, m, std::regex("<body[^>]*\\sdata-" + name + "=\"(-?[0-9.]+)\""))) return -1;
+  return std::stod(m[1]);
+}
+
+// Chromium's headless window is never narrower than 500 px, so the page is laid out in an iframe
+// of the width wanted, inside a harness page that copies what the page's test hook measured and
+// reads the page's text and videos (file:// pages may read each other with
+// --allow-file-access-from-files).
+fs::path harness(const fs::path& page, int width, int height) {
+  const fs::path h = fs::temp_directory_path() /
+                     ("kneewalk_report_harness_" + std::to_string(width) + "_" + std::to_string(::getpid()) + ".html");
+  std::ofstream(h) << "<!DOCTYPE html><html><body style=\"margin:0\"><iframe id=\"f\" src=\"file://" << page.string()
+                   << "\" style=\"width:" << width << "px;height:" << height << "px;border:0;display:block\"></iframe>"
+                   << "<script>f.addEventListener('load',()=>setTimeout(()=>{const p=f.contentDocument,d=document.body.dataset;"
+                      "for(const k in p.body.dataset)d[k]=p.body.dataset[k];"
+                      "d.escapedTags=/<\\/?(sub|sup|i|b|em)>/.test(p.body.innerText)?1:0;"
+                      "d.videoEntries=p.querySelectorAll('.video-entry').length;d.videos=p.querySelectorAll('video').length;"
+                      "const t=p.querySelector('.totals'),v=p.querySelector('.video-entry');"
+                      "d.totalsFirst=t&&v&&(t.compareDocumentPosition(v)&Node.DOCUMENT_POSITION_FOLLOWING)?1:0},1000))"
+                      "</script></body></html>";
+  return h;
+}
+
+}  // namespace
+
+// At a desktop's and a phone's width: the totals before the first video, no escaped tag in the
+// text, six video entries, every verdict column inside the viewport, nothing wider than it.
+TEST_F(Report, TheVerdictComesFirstAndStaysInViewAt1400And390) {
+  const fs::path artifacts = KNEEWALK_ARTIFACT_DIR;
+  fs::create_directories(artifacts);
+  int mp4s = 0;
+  for (const auto& e : fs::directory_iterator(kSource / "figures")) mp4s += e.path().extension() == ".mp4";
+  for (const int width : {1400, 390}) {
+    SCOPED_TRACE("at " + std::to_string(width) + " px");
+    const int height = width == 390 ? 844 : 1000;
+    const fs::path h = harness(page_, width, height);
+    const std::string window = "--allow-file-access-from-files --window-size=" + std::to_string(std::max(width, 500)) + "," +
+                               std::to_string(height) + " ";
+    const std::string dom = run(chromium(window + "--virtual-time-budget=5000 --dump-dom file://" + h.string()));
+    ASSERT_NE(dom.find("</html>"), std::string::npos) << "no page dumped";
+    ASSERT_EQ(measured(dom, "viewport"), width) << "the page is not " << width << " px wide";
+    const double totals = measured(dom, "totals-top"), video = measured(dom, "first-video-top");
+    EXPECT_GE(totals, 0) << "no totals";
+    EXPECT_GT(video, totals) << "a video comes before the totals";
+    EXPECT_EQ(measured(dom, "totals-first"), 1) << "the totals are not before the first video";
+    EXPECT_EQ(measured(dom, "escaped-tags"), 0) << "an escaped tag (\"<sub>\") in the page's text";
+    EXPECT_EQ(measured(dom, "video-entries"), 6) << "the six videos of make videos, made or not";
+    EXPECT_EQ(measured(dom, "videos"), mp4s) << "one <video> for each figures/*.mp4";
+    EXPECT_GE(measured(dom, "verdict-columns"), 3) << "claims, consistency checks and results beyond the paper";
+    EXPECT_GE(measured(dom, "verdict-left"), 0) << "a verdict column is off-screen";
+    EXPECT_LE(measured(dom, "verdict-right"), width) << "a verdict column is off-screen";
+    EXPECT_EQ(measured(dom, "overflow"), 0) << "the page is wider than the window";
+    std::printf("page at %d px: %.0f px high; verdict columns at %.0f-%.0f px\n", width, measured(dom, "height"),
+                measured(dom, "verdict-left"), measured(dom, "verdict-right"));
+
+    // The first screen as a reader sees it (at 390 px, the window's left 390 of 500 px).
+    const fs::path shot = artifacts / ("report-" + std::to_string(width) + ".png");
     fs::remove(shot);
-    run(chromium("--window-size=" + std::string(size) + " --screenshot=" + shot.string() + " file://" + page_.string()));
-    ASSERT_TRUE(fs::exists(shot)) << size;
-    EXPECT_GT(fs::file_size(shot), 10000u) << "blank screenshot at " << size;
-    std::printf("screenshot: %s\n", shot.c_str());
+    run(chromium(window + "--virtual-time-budget=3000 --screenshot=" + shot.string() + " file://" + h.string()));
+    fs::remove(h);
+    ASSERT_TRUE(fs::exists(shot)) << shot;
+    EXPECT_GT(fs::file_size(shot), 10000u) << "blank screenshot " << shot;
+    std::printf("screenshot (test artifact): %s\n", shot.c_str());
   }
 }
 
@@ -110,6 +175,17 @@ namespace {
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Each <figure id="..."> of a page with what it holds, by id.
+std::map<std::string, std::string> figures_of(const std::string& page) {
+  std::map<std::string, std::string> out;
+  const std::string open = "<figure id=\"";
+  for (auto at = page.find(open); at != std::string::npos; at = page.find(open, at + 1)) {
+    const auto id_end = page.find('"', at + open.size()), end = page.find("</figure>", at);
+    out[page.substr(at + open.size(), id_end - at - open.size())] = page.substr(id_end, end - id_end);
+  }
+  return out;
 }
 
 // The page from the real specs and claims, over a scratch output folder holding what the test
@@ -126,9 +202,14 @@ class Page : public ::testing::Test {
     std::ofstream(dir_ / "fig10.timing.json") << R"({"render_s": 46.119999999999997})";
   }
   void TearDown() override { fs::remove_all(dir_); }
+  kneewalk::figures::ReportInputs inputs() const {
+    kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
+                                       (dir_ / "data").string(), dir_.string()};
+    in.source_root = kSource.string();
+    return in;
+  }
   std::string write() {
-    kneewalk::figures::write_report({(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
-                                     (dir_ / "data").string(), dir_.string()});
+    kneewalk::figures::write_report(inputs());
     return slurp(dir_ / "index.html");
   }
   fs::path dir_;
@@ -168,6 +249,181 @@ TEST_F(Page, VideosEmbeddedWhenMadeAndOtherwiseTheCommand) {
   EXPECT_NE(page.find("<source src=\"pendulum_2d.mp4\" type=\"video/mp4\">"), std::string::npos);
   EXPECT_EQ(page.find("telescopic_2d.mp4"), std::string::npos) << "a video that was not made is embedded";
   EXPECT_NE(page.find("controls"), std::string::npos) << "the videos play without the page's script";
+  // Played on a click only, and the four not made each say how to make them.
+  EXPECT_EQ(page.find("autoplay"), std::string::npos);
+  EXPECT_EQ(page.find("preload=\"auto\""), std::string::npos);
+  EXPECT_NE(page.find("<video controls muted playsinline preload=\"none\" poster=\"gait_2d.poster.png\""), std::string::npos);
+  const std::string missing = "<div class=\"video-missing\">not built — <code>make videos</code></div>";
+  int noted = 0;
+  for (auto at = page.find(missing); at != std::string::npos; at = page.find(missing, at + 1)) ++noted;
+  EXPECT_EQ(noted, 4);
+  for (const char* name : {"dfc_controlled", "dfc_uncontrolled"})
+    EXPECT_NE(page.find(std::string("id=\"video-") + name + "\""), std::string::npos) << name;
+}
+
+// The first screen is the verdict: the totals by category, the summary, the contents, every
+// figure with its badge; the claims after them, the videos lower still. The Markdown alike.
+TEST_F(Page, TotalsSummaryAndContentsComeFirst) {
+  const std::string page = write();
+  std::vector<std::size_t> at;
+  for (const char* mark : {"<table class=\"categories\"", "<p class=\"summary\"", "id=\"contents\"", "id=\"glance\"",
+                           "id=\"claims\"", "id=\"figures\"", "class=\"video-entry\""}) {
+    at.push_back(page.find(mark));
+    EXPECT_NE(at.back(), std::string::npos) << mark;
+  }
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end())) << "the page is not in the order verdict, contents, figures, videos";
+  for (const char* category : {"reproduced", "differs (explained)", "not reproduced", "not computed", "consistency checks",
+                               "beyond the paper"})
+    EXPECT_NE(page.find(std::string("<td class=\"category\"><b>") + category + "</b>"), std::string::npos) << category;
+  for (const char* section : {"claims", "consistency", "figures", "beyond", "videos", "misprints", "provenance"})
+    EXPECT_NE(page.find(std::string("<li><a href=\"#") + section + "\">"), std::string::npos) << "not in the contents: " << section;
+
+  const std::string md = slurp(dir_ / "REPORT.md");
+  std::vector<std::size_t> md_at;
+  for (const char* mark : {"| category | claims |", "## Contents", "## Every figure at a glance", "## Claims", "## Figures",
+                           "## Videos"}) {
+    md_at.push_back(md.find(mark));
+    EXPECT_NE(md_at.back(), std::string::npos) << mark;
+  }
+  EXPECT_TRUE(std::is_sorted(md_at.begin(), md_at.end())) << "REPORT.md is not in the page's order";
+}
+
+// Captions carry their few authored tags as tags, and everything else escaped.
+TEST_F(Page, CaptionTagsAreTagsAndOtherTextIsEscaped) {
+  std::string page = write();
+  EXPECT_NE(page.find("θ<sub>1</sub>"), std::string::npos);
+  EXPECT_EQ(page.find("&lt;sub&gt;"), std::string::npos);
+  const fs::path specs = dir_ / "specs";
+  fs::create_directories(specs);
+  std::string spec = slurp(kSource / "paper/figures/fig01.toml");
+  spec.replace(spec.find("caption = \"\"\""), 13, "caption = \"\"\"<script>x()</script> a<sub>1</sub> & <b>b</b> ");
+  std::ofstream(specs / "fig01.toml") << spec;
+  auto in = inputs();
+  in.specs_dir = specs.string();
+  kneewalk::figures::write_report(in);
+  page = slurp(dir_ / "index.html");
+  EXPECT_NE(page.find("&lt;script&gt;x()&lt;/script&gt; a<sub>1</sub> &amp; <b>b</b>"), std::string::npos);
+  EXPECT_EQ(page.find("<script>x()"), std::string::npos);
+}
+
+// Every caption links its spec and its compute and render sources, and each link is a file of
+// the checkout; it shows the two commands that recompute the figure.
+TEST_F(Page, CaptionsLinkFilesThatExist) {
+  const std::string page = write();
+  std::map<std::string, int> links;  // by figure
+  for (const auto& [id, body] : figures_of(page)) {
+    if (!fs::exists(kSource / "paper/figures" / (id + ".toml"))) continue;  // the extras, when run from the checkout
+    const std::regex src(R"re(class="src" href="([^"]+)")re");
+    for (auto l = std::sregex_iterator(body.begin(), body.end(), src); l != std::sregex_iterator(); ++l) {
+      ++links[id];
+      EXPECT_TRUE(fs::is_regular_file(dir_ / (*l)[1].str())) << id << " links " << (*l)[1] << ", which does not exist";
+    }
+    EXPECT_NE(body.find("<code>kneewalk figure-data " + id + " --spec paper/figures/" + id + ".toml --out figures/data</code>"),
+              std::string::npos) << id;
+    EXPECT_NE(body.find("<code>kneewalk figure-render " + id + " --spec paper/figures/" + id +
+                        ".toml --data figures/data --out figures/" + id + "</code>"),
+              std::string::npos) << id;
+  }
+  for (const auto& e : fs::directory_iterator(kSource / "paper/figures"))
+    EXPECT_EQ(links[e.path().stem().string()], 3) << e.path().stem() << ": spec, compute and render";
+}
+
+// The page `make figures` wrote: from the checkout's figures/, the links are the repository's
+// own paths, and each is there.
+TEST(PageInTheCheckout, SourceLinksAreRelativeToTheRepository) {
+  const fs::path page = kSource / "figures/index.html";
+  if (!fs::exists(page)) GTEST_SKIP() << "no " << page << " (make figures writes it)";
+  const std::string text = slurp(page);
+  EXPECT_NE(text.find("class=\"src\" href=\"../paper/figures/fig11.toml\""), std::string::npos);
+  EXPECT_NE(text.find("class=\"src\" href=\"../src/figures/fig10_data.cpp\""), std::string::npos);
+  const std::regex src(R"re(class="src" href="([^"]+)")re");
+  int links = 0;
+  for (auto l = std::sregex_iterator(text.begin(), text.end(), src); l != std::sregex_iterator(); ++l, ++links)
+    EXPECT_TRUE(fs::is_regular_file(kSource / "figures" / (*l)[1].str())) << (*l)[1];
+  EXPECT_GE(links, 48);
+}
+
+// The link table against the registry: each id of app/pipeline's two stage tables has its row,
+// and the row's files define that id's compute and render functions.
+TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
+  const auto stages = [](const char* file) {
+    const std::string text = slurp(kSource / file);
+    std::map<std::string, std::string> by_id;
+    const std::regex entry(R"re(\{"([a-z0-9_]+)", ([a-z0-9_]+)\})re");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
+      by_id[(*it)[1]] = (*it)[2];
+    return by_id;
+  };
+  const auto data = stages("app/pipeline/data_stages.cpp"), render = stages("app/pipeline/render_stages.cpp");
+  ASSERT_GT(data.size(), 20u);
+  EXPECT_EQ(data.size(), kneewalk::figures::figure_sources().size()) << "the table has ids the registry has not, or lacks some";
+  for (const auto& [id, fn] : data) {
+    const kneewalk::figures::FigureSources* src = kneewalk::figures::figure_sources(id);
+    ASSERT_NE(src, nullptr) << "no sources for " << id;
+    for (const auto& [file, function] : {std::pair{src->compute, fn}, std::pair{src->render, render.at(id)}}) {
+      ASSERT_TRUE(fs::is_regular_file(kSource / file)) << id << ": " << file << " does not exist";
+      EXPECT_TRUE(std::regex_search(slurp(kSource / file), std::regex("\\n[A-Za-z][^\\n;]*\\b" + function + "\\(")))
+          << id << ": " << file << " does not define " << function;
+    }
+  }
+  for (const char* dir : {"paper/figures", "paper/extra"})
+    for (const auto& e : fs::directory_iterator(kSource / dir)) {
+      if (e.path().extension() != ".toml") continue;
+      EXPECT_NE(kneewalk::figures::figure_sources(e.path().stem().string()), nullptr) << e.path();
+    }
+}
+
+// A thumbnail's badge: the worst verdict of its figure's claims and how many of each, summing to
+// the claims; every claim is on exactly one figure's badge.
+TEST(Badge, WorstVerdictAndCountsThatSumToTheClaims) {
+  using kneewalk::figures::Verdict;
+  std::vector<kneewalk::figures::ClaimResult> results;
+  auto add = [&](const char* dataset, Verdict v, kneewalk::figures::ClaimKind kind = kneewalk::figures::ClaimKind::Reproduction) {
+    kneewalk::figures::ClaimResult r;
+    r.claim.dataset = dataset;
+    r.claim.kind = kind;
+    r.verdict = v;
+    results.push_back(r);
+  };
+  for (int i = 0; i < 3; ++i) add("fig10", Verdict::Reproduced);
+  add("fig10", Verdict::DiffersExplained);
+  add("fig10", Verdict::Reproduced, kneewalk::figures::ClaimKind::Consistency);
+  add("fig12", Verdict::Reproduced);
+  add("fig12", Verdict::Reproduced, kneewalk::figures::ClaimKind::Consistency);
+  add("fig12", Verdict::Reproduced, kneewalk::figures::ClaimKind::Consistency);
+  EXPECT_EQ(kneewalk::figures::figure_badge("fig12", results).text(), "1 reproduced · 2 checks hold");
+  // Beyond the paper a consistency check is one more result that holds.
+  EXPECT_EQ(kneewalk::figures::figure_badge("fig12", results, true).text(), "3 hold");
+  const auto b = kneewalk::figures::figure_badge("fig10", results);
+  EXPECT_EQ(b.worst, Verdict::DiffersExplained);
+  EXPECT_EQ(b.text(), "3 reproduced · 1 check holds · 1 differs (explained)");
+  EXPECT_EQ(b.claims(), 5);
+  EXPECT_EQ(kneewalk::figures::figure_badge("fig11", results).text(), "no claims");
+  add("dfc_basin", Verdict::NotReproduced);
+  add("dfc_basin", Verdict::DiffersExplained);
+  const auto extra = kneewalk::figures::figure_badge("dfc_basin", results, true);
+  EXPECT_EQ(extra.text(), "2 fail");
+  EXPECT_EQ(extra.worst, Verdict::NotReproduced);
+
+  // The real claims, built or not: the badges of all figures hold every claim once.
+  const fs::path data = fs::exists(kSource / "figures/data") ? kSource / "figures/data" : fs::temp_directory_path();
+  std::vector<kneewalk::figures::ClaimResult> paper, beyond;
+  for (const auto& c : kneewalk::figures::load_claims((kSource / "paper/claims.toml").string()))
+    paper.push_back(kneewalk::figures::evaluate(c, data.string()));
+  for (const auto& e : fs::directory_iterator(kSource / "paper/extra/claims"))
+    for (const auto& c : kneewalk::figures::load_claims(e.path().string())) beyond.push_back(kneewalk::figures::evaluate(c, data.string()));
+  std::size_t on_badges = 0;
+  for (const bool extra : {false, true}) {
+    const auto& claims = extra ? beyond : paper;
+    for (const auto& e : fs::directory_iterator(kSource / (extra ? "paper/extra" : "paper/figures"))) {
+      if (e.path().extension() != ".toml") continue;
+      const std::string id = e.path().stem().string();
+      const auto badge = kneewalk::figures::figure_badge(id, claims, extra);
+      EXPECT_EQ(badge.claims(), std::count_if(claims.begin(), claims.end(), [&](const auto& r) { return r.claim.dataset == id; }));
+      on_badges += badge.claims();
+    }
+  }
+  EXPECT_EQ(on_badges, paper.size() + beyond.size()) << "a claim whose dataset is no figure's";
 }
 
 TEST_F(Page, NumbersAreForPeople) {
@@ -253,13 +509,13 @@ TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
   int rows = 0;
   for (auto it = std::sregex_iterator(page.begin(), page.end(), row); it != std::sregex_iterator(); ++it) {
     ++rows;
-    // The columns we write (ours, difference, tolerance): the 5th to 7th cells.
+    // The columns we write (ours, difference, tolerance): the 6th to 8th cells, after the verdict.
     const std::string r = (*it)[1];
     std::vector<std::string> cells;
     const std::regex td(R"re(<td[^>]*>(.*?)</td>)re");
     for (auto c = std::sregex_iterator(r.begin(), r.end(), td); c != std::sregex_iterator(); ++c) cells.push_back((*c)[1]);
-    ASSERT_GE(cells.size(), 7u) << r;
-    for (int k : {4, 5, 6}) {
+    ASSERT_GE(cells.size(), 8u) << r;
+    for (int k : {5, 6, 7}) {
       // The number, not the tolerance's basis after it (authored prose that may say "1e-6").
       const std::string c = cells[k].substr(0, cells[k].find(" ("));
       EXPECT_FALSE(std::regex_search(c, std::regex(R"(\de[+-]?\d)"))) << "cell " << k << ": " << c;
