@@ -516,12 +516,14 @@ ReportSummary write_report(const ReportInputs& in) {
        "img{max-width:100%;height:auto;border:1px solid #ddd;background:#fff}\n"
        "figure{margin:1.5rem 0}figcaption{font-size:.9rem;color:#444}\n"
        ".origin{font-size:.8rem;margin:.3rem 0 0}code{font-size:.85rem;overflow-wrap:anywhere}\n"
-       // Long ids and JSON pointers break anywhere, so no table is wider than the page for want of
-       // a break. The verdict comes first and stays put (sticky) while a table too wide for a
-       // phone scrolls inside its container: it is in view at any width without a scroll.
+       // Numbers and tolerances (whose bases name JSON pointers) break anywhere, so no table is
+       // wider than the page for want of a break; headers, ids (at their hyphens) and the prose
+       // columns (where, claim, printed) only between words. The verdict comes first and stays put (sticky) while a
+       // table too wide for a phone scrolls inside its container: it is in view at any width.
        ".table-wrap{overflow-x:auto}table{border-collapse:collapse;font-size:.85rem;width:100%}\n"
        "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left;overflow-wrap:anywhere}\n"
-       "th.verdict,td.verdict{position:sticky;left:0;z-index:1;background:#fff;min-width:6.5rem}\n"
+       "th{overflow-wrap:normal}.claims-wrap td:nth-child(n+2):nth-child(-n+5){overflow-wrap:break-word}\n"
+       "th.verdict,td.verdict{position:sticky;left:0;z-index:1;background:#fff;min-width:6.5rem;overflow-wrap:normal}\n"
        "@media (max-width:44rem){.claims-wrap table{min-width:46rem}}\n"
        ".reproduced :is(.verdict,.category),.badge.reproduced{background:#d8f5d8}\n"
        ".differs-explained :is(.verdict,.category),.badge.differs-explained{background:#fff2c2}\n"
@@ -537,8 +539,10 @@ ReportSummary write_report(const ReportInputs& in) {
        ".thumbs img{width:100%;height:5rem;object-fit:contain}\n"
        ".badge{display:block;margin-top:.2rem;padding:.1rem .2rem;border-radius:.2rem;font-size:.7rem}\n"
        ".badge.none{background:#f4f4f4;color:#666}\n"
-       "video{width:100%;max-width:48rem;height:auto;background:#000}\n"
-       ".video-missing{padding:1rem;background:#f4f4f4;max-width:48rem}\n</style>\n"
+       // Two videos side by side where the page is wide enough, one above the other on a phone.
+       ".videos{display:grid;grid-template-columns:repeat(auto-fill,minmax(22rem,1fr));gap:0 1rem}\n"
+       ".videos figure{margin:.5rem 0}video{width:100%;height:auto;background:#000}\n"
+       ".video-missing{padding:1rem;background:#f4f4f4}\n</style>\n"
        // Test hooks only; the page needs no script to work. Each image's decoded width; the layout
        // the browser test checks (page height, where the verdict columns, the totals and the first
        // video are); and, only when the test asks (#play-videos), each video loaded and played.
@@ -684,7 +688,8 @@ ReportSummary write_report(const ReportInputs& in) {
   html_tables(extra_tables, "h3");
   html_figures(extras_shown);
   // The videos after the figures and played on a click: none loads until then.
-  h << "<h2 id=\"videos\">Videos</h2>\n<p>Each plays on a click; <code>make videos</code> makes them (figures/*.mp4).</p>\n";
+  h << "<h2 id=\"videos\">Videos</h2>\n<p>Each plays on a click; <code>make videos</code> makes them (figures/*.mp4).</p>\n"
+       "<div class=\"videos\">\n";
   for (const VideoEntry& v : kVideos) {
     const std::string mp4 = std::string(v.name) + ".mp4", poster = std::string(v.name) + ".poster.png";
     h << "<figure class=\"video-entry\" id=\"video-" << v.name << "\">";
@@ -699,7 +704,7 @@ ReportSummary write_report(const ReportInputs& in) {
       << "<a href=\"" << mp4 << "\">" << mp4 << "</a></video><figcaption>" << html_escape(v.title) << " (<a href=\""
       << mp4 << "\">MP4</a>)</figcaption></figure>\n";
   }
-  h << "<h2 id=\"misprints\">Misprints and how we read them</h2>\n<ul>\n";
+  h << "</div>\n<h2 id=\"misprints\">Misprints and how we read them</h2>\n<ul>\n";
   for (const char* m : kMisprints) h << "<li>" << html_escape(m) << "</li>\n";
   h << "</ul>\n<h2 id=\"assumptions\">Parameters assumed where the paper is silent</h2>\n<ul>\n";
   for (const auto& f : figs)
