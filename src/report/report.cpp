@@ -529,8 +529,8 @@ ReportSummary write_report(const ReportInputs& in) {
        ".differs-explained :is(.verdict,.category),.badge.differs-explained{background:#fff2c2}\n"
        ".not-reproduced :is(.verdict,.category),.badge.not-reproduced{background:#f8d0d0}\n"
        ".not-computed :is(.verdict,.category),.badge.not-computed{background:#eee}\n"
-       ".categories td:nth-child(2){white-space:nowrap}\n"
-       "h1{font-size:1.6rem;line-height:1.25}\n"
+
+       "h1{font-size:1.6rem;line-height:1.25}@media (max-width:44rem){h1{font-size:1.25rem}}\n"
        ".contents{display:flex;flex-wrap:wrap;gap:.1rem 1.4rem;list-style:none;padding:0;font-size:.9rem;margin:.3rem 0 1rem}\n"
        ".contents .readings{flex-basis:100%;font-size:.8rem}\n"
        ".categories td{overflow-wrap:normal}\n"
