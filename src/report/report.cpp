@@ -313,7 +313,8 @@ std::string caption_html(const std::string& s) {
 
 // A path as a link from the page's folder: relative, so that it works wherever the checkout is.
 std::string link_from(const fs::path& target, const fs::path& page_dir) {
-  return fs::absolute(target).lexically_normal().lexically_relative(fs::absolute(page_dir).lexically_normal()).generic_string();
+  const fs::path from = fs::absolute(page_dir).lexically_normal();
+  return fs::absolute(target).lexically_normal().lexically_relative(from).generic_string();
 }
 
 // The words of a badge: a consistency check, like a result beyond the paper, holds or fails.
@@ -371,10 +372,11 @@ std::string summary_text(const ReportSummary& s) {
   if (s.count(Verdict::NotComputed)) os << "; " << s.count(Verdict::NotComputed) << " are not computed yet (make figures)";
   os << ". " << s.count(Verdict::Reproduced, c) << " of " << s.total(c)
      << " consistency checks hold; they are not counted as reproductions. ";
-  const auto built = std::count_if(s.extras.begin(), s.extras.end(), [](const auto& r) { return r.verdict != Verdict::NotComputed; });
-  if (built)
-    os << "Beyond the paper, " << std::count_if(s.extras.begin(), s.extras.end(), [](const auto& r) { return r.verdict == Verdict::Reproduced; })
-       << " of our own " << s.extras.size() << " results hold. ";
+  const auto extras = [&](Verdict v) {
+    return std::count_if(s.extras.begin(), s.extras.end(), [v](const auto& r) { return r.verdict == v; });
+  };
+  if (extras(Verdict::NotComputed) < static_cast<long>(s.extras.size()))
+    os << "Beyond the paper, " << extras(Verdict::Reproduced) << " of our own " << s.extras.size() << " results hold. ";
   else
     os << "The studies beyond the paper are not built yet (make extras). ";
   os << "Each figure below carries the worst verdict among its claims, and each caption links the spec, the code and "
@@ -500,10 +502,12 @@ ReportSummary write_report(const ReportInputs& in) {
     const std::string ci = f.ci ? " --ci" : "";
     o.data_cmd = "kneewalk figure-data " + f.id + " --spec " + o.spec_path + ci + " --out figures/data";
     o.render_cmd = "kneewalk figure-render " + f.id + " --spec " + o.spec_path + ci + " --data figures/data --out figures/" + f.id;
+    // Once installed there is no source tree: the paths are shown, not linked.
     if (const FigureSources* src = figure_sources(f.id))
-      for (const std::string& file : {src->compute, src->render})
-        o.code.emplace_back(fs::exists(fs::path(in.source_root) / file) ? link_from(fs::path(in.source_root) / file, in.out_dir) : "",
-                            file);
+      for (const std::string& file : {src->compute, src->render}) {
+        const fs::path at = fs::path(in.source_root) / file;
+        o.code.emplace_back(fs::exists(at) ? link_from(at, in.out_dir) : "", file);
+      }
     return o;
   };
 
