@@ -33,6 +33,7 @@ const std::vector<FigureSources>& figure_sources() {
       {"optimize", "src/figures/optimize_data.cpp", "render/figures/optimize.cpp"},
       {"orbit_am", "src/figures/orbit_data.cpp", "render/figures/orbit.cpp"},
       {"orbit_delta", "src/figures/orbit_data.cpp", "render/figures/orbit.cpp"},
+      {"speed_radius", "src/figures/speed_radius_data.cpp", "render/figures/speed_radius.cpp"},
   };
   return table;
 }
