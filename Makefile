@@ -160,7 +160,7 @@ basin3d: build
 	@echo "data   basin3d" && $(KW) figure-data basin3d --spec paper/extra/basin3d.toml --out figures/data
 	@echo "render basin3d" && $(KW) figure-render basin3d --spec paper/extra/basin3d.toml --data figures/data --out figures/basin3d
 
-# Full-resolution MFPT (issue 16): 10^4 walks per (R, sigma), capped at 5000 steps, as
+# Full-resolution MFPT: 10^4 walks per (R, sigma), capped at 5000 steps, as
 # per-walk datasets under figures/data/mfpt_full (cluster: add --shard I/N, then mfpt-merge).
 MFPT_SIGMAS ?= 0.0015 0.002 0.003
 .PHONY: mfpt-full

@@ -1,4 +1,4 @@
-// `kneewalk gsn`, `kneewalk mfpt`, `kneewalk mfpt-merge`: the gait on rough ground (issue 16) —
+// `kneewalk gsn`, `kneewalk mfpt`, `kneewalk mfpt-merge`: the gait on rough ground —
 // its gait sensitivity norm, and its mean first-passage time on i.i.d. normal terrain.
 #include <chrono>
 #include <cmath>

@@ -25,12 +25,12 @@ const std::map<std::string, figures::DataFn>& data_stages() {
       {"fig16", fig16_data},
       {"basin3d", basin3d_data},  // paper/extra/basin3d.toml, make basin3d
       {"optimize", optimize_data},  // paper/extra/optimize.toml (make extras)
-      {"orbit_am", orbit_data},     // paper/extra/orbit_am.toml (issue 15)
+      {"orbit_am", orbit_data},     // paper/extra/orbit_am.toml
       {"orbit_delta", orbit_data},  // paper/extra/orbit_delta.toml
       {"dfc_region", dfc_region_data},    // paper/extra/dfc_region.toml
       {"dfc_compare", dfc_compare_data},  // paper/extra/dfc_compare.toml
       {"dfc_basin", dfc_basin_data},      // paper/extra/dfc_basin.toml
-      {"gsn", gsn_data},    // paper/extra/gsn.toml (issue 16)
+      {"gsn", gsn_data},    // paper/extra/gsn.toml
       {"mfpt", mfpt_data},  // paper/extra/mfpt.toml
   };
   return stages;

@@ -25,12 +25,12 @@ const std::map<std::string, figures::RenderFn>& render_stages() {
       {"fig16", schematic_render},
       {"basin3d", basin3d_render},  // paper/extra/basin3d.toml, make basin3d
       {"optimize", optimize_render},  // paper/extra/optimize.toml (make extras)
-      {"orbit_am", orbit_render},     // paper/extra/orbit_am.toml (issue 15)
+      {"orbit_am", orbit_render},     // paper/extra/orbit_am.toml
       {"orbit_delta", orbit_render},  // paper/extra/orbit_delta.toml
       {"dfc_region", dfc_region_render},    // paper/extra/dfc_region.toml
       {"dfc_compare", dfc_compare_render},  // paper/extra/dfc_compare.toml
       {"dfc_basin", dfc_basin_render},      // paper/extra/dfc_basin.toml
-      {"gsn", gsn_render},    // paper/extra/gsn.toml (issue 16)
+      {"gsn", gsn_render},    // paper/extra/gsn.toml
       {"mfpt", mfpt_render},  // paper/extra/mfpt.toml
   };
   return stages;

@@ -1,9 +1,10 @@
-// Frames per second of the video pipeline at 1280x720, the settings before issue 14 beside the
-// ones now in force, in one run: rendering alone, and the whole driver (render_walk_video:
-// rendering, RGB->YUV conversion and H.264 encoding of two-second clips, set-up and flush
-// included). Each encoded row also reports the bit rate and the PSNR of decoded frames against
-// the rendered ones, so a faster setting that costs quality shows it; each 3-D rendering row the
-// PSNR of its frames against supersampling 4 over the whole frame (anti-aliasing quality).
+// Frames per second of the video pipeline at 1280x720, the old defaults (veryfast, swscale,
+// whole-frame supersampling 2) beside the ones now in force, in one run: rendering alone, and the
+// whole driver (render_walk_video: rendering, RGB->YUV conversion and H.264 encoding of
+// two-second clips, set-up and flush included). Each encoded row also reports the bit rate and
+// the PSNR of decoded frames against the rendered ones, so a faster setting that costs quality
+// shows it; each 3-D rendering row the PSNR of its frames against supersampling 4 over the whole
+// frame (anti-aliasing quality).
 //   bench_video --benchmark_min_time=2
 #include <benchmark/benchmark.h>
 #include <unistd.h>

@@ -38,11 +38,11 @@ void fig02_render(const Spec&, const std::string&, const std::string&);  // opti
 void fig04_render(const Spec&, const std::string&, const std::string&);  // telescopic gait
 void fig09_render(const Spec&, const std::string&, const std::string&);
 void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
-void optimize_render(const Spec&, const std::string&, const std::string&);  // issue 17 (paper/extra)
-void gsn_render(const Spec&, const std::string&, const std::string&);   // rough ground (issue 16)
-void mfpt_render(const Spec&, const std::string&, const std::string&);  // rough ground (issue 16)
+void optimize_render(const Spec&, const std::string&, const std::string&);  // optimisation (paper/extra)
+void gsn_render(const Spec&, const std::string&, const std::string&);   // rough ground
+void mfpt_render(const Spec&, const std::string&, const std::string&);  // rough ground
 void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
-// Beyond the paper (issue 15).
+// Beyond the paper: bifurcations and delayed feedback control.
 void orbit_render(const Spec&, const std::string&, const std::string&);  // orbit_am, orbit_delta
 void dfc_region_render(const Spec&, const std::string&, const std::string&);
 void dfc_compare_render(const Spec&, const std::string&, const std::string&);

@@ -1,4 +1,4 @@
-// Beyond the paper (issue 17): the optimal knee flexions, the Pareto front and the optimal gait.
+// Beyond the paper : the optimal knee flexions, the Pareto front and the optimal gait.
 #include "figures/figure_render.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Rough ground (issue 16): the gait sensitivity norm to the ground height along the A_m and δ
+// Rough ground: the gait sensitivity norm to the ground height along the A_m and δ
 // families, and log10 MFPT versus σ (Monte Carlo with its 95 % interval, Markov chain as lines),
 // each for the three foot radii.
 #include <cmath>

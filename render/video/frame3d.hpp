@@ -14,7 +14,7 @@ namespace kneewalk::video {
 
 // Where the samples of supersampling go (supersample > 1).
 enum class Supersampling {
-  // Every pixel at supersample x supersample samples, box-filtered: the renderer before issue 14.
+  // Every pixel at supersample x supersample samples, box-filtered: the old default renderer.
   Whole,
   // Only the layer with geometric edges, the walker and the footprints, is supersampled and
   // composited by its coverage over a background (sky gradient, mipmapped ground, blurred

@@ -1,5 +1,5 @@
 #pragma once
-// The bifurcation picture beyond the paper (issue 15): orbit diagrams of the walk along A_m or
+// The bifurcation picture beyond the paper: orbit diagrams of the walk along A_m or
 // δ, the Newton branches of period 1, 2, 4, ... with their flips, the ratio of successive flip
 // intervals and the largest Lyapunov exponent along the diagram.
 //  - Orbit diagram: at each value, a walk continued from the previous value's last state,

@@ -1,5 +1,5 @@
 #pragma once
-// Gait optimisation (issue 17): the eq. (4) reference (A_m, T_set, δ) whose period-1 gait has the
+// Gait optimisation: the eq. (4) reference (A_m, T_set, δ) whose period-1 gait has the
 // least specific resistance μ, subject to stability, the settling time, mid-swing clearance and
 // the knee torque. NLopt's SLSQP works on exact sensitivities (gait_sensitivities) for μ, T, V̄
 // and clearance, forward differences of the fixed point for the multipliers and the torque;

@@ -1,5 +1,5 @@
 #pragma once
-// Rough ground (issue 16): the step-to-step map with the ground height as an input, its
+// Rough ground: the step-to-step map with the ground height as an input, its
 // linearisation, the gait sensitivity norm (Hobbelen and Wisse 2007) and the mean first-passage
 // time on i.i.d. normal terrain (Byl and Tedrake 2009), by Monte Carlo and by a Markov chain.
 //

@@ -26,17 +26,17 @@ void fig09_data(const Spec&, const std::string&, const DataOptions&);
 // (Lavrovskii–Formalskii) pumping shortens the pendulum at the bottom of the swing (t = T/4 of
 // the full period) and lengthens it at the extreme (T/2), both instantaneously.
 double swing_half_period(const BipedParams& p);
-void optimize_data(const Spec&, const std::string&, const DataOptions&);  // issue 17 (paper/extra)
+void optimize_data(const Spec&, const std::string&, const DataOptions&);  // optimisation (paper/extra)
 void fig15_data(const Spec&, const std::string&, const DataOptions&);  // basin of attraction
 void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make basin3d
-// Beyond the paper (issue 15): orbit diagrams with the Newton cascade (orbit_am, orbit_delta), the
+// Beyond the paper: orbit diagrams with the Newton cascade (orbit_am, orbit_delta), the
 // delayed-feedback stability region and the controlled-versus-uncontrolled walk.
 void orbit_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_region_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_compare_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_basin_data(const Spec&, const std::string&, const DataOptions&);  // the controlled basin, slice (b)
-void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground (issue 16)
-void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground (issue 16)
+void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground
+void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 // Schematics drawn from the models' kinematics (figures/schematic.hpp).

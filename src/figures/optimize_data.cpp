@@ -1,4 +1,4 @@
-// Beyond the paper (issue 17): the knee reference of least specific resistance, eq. (4)'s family
+// Beyond the paper : the knee reference of least specific resistance, eq. (4)'s family
 // and the Bézier one, the Pareto front of μ against V̄ and the optimal gait's time history.
 // Datasets: <id> (the flexions beside eq. (4)'s nominal and Fig. 9's optimum),
 // <id>_gait (Fig. 10's columns), <id>_pareto; the sidecar of <id> carries the table; <id>.csv is the make target.

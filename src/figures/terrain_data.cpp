@@ -1,4 +1,4 @@
-// Rough ground (issue 16, paper/extra/gsn.toml and mfpt.toml): the gait sensitivity norm along
+// Rough ground (paper/extra/gsn.toml and mfpt.toml): the gait sensitivity norm along
 // the A_m and δ families, and the mean first-passage time versus the terrain's σ.
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -75,7 +75,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
       {"sigma", conv_sigma},
       {"rows", study::terrain::markov_convergence(conv, conv_sigma, conv_res, c.markov)}};
 
-  // Efficiency against robustness: the gait of least specific resistance (issue 17's optimiser,
+  // Efficiency against robustness: the gait of least specific resistance (the gait optimiser,
   // eq. (4) from this spec's reference, its default limits) beside this spec's gait at R = 0.5 m.
   study::optimize::Config oc;
   oc.model.params = spec.biped();

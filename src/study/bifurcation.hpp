@@ -1,5 +1,5 @@
 #pragma once
-// The bifurcation study beyond the paper (issue 15, paper/extra/orbit_*.toml): per foot radius,
+// The bifurcation study beyond the paper (paper/extra/orbit_*.toml): per foot radius,
 // the orbit diagram along A_m or δ and the Newton cascade of period 1, 2, 4, ... branches
 // (analysis/bifurcation.hpp), its datasets and sidecar, set up once for every front end.
 #include <vector>

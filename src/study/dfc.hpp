@@ -1,5 +1,5 @@
 #pragma once
-// Delayed feedback control beyond the paper (issue 15, paper/extra/dfc_*.toml;
+// Delayed feedback control beyond the paper (paper/extra/dfc_*.toml;
 // analysis/dfc.hpp): the gains that stabilise the period-1 gait over a range of A_m, and the
 // controlled walker against the uncontrolled one beyond the flip.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The rough-ground studies (issue 16; paper/extra/gsn.toml, paper/extra/mfpt.toml): the gait
+// The rough-ground studies (paper/extra/gsn.toml, paper/extra/mfpt.toml): the gait
 // sensitivity norm along the A_m and δ families for several foot radii, and the mean
 // first-passage time on i.i.d. normal terrain by Monte Carlo (sharded like the basin: walk i of a
 // run always draws the same heights) and by a Markov chain.

@@ -22,7 +22,7 @@ struct Config {
   int steps = 10;
   double rate = 100.0;        // samples per second
   std::optional<Vec3> init;   // post-impact (θ1, θ̇1, θ̇2); default: the paper's fixed point
-  // Rough ground (issue 16): σ > 0 lands step k at h_k ~ N(0, σ²) above its stance level, the
+  // Rough ground: σ > 0 lands step k at h_k ~ N(0, σ²) above its stance level, the
   // heights of walk 0 of `seed` (analysis::terrain_heights); hip_z is then measured from the
   // first stance level.
   double terrain_sigma = 0.0;  // [m]

@@ -1,4 +1,4 @@
-// Gait optimisation (issue 17): the eq. (4) optimum against Section 6.2's grid minima, the two
+// Gait optimisation: the eq. (4) optimum against Section 6.2's grid minima, the two
 // solvers against each other, every optimum against an independent 100-step walk, and the
 // Bézier family's end conditions.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Rough ground (issue 16): the linearised map with the ground height as an input against the
+// Rough ground: the linearised map with the ground height as an input against the
 // exact section sensitivities and against nonlinear walks on random ground; the terrain's
 // reproducibility; Monte Carlo and Markov-chain mean first-passage times against each other.
 #include <gtest/gtest.h>

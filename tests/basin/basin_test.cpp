@@ -343,7 +343,7 @@ TEST(BasinCli, MpiTwoRanksEqualTheSingleRun) {
 #endif
 }
 
-// The MPI driver of `kneewalk mfpt` (issue 16): two ranks give the single-process run's dataset
+// The MPI driver of `kneewalk mfpt`: two ranks give the single-process run's dataset
 // and sidecar byte for byte (the provenance is the same build's).
 TEST(BasinCli, MpiMfptTwoRanksEqualTheSingleRun) {
 #ifndef KNEEWALK_MPI_MFPT

@@ -145,7 +145,7 @@ TEST(Cli, ScuffingIsOneOptionSpelledTheSameEverywhere) {
   }
 }
 
-// `kneewalk optimize` (issue 17) on the reduced problem of T_set fixed: the JSON carries both
+// `kneewalk optimize` on the reduced problem of T_set fixed: the JSON carries both
 // solvers' optima, their constraint values and the 100-step verification; μ falls below the
 // paper's gait.
 TEST(Cli, OptimizeJsonReportsBothSolversAndTheirChecks) {

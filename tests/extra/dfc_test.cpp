@@ -1,4 +1,4 @@
-// Delayed feedback control of the gait (issue 15): the controlled walker keeps the uncontrolled
+// Delayed feedback control of the gait: the controlled walker keeps the uncontrolled
 // fixed point, its augmented Jacobian is right, and beyond the flip it walks period 1 where the
 // uncontrolled walker walks period 2.
 #include <gtest/gtest.h>

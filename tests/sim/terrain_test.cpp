@@ -1,4 +1,4 @@
-// Ground height and slope (issue 16): the heel strike onto a step up or down keeps the impact's
+// Ground height and slope: the heel strike onto a step up or down keeps the impact's
 // invariants, the potential energy moves by M g h across the exchange of legs, a passive walk
 // down a staircase loses exactly its impact losses in absolute energy, and the slope's gravity
 // is the gradient of its potential.
