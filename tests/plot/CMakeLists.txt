@@ -5,13 +5,13 @@ target_include_directories(kneewalk_plot_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(kneewalk_plot_demo PUBLIC kneewalk_plot)
 
 add_executable(plot_tests
-  test_figure.cpp
-  test_image_compare.cpp
-  test_output.cpp
-  test_placement.cpp
-  test_png_meta.cpp
-  test_stick.cpp
-  test_ticks.cpp)
+  figure_test.cpp
+  image_compare_test.cpp
+  output_test.cpp
+  placement_test.cpp
+  png_meta_test.cpp
+  stick_test.cpp
+  ticks_test.cpp)
 target_link_libraries(plot_tests PRIVATE kneewalk_plot_demo GTest::gtest_main)
 target_include_directories(plot_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 gtest_discover_tests(plot_tests PROPERTIES LABELS unit)
