@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <new>
+#include <numbers>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -140,7 +141,7 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
              "at both ends; Am is unused, delta 0")
           ->delimiter(',')
           ->expected(1, static_cast<int>(kMaxShape))
-          ->check(in(Range::between(-M_PI, M_PI)));
+          ->check(in(Range::between(-std::numbers::pi, std::numbers::pi)));
   app.add_option_function<std::string>(
          "--knee-table",
          [&m, &app](const std::string& path) {

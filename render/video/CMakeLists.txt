@@ -6,6 +6,6 @@ kw_sees(kneewalk_video video plot geometry io)
 target_link_libraries(kneewalk_video
   PUBLIC kneewalk_base
   PRIVATE kneewalk_plot kneewalk_io PkgConfig::LIBAV PkgConfig::OSMESA PkgConfig::CAIRO Threads::Threads)
-# Their anonymous constants (kPi, the colours, kWho) share names with other files': kept out of
+# Their anonymous constants (the colours, kWho) share names with other files': kept out of
 # the unity batches.
 set_source_files_properties(probe.cpp frame3d.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +25,6 @@ constexpr Rgb kSupport{0.10, 0.30, 0.55}, kSupportFoot{0.47, 0.64, 0.84};
 constexpr Rgb kSwing{0.86, 0.44, 0.11}, kSwingFoot{0.97, 0.74, 0.50};
 constexpr Rgb kMass{0.17, 0.18, 0.21};
 constexpr Rgb kEnergyTrace{0.15, 0.55, 0.33}, kTorqueTrace{0.52, 0.24, 0.62};
-constexpr double kPi = 3.14159265358979323846;
 
 void set(cairo_t* cr, Rgb c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
@@ -160,7 +160,7 @@ void Renderer2D::draw_ground(std::size_t index) const {
     cairo_save(cr);
     cairo_translate(cr, sx, ground_y_ + 2.0 * u);
     cairo_scale(cr, rx, 4.0 * u);
-    cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+    cairo_arc(cr, 0, 0, 1, 0, 2 * std::numbers::pi);
     cairo_restore(cr);
     set(cr, kGroundLine, 0.45);
     cairo_fill(cr);
@@ -208,8 +208,8 @@ void Renderer2D::draw_walker(std::size_t index) const {
       const double toward_ground =
           std::atan2(std::cos(leg.shank_angle), -std::sin(leg.shank_angle));
       cairo_new_path(cr);
-      cairo_arc(cr, c[0], c[1], leg.foot_radius * metre_, toward_ground - 0.5 * kPi,
-                toward_ground + 0.5 * kPi);
+      cairo_arc(cr, c[0], c[1], leg.foot_radius * metre_, toward_ground - 0.5 * std::numbers::pi,
+                toward_ground + 0.5 * std::numbers::pi);
       cairo_close_path(cr);
       set(cr, foot, 0.92);
       cairo_fill_preserve(cr);
@@ -227,7 +227,7 @@ void Renderer2D::draw_walker(std::size_t index) const {
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     set(cr, link);
     cairo_stroke(cr);
-    cairo_arc(cr, knee[0], knee[1], 0.013 * metre_, 0, 2 * kPi);
+    cairo_arc(cr, knee[0], knee[1], 0.013 * metre_, 0, 2 * std::numbers::pi);
     set(cr, kPaper);
     cairo_fill(cr);
   }
@@ -236,7 +236,7 @@ void Renderer2D::draw_walker(std::size_t index) const {
   for (const PointMass& m : pose.masses) {
     if (m.mass <= 0.0) continue;
     const auto c = px(m.pos);
-    cairo_arc(cr, c[0], c[1], 0.03 * std::sqrt(m.mass) * metre_, 0, 2 * kPi);
+    cairo_arc(cr, c[0], c[1], 0.03 * std::sqrt(m.mass) * metre_, 0, 2 * std::numbers::pi);
     set(cr, kMass);
     cairo_fill_preserve(cr);
     cairo_set_line_width(cr, 1.5 * u);
@@ -309,7 +309,7 @@ void Renderer2D::draw_trace(std::size_t index, double x, double y, double w, dou
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   set(cr, colour);
   cairo_stroke(cr);
-  cairo_arc(cr, sx(t_now), sy(value(now)), 3.5 * u, 0, 2 * kPi);
+  cairo_arc(cr, sx(t_now), sy(value(now)), 3.5 * u, 0, 2 * std::numbers::pi);
   cairo_fill(cr);
   cairo_restore(cr);
 }
@@ -320,10 +320,10 @@ void Renderer2D::draw_panel(std::size_t index) const {
   const auto [x, y, w, h] = panel_;
   const double r = 10.0 * u;
   cairo_new_sub_path(cr);
-  cairo_arc(cr, x + w - r, y + r, r, -0.5 * kPi, 0);
-  cairo_arc(cr, x + w - r, y + h - r, r, 0, 0.5 * kPi);
-  cairo_arc(cr, x + r, y + h - r, r, 0.5 * kPi, kPi);
-  cairo_arc(cr, x + r, y + r, r, kPi, 1.5 * kPi);
+  cairo_arc(cr, x + w - r, y + r, r, -0.5 * std::numbers::pi, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, 0.5 * std::numbers::pi);
+  cairo_arc(cr, x + r, y + h - r, r, 0.5 * std::numbers::pi, std::numbers::pi);
+  cairo_arc(cr, x + r, y + r, r, std::numbers::pi, 1.5 * std::numbers::pi);
   cairo_close_path(cr);
   set(cr, kPaper, 0.88);
   cairo_fill_preserve(cr);

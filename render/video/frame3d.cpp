@@ -8,13 +8,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace kneewalk::video {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct V3 {
   double x, y, z;
@@ -41,11 +40,12 @@ constexpr Rgba kGround{0.80f, 0.77f, 0.72f, 1};
 constexpr V3 kKeyLight{0.6, -0.45, 1.0};
 constexpr V3 kFillLight{-0.3, -1.0, 0.3};  // from the camera's side, lifting the faces it sees
 
-constexpr double kFovY = 30.0 * kPi / 180.0;
+constexpr double kFovY = 30.0 * std::numbers::pi / 180.0;
 constexpr double kNear = 0.5, kFar = 60.0;
 // Camera offset from the point it looks at: a three-quarter view from ahead of the walker and
 // to its -y side, looking down a little.
-constexpr double kCamDistance = 3.9, kCamYaw = 32.0 * kPi / 180.0, kCamPitch = 13.0 * kPi / 180.0;
+constexpr double kCamDistance = 3.9;
+constexpr double kCamYaw = 32.0 * std::numbers::pi / 180.0, kCamPitch = 13.0 * std::numbers::pi / 180.0;
 
 // Triangles with per-vertex colour, normal and position, in GL_C4F_N3F_V3F layout.
 class Mesh {
@@ -78,9 +78,9 @@ class Mesh {
     const V3 v = cross(w, u);
     // Rings from the pole below a to the pole above b; psi is the angle from -w.
     std::array<std::pair<double, V3>, 2 * kCapRings + 2> rings;
-    for (int i = 0; i <= kCapRings; ++i) rings[i] = {0.5 * kPi * i / kCapRings, a};
+    for (int i = 0; i <= kCapRings; ++i) rings[i] = {0.5 * std::numbers::pi * i / kCapRings, a};
     for (int i = 0; i <= kCapRings; ++i)
-      rings[kCapRings + 1 + i] = {0.5 * kPi * (1.0 + double(i) / kCapRings), b};
+      rings[kCapRings + 1 + i] = {0.5 * std::numbers::pi * (1.0 + double(i) / kCapRings), b};
     auto normal = [&](double psi, double phi) {
       return -std::cos(psi) * w + std::sin(psi) * (std::cos(phi) * u + std::sin(phi) * v);
     };
@@ -88,7 +88,7 @@ class Mesh {
       const auto [p0, c0] = rings[i];
       const auto [p1, c1] = rings[i + 1];
       for (int j = 0; j < kSlices; ++j) {
-        const double f0 = 2 * kPi * j / kSlices, f1 = 2 * kPi * (j + 1) / kSlices;
+        const double f0 = 2 * std::numbers::pi * j / kSlices, f1 = 2 * std::numbers::pi * (j + 1) / kSlices;
         const V3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0),
                  n11 = normal(p1, f1);
         quad(c0 + r * n00, c0 + r * n01, c1 + r * n11, c1 + r * n10, n00, n01, n11, n10, col);
@@ -104,7 +104,7 @@ class Mesh {
     const V3 side{std::cos(shank_angle), 0, -std::sin(shank_angle)};
     const V3 half{0, 0.5 * t, 0};
     auto rim = [&](int i) {
-      const double f = kPi * i / kSegments;  // 0 and pi are the ends of the flat side
+      const double f = std::numbers::pi * i / kSegments;  // 0 and pi are the ends of the flat side
       return std::cos(f) * side - std::sin(f) * up;
     };
     for (int i = 0; i < kSegments; ++i) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 
@@ -264,7 +265,7 @@ std::vector<BasinPoint> classify_points(const BasinClassifier& c, const BasinGri
 // ---------------------------------------------------------------------------------------------
 std::vector<Vec3> fibonacci_sphere(int n) {
   std::vector<Vec3> u;
-  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < n; ++k) {
     const double z = 1.0 - (2.0 * k + 1.0) / n;
     const double r = std::sqrt(std::max(0.0, 1.0 - z * z));

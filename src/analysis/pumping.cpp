@@ -1,6 +1,7 @@
 #include "analysis/pumping.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "model/params.hpp"
@@ -19,7 +20,7 @@ double amplitude_cosine(double l_long, double l_short, double theta0) {
 void PumpingParams::validate() const {
   if (!(l_short > 0.0)) throw ParameterError("pumping: l_short must be positive");
   if (!(l_long > l_short)) throw ParameterError("pumping: l_long must exceed l_short");
-  if (!(theta0 > 0.0 && theta0 < M_PI)) throw ParameterError("pumping: theta0 must lie in (0, π)");
+  if (!(theta0 > 0.0 && theta0 < std::numbers::pi)) throw ParameterError("pumping: theta0 must lie in (0, π)");
   if (!(mass > 0.0) || !(g > 0.0)) throw ParameterError("pumping: mass and g must be positive");
   if (!(amplitude_cosine(l_long, l_short, theta0) > -1.0))
     throw ParameterError("pumping: the short arc would go over the top (θD ≥ π)");

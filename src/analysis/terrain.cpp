@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "analysis/gait.hpp"
@@ -130,9 +131,9 @@ class TerrainSource {
     const double u1 = (double(gen_() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
     const double u2 = double(gen_() >> 11) * 0x1.0p-53;
     const double r = sigma_ * std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2.0 * M_PI * u2);
+    spare_ = r * std::sin(2.0 * std::numbers::pi * u2);
     has_spare_ = true;
-    return r * std::cos(2.0 * M_PI * u2);
+    return r * std::cos(2.0 * std::numbers::pi * u2);
   }
 
  private:
@@ -258,7 +259,7 @@ double normal_quantile(double p) {
         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
   }
   const double e = normal_cdf(x) - p;
-  return x - e * std::sqrt(2 * M_PI) * std::exp(x * x / 2);
+  return x - e * std::sqrt(2 * std::numbers::pi) * std::exp(x * x / 2);
 }
 
 // The failure boundary in h from a node: the last height (in units of σ, searched up to `limit`)
@@ -283,7 +284,7 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& wt) {
   x.assign(static_cast<std::size_t>(n), 0.0);
   wt.assign(static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < n; ++i) {
-    double z = std::cos(M_PI * (i + 0.75) / (n + 0.5)), dp = 1.0;
+    double z = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), dp = 1.0;
     for (int it = 0; it < 100; ++it) {
       double p0 = 1.0, p1 = z;
       for (int k = 2; k <= n; ++k) {

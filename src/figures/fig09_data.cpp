@@ -1,5 +1,6 @@
 // Fig. 9: knee-flexion references of eq. (4) beside the optimal pumping trajectory of Fig. 2.
 #include <cmath>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "study/params_json.hpp"
@@ -12,7 +13,7 @@ namespace kneewalk::figures {
 double swing_half_period(const BipedParams& p) {
   const double I_hip = p.m2 * p.r2 * p.r2 + p.m3 * (p.a2 + p.r3) * (p.a2 + p.r3);
   const double md = p.m2 * p.r2 + p.m3 * (p.a2 + p.r3);
-  return M_PI * std::sqrt(I_hip / (md * p.g));
+  return std::numbers::pi * std::sqrt(I_hip / (md * p.g));
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "sim/hybrid_step.hpp"
 #include "sim/kneed_step.hpp"
@@ -201,7 +202,7 @@ std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witness
   const KneeReference f = knee_reference(ref_, t);
   const double th[3] = {y[0], y[1], y[1] + f.f}, dth[3] = {y[2], y[3], y[3] + f.df};
   const AngleTrig tr(th);
-  return {touchdown(tr), swing_foot_lead(model_, tr), y[2], M_PI / 2 - std::abs(y[0]),
+  return {touchdown(tr), swing_foot_lead(model_, tr), y[2], std::numbers::pi / 2 - std::abs(y[0]),
           clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[2], y[3], f).ddth1};
 }
 
@@ -209,7 +210,7 @@ template <int K>
 double KneedSystem<K>::witness(std::size_t which, double t, const State& y) const {
   switch (which) {
     case kTurnBack: return y[2];
-    case kFall: return M_PI / 2 - std::abs(y[0]);
+    case kFall: return std::numbers::pi / 2 - std::abs(y[0]);
     default: break;
   }
   const KneeReference f = knee_reference(ref_, t);

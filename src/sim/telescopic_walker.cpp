@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "sim/hybrid_step.hpp"
 
@@ -38,7 +39,7 @@ double TelescopicSystem::clearance_rate(double t, const State& y) const {
 
 std::array<double, TelescopicSystem::witness_specs.size()> TelescopicSystem::witnesses(double t, const State& y) const {
   const double b2 = leg_reference(p_, ref_, t).b;
-  return {telescopic_clearance(p_, {y[0], y[1]}, b2), y[2], M_PI / 2 - std::abs(y[0]), clearance_rate(t, y)};
+  return {telescopic_clearance(p_, {y[0], y[1]}, b2), y[2], std::numbers::pi / 2 - std::abs(y[0]), clearance_rate(t, y)};
 }
 
 bool TelescopicSystem::on_event(int which, double t, const State& y, Record& rec) const {

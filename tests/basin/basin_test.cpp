@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -405,8 +406,8 @@ TEST(BasinBall, RadiusMatchesThePaperWithinTheMetricAmbiguity) {
   for (const auto& pl : planes) {
     for (int k = 0; k < 24; ++k) {
       Vec3 u = Vec3::Zero();
-      u[pl[0]] = std::cos(2 * M_PI * k / 24);
-      u[pl[1]] = std::sin(2 * M_PI * k / 24);
+      u[pl[0]] = std::cos(2 * std::numbers::pi * k / 24);
+      u[pl[1]] = std::sin(2 * std::numbers::pi * k / 24);
       EXPECT_EQ(c.classify(c.metric().along(u, 0.97 * r.radius)).cls, BasinClass::Basin)
           << "plane " << pl[0] << pl[1] << " angle " << k;
     }

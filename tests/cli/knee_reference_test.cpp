@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -29,7 +30,7 @@ std::string write_eq4_table(const TempDir& dir, int n, const std::string& name =
   out << "t,angle\n";
   for (int i = 0; i < n; ++i) {
     const double t = 0.8 * i / (n - 1);
-    const double f = i == n - 1 || t < 0.2 ? 0.0 : 1.2 * std::pow(std::sin(M_PI / 0.6 * (t - 0.2)), 3);
+    const double f = i == n - 1 || t < 0.2 ? 0.0 : 1.2 * std::pow(std::sin(std::numbers::pi / 0.6 * (t - 0.2)), 3);
     out << (i == n - 1 ? 0.8 : t) << "," << f << "\n";
   }
   return path;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -151,7 +152,7 @@ TEST(Schematic, RoundTripsThroughItsDataset) {
     EXPECT_EQ(a.value, b.value);
   }
   // The hanging angle is measured from the downward vertical.
-  EXPECT_NEAR(back.marks().back().b.x, M_PI, 1e-15);
+  EXPECT_NEAR(back.marks().back().b.x, std::numbers::pi, 1e-15);
 }
 
 TEST(Schematic, UnknownMarkOrPlaceNamesTheRow) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -44,7 +45,7 @@ TEST(KneeTable, InterpolatesItsSamplesExactly) {
 // max|f⁗| ≤ 21 A_m w⁴ (sin³φ = (3 sin φ − sin 3φ)/4, so |d⁴ sin³φ/dφ⁴| ≤ (3 + 81)/4).
 TEST(KneeTable, ReproducesEq4WithinTheSplineBound) {
   const ReferenceParams eq4;
-  const double w = M_PI / (eq4.Tset - eq4.delta);
+  const double w = std::numbers::pi / (eq4.Tset - eq4.delta);
   for (int n : {41, 81, 161}) {
     const ReferenceParams r = with_table(eq4_samples(n));
     const double h = eq4.Tset / (n - 1);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <iterator>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -55,7 +56,7 @@ TEST(SinCos, WithinOneUlpOnRandomAngles) {
 TEST(SinCos, WithinOneUlpNextToMultiplesOfHalfPiAndAtQuadrantBoundaries) {
   WorstError worst;
   for (int k = -40; k <= 40; ++k)
-    for (const double centre : {k * M_PI / 2, k * M_PI / 2 + M_PI / 4}) {
+    for (const double centre : {k * std::numbers::pi / 2, k * std::numbers::pi / 2 + std::numbers::pi / 4}) {
       double below = centre, above = centre;
       for (int n = 0; n < 64; ++n) {
         worst.add(below);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "sim/event_integrator.hpp"
 
@@ -19,7 +20,7 @@ TEST(EventIntegrator, LocatesCrossingOnDenseOutputFarBelowStepSize) {
                                      [](int, double, const State&) { return true; },
                                      [](double, double, auto&) {}, tol);
   ASSERT_EQ(end.event, 0);
-  EXPECT_NEAR(end.t, M_PI / 2, 1e-11);
+  EXPECT_NEAR(end.t, std::numbers::pi / 2, 1e-11);
   EXPECT_NEAR(end.y[0], 0.0, 1e-11);
 }
 
@@ -45,7 +46,7 @@ TEST(EventIntegrator, NonTerminalEventsAreReportedInOrderAndObserverCoversTheRan
   // x = cos t rises through 0 at 3π/2; ẋ = −sin t rises through 0 at π.
   ASSERT_EQ(events.size(), 2u);
   EXPECT_EQ(events[0].first, 1);
-  EXPECT_NEAR(events[0].second, M_PI, 1e-9);
+  EXPECT_NEAR(events[0].second, std::numbers::pi, 1e-9);
   EXPECT_EQ(events[1].first, 0);
-  EXPECT_NEAR(events[1].second, 1.5 * M_PI, 1e-9);
+  EXPECT_NEAR(events[1].second, 1.5 * std::numbers::pi, 1e-9);
 }

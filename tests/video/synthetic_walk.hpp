@@ -5,6 +5,7 @@
 // the legs swap at every step. Everything is a closed-form function of time, so any frame rate
 // samples the same motion.
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "geometry/pose.hpp"
@@ -36,7 +37,7 @@ inline AnimationSample walk_sample(double t, const WalkParams& w = {}) {
   const double smooth = p * p * (3.0 - 2.0 * p);
   const double phi = a - 2.0 * a * smooth;  // swing thigh, trailing -> leading
   const double kappa =
-      p < 0.8 ? w.knee_peak * std::pow(std::sin(3.14159265358979 * p / 0.8), 2) : 0.0;
+      p < 0.8 ? w.knee_peak * std::pow(std::sin(std::numbers::pi * p / 0.8), 2) : 0.0;
 
   AnimationSample s;
   WalkerPose& pose = s.pose;
@@ -64,9 +65,9 @@ inline AnimationSample walk_sample(double t, const WalkParams& w = {}) {
                  {mid(sw.hip, sw.knee), w.thigh_mass},
                  {mid(sw.knee, sw.foot_centre), w.shank_mass}};
 
-  s.actuated = kappa * 180.0 / 3.14159265358979323846;  // degrees
+  s.actuated = kappa * 180.0 / std::numbers::pi;  // degrees
   s.energy = 62.0 + 1.5 * smooth;  // the knee motor adds what heel strike takes away
-  s.effort = p < 0.8 ? 4.0 * std::sin(2.0 * 3.14159265358979 * p / 0.8) : 0.0;
+  s.effort = p < 0.8 ? 4.0 * std::sin(2.0 * std::numbers::pi * p / 0.8) : 0.0;
   return s;
 }
 
