@@ -10,6 +10,7 @@
 // Continuation starts at the grid value nearest the base model's value of the parameter (the
 // nominal A_m = 1.2, δ = 0.2, a2 = 0.4 by default) and runs outward in both directions: two
 // independent segments per radius, run in parallel. Results do not depend on the thread count.
+#include <array>
 #include <complex>
 #include <optional>
 #include <string>
@@ -92,10 +93,14 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
 std::optional<Vec3> initial_state(const BipedParams& b, const ReferenceParams& r,
                                   const ContinuationOptions& opt);
 
+// The foot radii of Section 6's studies (Figs. 12–14), the default of every study run per
+// radius. An array, so that it is initialised before any static Config that copies it.
+inline constexpr std::array<double, 3> kPaperRadii{0.45, 0.50, 0.55};
+
 struct SweepSpec {
   SweepParam param = SweepParam::Am;
   double from = 1.0, to = 1.5, step = 0.01;
-  std::vector<double> radii{0.45, 0.50, 0.55};
+  std::vector<double> radii{kPaperRadii.begin(), kPaperRadii.end()};
   BipedParams base;  // R replaced per radius; the swept parameter replaced per value
   ReferenceParams ref;
   ContinuationOptions continuation;

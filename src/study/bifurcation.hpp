@@ -14,7 +14,7 @@ namespace kneewalk::study::bifurcation {
 struct Config {
   analysis::SweepParam param = analysis::SweepParam::Am;
   double from = 1.0, to = 1.6, step = 0.01;
-  std::vector<double> radii{0.45, 0.50, 0.55};
+  std::vector<double> radii{analysis::kPaperRadii.begin(), analysis::kPaperRadii.end()};
   BipedParams base;  // R replaced per radius
   ReferenceParams ref;
   sim::Scuffing scuffing = sim::Scuffing::Ignored;  // as Figs. 13–14

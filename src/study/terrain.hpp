@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/basin.hpp"
+#include "analysis/sweep.hpp"
 #include "analysis/terrain.hpp"
 #include "io/dataset.hpp"
 
@@ -27,7 +28,7 @@ std::optional<Gait> terrain_gait(const sim::WalkerInputs& in, const Vec3& guess)
 // --- gait sensitivity norm ---------------------------------------------------------------
 struct GsnConfig {
   sim::WalkerInputs model;         // the base gait (scuffing as the paper's Sections 6.2–6.3)
-  std::vector<double> radii{0.45, 0.50, 0.55};
+  std::vector<double> radii{analysis::kPaperRadii.begin(), analysis::kPaperRadii.end()};
   std::vector<double> Am;          // the A_m family (other reference values as `model`)
   std::vector<double> delta;       // the δ family
   int threads = 0;
@@ -85,7 +86,7 @@ nlohmann::json estimate_json(const analysis::MfptEstimate& e);
 // (R, σ): R,sigma,walks,falls,capped,mfpt,lo,hi,lambda2,markov_mfpt,markov_from_gait
 struct MfptSweepConfig {
   sim::WalkerInputs model;
-  std::vector<double> radii{0.45, 0.50, 0.55};
+  std::vector<double> radii{analysis::kPaperRadii.begin(), analysis::kPaperRadii.end()};
   std::vector<double> sigmas;
   int walks = 1000;
   int cap = 2000;

@@ -3,7 +3,6 @@
 // continued from the last convergent value's steady state (as the full sweep does).
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,15 +20,13 @@ using namespace kneewalk::analysis;
 
 namespace {
 
-constexpr std::array<double, 3> kRadii{0.45, 0.50, 0.55};
-
 SweepSpec spec_for(SweepParam p, double from, double to, double step, bool scuffing) {
   SweepSpec s;
   s.param = p;
   s.from = from;
   s.to = to;
   s.step = step;
-  s.radii.assign(kRadii.begin(), kRadii.end());
+  s.radii.assign(kPaperRadii.begin(), kPaperRadii.end());
   s.continuation.scuffing = scuffing ? sim::Scuffing::EndsStep : sim::Scuffing::Ignored;
   s.continuation.max_steps = 2000;
   s.threads = 2;
@@ -68,7 +65,7 @@ End lower_end(SweepParam p, std::size_t k, double tol) {
   while (good - bad > tol) {
     const double mid = 0.5 * (good + bad);
     BipedParams b = r.spec.base;
-    b.R = kRadii[k];
+    b.R = kPaperRadii[k];
     ReferenceParams ref = r.spec.ref;
     set_param(p, mid, b, ref);
     const SweepValue v = sweep_value(b, ref, state, std::nullopt, opt);
@@ -127,16 +124,16 @@ TEST(SweepAm, LowerEndOfConvergenceMatchesPaper) {
   const double paper[3] = {1.04, 1.02, 1.04};
   for (std::size_t k = 0; k < 3; ++k) {
     const End e = lower_end(SweepParam::Am, k, 0.005);
-    std::printf("  Am lower end R = %.2f: %.4f (first failing %.4f: %s), paper %.2f\n", kRadii[k], e.last_good,
+    std::printf("  Am lower end R = %.2f: %.4f (first failing %.4f: %s), paper %.2f\n", kPaperRadii[k], e.last_good,
                 e.first_bad, e.why.c_str(), paper[k]);
     // Known deviation: for R = 0.55 our range reaches about 0.995, 0.045 below the paper's 1.04,
     // just outside the issue's ±0.04 (see the report); checked here at ±0.06 so that it still
     // fails if it drifts further.
-    EXPECT_NEAR(e.last_good, paper[k], k == 2 ? 0.06 : 0.04) << "R = " << kRadii[k];
+    EXPECT_NEAR(e.last_good, paper[k], k == 2 ? 0.06 : 0.04) << "R = " << kPaperRadii[k];
     // R = 0.55: a walk that does not settle within max_steps lies between the last convergent
     // value (0.9975) and the settling-time violation (0.99 on the 0.01 grid).
     if (k < 2 || e.why != "unsettled") {
-      EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kRadii[k];
+      EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kPaperRadii[k];
     }
   }
 }
@@ -145,10 +142,10 @@ TEST(SweepDelta, LowerEndOfConvergenceMatchesPaper) {
   const double paper[3] = {0.13, 0.14, 0.16};
   for (std::size_t k = 0; k < 3; ++k) {
     const End e = lower_end(SweepParam::Delta, k, 0.005);
-    std::printf("  delta lower end R = %.2f: %.4f (first failing %.4f: %s), paper %.2f\n", kRadii[k], e.last_good,
+    std::printf("  delta lower end R = %.2f: %.4f (first failing %.4f: %s), paper %.2f\n", kPaperRadii[k], e.last_good,
                 e.first_bad, e.why.c_str(), paper[k]);
-    EXPECT_NEAR(e.last_good, paper[k], 0.04) << "R = " << kRadii[k];
-    EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kRadii[k];
+    EXPECT_NEAR(e.last_good, paper[k], 0.04) << "R = " << kPaperRadii[k];
+    EXPECT_EQ(e.why, "settling-time-violated") << "R = " << kPaperRadii[k];
   }
 }
 
@@ -156,8 +153,8 @@ TEST(SweepAm, MostEfficientAmplitudeMatchesPaper) {
   const double paper[3] = {1.10, 1.10, 1.08};
   for (std::size_t k = 0; k < 3; ++k) {
     const double x = optimum(SweepParam::Am, k);
-    std::printf("  least mu in Am, R = %.2f: %.4f, paper %.2f\n", kRadii[k], x, paper[k]);
-    EXPECT_NEAR(x, paper[k], 0.03) << "R = " << kRadii[k];
+    std::printf("  least mu in Am, R = %.2f: %.4f, paper %.2f\n", kPaperRadii[k], x, paper[k]);
+    EXPECT_NEAR(x, paper[k], 0.03) << "R = " << kPaperRadii[k];
   }
 }
 
@@ -165,8 +162,8 @@ TEST(SweepDelta, MostEfficientDelayMatchesPaper) {
   const double paper[3] = {0.21, 0.22, 0.22};
   for (std::size_t k = 0; k < 3; ++k) {
     const double x = optimum(SweepParam::Delta, k);
-    std::printf("  least mu in delta, R = %.2f: %.4f, paper %.2f\n", kRadii[k], x, paper[k]);
-    EXPECT_NEAR(x, paper[k], 0.03) << "R = " << kRadii[k];
+    std::printf("  least mu in delta, R = %.2f: %.4f, paper %.2f\n", kPaperRadii[k], x, paper[k]);
+    EXPECT_NEAR(x, paper[k], 0.03) << "R = " << kPaperRadii[k];
   }
 }
 
@@ -179,9 +176,9 @@ void expect_growth(SweepParam p, double upto) {
     ASSERT_GT(vs.size(), 5u);
     for (std::size_t i = 1; i < vs.size() && vs[i]->value <= upto; ++i) {
       EXPECT_GT(vs[i]->branches[0].gait.step_period, vs[i - 1]->branches[0].gait.step_period)
-          << "T, R = " << kRadii[k] << " at " << vs[i]->value;
+          << "T, R = " << kPaperRadii[k] << " at " << vs[i]->value;
       EXPECT_GT(vs[i]->branches[0].gait.speed, vs[i - 1]->branches[0].gait.speed)
-          << "V, R = " << kRadii[k] << " at " << vs[i]->value;
+          << "V, R = " << kPaperRadii[k] << " at " << vs[i]->value;
     }
   }
 }
@@ -197,7 +194,7 @@ void expect_larger_foot_better(SweepParam p) {
       const SweepValue &a = r.values[k][i], &b = r.values[k + 1][i];
       if (!a.convergent() || !b.convergent()) continue;
       ++compared;
-      EXPECT_GT(b.mean_speed, a.mean_speed) << "at " << r.grid[i] << ", R " << kRadii[k] << " -> " << kRadii[k + 1];
+      EXPECT_GT(b.mean_speed, a.mean_speed) << "at " << r.grid[i] << ", R " << kPaperRadii[k] << " -> " << kPaperRadii[k + 1];
       EXPECT_LT(b.mean_specific_resistance, a.mean_specific_resistance) << "at " << r.grid[i];
     }
   EXPECT_GT(compared, 20);
@@ -212,7 +209,7 @@ TEST(SweepA2, ClearanceGrowsAsThighShrinksAndLargerFootClearsLess) {
     ASSERT_GT(vs.size(), 4u);
     for (std::size_t i = 1; i < vs.size(); ++i)
       EXPECT_LT(vs[i]->branches[0].gait.clearance, vs[i - 1]->branches[0].gait.clearance)
-          << "R = " << kRadii[k] << " at a2 = " << vs[i]->value;
+          << "R = " << kPaperRadii[k] << " at a2 = " << vs[i]->value;
   }
   for (std::size_t i = 0; i < r.grid.size(); ++i)
     for (std::size_t k = 0; k + 1 < 3; ++k) {
@@ -237,9 +234,9 @@ TEST(SweepDelta, ScuffsAboveAboutAThirdOfASecond) {
         EXPECT_FALSE(scuffs);
       }
     }
-    std::printf("  scuffing from delta = %.2f for R = %.2f (paper: above about 0.33)\n", first, kRadii[k]);
+    std::printf("  scuffing from delta = %.2f for R = %.2f (paper: above about 0.33)\n", first, kPaperRadii[k]);
     // 0.02 grid: 0.36/0.36/0.38 here; 0.35/0.35/0.37 at step 0.01.
-    EXPECT_NEAR(first, 0.33, 0.055) << "R = " << kRadii[k];
+    EXPECT_NEAR(first, 0.33, 0.055) << "R = " << kPaperRadii[k];
   }
 }
 
@@ -247,8 +244,8 @@ TEST(SweepAm, PeriodDoublingAtLargeAmplitude) {
   const SweepResult& r = coarse(SweepParam::Am);
   for (std::size_t k = 0; k < 3; ++k) {
     const RadiusSummary& s = r.summary[k];
-    ASSERT_FALSE(s.period_doublings.empty()) << "R = " << kRadii[k];
-    std::printf("  Am period doubling R = %.2f: %.4f\n", kRadii[k], s.period_doublings[0]);
+    ASSERT_FALSE(s.period_doublings.empty()) << "R = " << kPaperRadii[k];
+    std::printf("  Am period doubling R = %.2f: %.4f\n", kPaperRadii[k], s.period_doublings[0]);
     EXPECT_GT(s.period_doublings[0], 1.25);
     // Continuation agrees with the multipliers: period 2 right after the crossing.
     ASSERT_TRUE(s.first_period2);
@@ -261,7 +258,7 @@ TEST(SweepDelta, PeriodDoublingAtLargeDelay) {
   int with = 0;
   for (std::size_t k = 0; k < 3; ++k) {
     const RadiusSummary& s = r.summary[k];
-    for (double x : s.period_doublings) std::printf("  delta: multiplier crosses -1, R = %.2f at %.4f\n", kRadii[k], x);
+    for (double x : s.period_doublings) std::printf("  delta: multiplier crosses -1, R = %.2f at %.4f\n", kPaperRadii[k], x);
     if (!s.period_doublings.empty()) {
       ++with;
       EXPECT_GT(s.period_doublings[0], 0.24);
@@ -275,8 +272,8 @@ TEST(SweepA2, PeriodDoublingAtLargeThigh) {
   SweepSpec s = spec_for(SweepParam::A2, 0.44, 0.54, 0.02, false);
   const SweepResult r = run_sweep(s);
   for (std::size_t k = 0; k < 3; ++k) {
-    ASSERT_FALSE(r.summary[k].period_doublings.empty()) << "R = " << kRadii[k];
-    std::printf("  a2 period doubling R = %.2f: %.4f (paper: beyond 0.48/0.48/0.49)\n", kRadii[k],
+    ASSERT_FALSE(r.summary[k].period_doublings.empty()) << "R = " << kPaperRadii[k];
+    std::printf("  a2 period doubling R = %.2f: %.4f (paper: beyond 0.48/0.48/0.49)\n", kPaperRadii[k],
                 r.summary[k].period_doublings[0]);
     EXPECT_GT(r.summary[k].period_doublings[0], 0.45);
     EXPECT_LT(r.summary[k].period_doublings[0], 0.54);
