@@ -122,7 +122,10 @@ void write_dataset(const std::string& path, const Dataset& data, nlohmann::json 
 
 DatasetWriter::DatasetWriter(const std::string& path, const std::vector<std::string>& columns)
     : path_(path), width_(columns.size()), csv_(path) {
-  for (std::size_t i = 0; i < columns.size(); ++i) buffer_ += (i ? "," : "") + csv_cell(columns[i]);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) buffer_ += ',';
+    buffer_ += csv_cell(columns[i]);
+  }
   buffer_ += '\n';
 }
 
