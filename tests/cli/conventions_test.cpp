@@ -159,8 +159,9 @@ TEST(Conventions, EverySubcommandsHelpFollowsThem) {
           continue;
         }
         const auto [at, fresh] = described.try_emplace(n, f.help, c);
-        if (!fresh)
+        if (!fresh) {
           EXPECT_EQ(at->second.first, f.help) << n << " is described two ways: in " << at->second.second << " and " << c;
+        }
       }
     }
   }

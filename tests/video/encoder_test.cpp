@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -329,10 +330,13 @@ TEST(ToYuv420, FollowsBt709LimitedRange) {
   };
   for (const Rgb c : {Rgb{0, 0, 0}, {255, 255, 255}, {255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {200, 120, 40}}) {
     for (PixelOrder order : {PixelOrder::RGBA, PixelOrder::BGRA}) {
-      std::vector<std::uint8_t> px;
-      for (int i = 0; i < 4; ++i) {  // one 2x2 block of the colour
-        const int first = order == PixelOrder::RGBA ? c.r : c.b, third = order == PixelOrder::RGBA ? c.b : c.r;
-        px.insert(px.end(), {std::uint8_t(first), std::uint8_t(c.g), std::uint8_t(third), 255});
+      const int first = order == PixelOrder::RGBA ? c.r : c.b, third = order == PixelOrder::RGBA ? c.b : c.r;
+      std::array<std::uint8_t, 16> px;  // one 2x2 block of the colour, four bytes a pixel
+      for (std::size_t i = 0; i < px.size(); i += 4) {
+        px[i] = std::uint8_t(first);
+        px[i + 1] = std::uint8_t(c.g);
+        px[i + 2] = std::uint8_t(third);
+        px[i + 3] = 255;
       }
       std::uint8_t y[4], u = 0, v = 0;
       to_yuv420(px.data(), 8, 2, 2, order, {y, &u, &v, 2, 1, 1});
