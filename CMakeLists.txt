@@ -8,6 +8,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# Warnings as errors, for CI (the Makefile turns it on where CI is set). Every target of this tree
+# is the project's own: the dependencies are system packages, their headers included as system
+# headers, so -Werror reaches only our code.
+option(KNEEWALK_WERROR "treat compiler warnings as errors" OFF)
+if(KNEEWALK_WERROR)
+  add_compile_options(-Werror)
+endif()
 # `make sanitize`: AddressSanitizer + UndefinedBehaviorSanitizer; any undefined behaviour fails.
 option(KNEEWALK_SANITIZE "build with ASan + UBSan" OFF)
 if(KNEEWALK_SANITIZE)

@@ -3,6 +3,10 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+# CI (where CI is set, as CMake's ccache check reads it) fails on a compiler warning in the
+# Release build. Not in `make sanitize`'s: at -O1 under ASan GCC 12 warns -Wmaybe-uninitialized
+# inside <regex>'s std::function (src/report/report.cpp), a false positive in a standard header.
+CI_FLAGS := $(if $(CI),-DKNEEWALK_WERROR=ON)
 
 .PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all extras extras-all FORCE
 
@@ -35,7 +39,7 @@ TIMED  := scripts/timed.sh $(TIMING)
 
 $(BUILD)/CMakeCache.txt: | deps
 	@mkdir -p $(BUILD)
-	@$(TIMED) configure cmake -S . -B $(BUILD) $(call GENERATOR,$(BUILD)) $(CMAKE_FLAGS) >/dev/null
+	@$(TIMED) configure cmake -S . -B $(BUILD) $(call GENERATOR,$(BUILD)) $(CMAKE_FLAGS) $(CI_FLAGS) >/dev/null
 
 build: $(BUILD)/CMakeCache.txt
 	@$(TIMED) build cmake --build $(BUILD) -j $(JOBS)
