@@ -1,6 +1,7 @@
 // The telescopic-leg biped of Figs. 3-4 and Section 4's double pendulum (Figs. 6-8), set up as
 // their figures set them up (src/figures/fig04_data.cpp, fig06_data.cpp).
 #include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "analysis/fixed_point.hpp"
@@ -165,7 +166,7 @@ void bind_other_models(py::module_& m) {
       "double_pendulum",
       [](double theta0, double t_end, double dt, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r) {
-        checked("theta0", theta0, Range::between(-M_PI, M_PI));
+        checked("theta0", theta0, Range::between(-std::numbers::pi, std::numbers::pi));
         checked("t_end", t_end, {.lo = 0.0, .hi = 1e4, .lo_open = true});
         checked("dt", dt, {.lo = 0.0, .hi = t_end, .lo_open = true});
         if (t_end / dt > 1e7) throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace kneewalk {
 
@@ -66,7 +67,7 @@ std::span<const Field<BipedParams>> biped_fields() {
 
 std::span<const Field<ReferenceParams>> reference_fields() {
   static const Field<ReferenceParams> fields[] = {
-      {"Am", &ReferenceParams::Am, "knee flexion amplitude A_m [rad]", {.lo = 0.0, .hi = M_PI, .hi_open = true}},
+      {"Am", &ReferenceParams::Am, "knee flexion amplitude A_m [rad]", {.lo = 0.0, .hi = std::numbers::pi, .hi_open = true}},
       {"Tset", &ReferenceParams::Tset, "settling time T_set [s]", {.lo = 0.0, .hi = 1e3, .lo_open = true}},
       {"delta", &ReferenceParams::delta, "bending delay δ [s], below T_set", Range::between(0.0, 1e3)},
   };

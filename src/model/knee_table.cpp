@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "model/fields.hpp"
@@ -65,7 +66,7 @@ KneeTable::KneeTable(std::vector<double> t, std::vector<double> angle) : t_(std:
     if (i > 0 && !(t_[i] > t_[i - 1]))
       reject(sample(i, t_[i]), "times must increase (sample " + std::to_string(i - 1) + " is at t = " +
                                    format_number(t_[i - 1]) + ")");
-    if (!(std::abs(f_[i]) < M_PI)) reject(sample(i, t_[i]), "flexion " + format_number(f_[i]) + " rad is outside (-pi, pi)");
+    if (!(std::abs(f_[i]) < std::numbers::pi)) reject(sample(i, t_[i]), "flexion " + format_number(f_[i]) + " rad is outside (-pi, pi)");
   }
   if (f_.front() != 0.0) reject(sample(0, 0.0), "the knee starts the step locked: the angle must be 0");
   if (f_.back() != 0.0) reject(sample(count - 1, t_.back()), "the knee locks at T_set: the angle must be 0");
@@ -105,7 +106,7 @@ KneeTable::KneeTable(std::vector<double> t, std::vector<double> angle) : t_(std:
       if (!(b > 0.0 && b < 1.0)) continue;
       double f, fs, fss;
       at(i, s_[i] + b * h[i], f, fs, fss);
-      if (!(std::abs(f) < M_PI))
+      if (!(std::abs(f) < std::numbers::pi))
         reject("samples " + std::to_string(i) + "-" + std::to_string(i + 1),
                "the spline between them reaches flexion " + format_number(f) + " rad, outside (-pi, pi)");
     }

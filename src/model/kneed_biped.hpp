@@ -5,6 +5,7 @@
 // θ2: swing thigh, θ3: swing shank. Knee flexion is θ3 − θ2 ≥ 0 (the shank swings back).
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 #include <vector>
 
@@ -41,7 +42,7 @@ KneeReferenceT<S> knee_reference_t(const S& Am, const S& Tset, const S& delta, c
   // Outside [δ, T_set] f ≡ 0; f, ḟ, f̈ and their parameter derivatives all vanish at both ends,
   // so the branch is continuous to first order in every argument.
   if (t < delta || t > Tset) return {};
-  const S w = M_PI / (Tset - delta);
+  const S w = std::numbers::pi / (Tset - delta);
   const S phase = w * (t - delta);
   if constexpr (std::is_same_v<S, double>) {
     const SinCos sc = sincos_of(phase);
@@ -111,7 +112,7 @@ KneeReference knee_reference(const ReferenceParams& ref, double t);
 // knee_reference's at its time to the bit: the lanes are independent).
 inline std::array<KneeReference, 2> knee_reference_pair(const ReferenceParams& ref, double ta, double tb) {
   if (!ref.shape.empty() || ref.table) return {knee_reference(ref, ta), knee_reference(ref, tb)};
-  const double w = M_PI / (ref.Tset - ref.delta);
+  const double w = std::numbers::pi / (ref.Tset - ref.delta);
   const bool outside[2] = {ta < ref.delta || ta > ref.Tset, tb < ref.delta || tb > ref.Tset};
   const SinCos2 sc = sincos2(outside[0] ? 0.0 : w * (ta - ref.delta), outside[1] ? 0.0 : w * (tb - ref.delta));
   std::array<KneeReference, 2> out{};

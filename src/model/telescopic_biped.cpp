@@ -1,6 +1,7 @@
 #include "model/telescopic_biped.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "model/fields.hpp"
@@ -24,7 +25,7 @@ void TelescopicReference::validate() const {
 
 LegReference leg_reference(const TelescopicParams& p, const TelescopicReference& ref, double t) {
   if (t >= ref.Tset || t < 0) return {p.b1, 0.0, 0.0};
-  const double w = M_PI / ref.Tset, s = std::sin(w * t), c = std::cos(w * t);
+  const double w = std::numbers::pi / ref.Tset, s = std::sin(w * t), c = std::cos(w * t);
   // d/dt sin³ = 3 w s² c; d²/dt² sin³ = 3 w² (2 s c² − s³).
   return {p.b1 - ref.Am * s * s * s, -ref.Am * 3 * w * s * s * c,
           -ref.Am * 3 * w * w * (2 * s * c * c - s * s * s)};

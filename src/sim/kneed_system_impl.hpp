@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "sim/hybrid_step.hpp"
 #include "sim/kneed_step.hpp"
@@ -204,7 +205,7 @@ std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witness
   const KneeReference f = knee_reference(ref_, t);
   const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, dth[3] = {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df};
   const AngleTrig tr(th);
-  return {touchdown(tr), swing_foot_lead(model_, tr), y[kDtheta1], M_PI / 2 - std::abs(y[kTheta1]),
+  return {touchdown(tr), swing_foot_lead(model_, tr), y[kDtheta1], std::numbers::pi / 2 - std::abs(y[kTheta1]),
           clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[kDtheta1], y[kDtheta2], f).ddth1};
 }
 
@@ -212,7 +213,7 @@ template <int K>
 double KneedSystem<K>::witness(std::size_t which, double t, const State& y) const {
   switch (which) {
     case kTurnBack: return y[kDtheta1];
-    case kFall: return M_PI / 2 - std::abs(y[kTheta1]);
+    case kFall: return std::numbers::pi / 2 - std::abs(y[kTheta1]);
     default: break;
   }
   const KneeReference f = knee_reference(ref_, t);

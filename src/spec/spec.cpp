@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include "model/fields.hpp"
@@ -42,7 +43,7 @@ Table reference_table() {
   for (const auto& f : reference_fields()) t.push_back({f.name, Kind::Number, f.range});
   // One's own flexion instead of eq. (4): the Bézier ordinates c_1..c_m, or a CSV of samples
   // (t, angle) relative to the spec's folder.
-  t.push_back({"bezier", Kind::Numbers, Range::between(-M_PI, M_PI)});
+  t.push_back({"bezier", Kind::Numbers, Range::between(-std::numbers::pi, std::numbers::pi)});
   t.push_back({"table", Kind::Text});
   return t;
 }
@@ -70,7 +71,7 @@ const std::map<std::string, Table>& tables() {
         {"stick_shift", Kind::Number, kAny},
         {"stick_rows", Kind::Count, Range::count(1, 100)}}},
       {"simulation",
-       {{"theta0", Kind::Number, Range::between(-M_PI, M_PI)},
+       {{"theta0", Kind::Number, Range::between(-std::numbers::pi, std::numbers::pi)},
         {"t_end", Kind::Number, up_to(1e4)},
         {"dt", Kind::Number, up_to(10)},
         {"rate", Kind::Number, up_to(1e5)},
@@ -97,7 +98,7 @@ const std::map<std::string, Table>& tables() {
         {"cycle_tol", Kind::Number, Range::between(0.0, 1.0)},
         {"max_period", Kind::Count, Range::count(1, 1000)}}},
       {"ball", {{"directions", Kind::Count, Range::count(1, 1e6)}}},
-      // Beyond the paper (issue 15): orbit diagrams and delayed feedback control.
+      // Beyond the paper: orbit diagrams and delayed feedback control.
       {"bifurcation",
        {{"param", Kind::Text, {}, {"Am", "delta"}},
         {"from", Kind::Number, kAny},
@@ -114,16 +115,16 @@ const std::map<std::string, Table>& tables() {
        {{"gain", Kind::Number, kAny},
         {"state", Kind::Text, {}, {"th1", "dth1", "dth2"}},
         {"max_change", Kind::Number, kPositive},
-        {"Am_from", Kind::Number, Range::between(0.0, M_PI)},
-        {"Am_to", Kind::Number, Range::between(0.0, M_PI)},
+        {"Am_from", Kind::Number, Range::between(0.0, std::numbers::pi)},
+        {"Am_to", Kind::Number, Range::between(0.0, std::numbers::pi)},
         {"Am_step", Kind::Number, kPositive},
         {"K_from", Kind::Number, kAny},
         {"K_to", Kind::Number, kAny},
         {"K_samples", Kind::Count, Range::count(2, 1e5)},
         {"steps", Kind::Count, Range::count(1, 1e5)},
         {"kick", Kind::Number, Range::between(0.0, 1.0)},
-        {"Am_beyond", Kind::Number, Range::between(0.0, M_PI)}}},
-      // Rough ground (issue 16): the GSN families and the variance check; MFPT versus σ.
+        {"Am_beyond", Kind::Number, Range::between(0.0, std::numbers::pi)}}},
+      // Rough ground: the GSN families and the variance check; MFPT versus σ.
       {"gsn",
        {{"radii", Kind::Numbers, up_to(1.0)},
         {"Am", Kind::Numbers, Range::between(0.0, 3.0)},
@@ -150,8 +151,8 @@ const std::map<std::string, Table>& tables() {
       {"schematic",
        {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
-      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, Range::between(-M_PI, M_PI)}}},
-      // Claims' inputs (issue 12): the text's ranges for trends, the readings of Section 6.1, the
+      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, Range::between(-std::numbers::pi, std::numbers::pi)}}},
+      // Claims' inputs: the text's ranges for trends, the readings of Section 6.1, the
       // sensitivity to an assumed T_set, moved switching instants, the distance to Fig. 9's optimum.
       {"trends", {{"from", Kind::Number, kAny}, {"to", Kind::Number, kAny}}},
       {"readings",
@@ -164,7 +165,7 @@ const std::map<std::string, Table>& tables() {
         {"delta_to", Kind::Number, Range::between(0.0, 1e3)},
         {"cells", Kind::Count, Range::count(1, 1e7)}}},
       {"section51", {{"Tset", Kind::Number, up_to(1e3)}, {"steps", Kind::Count, Range::count(1, 1e5)}}},
-      // Issue 17's gait optimisation: starts, limits, the Bézier size, the front's least speeds.
+      // The gait optimisation (kneewalk optimize): starts, limits, the Bézier size, the front's least speeds.
       {"optimize",
        {{"starts", Kind::Count, Range::count(1, 64)},
         {"seed", Kind::Count, Range::count(0, 1e9)},
