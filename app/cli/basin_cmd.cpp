@@ -56,6 +56,7 @@ struct BallArgs {
 };
 
 void run_ball(const BallArgs& a) {
+  analysis::check_ball_options(a.ball);  // before the fixed point: a bad march fails at once
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");

@@ -218,6 +218,7 @@ void bind_studies(py::module_& m) {
         o.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
         o.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
         o.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        analysis::check_ball_options(o);
         const int n = static_cast<int>(threads_of(threads));
         nlohmann::json j;
         {

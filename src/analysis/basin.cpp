@@ -277,14 +277,27 @@ namespace {
 constexpr int kBallRound = 4;  // marches per round with minimum_only
 }  // namespace
 
-BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, const ProgressFn& progress) {
+void check_ball_options(const BallOptions& opt) {
   if (opt.directions < 1) throw std::invalid_argument("basin-ball: at least one direction");
   if (!(opt.march > 0.0) || !(opt.tolerance > 0.0) || !(opt.max_radius > opt.march))
     throw std::invalid_argument("basin-ball: march, tolerance and max_radius must be positive, max_radius > march");
+  if (const double marches = std::ceil(opt.max_radius / opt.march); marches > kMaxBallMarches)
+    throw ParameterError("basin-ball: --max-radius " + format_number(opt.max_radius) + " / --march " +
+                                format_number(opt.march) + " = " + format_number(marches) +
+                                " marches per direction, over the limit of " + format_number(kMaxBallMarches) +
+                                "; give a larger --march");
+  if (const double finest = kMinBallTolerance * opt.max_radius; opt.tolerance < finest)
+    throw ParameterError("basin-ball: --tolerance " + format_number(opt.tolerance) +
+                                " is finer than a double resolves at --max-radius " + format_number(opt.max_radius) +
+                                "; give at least " + format_number(finest));
+}
+
+BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, const ProgressFn& progress) {
+  check_ball_options(opt);
   BallResult res;
   const auto dirs = fibonacci_sphere(opt.directions);
   res.directions.resize(dirs.size());
-  const int marches = static_cast<int>(std::ceil(opt.max_radius / opt.march));
+  const int marches = static_cast<int>(std::ceil(opt.max_radius / opt.march));  // at most kMaxBallMarches
   // A direction's march state between rounds: the last member radius and the next march index.
   struct March {
     double in = 0.0;

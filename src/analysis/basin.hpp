@@ -216,6 +216,12 @@ struct BallResult {
   BasinClass worst_class = BasinClass::Basin;
   std::vector<BallDirection> directions;
 };
+// The work of one direction is bounded before any: at most kMaxBallMarches marches out to
+// max_radius, and a bisection no finer than a double resolves at that radius (kMinBallTolerance
+// of it), below which the bisection's midpoint stops moving. Throws ParameterError
+// naming the command line's option; basin_ball checks the same.
+inline constexpr double kMaxBallMarches = 1e6, kMinBallTolerance = 1e-12;
+void check_ball_options(const BallOptions& opt);
 BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads,
                       const ProgressFn& progress = {});
 

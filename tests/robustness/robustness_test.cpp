@@ -247,7 +247,9 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"fixed-point --Am nan", "--am"}, std::pair{"fixed-point --mh 5.5e40", "--mh"},
                       std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
                       std::pair{"simulate --rate 1e5 --steps 1000 -o {out}", "rows, over the limit"},
-                      std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"}));
+                      std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
+                      std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
+                      std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"}));
 
 // An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
 // bounded now and the physics answers: the kick throws the stance leg back. T_set is 0.3 s, so the
