@@ -10,6 +10,7 @@
 #include "analysis/gait.hpp"
 #include "analysis/parallel.hpp"
 #include "io/progress.hpp"
+#include "model/fields.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::terrain {
@@ -258,6 +259,24 @@ MfptRun mfpt_whole(const MfptConfig& c, const std::vector<FirstPassage>& walks) 
   return mfpt_result(whole, mfpt_gait(c).gait.fp.x, idx, walks);
 }
 
+namespace {
+// A part's rows are checked like any input before they count: a walk index of the run, a whole
+// number of steps within the cap, a fall flag of 0 or 1. The estimate would otherwise turn
+// "steps = nan" into a number.
+void check_mfpt_rows(const std::string& path, const io::Dataset& d, double walks, double cap) {
+  const auto walk = d.numbers("walk"), steps = d.numbers("steps"), fell = d.numbers("fell");
+  auto fail = [&](std::size_t r, const char* col, double v, const std::string& why) {
+    throw std::runtime_error(path + ": row " + std::to_string(r + 1) + ", " + col + " = " + format_number(v) + ": " + why);
+  };
+  const Range walk_index = Range::count(0, walks - 1), step_count = Range::count(0, cap);
+  for (std::size_t r = 0; r < d.rows(); ++r) {
+    if (!walk_index.contains(walk[r])) fail(r, "walk", walk[r], "must be " + walk_index.describe());
+    if (!step_count.contains(steps[r])) fail(r, "steps", steps[r], "must be " + step_count.describe() + " (the cap)");
+    if (fell[r] != 0.0 && fell[r] != 1.0) fail(r, "fell", fell[r], "must be 0 or 1");
+  }
+}
+}  // namespace
+
 MfptRun mfpt_merge(const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("mfpt-merge: no parts given");
   nlohmann::json run;
@@ -283,6 +302,7 @@ MfptRun mfpt_merge(const std::vector<std::string>& paths) {
     seen[static_cast<std::size_t>(index)] = path;
     const io::Dataset d = io::read_csv(path);
     if (d.columns() != mfpt_columns()) throw std::runtime_error(path + ": not an mfpt dataset (columns differ)");
+    check_mfpt_rows(path, d, run.at("walks").get<double>(), run.at("cap").get<double>());
     for (std::size_t r = 0; r < d.rows(); ++r) rows.push_back({d.cell(r, 0), d.cell(r, 1), d.cell(r, 2)});
   }
   for (int k = 0; k < count; ++k)

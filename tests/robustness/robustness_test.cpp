@@ -328,6 +328,54 @@ TEST_F(MergeInput, RefusesANegativeStepCount) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
 }
 
+// --- mfpt-merge inputs ---------------------------------------------------------------------
+class MfptMergeInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int k = 0; k < 2; ++k) {
+      const CommandRun r = kw("mfpt --sigma 0.01 --walks 4 --cap 20 -q --shard " + std::to_string(k) + "/2 -o " + part(k));
+      ASSERT_EQ(r.code, 0) << r.out;
+    }
+  }
+  std::string part(int k) const { return dir.file("part" + std::to_string(k) + ".csv"); }
+  // Replaces cell `column` (0 walk, 1 steps, 2 fell) of part 0's first data row.
+  void corrupt(int column, const std::string& value) {
+    std::istringstream in(slurp(part(0)));
+    std::string header, row, rest, line;
+    std::getline(in, header);
+    std::getline(in, row);
+    while (std::getline(in, line)) rest += line + "\n";
+    std::vector<std::string> cells;
+    for (std::stringstream c(row); std::getline(c, line, ',');) cells.push_back(line);
+    cells[static_cast<std::size_t>(column)] = value;
+    std::ofstream(part(0)) << header << "\n" << cells[0] << "," << cells[1] << "," << cells[2] << "\n" << rest;
+  }
+  CommandRun merge() { return kw("mfpt-merge " + part(0) + " " + part(1) + " -o " + dir.file("merged.csv")); }
+  TempDir dir;
+};
+
+TEST_F(MfptMergeInput, AcceptsGoodParts) { EXPECT_EQ(merge().code, 0) << merge().out; }
+TEST_F(MfptMergeInput, RefusesBadRowsNamingFileAndRow) {
+  const struct {
+    int column;
+    const char *value, *names;
+  } cases[] = {{1, "nan", "part0.csv: row 1, steps = nan"},
+               {1, "-4", "part0.csv: row 1, steps = -4"},
+               {1, "21", "part0.csv: row 1, steps = 21: must be a whole number in [0, 20] (the cap)"},
+               {1, "2.5", "part0.csv: row 1, steps = 2.5"},
+               {2, "7", "part0.csv: row 1, fell = 7: must be 0 or 1"},
+               {0, "4", "part0.csv: row 1, walk = 4: must be a whole number in [0, 3]"},
+               {0, "nan", "part0.csv: row 1, walk = nan"}};
+  const std::string good = slurp(part(0));
+  for (const auto& c : cases) {
+    std::ofstream(part(0)) << good;
+    corrupt(c.column, c.value);
+    SCOPED_TRACE(c.value);
+    expect_error(merge(), kFailure, c.names);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+  }
+}
+
 // --- 9. signals ----------------------------------------------------------------------------
 TEST(Signals, TermAndIntLeaveNoTemporary) {
   for (int sig : {SIGTERM, SIGINT}) {
