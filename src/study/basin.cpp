@@ -169,6 +169,48 @@ void check_basin_rows(const std::string& path, const io::Dataset& d) {
     if (!basin_class_from_string(classes[r]))
       throw std::runtime_error(where(r, "class") + ": unknown class '" + classes[r] + "'");
 }
+
+analysis::BasinGrid grid_of(const nlohmann::json& j) {
+  static const std::map<std::string, int> kCoord{{"theta1", 0}, {"dtheta1", 1}, {"dtheta2", 2}};
+  BasinGrid g;
+  g.name = j.at("name").get<std::string>();
+  const auto& b = j.at("base");
+  g.base = Vec3(b.at(0).get<double>(), b.at(1).get<double>(), b.at(2).get<double>());
+  for (const auto& a : j.at("axes"))
+    g.axes.push_back({kCoord.at(a.at("coord").get<std::string>()), a.at("lo").get<double>(), a.at("hi").get<double>(),
+                      a.at("n").get<int>()});
+  return g;
+}
+
+// Every row must be a point of a grid the sidecar declares, as `basin` wrote it: its index
+// within that grid, and the indices and coordinates of that point. Columns in columns() order.
+void check_grid_rows(const std::string& path, const io::Dataset& d, const std::map<std::string, BasinGrid>& grids) {
+  static const char* const kIndex[3] = {"ix", "iy", "iz"};
+  static const char* const kCoord[3] = {"theta1", "dtheta1", "dtheta2"};
+  const auto names = d.strings("grid");
+  const auto index = d.numbers("i");
+  for (std::size_t r = 0; r < d.rows(); ++r) {
+    const std::string where = path + ": row " + std::to_string(r + 1) + ", ";
+    const auto it = grids.find(names[r]);
+    if (it == grids.end()) throw std::runtime_error(where + "grid '" + names[r] + "': not a grid of the sidecar");
+    const BasinGrid& g = it->second;
+    const std::string of = "grid " + g.name;
+    if (!(index[r] < static_cast<double>(g.size())))
+      throw std::runtime_error(where + "i = " + format_number(index[r]) + ": " + of + " has " +
+                               std::to_string(g.size()) + " points");
+    const std::size_t i = static_cast<std::size_t>(index[r]);
+    const auto idx = g.indices(i);
+    const Vec3 x = g.point(i);
+    for (int k = 0; k < 3; ++k) {
+      if (d.cell(r, 2 + k) != std::to_string(idx[k]))
+        throw std::runtime_error(where + kIndex[k] + " = " + d.cell(r, 2 + k) + ": point " + std::to_string(i) +
+                                 " of " + of + " has " + kIndex[k] + " = " + std::to_string(idx[k]));
+      if (d.cell(r, 5 + k) != io::number(x[k]))
+        throw std::runtime_error(where + kCoord[k] + " = " + d.cell(r, 5 + k) + ": point " + std::to_string(i) +
+                                 " of " + of + " has " + kCoord[k] + " = " + format_number(x[k]));
+    }
+  }
+}
 }  // namespace
 
 Merged merge_parts(const std::vector<std::string>& paths) {
@@ -179,6 +221,7 @@ Merged merge_parts(const std::vector<std::string>& paths) {
   std::vector<std::string> seen;
   std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;
   std::size_t expected = 0;
+  std::map<std::string, BasinGrid> grids;  // the first part's, which every part shares
   for (const auto& path : paths) {
     nlohmann::json meta = io::read_sidecar(path);
     if (!meta.contains("shard") || !meta["shard"].contains("index") || !meta["shard"].contains("count"))
@@ -191,10 +234,10 @@ Merged merge_parts(const std::vector<std::string>& paths) {
       run = meta;
       count = n;
       seen.assign(static_cast<std::size_t>(n), "");
-      for (const auto& g : meta.at("grids")) {
-        std::size_t size = 1;
-        for (const auto& a : g.at("axes")) size *= a.at("n").get<std::size_t>();
-        expected += size;
+      for (const auto& j : meta.at("grids")) {
+        const BasinGrid g = grid_of(j);
+        expected += g.size();
+        grids.emplace(g.name, g);
       }
     } else if (meta != run || n != count) {
       throw std::runtime_error(path + ": from a different run than " + paths.front() + " (parameters or shard count differ)");
@@ -208,6 +251,7 @@ Merged merge_parts(const std::vector<std::string>& paths) {
     if (d.columns() != columns()) throw std::runtime_error(path + ": not a basin dataset (columns differ)");
     if (out.data.columns().empty()) out.data = io::Dataset(d.columns());
     check_basin_rows(path, d);
+    check_grid_rows(path, d, grids);
     for (std::size_t r = 0; r < d.rows(); ++r) {
       std::vector<std::string> cells(d.columns().size());
       for (std::size_t c = 0; c < cells.size(); ++c) cells[c] = d.cell(r, c);

@@ -328,6 +328,20 @@ TEST_F(MergeInput, RefusesANegativeStepCount) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
 }
 
+TEST_F(MergeInput, RefusesACoordinateOffTheGrid) {
+  corrupt("theta1", "0.5");
+  expect_error(merge(), kFailure, "part.csv: row 1, theta1 = 0.5: point 0 of grid a has theta1 = ");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+}
+TEST_F(MergeInput, RefusesAnIndexPastTheGridsAxis) {
+  corrupt("ix", "50");
+  expect_error(merge(), kFailure, "part.csv: row 1, ix = 50: point 0 of grid a has ix = 0");
+}
+TEST_F(MergeInput, RefusesAPointPastTheGrid) {
+  corrupt("i", "99999");
+  expect_error(merge(), kFailure, "part.csv: row 1, i = 99999: grid a has 4 points");
+}
+
 // --- mfpt-merge inputs ---------------------------------------------------------------------
 class MfptMergeInput : public ::testing::Test {
  protected:
