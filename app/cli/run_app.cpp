@@ -8,6 +8,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "analysis/parallel.hpp"
 #include "cli/options.hpp"
 #include "io/build_info.hpp"
 
@@ -28,6 +29,7 @@ int run_app(CLI::App& app, int argc, char** argv) {
     }
   }
   try {
+    analysis::env_threads();  // a bad KNEEWALK_THREADS fails before any work, as a bad -j does
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

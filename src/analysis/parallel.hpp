@@ -6,11 +6,19 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
 namespace kneewalk::analysis {
 
+// The most threads a run may ask for, by -j or by the environment: beyond it thread creation
+// fails (and a parallel loop with threads left unjoined would end in std::terminate).
+inline constexpr unsigned kMaxThreads = 1024;
+// $KNEEWALK_THREADS, read in this one place: nullopt when unset or empty; a whole number from 1
+// to kMaxThreads, else std::invalid_argument naming the variable (the CLI's usage error, Python's
+// ValueError).
+std::optional<unsigned> env_threads();
 // Threads to use: `requested` if > 0, else $KNEEWALK_THREADS, else the hardware's cores.
 unsigned thread_count(int requested = 0);
 

@@ -251,6 +251,18 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
                       std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"}));
 
+// KNEEWALK_THREADS is read in one place, before any work: a whole number from 1 to 1024.
+TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
+  for (const char* value : {"99999", "abc", "-1", "2x", "0"}) {
+    TempDir dir;
+    const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR +
+                                                        " && KNEEWALK_THREADS=" + value + " " + KNEEWALK_BIN +
+                                                        " basin a --res 2 --max-steps 3 -o " + dir.file("out.csv"));
+    expect_error(r, kUsage, std::string("KNEEWALK_THREADS=") + value + ": expected a whole number of threads from 1 to 1024");
+    EXPECT_TRUE(dir.entries().empty());
+  }
+}
+
 // An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
 // bounded now and the physics answers: the kick throws the stance leg back. T_set is 0.3 s, so the
 // kick comes before mid-swing: with T_set 0.8 the knee stays locked until then and the straight
