@@ -14,6 +14,23 @@
 
 namespace kneewalk::cli {
 
+namespace {
+// What went to standard output must have arrived: a full disk or a closed pipe fails. Help and
+// version go through std::cout, the commands through stdio; both are flushed and checked.
+// `print` writes the rest (CLI11's help, which may fail inside it: errno is cleared before).
+template <class Print>
+int checked_stdout(Print print) {
+  errno = 0;
+  const int code = print();
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "kneewalk: cannot write standard output: " << std::strerror(errno ? errno : EIO) << "\n";
+    return kExitFailure;
+  }
+  return code;
+}
+}  // namespace
+
 int run_app(CLI::App& app, int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(kExitFooter);
@@ -32,11 +49,11 @@ int run_app(CLI::App& app, int argc, char** argv) {
     analysis::env_threads();  // a bad KNEEWALK_THREADS fails before any work, as a bad -j does
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return checked_stdout([&] { return app.exit(e); });
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return checked_stdout([&] { return app.exit(e); });
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return checked_stdout([&] { return app.exit(e); });
   } catch (const CLI::ParseError& e) {
     std::cerr << "kneewalk: " << e.what() << "\n";
     return kExitUsage;
@@ -50,13 +67,7 @@ int run_app(CLI::App& app, int argc, char** argv) {
     std::cerr << "kneewalk: " << e.what() << "\n";
     return kExitFailure;
   }
-  // What went to standard output must have arrived: a full disk or a closed pipe fails.
-  errno = 0;
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    std::cerr << "kneewalk: cannot write standard output: " << std::strerror(errno ? errno : EIO) << "\n";
-    return kExitFailure;
-  }
-  return 0;
+  return checked_stdout([] { return 0; });
 }
 
 }  // namespace kneewalk::cli

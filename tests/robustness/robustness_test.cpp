@@ -263,6 +263,23 @@ TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
   }
 }
 
+// What goes to standard output must arrive: a full device or a closed descriptor fails the run,
+// whichever way the command prints (a JSON object, a summary, a dataset).
+TEST(StandardOutput, AFailedWriteIsAFailureWithItsReason) {
+  const std::pair<const char*, const char*> sinks[] = {{">/dev/full", "No space left on device"},
+                                                        {">&-", "Bad file descriptor"}};
+  for (const char* args : {"--help", "--version", "basin --help", "fixed-point --json", "fixed-point",
+                           "basin a --res 2 --max-steps 3",
+                           "basin a --res 2 --max-steps 3 --json", "basin a --res 2 --max-steps 3 -o -",
+                           "mfpt --sigma 0.01 --walks 2 --cap 10 --json", "mfpt --sigma 0.01 --walks 2 --cap 10"})
+    for (const auto& [sink, reason] : sinks) {
+      const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR + " && { " +
+                                                          KNEEWALK_BIN + " " + args + " " + sink + "; }");
+      SCOPED_TRACE(std::string(args) + " " + sink);
+      expect_error(r, kFailure, std::string("cannot write standard output: ") + reason);
+    }
+}
+
 // An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
 // bounded now and the physics answers: the kick throws the stance leg back. T_set is 0.3 s, so the
 // kick comes before mid-swing: with T_set 0.8 the knee stays locked until then and the straight
