@@ -16,7 +16,7 @@ void add_mfpt_options(CLI::App& app, MfptArgs& a, bool with_shard) {
   app.add_option("--walks", a.config.walks, "walks")->check(in(Range::count(1, 1e9)))->capture_default_str();
   app.add_option("--cap", a.config.cap, "steps after which a walk counts as censored")
       ->check(in(Range::count(1, 1e9)))->capture_default_str();
-  app.add_option("--seed", a.config.seed, help::kSeed)->capture_default_str();
+  add_seed(app, a.config.seed);
   if (with_shard) app.add_option("--shard", a.shard, help::kShard);
   add_jobs(app, a.config.threads);
   add_dataset_out(app, a.out);

@@ -177,7 +177,7 @@ void register_optimize(CLI::App& app) {
   cmd->add_option("--shape-size", a->config.shape_size, "spline: free Bezier ordinates")
       ->check(in(Range::count(1, kMaxShape)))
       ->capture_default_str();
-  cmd->add_option("--seed", a->config.seed, help::kSeed)->capture_default_str();
+  add_seed(*cmd, a->config.seed);
   cmd->add_option("--fix", a->fix, "hold these parameters (Am, Tset, delta) at their --am/--t-set/--delta values")
       ->check(CLI::IsMember({"Am", "Tset", "delta"}));
   cmd->add_option("--max-torque", a->config.limits.max_torque, "limit on peak |u_K| while the knee is driven [N m]")

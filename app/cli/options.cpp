@@ -1,5 +1,6 @@
 #include "cli/options.hpp"
 
+#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <new>
@@ -97,6 +98,19 @@ void check_out(const std::string& path, Output kind, bool json, const std::strin
 void add_jobs(CLI::App& app, int& threads) {
   app.add_option("-j,--jobs", threads, help::kJobs)->check(in(Range::count(0, 1024)));
   add_stale_alias(app, "--threads", "-j/--jobs", threads)->check(in(Range::count(0, 1024)))->excludes("--jobs");
+}
+
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
+  const CLI::Validator whole(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || ec != std::errc{} || end != text.data() + text.size())
+          return "'" + text + "' is not a whole number in [0, 2^64 - 1]";
+        return "";
+      },
+      "");
+  return app.add_option("--seed", seed, help::kSeed)->check(whole)->capture_default_str();
 }
 
 void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, help::kQuiet); }

@@ -4,6 +4,7 @@
 // parameters.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <optional>
@@ -62,6 +63,9 @@ void check_out(const std::string& path, Output kind, bool json = false, const st
 
 // -j,--jobs (0 to 1024), with --threads kept as a deprecated alias.
 void add_jobs(CLI::App& app, int& threads);
+// --seed: exactly the unsigned 64-bit integers, so that -1, 2^64 or 1e23 are refused rather
+// than saturated into another seed.
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed);
 // -q,--quiet and --json, in the shared words.
 void add_quiet(CLI::App& app, bool& quiet);
 void add_json(CLI::App& app, bool& json);

@@ -132,7 +132,7 @@ void register_terrain(CLI::App& app) {
   add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(Range::count(2, 1e6)));
   add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(Range::count(10, 1e7)));
   add_jobs(*gsn, g->threads);
-  gsn->add_option("--seed", g->seed, help::kSeed)->capture_default_str();
+  add_seed(*gsn, g->seed);
   add_json(*gsn, g->json);
   add_out(*gsn, g->out, Output::Result);
   gsn->callback([g] { run_gsn(*g); });

@@ -249,7 +249,22 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"simulate --rate 1e5 --steps 1000 -o {out}", "rows, over the limit"},
                       std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
                       std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
-                      std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"}));
+                      std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
+                      std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
+                      std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
+                      std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"}));
+
+// 2^64 is one past the largest seed: refused, not saturated (its digits are the input's, so
+// expect_error's rule on long numbers does not apply).
+TEST(BadFlag, ASeedPastTwoToThe64IsRefused) {
+  TempDir dir;
+  const CommandRun r = kw("simulate --steps 1 --seed 18446744073709551616 -o " + dir.file("out.csv"));
+  EXPECT_EQ(r.code, kUsage) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
+  EXPECT_TRUE(dir.entries().empty());
+  EXPECT_EQ(kw("simulate --steps 1 --seed 18446744073709551615 -o " + dir.file("out.csv")).code, 0);
+}
 
 // KNEEWALK_THREADS is read in one place, before any work: a whole number from 1 to 1024.
 TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
