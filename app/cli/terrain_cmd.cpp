@@ -47,7 +47,7 @@ void run_gsn(const GsnArgs& a) {
     try {
       v = study::terrain::variance_check(a.model, a.sigma, a.walks, a.steps, a.seed, a.threads);
     } catch (const std::invalid_argument& e) {  // the study's words, with this command's flags
-      throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--steps )"), "--check-steps "));
+      throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--(steps|walks) )"), "--check-$1 "));
     }
     const nlohmann::json c = study::terrain::variance_check_json(v, a.sigma, a.seed);
     j["variance_check"] = c;

@@ -179,6 +179,10 @@ void bind_studies(py::module_& m) {
         const unsigned n = threads_of(threads);
         const auto x = points.unchecked<2>();  // reads the caller's buffer in place, any strides
         const std::size_t count = static_cast<std::size_t>(points.shape(0));
+        // The basin's own limit on points, as for a grid (`kneewalk basin --res`).
+        if (static_cast<double>(count) > kMaxBasinPoints)
+          throw std::invalid_argument("points: " + format_number(static_cast<double>(count)) +
+                                      " rows, over the limit of " + format_number(kMaxBasinPoints) + " points");
         std::vector<std::int8_t> cls(count);
         std::vector<std::int32_t> steps(count), period(count);
         {

@@ -19,7 +19,16 @@ using namespace analysis;
 std::vector<BasinGrid> grids(const Config& c, const Vec3& fp) {
   if (c.volume) return {basin_volume(fp, c.res.value_or(kDefaultVolumeRes))};
   std::vector<BasinGrid> g;
-  for (char name : c.slices) g.push_back(paper_slice(name, fp, c.res.value_or(kDefaultSliceRes)));
+  double points = 0.0;
+  for (char name : c.slices) {
+    g.push_back(paper_slice(name, fp, c.res.value_or(kDefaultSliceRes)));
+    points += static_cast<double>(g.back().size());
+  }
+  // Each slice is within the limit on its own; their rows are held together.
+  if (points > kMaxBasinPoints)
+    throw ParameterError("basin: " + std::to_string(g.size()) + " slices at --res " +
+                                std::to_string(c.res.value_or(kDefaultSliceRes)) + " hold " + format_number(points) +
+                                " points, over the limit of " + format_number(kMaxBasinPoints) + "; lower --res");
   return g;
 }
 

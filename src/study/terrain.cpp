@@ -111,6 +111,15 @@ nlohmann::json gsn_meta(const GsnConfig& c) {
   return j;
 }
 
+namespace {
+// What a run holds in memory, refused before any walk when it would pass a few GB: per walk of
+// an MFPT run its index, its outcome and the dataset row's three cells; per step of the
+// variance check the simulated and the linearised indicators and the height.
+constexpr double kBytesPerWalk = 200, kMaxMfptWalks = 1e7;
+constexpr double kBytesPerCheckStep = 2 * sizeof(Indicators) + sizeof(double), kMaxCheckSteps = 2e7;
+std::string gigabytes(double bytes) { return format_number(bytes / 1e9) + " GB"; }
+}  // namespace
+
 VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walks, int steps, std::uint64_t seed,
                              int threads) {
   // Each walk starts at the gait, below the stationary spread: its first steps are left out
@@ -120,6 +129,11 @@ VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walk
   if (steps <= kBurnIn)
     throw std::invalid_argument("variance check: --steps " + std::to_string(steps) + ": must exceed the " +
                                 std::to_string(kBurnIn) + "-step burn-in");
+  if (const double total = double(walks) * steps; total > kMaxCheckSteps)
+    throw ParameterError("variance check: --walks " + std::to_string(walks) + " x --steps " +
+                                std::to_string(steps) + " = " + format_number(total) + " steps (about " +
+                                gigabytes(total * kBytesPerCheckStep) + "), over the limit of " +
+                                format_number(kMaxCheckSteps) + "; give fewer walks or steps");
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
   const sim::Walker w = rough_walker(in);
@@ -229,6 +243,9 @@ MfptRun mfpt_result(const MfptConfig& c, const Vec3& fixed_point, const std::vec
 
 Gait mfpt_gait(const MfptConfig& c) {
   if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
+  if (c.walks > kMaxMfptWalks)
+    throw ParameterError("--walks " + std::to_string(c.walks) + ": about " + gigabytes(c.walks * kBytesPerWalk) +
+                                " of walk records, over the limit of " + format_number(kMaxMfptWalks) + " walks");
   const std::optional<Gait> g = terrain_gait(c.model, paper_fixed_point());
   if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
   return *g;

@@ -250,6 +250,10 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
                       std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
                       std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
+                      std::pair{"mfpt --sigma 0.01 --walks 1000000000 -o {out}", "--walks 1000000000: about 200 GB"},
+                      std::pair{"basin all --res 4472 -o {out}", "3 slices at --res 4472 hold 5.99964e+07 points"},
+                      std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
+                                "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
                       std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
                       std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
                       std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"}));
