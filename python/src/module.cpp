@@ -1,8 +1,10 @@
 // The `kneewalk` Python module: enums, the exception, the dataset conversion and the module's
 // documentation; the parts are bound in params.cpp, gait.cpp, studies.cpp, other_models.cpp.
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,9 +28,8 @@ py::object& basin_class_type() {
 
 // A real enum.IntEnum (iteration, Outcome["FELL"], Outcome(1)) whose str() is the library's label,
 // the word the CLI and the datasets print ("stepped-back").
-template <class E>
-py::object make_enum(py::module_& m, const char* name, const char* doc,
-                     std::initializer_list<std::pair<const char*, E>> members) {
+template <class E, class Members = std::initializer_list<std::pair<const char*, E>>>
+py::object make_enum(py::module_& m, const char* name, const char* doc, const Members& members) {
   py::list items;
   for (const auto& [n, e] : members) items.append(py::make_tuple(n, static_cast<int>(e)));
   py::object cls = py::module_::import("enum").attr("IntEnum")(name, items, py::arg("module") = m.attr("__name__"));
@@ -38,6 +39,19 @@ py::object make_enum(py::module_& m, const char* name, const char* doc,
       py::is_method(cls), "The library's label, as the CLI and the datasets write it.");
   m.attr(name) = cls;
   return cls;
+}
+
+// Every sim::Outcome, named after its label ("stepped-back": STEPPED_BACK): the enum can miss
+// none, since to_string gives "unknown" only past the last one.
+std::vector<std::pair<std::string, sim::Outcome>> outcome_members() {
+  std::vector<std::pair<std::string, sim::Outcome>> members;
+  for (int k = 0;; ++k) {
+    const auto o = static_cast<sim::Outcome>(k);
+    std::string name(sim::to_string(o));
+    if (name == "unknown") return members;
+    for (char& c : name) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    members.emplace_back(name, o);
+  }
 }
 
 }  // namespace
@@ -201,13 +215,9 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
       "WALKED: heel strike after Tset with the swing foot ahead; FELL: stance leg past horizontal;\n"
       "STEPPED_BACK: the stance leg stopped and turned back; SETTLING_TIME_VIOLATED: the swing foot\n"
       "reached the ground ahead before Tset; SCUFFED: the swing foot went below the ground mid-swing\n"
-      "(when that ends a step); NO_HEEL_STRIKE: no heel strike within the time limit.",
-      {{"WALKED", sim::Outcome::Walked},
-       {"FELL", sim::Outcome::Fell},
-       {"STEPPED_BACK", sim::Outcome::SteppedBack},
-       {"SETTLING_TIME_VIOLATED", sim::Outcome::SettlingTimeViolated},
-       {"SCUFFED", sim::Outcome::Scuffed},
-       {"NO_HEEL_STRIKE", sim::Outcome::NoHeelStrike}});
+      "(when that ends a step); NO_HEEL_STRIKE: no heel strike within the time limit;\n"
+      "INTEGRATION_STALLED: the integrator reached its work bound first (e.g. a non-finite state).",
+      outcome_members());
   using analysis::BasinClass;
   basin_class_type() = make_enum<BasinClass>(
       m, "BasinClass",

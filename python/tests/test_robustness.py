@@ -1,0 +1,46 @@
+"""Hostile but fair calls: each is refused with an exception naming the culprit, never a crash or
+a hang."""
+import math
+
+import numpy as np
+import pytest
+
+import kneewalk as kw
+
+
+def test_every_outcome_of_the_library_is_in_the_enum():
+    # The members are built from the library's labels: each reads back as its own label, and
+    # they run 0, 1, ... without a gap, the last the integrator's work bound.
+    assert [int(o) for o in kw.Outcome] == list(range(len(kw.Outcome)))
+    for o in kw.Outcome:
+        assert str(o) == o.name.lower().replace("_", "-")
+    assert str(kw.Outcome.INTEGRATION_STALLED) == "integration-stalled"
+
+
+@pytest.mark.parametrize(
+    "init, outcome",
+    [([math.nan, 1.1, 0.93], kw.Outcome.INTEGRATION_STALLED), ([1e300, 1.1, 0.93], kw.Outcome.STEPPED_BACK)],
+)
+def test_a_state_the_integrator_cannot_follow_is_a_walk_error(init, outcome):
+    with pytest.raises(kw.WalkError) as e:
+        kw.simulate(steps=1, init=init)
+    assert e.value.outcome == outcome
+
+
+def test_vanishing_masses_are_a_walk_error():
+    with pytest.raises(kw.WalkError) as e:
+        kw.simulate(steps=1, params=kw.BipedParams(m2=1e-300, m3=1e-300, mH=1e-300))
+    assert e.value.outcome == kw.Outcome.INTEGRATION_STALLED
+
+
+@pytest.mark.parametrize("value", ["abc", "-1", "2x", "0", "99999"])
+def test_a_bad_kneewalk_threads_is_a_value_error_naming_it(monkeypatch, value):
+    monkeypatch.setenv("KNEEWALK_THREADS", value)
+    with pytest.raises(ValueError, match=f"KNEEWALK_THREADS={value}: expected a whole number"):
+        kw.basin_points(np.zeros((1, 3)), max_steps=1)
+
+
+def test_basin_points_has_the_basins_limit_on_points():
+    many = np.broadcast_to(np.zeros(3), (20_000_001, 3))  # a view: no memory behind the rows
+    with pytest.raises(ValueError, match="points: 2e\\+07 rows, over the limit of 2e\\+07"):
+        kw.basin_points(many)
