@@ -1,6 +1,7 @@
 // The `kneewalk` Python module: enums, the exception, the dataset conversion and the module's
 // documentation; the parts are bound in params.cpp, gait.cpp, studies.cpp, other_models.cpp.
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <string_view>
@@ -39,6 +40,18 @@ py::object make_enum(py::module_& m, const char* name, const char* doc, const Me
       py::is_method(cls), "The library's label, as the CLI and the datasets write it.");
   m.attr(name) = cls;
   return cls;
+}
+
+// Ctrl-C during a long call: the studies run with the GIL released, so the interpreter's handler
+// only notes the signal. The loop's calling thread takes the GIL back briefly, at most every
+// 50 ms, to run it; KeyboardInterrupt then stops the loop (analysis::parallel_for).
+void check_python_signals() {
+  thread_local auto last = std::chrono::steady_clock::now();
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last < std::chrono::milliseconds(50)) return;
+  last = now;
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
 // Every sim::Outcome, named after its label ("stepped-back": STEPPED_BACK): the enum can miss
@@ -206,6 +219,7 @@ Enums: Outcome (how a step ended), BasinClass (what became of an initial conditi
 Errors: ValueError for impossible parameters or options; WalkError (a RuntimeError) when a walk
 or a gait search ends in a failed step, with the Outcome in its `outcome` attribute.
 )doc";
+  analysis::set_interrupt_check(&check_python_signals);
   m.attr("__version__") = kneewalk::build::version();
   m.attr("commit") = kneewalk::build::commit();
 

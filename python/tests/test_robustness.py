@@ -1,6 +1,10 @@
 """Hostile but fair calls: each is refused with an exception naming the culprit, never a crash or
-a hang."""
+a hang; a long call stops at Ctrl-C."""
 import math
+import os
+import signal
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -44,3 +48,21 @@ def test_basin_points_has_the_basins_limit_on_points():
     many = np.broadcast_to(np.zeros(3), (20_000_001, 3))  # a view: no memory behind the rows
     with pytest.raises(ValueError, match="points: 2e\\+07 rows, over the limit of 2e\\+07"):
         kw.basin_points(many)
+
+
+def test_ctrl_c_stops_a_long_basin_within_a_second():
+    sent = []
+
+    def interrupt():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    timer = threading.Timer(1.0, interrupt)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            kw.basin("a", res=201)
+    finally:
+        timer.cancel()
+    assert sent, "the basin ended before the signal was sent"
+    assert time.monotonic() - sent[0] < 1.0

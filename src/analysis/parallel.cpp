@@ -20,6 +20,13 @@ std::optional<unsigned> env_threads() {
   return n;
 }
 
+namespace {
+std::atomic<InterruptCheck> g_interrupt_check{nullptr};
+}  // namespace
+
+void set_interrupt_check(InterruptCheck check) { g_interrupt_check.store(check); }
+InterruptCheck interrupt_check() { return g_interrupt_check.load(); }
+
 unsigned thread_count(int requested) {
   if (requested > 0) return static_cast<unsigned>(requested);
   if (const std::optional<unsigned> n = env_threads()) return *n;
