@@ -26,6 +26,7 @@ class Outcome(enum.IntEnum):
     SETTLING_TIME_VIOLATED = 3
     SCUFFED = 4
     NO_HEEL_STRIKE = 5
+    INTEGRATION_STALLED = 6
     def __str__(self) -> str: ...
 
 class BasinClass(enum.IntEnum):
