@@ -28,6 +28,11 @@ const char* help_of(Output kind) {
 
 std::string extension(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
+// An empty name reads as "not given": the command would print its summary, write nothing and
+// exit 0. Refused where it is typed.
+const CLI::Validator kNamed(
+    [](std::string& text) { return text.empty() ? std::string("an empty name: give a path") : std::string(); }, "");
+
 }  // namespace
 
 bool is_stdout(const std::string& path) { return io::is_stdout(path); }
@@ -54,7 +59,7 @@ std::string printed(const std::function<void(std::FILE*)>& print) {
 }
 
 CLI::Option* add_out(CLI::App& app, std::string& out, Output kind) {
-  return app.add_option("-o,--out", out, help_of(kind));
+  return app.add_option("-o,--out", out, help_of(kind))->check(kNamed);
 }
 
 void require_out(const std::string& out) {
@@ -119,7 +124,7 @@ void add_json(CLI::App& app, bool& json) { app.add_flag("--json", json, help::kJ
 
 CLI::Option* add_dataset_out(CLI::App& app, std::string& out) {
   CLI::Option* o = add_out(app, out, Output::Dataset);
-  add_stale_alias(app, "--csv", "-o/--out", out)->excludes(o);
+  add_stale_alias(app, "--csv", "-o/--out", out)->check(kNamed)->excludes(o);
   return o;
 }
 

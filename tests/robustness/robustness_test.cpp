@@ -256,7 +256,17 @@ INSTANTIATE_TEST_SUITE_P(
                                 "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
                       std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
                       std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
-                      std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"}));
+                      std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
+                      std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
+                      std::pair{"fixed-point -o ''", "--out: an empty name"}));
+
+// The stale --csv spelling is refused the same way (after its deprecation warning).
+TEST(BadFlag, AnEmptyCsvNameIsRefused) {
+  const CommandRun r = kw("basin a --res 2 --max-steps 3 --csv ''");
+  EXPECT_EQ(r.code, kUsage) << r.out;
+  EXPECT_NE(r.out.find("--csv: an empty name"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("points in"), std::string::npos) << "the basin ran: " << r.out;
+}
 
 // 2^64 is one past the largest seed: refused, not saturated (its digits are the input's, so
 // expect_error's rule on long numbers does not apply).
