@@ -337,6 +337,9 @@ TEST(BadFlag, VideoFrameCountsAreBoundedAndBlameTheRightOption) {
 
 TEST(ExitCodes, UsageIsTwoAndTheHelpSaysSo) {
   EXPECT_EQ(kw("no-such-command").code, kUsage);
+  TempDir dir;
+  expect_error(kw("figure-data fig99 -o " + dir.file("data")), kUsage, "unknown figure 'fig99'");
+  EXPECT_TRUE(dir.entries().empty());
   EXPECT_EQ(kw("fixed-point --no-such-option").code, kUsage);
   const CommandRun help = kw("--help");
   EXPECT_EQ(help.code, 0);
