@@ -299,6 +299,8 @@ void Spec::check_schema() const {
       case Kind::Texts: {
         const toml::array* a = n.as_array();
         if (!a) fail_type();
+        // An empty list leaves its study nothing to do: a dataset of headers only, and success.
+        if (a->empty() && k.kind == Kind::Numbers) fail(key, "must be a non-empty array of numbers");
         for (const auto& v : *a) k.kind == Kind::Numbers ? check_number(v, "element ") : check_text(v);
       }
     }

@@ -182,6 +182,23 @@ TEST(BadSpec, ModelValuesUseTheParameterRanges) {
                cross + ": invalid parameter delta = 1.5");
 }
 
+// An empty list of sigmas would write a dataset of headers alone and succeed; the override is
+// refused under either profile, as every bad [ci] value.
+TEST(BadSpec, AnEmptyArrayIsRefused) {
+  TempDir dir;
+  std::string text = slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/extra/mfpt.toml");
+  const std::string from = "[ci.mfpt]\nsigmas = [0.002, 0.003]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "[ci.mfpt]\nsigmas = []");
+  std::ofstream(dir.file("mfpt.toml")) << text;
+  for (const char* profile : {"", "--ci "}) {
+    const CommandRun r =
+        kw(std::string("figure-data mfpt ") + profile + "--spec " + dir.file("mfpt.toml") + " --out " + dir.file("data"));
+    expect_error(r, kFailure, "key 'mfpt.sigmas': must be a non-empty array of numbers");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("data")));
+}
+
 TEST(BadSpec, AMalformedFileNamesItsLine) {
   TempDir dir;
   std::ofstream(dir.file("bad.toml")) << "id = \"fig06\"\n[reference\nAm = 1\n";
