@@ -1,5 +1,6 @@
 #include "cli/options.hpp"
 
+#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 #include <new>
@@ -28,6 +29,11 @@ const char* help_of(Output kind) {
 
 std::string extension(const std::string& path) { return std::filesystem::path(path).extension().string(); }
 
+// An empty name reads as "not given": the command would print its summary, write nothing and
+// exit 0. Refused where it is typed.
+const CLI::Validator kNamed(
+    [](std::string& text) { return text.empty() ? std::string("an empty name: give a path") : std::string(); }, "");
+
 }  // namespace
 
 bool is_stdout(const std::string& path) { return io::is_stdout(path); }
@@ -54,7 +60,7 @@ std::string printed(const std::function<void(std::FILE*)>& print) {
 }
 
 CLI::Option* add_out(CLI::App& app, std::string& out, Output kind) {
-  return app.add_option("-o,--out", out, help_of(kind));
+  return app.add_option("-o,--out", out, help_of(kind))->check(kNamed);
 }
 
 void require_out(const std::string& out) {
@@ -100,13 +106,26 @@ void add_jobs(CLI::App& app, int& threads) {
   add_stale_alias(app, "--threads", "-j/--jobs", threads)->check(in(Range::count(0, 1024)))->excludes("--jobs");
 }
 
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
+  const CLI::Validator whole(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || ec != std::errc{} || end != text.data() + text.size())
+          return "'" + text + "' is not a whole number in [0, 2^64 - 1]";
+        return "";
+      },
+      "");
+  return app.add_option("--seed", seed, help::kSeed)->check(whole)->capture_default_str();
+}
+
 void add_quiet(CLI::App& app, bool& quiet) { app.add_flag("-q,--quiet", quiet, help::kQuiet); }
 
 void add_json(CLI::App& app, bool& json) { app.add_flag("--json", json, help::kJson); }
 
 CLI::Option* add_dataset_out(CLI::App& app, std::string& out) {
   CLI::Option* o = add_out(app, out, Output::Dataset);
-  add_stale_alias(app, "--csv", "-o/--out", out)->excludes(o);
+  add_stale_alias(app, "--csv", "-o/--out", out)->check(kNamed)->excludes(o);
   return o;
 }
 

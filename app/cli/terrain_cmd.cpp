@@ -47,7 +47,7 @@ void run_gsn(const GsnArgs& a) {
     try {
       v = study::terrain::variance_check(a.model, a.sigma, a.walks, a.steps, a.seed, a.threads);
     } catch (const std::invalid_argument& e) {  // the study's words, with this command's flags
-      throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--steps )"), "--check-steps "));
+      throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--(steps|walks) )"), "--check-$1 "));
     }
     const nlohmann::json c = study::terrain::variance_check_json(v, a.sigma, a.seed);
     j["variance_check"] = c;
@@ -132,7 +132,7 @@ void register_terrain(CLI::App& app) {
   add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(Range::count(2, 1e6)));
   add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(Range::count(10, 1e7)));
   add_jobs(*gsn, g->threads);
-  gsn->add_option("--seed", g->seed, help::kSeed)->capture_default_str();
+  add_seed(*gsn, g->seed);
   add_json(*gsn, g->json);
   add_out(*gsn, g->out, Output::Result);
   gsn->callback([g] { run_gsn(*g); });

@@ -10,6 +10,7 @@
 #include "analysis/gait.hpp"
 #include "analysis/parallel.hpp"
 #include "io/progress.hpp"
+#include "model/fields.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::terrain {
@@ -110,6 +111,15 @@ nlohmann::json gsn_meta(const GsnConfig& c) {
   return j;
 }
 
+namespace {
+// What a run holds in memory, refused before any walk when it would pass a few GB: per walk of
+// an MFPT run its index, its outcome and the dataset row's three cells; per step of the
+// variance check the simulated and the linearised indicators and the height.
+constexpr double kBytesPerWalk = 200, kMaxMfptWalks = 1e7;
+constexpr double kBytesPerCheckStep = 2 * sizeof(Indicators) + sizeof(double), kMaxCheckSteps = 2e7;
+std::string gigabytes(double bytes) { return format_number(bytes / 1e9) + " GB"; }
+}  // namespace
+
 VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walks, int steps, std::uint64_t seed,
                              int threads) {
   // Each walk starts at the gait, below the stationary spread: its first steps are left out
@@ -119,6 +129,11 @@ VarianceCheck variance_check(const sim::WalkerInputs& in, double sigma, int walk
   if (steps <= kBurnIn)
     throw std::invalid_argument("variance check: --steps " + std::to_string(steps) + ": must exceed the " +
                                 std::to_string(kBurnIn) + "-step burn-in");
+  if (const double total = double(walks) * steps; total > kMaxCheckSteps)
+    throw ParameterError("variance check: --walks " + std::to_string(walks) + " x --steps " +
+                                std::to_string(steps) + " = " + format_number(total) + " steps (about " +
+                                gigabytes(total * kBytesPerCheckStep) + "), over the limit of " +
+                                format_number(kMaxCheckSteps) + "; give fewer walks or steps");
   const std::optional<Gait> g = terrain_gait(in, paper_fixed_point());
   if (!g) throw std::runtime_error("variance check: no stable gait at these parameters");
   const sim::Walker w = rough_walker(in);
@@ -228,6 +243,9 @@ MfptRun mfpt_result(const MfptConfig& c, const Vec3& fixed_point, const std::vec
 
 Gait mfpt_gait(const MfptConfig& c) {
   if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
+  if (c.walks > kMaxMfptWalks)
+    throw ParameterError("--walks " + std::to_string(c.walks) + ": about " + gigabytes(c.walks * kBytesPerWalk) +
+                                " of walk records, over the limit of " + format_number(kMaxMfptWalks) + " walks");
   const std::optional<Gait> g = terrain_gait(c.model, paper_fixed_point());
   if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
   return *g;
@@ -258,6 +276,24 @@ MfptRun mfpt_whole(const MfptConfig& c, const std::vector<FirstPassage>& walks) 
   return mfpt_result(whole, mfpt_gait(c).gait.fp.x, idx, walks);
 }
 
+namespace {
+// A part's rows are checked like any input before they count: a walk index of the run, a whole
+// number of steps within the cap, a fall flag of 0 or 1. The estimate would otherwise turn
+// "steps = nan" into a number.
+void check_mfpt_rows(const std::string& path, const io::Dataset& d, double walks, double cap) {
+  const auto walk = d.numbers("walk"), steps = d.numbers("steps"), fell = d.numbers("fell");
+  auto fail = [&](std::size_t r, const char* col, double v, const std::string& why) {
+    throw std::runtime_error(path + ": row " + std::to_string(r + 1) + ", " + col + " = " + format_number(v) + ": " + why);
+  };
+  const Range walk_index = Range::count(0, walks - 1), step_count = Range::count(0, cap);
+  for (std::size_t r = 0; r < d.rows(); ++r) {
+    if (!walk_index.contains(walk[r])) fail(r, "walk", walk[r], "must be " + walk_index.describe());
+    if (!step_count.contains(steps[r])) fail(r, "steps", steps[r], "must be " + step_count.describe() + " (the cap)");
+    if (fell[r] != 0.0 && fell[r] != 1.0) fail(r, "fell", fell[r], "must be 0 or 1");
+  }
+}
+}  // namespace
+
 MfptRun mfpt_merge(const std::vector<std::string>& paths) {
   if (paths.empty()) throw std::runtime_error("mfpt-merge: no parts given");
   nlohmann::json run;
@@ -283,6 +319,7 @@ MfptRun mfpt_merge(const std::vector<std::string>& paths) {
     seen[static_cast<std::size_t>(index)] = path;
     const io::Dataset d = io::read_csv(path);
     if (d.columns() != mfpt_columns()) throw std::runtime_error(path + ": not an mfpt dataset (columns differ)");
+    check_mfpt_rows(path, d, run.at("walks").get<double>(), run.at("cap").get<double>());
     for (std::size_t r = 0; r < d.rows(); ++r) rows.push_back({d.cell(r, 0), d.cell(r, 1), d.cell(r, 2)});
   }
   for (int k = 0; k < count; ++k)

@@ -182,6 +182,23 @@ TEST(BadSpec, ModelValuesUseTheParameterRanges) {
                cross + ": invalid parameter delta = 1.5");
 }
 
+// An empty list of sigmas would write a dataset of headers alone and succeed; the override is
+// refused under either profile, as every bad [ci] value.
+TEST(BadSpec, AnEmptyArrayIsRefused) {
+  TempDir dir;
+  std::string text = slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/extra/mfpt.toml");
+  const std::string from = "[ci.mfpt]\nsigmas = [0.002, 0.003]";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "[ci.mfpt]\nsigmas = []");
+  std::ofstream(dir.file("mfpt.toml")) << text;
+  for (const char* profile : {"", "--ci "}) {
+    const CommandRun r =
+        kw(std::string("figure-data mfpt ") + profile + "--spec " + dir.file("mfpt.toml") + " --out " + dir.file("data"));
+    expect_error(r, kFailure, "key 'mfpt.sigmas': must be a non-empty array of numbers");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("data")));
+}
+
 TEST(BadSpec, AMalformedFileNamesItsLine) {
   TempDir dir;
   std::ofstream(dir.file("bad.toml")) << "id = \"fig06\"\n[reference\nAm = 1\n";
@@ -247,7 +264,67 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"fixed-point --Am nan", "--am"}, std::pair{"fixed-point --mh 5.5e40", "--mh"},
                       std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
                       std::pair{"simulate --rate 1e5 --steps 1000 -o {out}", "rows, over the limit"},
-                      std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"}));
+                      std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
+                      std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
+                      std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
+                      std::pair{"mfpt --sigma 0.01 --walks 1000000000 -o {out}", "--walks 1000000000: about 200 GB"},
+                      std::pair{"basin all --res 4472 -o {out}", "3 slices at --res 4472 hold 5.99964e+07 points"},
+                      std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
+                                "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
+                      std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
+                      std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
+                      std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
+                      std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
+                      std::pair{"fixed-point -o ''", "--out: an empty name"}));
+
+// The stale --csv spelling is refused the same way (after its deprecation warning).
+TEST(BadFlag, AnEmptyCsvNameIsRefused) {
+  const CommandRun r = kw("basin a --res 2 --max-steps 3 --csv ''");
+  EXPECT_EQ(r.code, kUsage) << r.out;
+  EXPECT_NE(r.out.find("--csv: an empty name"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("points in"), std::string::npos) << "the basin ran: " << r.out;
+}
+
+// 2^64 is one past the largest seed: refused, not saturated (its digits are the input's, so
+// expect_error's rule on long numbers does not apply).
+TEST(BadFlag, ASeedPastTwoToThe64IsRefused) {
+  TempDir dir;
+  const CommandRun r = kw("simulate --steps 1 --seed 18446744073709551616 -o " + dir.file("out.csv"));
+  EXPECT_EQ(r.code, kUsage) << r.out;
+  EXPECT_EQ(lines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
+  EXPECT_TRUE(dir.entries().empty());
+  EXPECT_EQ(kw("simulate --steps 1 --seed 18446744073709551615 -o " + dir.file("out.csv")).code, 0);
+}
+
+// KNEEWALK_THREADS is read in one place, before any work: a whole number from 1 to 1024.
+TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
+  for (const char* value : {"99999", "abc", "-1", "2x", "0"}) {
+    TempDir dir;
+    const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR +
+                                                        " && KNEEWALK_THREADS=" + value + " " + KNEEWALK_BIN +
+                                                        " basin a --res 2 --max-steps 3 -o " + dir.file("out.csv"));
+    expect_error(r, kUsage, std::string("KNEEWALK_THREADS=") + value + ": expected a whole number of threads from 1 to 1024");
+    EXPECT_TRUE(dir.entries().empty());
+  }
+}
+
+// What goes to standard output must arrive: a full device or a closed descriptor fails the run,
+// whichever way the command prints (a JSON object, a summary, a dataset).
+TEST(StandardOutput, AFailedWriteIsAFailureWithItsReason) {
+  const std::pair<const char*, const char*> sinks[] = {{">/dev/full", "No space left on device"},
+                                                        {">&-", "Bad file descriptor"}};
+  for (const char* args : {"--help", "--version", "basin --help", "fixed-point --json", "fixed-point",
+                           "basin a --res 2 --max-steps 3",
+                           "basin a --res 2 --max-steps 3 --json", "basin a --res 2 --max-steps 3 -o -",
+                           "mfpt --sigma 0.01 --walks 2 --cap 10 --json", "mfpt --sigma 0.01 --walks 2 --cap 10"})
+    for (const auto& [sink, reason] : sinks) {
+      const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR + " && { " +
+                                                          KNEEWALK_BIN + " " + args + " " + sink + "; }");
+      SCOPED_TRACE(std::string(args) + " " + sink);
+      expect_error(r, kFailure, std::string("cannot write standard output: ") + reason);
+    }
+}
 
 // An abrupt knee flexion (δ 10 ns before T_set) used to hang the stepper; the integrator's work is
 // bounded now and the physics answers: the kick throws the stance leg back. T_set is 0.3 s, so the
@@ -277,6 +354,9 @@ TEST(BadFlag, VideoFrameCountsAreBoundedAndBlameTheRightOption) {
 
 TEST(ExitCodes, UsageIsTwoAndTheHelpSaysSo) {
   EXPECT_EQ(kw("no-such-command").code, kUsage);
+  TempDir dir;
+  expect_error(kw("figure-data fig99 -o " + dir.file("data")), kUsage, "unknown figure 'fig99'");
+  EXPECT_TRUE(dir.entries().empty());
   EXPECT_EQ(kw("fixed-point --no-such-option").code, kUsage);
   const CommandRun help = kw("--help");
   EXPECT_EQ(help.code, 0);
@@ -324,6 +404,68 @@ TEST_F(MergeInput, RefusesANegativeStepCount) {
   corrupt("steps", "-3");
   expect_error(merge(), kFailure, "row 1, steps = -3");
   EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+}
+
+TEST_F(MergeInput, RefusesACoordinateOffTheGrid) {
+  corrupt("theta1", "0.5");
+  expect_error(merge(), kFailure, "part.csv: row 1, theta1 = 0.5: point 0 of grid a has theta1 = ");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+}
+TEST_F(MergeInput, RefusesAnIndexPastTheGridsAxis) {
+  corrupt("ix", "50");
+  expect_error(merge(), kFailure, "part.csv: row 1, ix = 50: point 0 of grid a has ix = 0");
+}
+TEST_F(MergeInput, RefusesAPointPastTheGrid) {
+  corrupt("i", "99999");
+  expect_error(merge(), kFailure, "part.csv: row 1, i = 99999: grid a has 4 points");
+}
+
+// --- mfpt-merge inputs ---------------------------------------------------------------------
+class MfptMergeInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int k = 0; k < 2; ++k) {
+      const CommandRun r = kw("mfpt --sigma 0.01 --walks 4 --cap 20 -q --shard " + std::to_string(k) + "/2 -o " + part(k));
+      ASSERT_EQ(r.code, 0) << r.out;
+    }
+  }
+  std::string part(int k) const { return dir.file("part" + std::to_string(k) + ".csv"); }
+  // Replaces cell `column` (0 walk, 1 steps, 2 fell) of part 0's first data row.
+  void corrupt(int column, const std::string& value) {
+    std::istringstream in(slurp(part(0)));
+    std::string header, row, rest, line;
+    std::getline(in, header);
+    std::getline(in, row);
+    while (std::getline(in, line)) rest += line + "\n";
+    std::vector<std::string> cells;
+    for (std::stringstream c(row); std::getline(c, line, ',');) cells.push_back(line);
+    cells[static_cast<std::size_t>(column)] = value;
+    std::ofstream(part(0)) << header << "\n" << cells[0] << "," << cells[1] << "," << cells[2] << "\n" << rest;
+  }
+  CommandRun merge() { return kw("mfpt-merge " + part(0) + " " + part(1) + " -o " + dir.file("merged.csv")); }
+  TempDir dir;
+};
+
+TEST_F(MfptMergeInput, AcceptsGoodParts) { EXPECT_EQ(merge().code, 0) << merge().out; }
+TEST_F(MfptMergeInput, RefusesBadRowsNamingFileAndRow) {
+  const struct {
+    int column;
+    const char *value, *names;
+  } cases[] = {{1, "nan", "part0.csv: row 1, steps = nan"},
+               {1, "-4", "part0.csv: row 1, steps = -4"},
+               {1, "21", "part0.csv: row 1, steps = 21: must be a whole number in [0, 20] (the cap)"},
+               {1, "2.5", "part0.csv: row 1, steps = 2.5"},
+               {2, "7", "part0.csv: row 1, fell = 7: must be 0 or 1"},
+               {0, "4", "part0.csv: row 1, walk = 4: must be a whole number in [0, 3]"},
+               {0, "nan", "part0.csv: row 1, walk = nan"}};
+  const std::string good = slurp(part(0));
+  for (const auto& c : cases) {
+    std::ofstream(part(0)) << good;
+    corrupt(c.column, c.value);
+    SCOPED_TRACE(c.value);
+    expect_error(merge(), kFailure, c.names);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("merged.csv")));
+  }
 }
 
 // --- 9. signals ----------------------------------------------------------------------------
