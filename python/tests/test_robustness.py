@@ -57,11 +57,13 @@ def test_ctrl_c_stops_a_long_basin_within_a_second():
         sent.append(time.monotonic())
         os.kill(os.getpid(), signal.SIGINT)
 
-    timer = threading.Timer(1.0, interrupt)
+    # 601^2 points take some 15 s uninterrupted on two cores: long enough to be interrupted on
+    # any machine, while a working Ctrl-C keeps the test near half a second.
+    timer = threading.Timer(0.5, interrupt)
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            kw.basin("a", res=201)
+            kw.basin("a", res=601)
     finally:
         timer.cancel()
     assert sent, "the basin ended before the signal was sent"
