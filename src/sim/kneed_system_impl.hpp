@@ -288,9 +288,9 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
 }
 
 template <int K>
-std::vector<double> KneedSystem<K>::breaks() const {
+boost::container::small_vector<double, 3> KneedSystem<K>::breaks() const {
   const double t_max = opt_.max_step_time;
-  std::vector<double> out{std::min(ref_.delta, t_max)};
+  boost::container::small_vector<double, 3> out{std::min(ref_.delta, t_max)};
   if (ref_.table)
     for (std::size_t i = 1; i + 1 < ref_.table->knots().size(); ++i)
       out.push_back(std::min(ref_.table->knots()[i] * ref_.Tset, t_max));

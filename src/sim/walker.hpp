@@ -7,6 +7,8 @@
 #include <span>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "model/impact.hpp"
 #include "model/kneed_biped.hpp"
 #include "sim/hybrid.hpp"
@@ -129,8 +131,9 @@ class KneedSystem {
   double witness(std::size_t which, double t, const State& y) const;
   bool on_event(int which, double t, const State& y, Record& rec) const;
   // δ, T_set and the time limit; with a sampled flexion also its sample times, so that no
-  // stepper step straddles a jump of the spline's third derivative.
-  std::vector<double> breaks() const;
+  // stepper step straddles a jump of the spline's third derivative. Inline storage for the
+  // three: a step of eq. (4) or a Bézier flexion allocates nothing.
+  boost::container::small_vector<double, 3> breaks() const;
   void at_break(double t, State& y, Record& rec) const;  // the knee lock at T_set
   const Tolerances& tolerances() const { return opt_.tol; }
 
