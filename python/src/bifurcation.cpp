@@ -47,12 +47,10 @@ void bind_bifurcation(py::module_& m) {
         if (!which || *which == analysis::SweepParam::A2)
           throw std::invalid_argument("param = '" + param + "': expected 'Am' or 'delta'");
         c.param = *which;
-        c.from = checked("start", start, {});
-        c.to = checked("stop", stop, {});
-        c.step = checked("step", step, Range::positive());
-        if (!(c.to >= c.from))
-          throw std::invalid_argument("stop = " + format_number(stop) + " is below start = " + format_number(start));
-        if (radii.empty()) throw std::invalid_argument("radii: expected at least one foot radius");
+        const SweptGrid g = swept_grid(start, stop, step, radii);
+        c.from = g.from;
+        c.to = g.to;
+        c.step = g.step;
         c.radii = radii;
         const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
         c.base = in.params;

@@ -61,6 +61,12 @@ sim::WalkerInputs walker_inputs(const std::optional<BipedParams>& p, const std::
 // --dfc-gain / --dfc-state: none (or gain 0) is no control, as DfcOptions::control().
 std::optional<analysis::dfc::Control> dfc_arg(const std::optional<double>& gain, const std::string& state);
 unsigned threads_of(int threads);
+// A swept grid as the sweep and orbit functions take it: start <= stop, step > 0, at least one
+// foot radius; each failure a ValueError naming the argument.
+struct SweptGrid {
+  double from, to, step;
+};
+SweptGrid swept_grid(double start, double stop, double step, const std::vector<double>& radii);
 
 // The Python enum classes, created at import (module.cpp); the casters below convert to them.
 py::handle outcome_enum();

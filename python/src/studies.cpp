@@ -89,12 +89,10 @@ void bind_studies(py::module_& m) {
         const auto which = analysis::parse_sweep_param(param);
         if (!which) throw std::invalid_argument("unknown parameter '" + param + "' (expected Am, delta or a2)");
         spec.param = *which;
-        spec.from = checked("start", start, {});
-        spec.to = checked("stop", stop, {});
-        spec.step = checked("step", step, Range::positive());
-        if (!(spec.to >= spec.from))
-          throw std::invalid_argument("stop = " + format_number(stop) + " is below start = " + format_number(start));
-        if (radii.empty()) throw std::invalid_argument("radii: expected at least one foot radius");
+        const SweptGrid g = swept_grid(start, stop, step, radii);
+        spec.from = g.from;
+        spec.to = g.to;
+        spec.step = g.step;
         spec.radii = radii;
         const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
         spec.base = in.params;
