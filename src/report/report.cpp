@@ -17,6 +17,7 @@
 #include "spec/spec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
+#include "report/document.hpp"
 #include "report/figure_sources.hpp"
 
 namespace kneewalk::figures {
@@ -75,26 +76,6 @@ std::vector<std::string> ReportSummary::problems() const {
 }
 
 namespace {
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
-
-std::string md_escape(std::string s) {
-  std::string o;
-  for (char c : s) o += (c == '|') ? std::string("\\|") : std::string(1, c);
-  return o;
-}
 
 struct FigureEntry {
   std::string id, title, caption, assumed, alt, target;
@@ -298,19 +279,6 @@ bool shortfall(const ClaimResult& r) {
   return r.claim.kind == ClaimKind::Reproduction && r.verdict != Verdict::Reproduced;
 }
 
-// Captions are authored in the specs with a few inline tags (θ<sub>1</sub>); everything else in
-// them, like every other text on the page, is escaped. Only these bare tags come back as tags.
-std::string caption_html(const std::string& s) {
-  std::string o = html_escape(s);
-  for (const char* tag : {"sub", "sup", "i", "b", "em"})
-    for (const std::string close : {"", "/"}) {
-      const std::string escaped = "&lt;" + close + tag + "&gt;", real = "<" + close + tag + ">";
-      for (auto at = o.find(escaped); at != std::string::npos; at = o.find(escaped, at + real.size()))
-        o.replace(at, escaped.size(), real);
-    }
-  return o;
-}
-
 // A path as a link from the page's folder: relative, so that it works wherever the checkout is.
 std::string link_from(const fs::path& target, const fs::path& page_dir) {
   const fs::path from = fs::absolute(page_dir).lexically_normal();
@@ -486,357 +454,181 @@ ReportSummary write_report(const ReportInputs& in) {
                                                          {"assumptions", "Parameters assumed where the paper is silent"},
                                                          {"provenance", "Provenance"}})
     contents.push_back(s);
-  std::vector<const VideoEntry*> videos;
-  for (const VideoEntry& v : kVideos)
-    if (fs::exists(fs::path(in.out_dir) / (std::string(v.name) + ".mp4"))) videos.push_back(&v);
-  // Where a figure comes from and how to make it again: its spec, its two stages' sources, and
-  // the two commands `make figures` (or `make extras`) runs for it, from the repository root.
-  struct Origin {
-    std::string spec_link, spec_path, data_cmd, render_cmd;
-    std::vector<std::pair<std::string, std::string>> code;  // (link, path), compute then render
+  // ---- The document, written as the page and as its Markdown twin ----
+  namespace d = report_doc;
+  d::Document doc{"Biped gait generation based on parametric excitation by knee-joint actuation — reproduction", {}};
+  auto add = [&](d::Block b) { doc.blocks.push_back(std::move(b)); };
+  auto para = [&](d::Inline content, std::string css = "") { add(d::Paragraph{std::move(content), std::move(css)}); };
+  auto heading = [&](int level, std::string id, std::string title) { add(d::Heading{level, std::move(id), std::move(title)}); };
+  auto cells = [](std::initializer_list<std::string> texts) {
+    std::vector<d::Cell> out;
+    for (const std::string& t : texts) out.push_back({{d::text(t)}, ""});
+    return out;
   };
-  auto origin = [&](const FigureEntry& f) {
-    Origin o;
-    o.spec_link = link_from(f.spec, in.out_dir);
-    o.spec_path = link_from(f.spec, in.source_root);
-    const std::string ci = f.ci ? " --ci" : "";
-    o.data_cmd = "kneewalk figure-data " + f.id + " --spec " + o.spec_path + ci + " --out figures/data";
-    o.render_cmd = "kneewalk figure-render " + f.id + " --spec " + o.spec_path + ci + " --data figures/data --out figures/" + f.id;
-    // Once installed there is no source tree: the paths are shown, not linked.
-    if (const FigureSources* src = figure_sources(f.id))
-      for (const std::string& file : {src->compute, src->render}) {
-        const fs::path at = fs::path(in.source_root) / file;
-        o.code.emplace_back(fs::exists(at) ? link_from(at, in.out_dir) : "", file);
-      }
-    return o;
-  };
-
-  // ---- HTML ----
-  std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       "<title>kneewalk — reproduction report</title>\n<style>\n"
-       "body{font-family:'DejaVu Sans',sans-serif;max-width:60rem;margin:0 auto;padding:1rem;line-height:1.45;color:#222}\n"
-       "img{max-width:100%;height:auto;border:1px solid #ddd;background:#fff}\n"
-       "figure{margin:1.5rem 0}figcaption{font-size:.9rem;color:#444}\n"
-       ".origin{font-size:.8rem;margin:.3rem 0 0}code{font-size:.85rem;overflow-wrap:anywhere}\n"
-       // Numbers and tolerances (whose bases name JSON pointers) break anywhere, so no table is
-       // wider than the page for want of a break; headers, ids (at their hyphens) and the prose
-       // columns (where, claim, printed) only between words. The verdict comes first and stays put (sticky) while a
-       // table too wide for a phone scrolls inside its container: it is in view at any width.
-       ".table-wrap{overflow-x:auto}table{border-collapse:collapse;font-size:.85rem;width:100%}\n"
-       "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left;overflow-wrap:anywhere}\n"
-       "th{overflow-wrap:normal}.claims-wrap td:nth-child(n+2):nth-child(-n+5){overflow-wrap:break-word}\n"
-       "th.verdict,td.verdict{position:sticky;left:0;z-index:1;background:#fff;min-width:6.5rem;overflow-wrap:normal}\n"
-       "@media (max-width:44rem){.claims-wrap table{min-width:46rem}}\n"
-       ".reproduced :is(.verdict,.category),.badge.reproduced{background:#d8f5d8}\n"
-       ".differs-explained :is(.verdict,.category),.badge.differs-explained{background:#fff2c2}\n"
-       ".not-reproduced :is(.verdict,.category),.badge.not-reproduced{background:#f8d0d0}\n"
-       ".not-computed :is(.verdict,.category),.badge.not-computed{background:#eee}\n"
-
-       "h1{font-size:1.6rem;line-height:1.25}@media (max-width:44rem){h1{font-size:1.25rem}}\n"
-       ".contents{display:flex;flex-wrap:wrap;gap:.1rem 1.4rem;list-style:none;padding:0;font-size:.9rem;margin:.3rem 0 1rem}\n"
-       ".contents .readings{flex-basis:100%;font-size:.8rem}\n"
-       ".categories td{overflow-wrap:normal}\n"
-       ".thumbs{display:grid;grid-template-columns:repeat(auto-fill,minmax(8rem,1fr));gap:.6rem;margin:1rem 0}\n"
-       ".thumbs a{display:block;text-decoration:none;color:#222;font-size:.75rem;text-align:center}\n"
-       ".thumbs img{width:100%;height:5rem;object-fit:contain}\n"
-       ".badge{display:block;margin-top:.2rem;padding:.1rem .2rem;border-radius:.2rem;font-size:.7rem}\n"
-       ".badge.none{background:#f4f4f4;color:#666}\n"
-       // Two videos side by side where the page is wide enough, one above the other on a phone.
-       ".videos{display:grid;grid-template-columns:repeat(auto-fill,minmax(22rem,1fr));gap:0 1rem}\n"
-       ".videos figure{margin:.5rem 0}video{width:100%;height:auto;background:#000}\n"
-       ".video-missing{padding:1rem;background:#f4f4f4}\n</style>\n"
-       // Test hooks only; the page needs no script to work. Each image's decoded width; the layout
-       // the browser test checks (page height, where the verdict columns, the totals and the first
-       // video are); and, only when the test asks (#play-videos), each video loaded and played.
-       "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth;\n"
-       "const d=document.body.dataset,v=[...document.querySelectorAll('th.verdict')].map(e=>e.getBoundingClientRect()),"
-       "top=s=>{const e=document.querySelector(s);return e?Math.round(e.getBoundingClientRect().top+scrollY):-1};\n"
-       "d.viewport=innerWidth;d.height=document.documentElement.scrollHeight;"
-       "d.verdictLeft=Math.round(Math.min(...v.map(r=>r.left)));d.verdictRight=Math.round(Math.max(...v.map(r=>r.right)));"
-       "d.verdictColumns=v.length;d.totalsTop=top('.totals');d.firstVideoTop=top('.video-entry');"
-       "d.overflow=document.documentElement.scrollWidth>innerWidth?1:0});\n"
-       "addEventListener('DOMContentLoaded',()=>{if(location.hash!=='#play-videos')return;"
-       "for(const v of document.querySelectorAll('video')){"
-       "v.addEventListener('loadeddata',()=>{v.dataset.loaded=v.videoWidth;v.play().catch(e=>v.dataset.error=e.name)});"
-       "v.addEventListener('timeupdate',()=>{if(v.currentTime>0)v.dataset.played=1});"
-       "v.addEventListener('error',()=>v.dataset.error='load');v.load()}})</script>\n"
-       "</head><body>\n<h1>Biped gait generation based on parametric excitation by knee-joint actuation — reproduction</h1>\n"
-       "<p>Harata, Asano, Luo, Taji, Uno (<i>Robotica</i>). Every figure and number below was recomputed from source by "
-       "<code>make figures</code>.</p>\n";
+  para({d::text("Harata, Asano, Luo, Taji, Uno ("), d::italic("Robotica"),
+        d::text("). Every figure and number below was recomputed from source by "), d::code("make figures"), d::text(".")});
   // The first screen: the verdict in numbers and in words, the contents, every figure at a glance.
-  h << "<section id=\"verdict\" aria-label=\"Verdict\">\n<div class=\"table-wrap\"><table class=\"categories\"><thead><tr>"
-       "<th>category</th><th>claims</th><th>what it means</th></tr></thead><tbody>\n";
-  for (const Category& c : cats)
-    h << "<tr class=\"" << c.css << "\"><td class=\"category\"><b>" << html_escape(c.name) << "</b></td><td>"
-      << html_escape(c.count) << "</td><td>" << html_escape(c.meaning) << "</td></tr>\n";
-  h << "</tbody></table></div>\n<p class=\"summary\">" << html_escape(summary) << "</p>\n<p class=\"totals\"><small>"
-    << html_escape(totals) << "; " << html_escape(sum.extras_totals()) << "</small></p>\n</section>\n";
-  h << "<nav aria-label=\"Contents\"><h2 id=\"contents\">Contents</h2><ol class=\"contents\">\n";
-  for (std::size_t i = 0; i < contents.size(); ++i) {
-    if (i == readings_at && !readings.empty()) {
-      h << "<li class=\"readings\">Readings of the print:";
-      for (const Section& r : readings) h << " <a href=\"#" << html_escape(r.id) << "\">" << html_escape(r.title) << "</a>;";
-      h << "</li>\n";
-    }
-    h << "<li><a href=\"#" << html_escape(contents[i].id) << "\">" << html_escape(contents[i].title) << "</a></li>\n";
+  add(d::LandmarkBegin{"verdict", "Verdict"});
+  {
+    d::Table t{cells({"category", "claims", "what it means"}), {}, "categories", "table-wrap"};
+    for (const Category& c : cats)
+      t.rows.push_back({{{{d::bold(c.name)}, "category"}, {{d::text(c.count)}, ""}, {{d::text(c.meaning)}, ""}}, c.css, ""});
+    add(std::move(t));
   }
-  h << "</ol></nav>\n<h2 id=\"glance\">Every figure at a glance</h2>\n";
-  auto html_thumbs = [&](const std::vector<FigureEntry>& entries, const char* label) {
-    h << "<nav class=\"thumbs\" aria-label=\"" << label << "\">\n";
+  para({d::text(summary)}, "summary");
+  para({d::small(totals + "; " + sum.extras_totals())}, "totals");
+  add(d::LandmarkEnd{});
+  {
+    d::Contents c;
+    for (const Section& s : contents) c.sections.push_back({s.id, s.title});
+    c.readings_at = readings_at;
+    c.readings_label = "Readings of the print";
+    for (const Section& r : readings) c.readings.push_back({r.id, r.title});
+    add(std::move(c));
+  }
+  heading(2, "glance", "Every figure at a glance");
+  auto thumbs = [&](const std::vector<FigureEntry>& entries, const char* label) {
+    d::Thumbs t{label, {}};
     for (const auto& f : entries) {
       const FigureBadge& b = badges.at(f.id);
-      h << "<a href=\"#" << f.id << "\">";
-      if (f.present) h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
-      h << html_escape(f.id) << ". " << html_escape(f.title) << "<span class=\"badge "
-        << (b.counts.empty() ? "none" : css_class(b.worst)) << "\">" << html_escape(b.text()) << "</span></a>\n";
+      t.entries.push_back({f.id, f.title, f.alt, b.text(), b.counts.empty() ? "none" : css_class(b.worst), f.present});
     }
-    h << "</nav>\n";
+    add(std::move(t));
   };
-  html_thumbs(figs, "Figures");
+  thumbs(figs, "Figures");
   if (!extras_shown.empty()) {
-    h << "<p>Beyond the paper (our own studies, counted apart):</p>\n";
-    html_thumbs(extras_shown, "Studies beyond the paper");
+    para({d::text("Beyond the paper (our own studies, counted apart):")});
+    thumbs(extras_shown, "Studies beyond the paper");
   }
-  auto html_claims = [&](const std::vector<const ClaimResult*>& rows, bool with_id, bool extra = false) {
-    h << "<div class=\"table-wrap claims-wrap\"><table><thead><tr><th class=\"verdict\">verdict</th><th>id</th><th>where</th><th>"
-      << (extra ? "result" : "claim") << "</th><th>" << (extra ? "expected" : "printed") << "</th><th>ours</th>"
-         "<th>difference</th><th>tolerance</th></tr></thead><tbody>\n";
+  auto claims_table = [&](const std::vector<const ClaimResult*>& rows, bool with_id, bool extra = false) {
+    d::Table t{cells({"verdict", "id", "where", extra ? "result" : "claim", extra ? "expected" : "printed", "ours",
+                      "difference", "tolerance"}),
+               {}, "", "table-wrap claims-wrap"};
+    t.header[0].css = "verdict";
     for (const ClaimResult* r : rows) {
-      h << "<tr class=\"claim " << css_class(r->verdict) << "\"";
-      if (with_id) h << " id=\"claim-" << html_escape(r->claim.id) << "\"";
-      h << "><td class=\"verdict\">" << html_escape(verdict_text(*r, extra))
-        << (r->claim.explanation.empty() ? "" : "<br><small>" + html_escape(r->claim.explanation) + "</small>") << "</td><td>"
-        << html_escape(r->claim.id) << "</td><td>" << html_escape(r->claim.where) << "</td><td>"
-        << html_escape(r->claim.claim) << "</td><td>" << html_escape(r->claim.printed) << "</td><td>"
-        << html_escape(ours_text(*r)) << "</td><td>" << html_escape(difference_text(*r)) << "</td><td>"
-        << html_escape(tolerance_text(r->claim)) << "</td></tr>\n";
+      d::Inline verdict{d::text(verdict_text(*r, extra))};
+      if (!r->claim.explanation.empty()) verdict.push_back(d::note(r->claim.explanation));
+      d::Row row{cells({"", r->claim.id, r->claim.where, r->claim.claim, r->claim.printed, ours_text(*r),
+                        difference_text(*r), tolerance_text(r->claim)}),
+                 "claim " + css_class(r->verdict), with_id ? "claim-" + r->claim.id : ""};
+      row.cells[0] = {verdict, "verdict"};
+      t.rows.push_back(std::move(row));
     }
-    h << "</tbody></table></div>\n";
+    add(std::move(t));
   };
-  h << "<h2 id=\"claims\">Claims</h2>\n";
-  html_claims(of_kind(ClaimKind::Reproduction), true);
+  heading(2, "claims", "Claims");
+  claims_table(of_kind(ClaimKind::Reproduction), true);
   if (!short_of.empty()) {
-    h << "<h2 id=\"not-reproduced\">Not reproduced</h2>\n<p>Every claim above whose verdict is not “reproduced”, "
-         "with what we found instead.</p>\n<ul>\n";
+    heading(2, "not-reproduced", "Not reproduced");
+    para({d::text("Every claim above whose verdict is not “reproduced”, with what we found instead.")});
+    d::List l;
     for (const ClaimResult* r : short_of)
-      h << "<li><a href=\"#claim-" << html_escape(r->claim.id) << "\">" << html_escape(r->claim.id) << "</a> ("
-        << html_escape(r->claim.where) << ", " << html_escape(to_string(r->verdict)) << "): printed "
-        << html_escape(r->claim.printed) << ", ours " << html_escape(ours_text(*r)) << ". "
-        << html_escape(r->claim.explanation) << "</li>\n";
-    h << "</ul>\n";
+      l.items.push_back({d::link(r->claim.id, "#claim-" + r->claim.id),
+                         d::text(" (" + r->claim.where + ", " + to_string(r->verdict) + "): printed " + r->claim.printed +
+                                 ", ours " + ours_text(*r) + ". " + r->claim.explanation)});
+    add(std::move(l));
   }
-  h << "<h2 id=\"consistency\">Consistency checks</h2>\n<p>These hold by construction (a value computed from "
-       "the printed one, an identity of the model); they show the machinery is sound and are not counted as "
-       "reproductions.</p>\n";
-  html_claims(of_kind(ClaimKind::Consistency), true);
-  auto html_tables = [&](const std::vector<TableView>& views, const char* level) {
-    for (const TableView& t : views) {
-      h << "<" << level << " id=\"table-" << html_escape(t.id) << "\">" << html_escape(t.title) << "</" << level << ">\n";
-      if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>\n";
-      if (!t.computed) {
-        h << "<p><b>not computed</b></p>\n";
+  heading(2, "consistency", "Consistency checks");
+  para({d::text("These hold by construction (a value computed from the printed one, an identity of the model); they "
+                "show the machinery is sound and are not counted as reproductions.")});
+  claims_table(of_kind(ClaimKind::Consistency), true);
+  auto reading_tables = [&](const std::vector<TableView>& views, int level) {
+    for (const TableView& v : views) {
+      heading(level, "table-" + v.id, v.title);
+      if (!v.note.empty()) para({d::text(v.note)});
+      if (!v.computed) {
+        para({d::bold("not computed")});
         continue;
       }
-      h << "<div class=\"table-wrap\"><table><thead><tr>";
-      for (const auto& x : t.headers) h << "<th>" << html_escape(x) << "</th>";
-      h << "</tr></thead><tbody>\n";
-      for (const auto& row : t.rows) {
-        h << "<tr>";
-        for (const auto& x : row) h << "<td>" << html_escape(x) << "</td>";
-        h << "</tr>\n";
+      d::Table t{{}, {}, "", "table-wrap"};
+      for (const auto& x : v.headers) t.header.push_back({{d::text(x)}, ""});
+      for (const auto& row : v.rows) {
+        d::Row r;
+        for (const auto& x : row) r.cells.push_back({{d::text(x)}, ""});
+        t.rows.push_back(std::move(r));
       }
-      h << "</tbody></table></div>\n";
+      add(std::move(t));
     }
   };
-  html_tables(tables, "h2");
-  auto html_figures = [&](const std::vector<FigureEntry>& entries) {
+  reading_tables(tables, 2);
+  // Where a figure comes from and how to make it again: its spec, its two stages' sources, and
+  // the two commands `make figures` (or `make extras`) runs for it, from the repository root.
+  auto figures_of = [&](const std::vector<FigureEntry>& entries) {
     for (const auto& f : entries) {
-      h << "<figure id=\"" << f.id << "\">";
-      if (f.present)
-        h << "<img src=\"" << f.id << ".png\" alt=\"" << html_escape(f.alt) << "\" loading=\"lazy\">";
-      else
-        h << "<p><b>missing</b></p>";
-      const Origin o = origin(f);
-      h << "<figcaption><b>" << html_escape(f.id) << ". " << html_escape(f.title) << ".</b> " << caption_html(f.caption)
-        << (f.ci ? " <i>(computed at CI resolution)</i>" : "") << " <a href=\"" << f.id << ".pdf\">PDF</a> · <a href=\""
-        << f.id << ".svg\">SVG</a> · <a href=\"data/" << f.id << ".csv\">data</a> · <span class=\"badge-text\">"
-        << html_escape(badges.at(f.id).text()) << "</span>\n<p class=\"origin\">Spec <a class=\"src\" href=\""
-        << html_escape(o.spec_link) << "\">" << html_escape(o.spec_path) << "</a>";
-      for (std::size_t i = 0; i < o.code.size(); ++i) {
-        const auto& [href, path] = o.code[i];
-        h << (i ? ", " : "; code ");
-        if (href.empty())
-          h << "<code>" << html_escape(path) << "</code>";
-        else
-          h << "<a class=\"src\" href=\"" << html_escape(href) << "\">" << html_escape(path) << "</a>";
-        h << (i ? " (render)" : " (compute)");
+      const std::string spec_path = link_from(f.spec, in.source_root);
+      d::Inline origin{d::text("Spec "), d::link(spec_path, link_from(f.spec, in.out_dir), "src")};
+      // Once installed there is no source tree: the paths are shown, not linked.
+      if (const FigureSources* src = figure_sources(f.id)) {
+        const std::pair<const std::string*, const char*> stages[] = {{&src->compute, " (compute)"}, {&src->render, " (render)"}};
+        for (const auto& [file, role] : stages) {
+          const fs::path at = fs::path(in.source_root) / *file;
+          origin.push_back(d::text(role == stages[0].second ? "; code " : ", "));
+          origin.push_back(d::link(*file, fs::exists(at) ? link_from(at, in.out_dir) : "", "src"));
+          origin.push_back(d::text(role));
+        }
       }
-      h << "; recompute: <code>" << html_escape(o.data_cmd) << "</code> then <code>" << html_escape(o.render_cmd)
-        << "</code></p></figcaption></figure>\n";
+      const std::string ci = f.ci ? " --ci" : "";
+      origin.push_back(d::text("; recompute: "));
+      origin.push_back(d::code("kneewalk figure-data " + f.id + " --spec " + spec_path + ci + " --out figures/data"));
+      origin.push_back(d::text(" then "));
+      origin.push_back(d::code("kneewalk figure-render " + f.id + " --spec " + spec_path + ci +
+                               " --data figures/data --out figures/" + f.id));
+      add(d::Figure{f.id, f.title, f.alt, f.caption, f.present, f.ci, badges.at(f.id).text(), std::move(origin), 3});
     }
   };
-  h << "<h2 id=\"figures\">Figures</h2>\n";
-  html_figures(figs);
+  heading(2, "figures", "Figures");
+  figures_of(figs);
   // Beyond the paper: our own studies, apart from the paper's claims.
-  h << "<h2 id=\"beyond\">Beyond the paper</h2>\n<p>Studies the paper does not make, computed from the specs in "
-       "<code>paper/extra/</code> by <code>make extras</code> through the same pipeline. Their results are our own "
-       "statements checked against our own computations: they are not claims of the paper and are not counted with "
-       "them.</p>\n<p class=\"extras-totals\">" << html_escape(sum.extras_totals()) << "</p>\n";
+  heading(2, "beyond", "Beyond the paper");
+  para({d::text("Studies the paper does not make, computed from the specs in "), d::code("paper/extra/"), d::text(" by "),
+        d::code("make extras"),
+        d::text(" through the same pipeline. Their results are our own statements checked against our own "
+                "computations: they are not claims of the paper and are not counted with them.")});
+  para({d::text(sum.extras_totals())}, "extras-totals");
   if (!extras_built)
-    h << "<p class=\"extras-missing\">Not built yet: <code>make extras</code> computes them, then "
-         "<code>kneewalk report</code> shows them here.</p>\n";
-  h << "<h3 id=\"beyond-results\">Results</h3>\n";
-  html_claims(extra_rows, true, true);
-  html_tables(extra_tables, "h3");
-  html_figures(extras_shown);
+    para({d::text("Not built yet: "), d::code("make extras"), d::text(" computes them, then "), d::code("kneewalk report"),
+          d::text(" shows them here.")},
+         "extras-missing");
+  heading(3, "beyond-results", "Results");
+  claims_table(extra_rows, true, true);
+  reading_tables(extra_tables, 3);
+  figures_of(extras_shown);
   // The videos after the figures and played on a click: none loads until then.
-  h << "<h2 id=\"videos\">Videos</h2>\n<p>Each plays on a click; <code>make videos</code> makes them (figures/*.mp4).</p>\n"
-       "<div class=\"videos\">\n";
-  for (const VideoEntry& v : kVideos) {
-    const std::string mp4 = std::string(v.name) + ".mp4", poster = std::string(v.name) + ".poster.png";
-    h << "<figure class=\"video-entry\" id=\"video-" << v.name << "\">";
-    if (std::find(videos.begin(), videos.end(), &v) == videos.end()) {
-      h << "<div class=\"video-missing\">not built — <code>make videos</code></div><figcaption>" << html_escape(v.title)
-        << "</figcaption></figure>\n";
-      continue;
-    }
-    h << "<video controls muted playsinline preload=\"none\"";
-    if (fs::exists(fs::path(in.out_dir) / poster)) h << " poster=\"" << poster << "\"";
-    h << " aria-label=\"" << html_escape(v.title) << "\"><source src=\"" << mp4 << "\" type=\"video/mp4\">"
-      << "<a href=\"" << mp4 << "\">" << mp4 << "</a></video><figcaption>" << html_escape(v.title) << " (<a href=\""
-      << mp4 << "\">MP4</a>)</figcaption></figure>\n";
+  heading(2, "videos", "Videos");
+  para({d::text("Each plays on a click; "), d::code("make videos"), d::text(" makes them (figures/*.mp4).")});
+  {
+    d::Videos v;
+    for (const VideoEntry& e : kVideos)
+      v.entries.push_back({e.name, e.title, fs::exists(fs::path(in.out_dir) / (std::string(e.name) + ".mp4")),
+                           fs::exists(fs::path(in.out_dir) / (std::string(e.name) + ".poster.png"))});
+    add(std::move(v));
   }
-  h << "</div>\n<h2 id=\"misprints\">Misprints and how we read them</h2>\n<ul>\n";
-  for (const char* m : kMisprints) h << "<li>" << html_escape(m) << "</li>\n";
-  h << "</ul>\n<h2 id=\"assumptions\">Parameters assumed where the paper is silent</h2>\n<ul>\n";
-  for (const auto& f : figs)
-    if (!f.assumed.empty()) h << "<li><b>" << f.id << "</b>: " << html_escape(f.assumed) << "</li>\n";
-  h << "</ul>\n<h2 id=\"provenance\">Provenance</h2>\n<ul>\n<li>commit " << html_escape(prov["commit"].get<std::string>())
-    << "</li>\n<li>" << html_escape(prov["compiler"].get<std::string>()) << ", Eigen " << html_escape(prov["eigen"].get<std::string>())
-    << ", Boost " << html_escape(prov["boost"].get<std::string>()) << "</li>\n<li>machine: " << html_escape(un.sysname) << " "
-    << html_escape(un.release) << " " << html_escape(un.machine) << "</li>\n</ul>\n<div class=\"table-wrap\"><table><thead><tr><th>figure</th>"
-       "<th>compute</th><th>render</th></tr></thead><tbody>\n";
-  for (const auto* list : std::initializer_list<const std::vector<FigureEntry>*>{&figs, &extras_shown})
-    for (const auto& f : *list)
-      h << "<tr><td>" << f.id << "</td><td>" << seconds(f.data_s) << "</td><td>" << seconds(f.render_s) << "</td></tr>\n";
-  h << "</tbody></table></div>\n</body></html>\n";
-  io::write_file_atomic(in.out_dir + "/index.html", h.str());
-
-  // ---- Markdown twin, in the page's order ----
-  std::ostringstream m;
-  // Explicit anchors, so the contents link alike on every Markdown renderer.
-  auto md_heading = [&](const char* level, const std::string& id, const std::string& title) {
-    m << "<a id=\"" << id << "\"></a>\n\n" << level << " " << title << "\n\n";
-  };
-  auto md_claims = [&](const std::vector<const ClaimResult*>& rows, bool extra = false) {
-    m << "| verdict | id | where | " << (extra ? "result | expected |" : "claim | printed |")
-      << " ours | difference | tolerance |\n|---|---|---|---|---|---|---|---|\n";
-    for (const ClaimResult* r : rows)
-      m << "| " << verdict_text(*r, extra) << (r->claim.explanation.empty() ? "" : ": " + md_escape(r->claim.explanation))
-        << " | " << md_escape(r->claim.id) << " | " << md_escape(r->claim.where) << " | " << md_escape(r->claim.claim) << " | "
-        << md_escape(r->claim.printed) << " | " << md_escape(ours_text(*r)) << " | " << md_escape(difference_text(*r)) << " | "
-        << md_escape(tolerance_text(r->claim)) << " |\n";
-  };
-  m << "# Reproduction report\n\n| category | claims | what it means |\n|---|---|---|\n";
-  for (const Category& c : cats) m << "| **" << c.name << "** | " << c.count << " | " << md_escape(c.meaning) << " |\n";
-  m << "\n" << summary << "\n\n" << totals << "; " << sum.extras_totals() << "\n\n## Contents\n\n";
-  for (std::size_t i = 0; i < contents.size(); ++i) {
-    if (i == readings_at && !readings.empty()) {
-      m << "- Readings of the print:\n";
-      for (const Section& r : readings) m << "  - [" << r.title << "](#" << r.id << ")\n";
-    }
-    m << "- [" << contents[i].title << "](#" << contents[i].id << ")\n";
+  heading(2, "misprints", "Misprints and how we read them");
+  {
+    d::List l;
+    for (const char* m : kMisprints) l.items.push_back({d::text(m)});
+    add(std::move(l));
   }
-  m << "\n";
-  md_heading("##", "glance", "Every figure at a glance");
-  for (const auto* list : std::initializer_list<const std::vector<FigureEntry>*>{&figs, &extras_shown})
-    for (const auto& f : *list) m << "- [" << f.id << ". " << f.title << "](#" << f.id << "): " << badges.at(f.id).text() << "\n";
-  m << "\n";
-  md_heading("##", "claims", "Claims");
-  md_claims(of_kind(ClaimKind::Reproduction));
-  if (!short_of.empty()) {
-    m << "\n";
-    md_heading("##", "not-reproduced", "Not reproduced");
-    for (const ClaimResult* r : short_of)
-      m << "- **" << r->claim.id << "** (" << r->claim.where << ", " << to_string(r->verdict) << "): printed "
-        << r->claim.printed << ", ours " << ours_text(*r) << ". " << r->claim.explanation << "\n";
+  heading(2, "assumptions", "Parameters assumed where the paper is silent");
+  {
+    d::List l;
+    for (const auto& f : figs)
+      if (!f.assumed.empty()) l.items.push_back({d::bold(f.id), d::text(": " + f.assumed)});
+    add(std::move(l));
   }
-  m << "\n";
-  md_heading("##", "consistency", "Consistency checks");
-  m << "These hold by construction and are not counted as reproductions.\n\n";
-  md_claims(of_kind(ClaimKind::Consistency));
-  auto md_tables = [&](const std::vector<TableView>& views, const char* level) {
-    for (const TableView& t : views) {
-      m << "\n";
-      md_heading(level, "table-" + t.id, t.title);
-      m << (t.note.empty() ? "" : t.note + "\n\n");
-      if (!t.computed) {
-        m << "**not computed**\n";
-        continue;
-      }
-      m << "|";
-      for (const auto& x : t.headers) m << " " << md_escape(x) << " |";
-      m << "\n|";
-      for (std::size_t i = 0; i < t.headers.size(); ++i) m << "---|";
-      m << "\n";
-      for (const auto& row : t.rows) {
-        m << "|";
-        for (const auto& x : row) m << " " << md_escape(x) << " |";
-        m << "\n";
-      }
-    }
-  };
-  md_tables(tables, "##");
-  auto md_figures = [&](const std::vector<FigureEntry>& entries, const char* level) {
-    for (const auto& f : entries) {
-      const Origin o = origin(f);
-      md_heading(level, f.id, f.id + ". " + f.title);
-      m << (f.present ? "![" + md_escape(f.alt) + "](" + f.id + ".png)\n\n" : "**missing**\n\n") << f.caption
-        << (f.ci ? " *(computed at CI resolution)*" : "") << "\n\n" << badges.at(f.id).text() << ". Spec [" << o.spec_path
-        << "](" << o.spec_link << ")";
-      for (std::size_t i = 0; i < o.code.size(); ++i) {
-        const auto& [href, path] = o.code[i];
-        m << (i ? ", " : "; code ") << (href.empty() ? "`" + path + "`" : "[" + path + "](" + href + ")")
-          << (i ? " (render)" : " (compute)");
-      }
-      m << "; recompute: `" << o.data_cmd << "` then `" << o.render_cmd << "`\n\n";
-    }
-  };
-  m << "\n";
-  md_heading("##", "figures", "Figures");
-  md_figures(figs, "###");
-  md_heading("##", "beyond", "Beyond the paper");
-  m << "Studies the paper does not make, computed from the specs in `paper/extra/` by `make extras`. "
-       "Their results are our own statements checked against our own computations, not claims of the paper, and are "
-       "counted apart.\n\n" << sum.extras_totals() << "\n\n";
-  if (!extras_built) m << "Not built yet: `make extras` computes them.\n\n";
-  m << "### Results\n\n";
-  md_claims(extra_rows, true);
-  md_tables(extra_tables, "###");
-  m << "\n";
-  md_figures(extras_shown, "###");
-  md_heading("##", "videos", "Videos");
-  for (const VideoEntry& v : kVideos) {
-    if (std::find(videos.begin(), videos.end(), &v) == videos.end())
-      m << "- " << v.title << ": not built — `make videos`\n";
-    else
-      m << "- [" << v.title << "](" << v.name << ".mp4)\n";
+  heading(2, "provenance", "Provenance");
+  add(d::List{{{d::text("commit " + prov["commit"].get<std::string>())},
+               {d::text(prov["compiler"].get<std::string>() + ", Eigen " + prov["eigen"].get<std::string>() + ", Boost " +
+                        prov["boost"].get<std::string>())},
+               {d::text(std::string("machine: ") + un.sysname + " " + un.release + " " + un.machine)}}});
+  {
+    d::Table t{cells({"figure", "compute", "render"}), {}, "", "table-wrap"};
+    for (const auto* list : std::initializer_list<const std::vector<FigureEntry>*>{&figs, &extras_shown})
+      for (const auto& f : *list) t.rows.push_back({cells({f.id, seconds(f.data_s), seconds(f.render_s)}), "", ""});
+    add(std::move(t));
   }
-  m << "\n";
-  md_heading("##", "misprints", "Misprints and how we read them");
-  for (const char* x : kMisprints) m << "- " << x << "\n";
-  m << "\n";
-  md_heading("##", "assumptions", "Parameters assumed where the paper is silent");
-  for (const auto& f : figs)
-    if (!f.assumed.empty()) m << "- **" << f.id << "**: " << f.assumed << "\n";
-  m << "\n";
-  md_heading("##", "provenance", "Provenance");
-  m << "- commit " << prov["commit"].get<std::string>() << "\n- " << prov["compiler"].get<std::string>()
-    << ", Eigen " << prov["eigen"].get<std::string>() << ", Boost " << prov["boost"].get<std::string>() << "\n- machine: "
-    << un.sysname << " " << un.release << " " << un.machine << "\n";
-  io::write_file_atomic(in.out_dir + "/REPORT.md", m.str());
+  io::write_file_atomic(in.out_dir + "/index.html", d::to_html(doc));
+  io::write_file_atomic(in.out_dir + "/REPORT.md", d::to_markdown(doc));
   return sum;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The reproduction report: every figure with our caption, the paper's claims beside ours,
-// the misprints and assumptions, and provenance. HTML (self-contained, no JavaScript needed)
-// and a Markdown twin.
+// the misprints and assumptions, and provenance. Built once as a document (report/document.hpp)
+// and written as HTML (self-contained, no JavaScript needed) and as Markdown.
 #include <string>
 #include <vector>
 

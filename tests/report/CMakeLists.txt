@@ -7,7 +7,7 @@ target_compile_definitions(report_tests PRIVATE KNEEWALK_SOURCE_DIR="${CMAKE_SOU
 gtest_discover_tests(report_tests)
 
 # The claims themselves: each can fail, tolerances are justified, consistency checks apart.
-add_executable(claims_tests claims_meta_test.cpp)
+add_executable(claims_tests claims_meta_test.cpp document_test.cpp)
 target_link_libraries(claims_tests PRIVATE kneewalk_report GTest::gtest_main)
 target_compile_definitions(claims_tests PRIVATE KNEEWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(claims_tests)
