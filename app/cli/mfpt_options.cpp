@@ -24,14 +24,14 @@ void add_mfpt_options(CLI::App& app, MfptArgs& a, bool with_shard) {
   add_json(app, a.json);
 }
 
-void report_mfpt(const MfptArgs& a, const study::terrain::MfptRun& r, double secs) {
+void report_mfpt(const MfptArgs& a, const study::mfpt::Result& r, double secs) {
   if (!a.out.empty()) {
     if (!is_stdout(a.out)) ensure_parent(a.out);
-    io::write_dataset(a.out, r.data, r.meta);
+    io::write_dataset(a.out, study::mfpt::to_dataset(r), study::mfpt::sidecar(r));
   }
   const auto& e = r.estimate;
   if (a.json) {
-    nlohmann::json j = study::terrain::estimate_json(e);
+    nlohmann::json j = study::mfpt::estimate_json(e);
     j["sigma"] = a.config.sigma;
     j["cap"] = a.config.cap;
     j["seconds"] = secs;

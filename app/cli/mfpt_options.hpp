@@ -5,18 +5,18 @@
 
 #include <CLI/CLI.hpp>
 
-#include "study/terrain.hpp"
+#include "study/mfpt.hpp"
 
 namespace kneewalk::cli {
 
 struct MfptArgs {
-  study::terrain::MfptConfig config;
+  study::mfpt::Config config;
   std::string shard, out;
   bool json = false, quiet = false;
 };
 // --shard only where `with_shard` (the MPI driver splits the walks over its ranks itself).
 void add_mfpt_options(CLI::App& app, MfptArgs& a, bool with_shard);
 // Writes -o/--out (when given) and prints the estimate (one JSON object with --json).
-void report_mfpt(const MfptArgs& a, const study::terrain::MfptRun& r, double seconds);
+void report_mfpt(const MfptArgs& a, const study::mfpt::Result& r, double seconds);
 
 }  // namespace kneewalk::cli

@@ -14,7 +14,9 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/options.hpp"
 #include "study/basin.hpp"
-#include "study/terrain.hpp"
+#include "figures/progress_bar.hpp"
+#include "study/gsn.hpp"
+#include "study/mfpt.hpp"
 
 namespace kneewalk::cli {
 
@@ -34,29 +36,22 @@ void print_gsn(std::FILE* f, const GsnArgs& a, const analysis::GaitSensitivityNo
 
 void run_gsn(const GsnArgs& a) {
   check_out(a.out, Output::Result, a.json);
-  const auto g = study::terrain::terrain_gait(a.model, analysis::paper_fixed_point());
-  if (!g) throw std::runtime_error("gsn: no stable gait at these parameters");
-  const analysis::GaitSensitivityNorm& n = g->gsn;
-  nlohmann::json j{{"gsn_h", n.norm[0]},
-                   {"gsn_v", n.norm[1]},
-                   {"gain_h", {n.gain(0, 0), n.gain(1, 0), n.gain(2, 0)}},
-                   {"gain_v", {n.gain(0, 1), n.gain(1, 1), n.gain(2, 1)}},
-                   {"indicators", {"step_period", "step_length", "speed"}}};
-  if (a.sigma > 0.0) {
-    study::terrain::VarianceCheck v;
-    try {
-      v = study::terrain::variance_check(a.model, a.sigma, a.walks, a.steps, a.seed, a.threads);
-    } catch (const std::invalid_argument& e) {  // the study's words, with this command's flags
-      throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--(steps|walks) )"), "--check-$1 "));
-    }
-    const nlohmann::json c = study::terrain::variance_check_json(v, a.sigma, a.seed);
-    j["variance_check"] = c;
+  study::gsn::Config c;
+  c.model = a.model;
+  if (a.sigma > 0.0) c.check = {.sigma = a.sigma, .walks = a.walks, .steps = a.steps, .seed = a.seed};
+  c.threads = a.threads;
+  study::gsn::Result r;
+  try {
+    r = study::gsn::run(c);
+  } catch (const std::invalid_argument& e) {  // the study's words, with this command's flags
+    throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--(steps|walks) )"), "--check-$1 "));
   }
+  const nlohmann::json j = study::gsn::sidecar(r);
   if (a.json) {
     emit(a.out, j.dump(2) + "\n");
     return;
   }
-  emit(a.out, printed([&](std::FILE* f) { print_gsn(f, a, n, j); }));
+  emit(a.out, printed([&](std::FILE* f) { print_gsn(f, a, r.gait.gsn, j); }));
 }
 
 void print_gsn(std::FILE* f, const GsnArgs& a, const analysis::GaitSensitivityNorm& n, const nlohmann::json& j) {
@@ -88,7 +83,7 @@ void run_mfpt(MfptArgs a) {
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
-  const study::terrain::MfptRun r = study::terrain::mfpt_run(a.config, a.quiet);
+  const study::mfpt::Result r = study::mfpt::run(a.config, figures::progress_bar(a.quiet));
   report_mfpt(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
@@ -103,12 +98,12 @@ void run_merge(const MergeArgs& a) {
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
-  const study::terrain::MfptRun m = study::terrain::mfpt_merge(a.parts);
+  const study::mfpt::Merged m = study::mfpt::merge(a.parts);
   if (!is_stdout(a.out)) ensure_parent(a.out);
-  io::write_dataset(a.out, m.data, m.meta);
+  io::write_dataset(a.out, study::mfpt::to_dataset(m), study::mfpt::sidecar(m));
   const auto& e = m.estimate;
   if (a.json) {
-    nlohmann::json j = study::terrain::estimate_json(e);
+    nlohmann::json j = study::mfpt::estimate_json(e);
     j["parts"] = a.parts.size();
     io::write_stdout(j.dump(2) + "\n");
     return;

@@ -1,15 +1,15 @@
-// The gait on rough ground (study/terrain.hpp), set up as `kneewalk gsn` and `kneewalk mfpt` set
+// The gait on rough ground (study/gsn.hpp, study/mfpt.hpp), set up as `kneewalk gsn` and `kneewalk mfpt` set
 // it up: the gait sensitivity norm with its optional variance check, the mean first-passage time
 // by Monte Carlo, and its Markov-chain estimate as the mfpt figure stage computes it.
 #include <chrono>
 #include <optional>
 #include <nlohmann/json.hpp>
 
-#include "analysis/gait.hpp"
 #include "bindings.hpp"
 #include "model/fields.hpp"
 #include "study/basin.hpp"
-#include "study/terrain.hpp"
+#include "study/gsn.hpp"
+#include "study/mfpt.hpp"
 
 namespace kneewalk::python {
 
@@ -34,28 +34,18 @@ void bind_terrain(py::module_& m) {
       "gsn",
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          double slope, double check_sigma, int check_walks, int check_steps, std::uint64_t seed, int threads) {
-        const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
-        checked("check_sigma", check_sigma, Range::between(0.0, 0.05));
-        checked_count("check_walks", check_walks, Range::count(2, 1e6));
-        checked_count("check_steps", check_steps, Range::count(10, 1e7));
-        const int n = static_cast<int>(threads_of(threads));
+        study::gsn::Config c;
+        c.model = walker_inputs(p, r, scuffing, slope);
+        c.check.sigma = checked("check_sigma", check_sigma, Range::between(0.0, 0.05));
+        c.check.walks = static_cast<int>(checked_count("check_walks", check_walks, Range::count(2, 1e6)));
+        c.check.steps = static_cast<int>(checked_count("check_steps", check_steps, Range::count(10, 1e7)));
+        c.check.seed = seed;
+        c.threads = static_cast<int>(threads_of(threads));
         nlohmann::json j;
         {
           py::gil_scoped_release unlocked;
-          const auto g = study::terrain::terrain_gait(in, analysis::paper_fixed_point());
-          if (!g) throw std::runtime_error("gsn: no stable gait at these parameters");
-          const analysis::GaitSensitivityNorm& s = g->gsn;
-          // The keys and order of `kneewalk gsn --json` (app/cli/terrain_cmd.cpp).
-          j = {{"gsn_h", s.norm[0]},
-               {"gsn_v", s.norm[1]},
-               {"gain_h", {s.gain(0, 0), s.gain(1, 0), s.gain(2, 0)}},
-               {"gain_v", {s.gain(0, 1), s.gain(1, 1), s.gain(2, 1)}},
-               {"indicators", {"step_period", "step_length", "speed"}}};
-          if (check_sigma > 0.0) {
-            const study::terrain::VarianceCheck v =
-                study::terrain::variance_check(in, check_sigma, check_walks, check_steps, seed, n);
-            j["variance_check"] = study::terrain::variance_check_json(v, check_sigma, seed);
-          }
+          // The object `kneewalk gsn --json` prints.
+          j = study::gsn::sidecar(study::gsn::run(c));
         }
         return StudyResult{"gsn", "gsn_h=" + number(j, "gsn_h") + " per m, gsn_v=" + number(j, "gsn_v") + " per m/s" +
                                       (j.contains("variance_check") ? ", with the variance check" : ""),
@@ -78,7 +68,7 @@ void bind_terrain(py::module_& m) {
          const std::string& scuffing, double slope, int walks, int cap, std::uint64_t seed,
          const std::optional<std::string>& shard, int threads) {
         const auto t0 = std::chrono::steady_clock::now();
-        study::terrain::MfptConfig c;
+        study::mfpt::Config c;
         c.model = walker_inputs(p, r, scuffing, slope);
         c.sigma = checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
         c.walks = static_cast<int>(checked_count("walks", walks, Range::count(1, 1e9)));
@@ -86,13 +76,13 @@ void bind_terrain(py::module_& m) {
         c.seed = seed;
         if (shard) c.shard = study::basin::parse_shard(*shard);
         c.threads = static_cast<int>(threads_of(threads));
-        std::optional<study::terrain::MfptRun> run;
+        std::optional<study::mfpt::Result> run;
         nlohmann::json j;
         {
           py::gil_scoped_release unlocked;
-          run = study::terrain::mfpt_run(c, /*quiet=*/true);
+          run = study::mfpt::run(c);
           // The keys and order of `kneewalk mfpt --json` (app/cli/mfpt_options.cpp).
-          j = study::terrain::estimate_json(run->estimate);
+          j = study::mfpt::estimate_json(run->estimate);
           j["sigma"] = c.sigma;
           j["cap"] = c.cap;
           j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -102,12 +92,12 @@ void bind_terrain(py::module_& m) {
                         "sigma=" + format_number(c.sigma) + " m: MFPT " + format_number(e.mfpt) + " steps, 95 % [" +
                             format_number(e.lo) + ", " + format_number(e.hi) + "], " + std::to_string(e.falls) +
                             " falls of " + std::to_string(e.walks) + " walks",
-                        json_to_python(j), json_to_python(run->meta)};
-        out.tables["walks"] = dataset_to_dict(run->data);
+                        json_to_python(j), json_to_python(study::mfpt::sidecar(*run))};
+        out.tables["walks"] = dataset_to_dict(study::mfpt::to_dataset(*run));
         return out;
       },
-      py::arg("sigma"), TERRAIN_MODEL_ARGS, py::arg("walks") = study::terrain::MfptConfig{}.walks,
-      py::arg("cap") = study::terrain::MfptConfig{}.cap, py::arg("seed") = 1, py::arg("shard") = py::none(),
+      py::arg("sigma"), TERRAIN_MODEL_ARGS, py::arg("walks") = study::mfpt::Config{}.walks,
+      py::arg("cap") = study::mfpt::Config{}.cap, py::arg("seed") = 1, py::arg("shard") = py::none(),
       py::arg("threads") = 0,
       (std::string("The mean first-passage time (steps to a fall) on i.i.d. normal terrain of standard\n"
                    "deviation sigma [m], by Monte Carlo: `walks` walks from the gait, each censored at `cap`\n"
@@ -122,8 +112,9 @@ void bind_terrain(py::module_& m) {
       "mfpt_markov",
       [](double sigma, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
          const std::string& scuffing, double slope, int res, int dims, double span, int nodes, int threads) {
-        const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
-        checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
+        study::mfpt::ConvergenceConfig c;
+        c.model = walker_inputs(p, r, scuffing, slope);
+        c.sigma = checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
         analysis::MarkovOptions o;
         o.res = static_cast<int>(checked_count("res", res, Range::count(2, 1000)));
         o.dims = static_cast<int>(checked_count("dims", dims, Range::count(1, 6)));
@@ -134,7 +125,9 @@ void bind_terrain(py::module_& m) {
         {
           py::gil_scoped_release unlocked;
           // The figure stage's own door (src/figures/terrain_data.cpp's markov_convergence rows).
-          j = study::terrain::markov_convergence(in, sigma, {o.res}, o).at(0);
+          c.res = {o.res};
+          c.markov = o;
+          j = study::mfpt::sidecar(study::mfpt::run(c)).at("rows").at(0);
         }
         j["sigma"] = sigma;
         return StudyResult{"mfpt-markov",

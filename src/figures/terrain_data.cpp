@@ -5,7 +5,9 @@
 
 #include "figures/figure_data.hpp"
 #include "study/optimize.hpp"
-#include "study/terrain.hpp"
+#include "figures/progress_bar.hpp"
+#include "study/gsn.hpp"
+#include "study/mfpt.hpp"
 
 namespace kneewalk::figures {
 
@@ -20,25 +22,19 @@ sim::WalkerInputs walker_inputs(const Spec& spec) {
 }  // namespace
 
 void gsn_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  study::terrain::GsnConfig c;
+  study::gsn::FamiliesConfig c;
   c.model = walker_inputs(spec);
   c.radii = spec.numbers("gsn.radii");
   c.Am = spec.numbers("gsn.Am");
   c.delta = spec.numbers("gsn.delta");
-  c.threads = opt.threads;
-  nlohmann::json meta = study::terrain::gsn_meta(c);
   // The linear prediction checked by a walk on random ground at the spec's own gait.
-  const double sigma = spec.number("gsn.check_sigma", 1e-3);
-  const int walks = spec.integer("gsn.check_walks", 50);
-  const int steps = spec.integer("gsn.check_steps", 2000);
-  const auto seed = static_cast<std::uint64_t>(spec.integer("gsn.check_seed", 1));
-  const study::terrain::VarianceCheck v = study::terrain::variance_check(c.model, sigma, walks, steps, seed, opt.threads);
-  nlohmann::json check = study::terrain::variance_check_json(v, sigma, seed);
-  check["R"] = c.model.params.R;
-  meta["variance_check"] = check;
-  const auto g = study::terrain::terrain_gait(c.model, analysis::paper_fixed_point());
-  if (g) meta["nominal"] = {{"gsn_h", g->gsn.norm[0]}, {"gsn_v", g->gsn.norm[1]}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::terrain::gsn_run(c), meta);
+  c.check.sigma = spec.number("gsn.check_sigma", 1e-3);
+  c.check.walks = spec.integer("gsn.check_walks", 50);
+  c.check.steps = spec.integer("gsn.check_steps", 2000);
+  c.check.seed = static_cast<std::uint64_t>(spec.integer("gsn.check_seed", 1));
+  c.threads = opt.threads;
+  const study::gsn::Families r = study::gsn::run(c);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::gsn::to_dataset(r), study::gsn::sidecar(r));
 }
 
 namespace {
@@ -49,7 +45,7 @@ const analysis::GaitPoint* optimum_of(const study::optimize::Result& r) {
 }  // namespace
 
 void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  study::terrain::MfptSweepConfig c;
+  study::mfpt::SweepConfig c;
   c.model = walker_inputs(spec);
   c.radii = spec.numbers("mfpt.radii");
   c.sigmas = spec.numbers("mfpt.sigmas");
@@ -61,19 +57,16 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   c.markov.dims = spec.integer("mfpt.markov_dims", c.markov.dims);
   c.markov.span = spec.number("mfpt.markov_span", c.markov.span);
   c.markov.threads = c.threads = opt.threads;
-  const study::terrain::MfptSweep s = study::terrain::mfpt_sweep(c, opt.quiet);
-  nlohmann::json meta = study::terrain::mfpt_sweep_meta(c);
-  meta["summary"] = s.summary;
+  const study::mfpt::Sweep s = study::mfpt::run(c, progress_bar(opt.quiet));
+  nlohmann::json meta = study::mfpt::sidecar(s);
   // The chain's mesh refinement at one (R, σ), beside that point's Monte Carlo.
-  sim::WalkerInputs conv = c.model;
-  conv.params.R = spec.number("mfpt.convergence_R", 0.5);
-  const double conv_sigma = spec.number("mfpt.convergence_sigma", 0.002);
-  std::vector<int> conv_res;
-  for (const double n : spec.numbers("mfpt.convergence_res")) conv_res.push_back(static_cast<int>(std::lround(n)));
-  meta["markov_convergence"] = {
-      {"R", conv.params.R},
-      {"sigma", conv_sigma},
-      {"rows", study::terrain::markov_convergence(conv, conv_sigma, conv_res, c.markov)}};
+  study::mfpt::ConvergenceConfig conv;
+  conv.model = c.model;
+  conv.model.params.R = spec.number("mfpt.convergence_R", 0.5);
+  conv.sigma = spec.number("mfpt.convergence_sigma", 0.002);
+  for (const double n : spec.numbers("mfpt.convergence_res")) conv.res.push_back(static_cast<int>(std::lround(n)));
+  conv.markov = c.markov;
+  meta["markov_convergence"] = study::mfpt::sidecar(study::mfpt::run(conv));
 
   // Efficiency against robustness: the gait of least specific resistance (the gait optimiser,
   // eq. (4) from this spec's reference, its default limits) beside this spec's gait at R = 0.5 m.
@@ -95,21 +88,23 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   io::Dataset trade({"gait", "Am", "Tset", "delta", "mu", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi"});
   nlohmann::json tmeta = nlohmann::json::array();
   for (const TradeoffGait& g : gaits) {
-    study::terrain::MfptSweepConfig t = c;
+    study::mfpt::SweepConfig t = c;
     t.model.params.R = oc.model.params.R;
     t.model.ref = g.ref;
     t.radii = {oc.model.params.R};
     t.sigmas = spec.numbers("mfpt.tradeoff_sigmas");
     t.with_markov = false;
-    const study::terrain::MfptSweep ts = study::terrain::mfpt_sweep(t, opt.quiet);
-    for (std::size_t r = 0; r < ts.data.rows(); ++r)
+    const study::mfpt::Sweep ts = study::mfpt::run(t, progress_bar(opt.quiet));
+    const io::Dataset rows = study::mfpt::to_dataset(ts);
+    for (std::size_t r = 0; r < rows.rows(); ++r)
       trade.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),
-                     ts.data.cell(r, 1), ts.data.cell(r, 2), ts.data.cell(r, 3), ts.data.cell(r, 4), ts.data.cell(r, 5),
-                     ts.data.cell(r, 6), ts.data.cell(r, 7)});
+                     rows.cell(r, 1), rows.cell(r, 2), rows.cell(r, 3), rows.cell(r, 4), rows.cell(r, 5),
+                     rows.cell(r, 6), rows.cell(r, 7)});
     tmeta.push_back({{"gait", g.name}, {"Am", g.ref.Am}, {"Tset", g.ref.Tset}, {"delta", g.ref.delta}, {"mu", g.mu},
-                     {"summary", ts.summary}});
+                     {"summary", study::mfpt::summary(ts)}});
   }
-  nlohmann::json trade_meta = study::terrain::mfpt_sweep_meta(c);
+  nlohmann::json trade_meta = study::mfpt::sidecar(s);
+  trade_meta.erase("summary");  // the trade-off's gaits carry their own
   trade_meta["study"] = "mfpt-tradeoff";
   trade_meta["R"] = oc.model.params.R;
   trade_meta["sigmas"] = spec.numbers("mfpt.tradeoff_sigmas");
@@ -126,7 +121,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
     sooner = sooner && !optimal_rows[r]["hi"].is_null() && optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
   meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
   io::write_dataset(dir + "/" + spec.id() + "_tradeoff.csv", trade, trade_meta);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", s.data, meta);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::mfpt::to_dataset(s), meta);
 }
 
 }  // namespace kneewalk::figures

@@ -16,6 +16,7 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/mpi/mpi_main.hpp"
 #include "cli/options.hpp"
+#include "figures/progress_bar.hpp"
 
 using namespace kneewalk;
 
@@ -35,14 +36,14 @@ int run(int argc, char** argv, int rank, int size) {
     return cli::kExitUsage;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  study::terrain::MfptConfig shard = a.config;
+  study::mfpt::Config shard = a.config;
   shard.shard = {rank, size};
-  const study::terrain::MfptRun part = study::terrain::mfpt_run(shard, /*quiet=*/rank != 0);
+  const study::mfpt::Result part = study::mfpt::run(shard, figures::progress_bar(/*quiet=*/rank != 0));
   // Per walk of the part, in its walk order: (steps, fell).
   std::vector<int> mine;
-  for (std::size_t r = 0; r < part.data.rows(); ++r) {
-    mine.push_back(std::stoi(part.data.cell(r, 1)));
-    mine.push_back(std::stoi(part.data.cell(r, 2)));
+  for (const analysis::FirstPassage& p : part.passages) {
+    mine.push_back(p.steps);
+    mine.push_back(p.fell ? 1 : 0);
   }
   if (rank != 0) {
     MPI_Send(mine.data(), static_cast<int>(mine.size()), MPI_INT, 0, 1, MPI_COMM_WORLD);
@@ -58,7 +59,7 @@ int run(int argc, char** argv, int rank, int size) {
       MPI_Recv(got.data(), static_cast<int>(got.size()), MPI_INT, from, 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     for (std::size_t k = 0; k < idx.size(); ++k) walks[idx[k]] = {got[2 * k], got[2 * k + 1] != 0};
   }
-  const study::terrain::MfptRun whole = study::terrain::mfpt_whole(a.config, walks);
+  const study::mfpt::Result whole = study::mfpt::whole(a.config, walks);
   cli::report_mfpt(a, whole, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (!a.json) std::printf("(%d ranks)\n", size);
   return 0;
