@@ -25,7 +25,7 @@ if(KNEEWALK_BUILD_RENDER)
   add_executable(kneewalk-draw ${KNEEWALK_DRAW_SOURCES})
   target_include_directories(kneewalk-draw PRIVATE ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(kneewalk-draw PRIVATE kneewalk_cli_options kneewalk_pipeline_render kneewalk_figrender kneewalk_video kneewalk_plot
-    kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
+    kneewalk_figures kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
     tomlplusplus::tomlplusplus)
   # `kneewalk video` and `figure-render` need their other half built.
   add_dependencies(kneewalk kneewalk-draw)

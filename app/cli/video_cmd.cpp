@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/paths.hpp"
+#include "figures/telescopic_config.hpp"
 #include "io/progress.hpp"
 #include "study/animation.hpp"
 #include "video/walk_video.hpp"
@@ -59,6 +60,9 @@ Size parse_size(const std::string& text) {
   return s;
 }
 
+// A field of the animation study's config by the flag that sets it.
+std::string flag_of(const std::string& field) { return field == "control" ? "--dfc-gain" : "--" + field; }
+
 animation::Subject subject_of(const std::string& name) {
   if (name == "pendulum") return animation::Subject::Pendulum;
   if (name == "telescopic") return animation::Subject::Telescopic;
@@ -78,17 +82,16 @@ animation::AnimationConfig config(const VideoArgs& a, const CLI::App& cmd) {
   cfg.steps = a.steps;
   if (cmd.count("--seconds")) cfg.seconds = a.seconds;
   if (!a.init.empty()) cfg.init = parse_triple(a.init, "--init");
-  cfg.spec = a.spec;
   cfg.control = a.dfc.control();
-  // The study's limits, its message worded with the flags that set them ("fps 1e-09" -> "--fps 1e-09").
+  // The study's limits, worded with the flags that set them ("--seconds 10 at --fps 1e-09 ...").
   try {
     if (cfg.steps > 0)
       animation::check_steps(cfg);
     else
       animation::frame_count(cfg);
-  } catch (const std::invalid_argument& e) {
-    static const std::regex word(R"(\b(seconds|fps|steps) )");
-    throw CLI::ValidationError(std::regex_replace(e.what(), word, "--$1 "));
+  } catch (const animation::FrameLimitError& e) {
+    throw CLI::ValidationError(flag_of(e.field) + " " + e.value + " at " + flag_of("fps") + " " + e.fps + " " +
+                               e.consequence);
   }
   return cfg;
 }
@@ -117,11 +120,15 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
         throw CLI::ValidationError(o->get_name(), "is a kneed-biped option; the telescopic biped takes its "
                                                   "parameters from --spec");
   }
-  const animation::AnimationConfig cfg = config(a, cmd);
+  animation::AnimationConfig cfg = config(a, cmd);
 
   animation::AnimationResult result;
   try {
+    // The telescopic biped's parameters and gait guess, from the file --spec names.
+    if (telescopic) cfg.telescopic = figures::telescopic_config(figures::Spec::load(a.spec));
     result = animation::run(cfg);
+  } catch (const study::FieldError& e) {
+    throw CLI::ValidationError(flag_of(e.field) + " " + e.detail);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + "; " + a.out + " not written");
   }

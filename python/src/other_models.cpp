@@ -9,6 +9,7 @@
 #include "spec/spec.hpp"
 #include "analysis/telescopic_gait.hpp"
 #include "study/pendulum.hpp"
+#include "figures/telescopic_config.hpp"
 #include "study/telescopic.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
@@ -27,7 +28,7 @@ study::telescopic::Setup setup_of(const std::optional<TelescopicParams>& p,
   study::telescopic::Setup s;
   if (p) s.params = *p;
   if (r) s.ref = *r;
-  // The one condition between the two objects, as study::telescopic::setup checks it.
+  // The one condition between the two objects, as figures::telescopic_setup checks it.
   if (!(s.ref.Am < s.params.b1))
     throw ParameterError("invalid parameter Am = " + format_number(s.ref.Am) + ": must stay below b1 = " +
                          format_number(s.params.b1) + " (the mass would pass the hip)");
@@ -74,7 +75,7 @@ void bind_other_models(py::module_& m) {
       "telescopic_spec",
       [](const std::string& path) {
         const figures::Spec spec = figures::Spec::load(path);
-        const study::telescopic::Setup s = study::telescopic::setup(spec);
+        const study::telescopic::Setup s = figures::telescopic_setup(spec);
         const auto start = spec.numbers("simulation.start");
         if (start.size() != 3) throw std::invalid_argument(path + ": simulation.start needs th1, dth1, dth2");
         return py::make_tuple(s.params, s.ref, Vec3(start[0], start[1], start[2]));

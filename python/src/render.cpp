@@ -15,6 +15,7 @@
 #include "cli/figure_spec.hpp"
 #include "cli/paths.hpp"
 #include "figures/figure_render.hpp"
+#include "figures/telescopic_config.hpp"
 #include "io/dataset.hpp"
 #include "pipeline/data_stages.hpp"
 #include "pipeline/render_stages.hpp"
@@ -105,7 +106,9 @@ void video(const std::string& path, const std::string& subject, const std::optio
   cfg.steps = steps;
   if (seconds) cfg.seconds = *seconds;
   cfg.init = init;
-  cfg.spec = spec ? *spec : cli::project_file(cfg.spec);  // the project's fig04, from any directory
+  if (telescopic)  // the project's fig04 unless told another, from any directory
+    cfg.telescopic = figures::telescopic_config(
+        figures::Spec::load(spec ? *spec : cli::project_file(animation::kTelescopicSpec)));
   cfg.control = dfc_arg(dfc_gain, dfc_state);
   if (cfg.steps > 0)
     animation::check_steps(cfg);

@@ -9,7 +9,7 @@
 #include "analysis/gait.hpp"
 #include "figures/figure_data.hpp"
 #include "spec/schematic.hpp"
-#include "study/telescopic.hpp"
+#include "figures/telescopic_config.hpp"
 #include "model/double_pendulum.hpp"
 #include "model/impact.hpp"
 
@@ -88,7 +88,7 @@ void fig01_data(const Spec& spec, const std::string& dir, const DataOptions&) {
 // Fig. 3: the telescopic-leg biped of Fig. 4's parameters, its swing-leg mass pumped toward the
 // hip by eq. (2) at the spec's time into the step.
 void fig03_data(const Spec& spec, const std::string& dir, const DataOptions&) {
-  const study::telescopic::Setup setup = study::telescopic::setup(spec);
+  const study::telescopic::Setup setup = telescopic_setup(spec);
   const TelescopicParams& p = setup.params;
   const auto v = spec.numbers("schematic.posture");
   if (v.size() != 2) throw std::runtime_error(spec.path() + ": schematic.posture needs th1, th2");

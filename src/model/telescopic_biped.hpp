@@ -16,7 +16,7 @@
 namespace kneewalk {
 
 // The defaults are a generic robot for the model's unit tests; the gait of Figs. 3-4 uses the
-// assumed parameters of paper/telescopic.toml (b1 = 0.5 m there), read by study::telescopic::setup.
+// assumed parameters of paper/telescopic.toml (b1 = 0.5 m there), read by figures::telescopic_setup.
 struct TelescopicParams {
   double m = 5.0;    // leg mass (one point mass per leg) [kg]
   double mH = 5.5;   // hip mass [kg]

@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/gait.hpp"
-#include "study/telescopic.hpp"
 #include "io/pose_table.hpp"
 #include "study/params_json.hpp"
 #include "study/pendulum.hpp"
@@ -64,20 +63,19 @@ std::vector<AnimationSample> gait_frames(const AnimationConfig& cfg, int n_frame
   return walk_frames<sim::Sample>(cfg, n_frames, w, sim::from_section(init), to_frame);
 }
 
-// The telescopic gait of Fig. 4: its spec names the parameter file (paper/telescopic.toml) and
-// holds Newton's guess for the fixed point, from which the walk starts unless init is given.
+// The telescopic gait of Fig. 4, from its fixed point (Newton from the config's start) unless
+// init is given.
 std::vector<AnimationSample> telescopic_frames(const AnimationConfig& cfg, int n_frames, Vec3& init) {
-  const figures::Spec spec = figures::Spec::load(cfg.spec);
-  const study::telescopic::Setup setup = study::telescopic::setup(spec);
-  const sim::TelescopicWalker w = study::telescopic::walker(setup);
+  const sim::TelescopicWalker w = telescopic::walker(cfg.telescopic.setup);
   if (cfg.init) {
     init = *cfg.init;
   } else {
-    const auto fp = study::telescopic::gait(spec, w);
-    if (!fp.converged) throw std::runtime_error("no telescopic gait near " + spec.path() + "'s simulation.start");
+    const auto fp = telescopic::gait(cfg.telescopic, w);
+    if (!fp.converged)
+      throw std::runtime_error("no telescopic gait near " + cfg.telescopic.source + "'s simulation.start");
     init = fp.x;
   }
-  const TelescopicParams& p = setup.params;
+  const TelescopicParams& p = cfg.telescopic.setup.params;
   return walk_frames<sim::TelescopicSample>(
       cfg, n_frames, w, sim::telescopic_from_section(init), [&](const sim::TelescopicSample& s) {
         AnimationSample f;
@@ -146,24 +144,24 @@ AnimationConfig defaults(Subject subject) {
 int frame_count(const AnimationConfig& cfg) {
   const double n = std::round(cfg.seconds * cfg.fps);
   if (!(n >= 1.0 && n <= kMaxFrames))
-    throw std::invalid_argument("seconds " + text(cfg.seconds) + " at fps " + text(cfg.fps) + " gives " + text(n) +
-                                " frames; a video holds 1 to " + text(kMaxFrames));
+    throw FrameLimitError("seconds", text(cfg.seconds), text(cfg.fps),
+                          "gives " + text(n) + " frames; a video holds 1 to " + text(kMaxFrames));
   return int(n);
 }
 
 void check_steps(const AnimationConfig& cfg) {
   const double worst = cfg.steps * cfg.model.sim().max_step_time * cfg.fps;
   if (worst > kMaxFrames)
-    throw std::invalid_argument("steps " + std::to_string(cfg.steps) + " at fps " + text(cfg.fps) +
-                                " may need up to " + text(worst) + " frames, over the limit of " + text(kMaxFrames));
+    throw FrameLimitError("steps", std::to_string(cfg.steps), text(cfg.fps),
+                          "may need up to " + text(worst) + " frames, over the limit of " + text(kMaxFrames));
 }
 
 AnimationResult run(const AnimationConfig& cfg) {
-  if (!(cfg.fps > 0.0)) throw std::invalid_argument("fps " + text(cfg.fps) + " must be positive");
+  if (!(cfg.fps > 0.0)) throw FieldError("fps", text(cfg.fps) + " must be positive");
   if (cfg.subject == Subject::Pendulum && cfg.steps > 0)
-    throw std::invalid_argument("steps: the pendulum takes no steps; give seconds");
+    throw FieldError("steps", std::to_string(cfg.steps) + ": the pendulum takes no steps; give seconds");
   if (cfg.control && cfg.subject != Subject::Gait)
-    throw std::invalid_argument("dfc: the delayed feedback control is for the gait subject only");
+    throw FieldError("control", "is for the gait subject only (the delayed feedback control of A_m)");
   if (cfg.steps > 0) check_steps(cfg);
   const int n_frames = cfg.steps > 0 ? 0 : frame_count(cfg);
   AnimationResult r;
@@ -208,7 +206,7 @@ nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg
       if (cfg.control) j["dfc"] = analysis::dfc::to_json(*cfg.control);
       break;
     case Subject::Telescopic:
-      j["spec"] = cfg.spec;
+      j["spec"] = cfg.telescopic.source;
       j["init"] = {result.init[0], result.init[1], result.init[2]};
       break;
     case Subject::Pendulum:

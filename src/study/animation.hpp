@@ -5,7 +5,7 @@
 // the renderers never run the simulation themselves.
 //
 //   auto cfg = kneewalk::study::animation::defaults(Subject::Gait);
-//   cfg.seconds = 4;
+//   cfg.seconds = 4;                 // (the telescopic subject: cfg.telescopic, as the front end read it)
 //   const auto result = kneewalk::study::animation::run(cfg);
 //   kneewalk::io::write_dataset("gait.csv", to_dataset(result, cfg), sidecar(result, cfg));
 #include <optional>
@@ -19,7 +19,9 @@
 #include "io/dataset.hpp"
 #include "model/kneed_biped.hpp"
 #include "sim/walker.hpp"
+#include "study/field_error.hpp"
 #include "study/pendulum.hpp"
+#include "study/telescopic.hpp"
 
 namespace kneewalk::study::animation {
 
@@ -33,7 +35,8 @@ const char* to_string(Subject s);  // "gait", "pendulum", "telescopic"
 // Frames a video may hold: 100 minutes at 60 fps. Refused before any work.
 inline constexpr double kMaxFrames = 360000;
 
-// The defaults a front end shows before it has a config.
+// The defaults a front end shows before it has a config, and the spec it reads the telescopic
+// subject's config from unless told another (figures/telescopic_config.hpp).
 inline constexpr double kDefaultFps = 60.0, kDefaultSeconds = 10.0;
 inline constexpr const char* kTelescopicSpec = "paper/figures/fig04.toml";
 
@@ -47,7 +50,8 @@ struct AnimationConfig {
   int steps = 0;
   double seconds = kDefaultSeconds;
   std::optional<Vec3> init;  // post-impact start (θ1, θ̇1, θ̇2); default: the subject's gait
-  std::string spec = kTelescopicSpec;  // the telescopic gait's spec (its parameter file)
+  // The telescopic biped and Newton's guess for its gait (Fig. 4's); its source is recorded.
+  telescopic::Config telescopic;
   double pendulum_theta0 = pendulum::Config{}.theta0;  // [rad] at rest with θ2 = θ3 = this
   double pendulum_lift = 0.05;   // [m] the pendulum's pivot above the leg length, to swing clear
   // The gait under delayed feedback control of A_m (analysis/dfc.hpp); the gait subject only.
@@ -58,9 +62,21 @@ struct AnimationConfig {
 // (paper/figures/fig06.toml): T_set = 1 s, δ = 0.
 AnimationConfig defaults(Subject subject);
 
-// round(seconds * fps) for a --seconds config; throws std::invalid_argument naming seconds and
-// fps unless it is 1 to kMaxFrames. For a steps config, the worst case (every step lasting the
-// walker's time limit) must be within kMaxFrames.
+// A frame count a video cannot hold. It names two fields, `field` (seconds or steps) and fps:
+// what() is "<field> <value> at fps <fps> <consequence>", and a front end words both in its own
+// terms (the command line: "--seconds 10 at --fps 1e-09 gives 0 frames; ...").
+struct FrameLimitError : FieldError {
+  FrameLimitError(std::string field_name, std::string field_value, std::string fps_value, std::string what_follows)
+      : FieldError(std::move(field_name), field_value + " at fps " + fps_value + " " + what_follows),
+        value(std::move(field_value)),
+        fps(std::move(fps_value)),
+        consequence(std::move(what_follows)) {}
+  std::string value, fps, consequence;
+};
+
+// round(seconds * fps) for a --seconds config; throws FrameLimitError for seconds unless it is 1
+// to kMaxFrames. For a steps config, the worst case (every step lasting the walker's time limit)
+// must be within kMaxFrames (FrameLimitError for steps).
 int frame_count(const AnimationConfig& cfg);
 void check_steps(const AnimationConfig& cfg);
 
@@ -70,9 +86,10 @@ struct AnimationResult {
   Vec3 init = Vec3::Zero();             // where the walk started (gait, telescopic)
 };
 
-// Throws std::invalid_argument for a config that asks for the impossible (steps of the pendulum,
-// a control of another subject than the gait, too many frames), std::runtime_error when the walk fails before the frames are there ("the
-// walk ended at step N (t = ... s): <outcome>") or the telescopic gait is not found.
+// Throws FieldError for a config that asks for the impossible (fps not positive, steps of the
+// pendulum, a control of another subject than the gait, too many frames), std::runtime_error
+// when the walk fails before the frames are there ("the walk ended at step N (t = ... s):
+// <outcome>") or the telescopic gait is not found.
 AnimationResult run(const AnimationConfig& cfg);
 
 // The frames as rows (io/pose_table's animation columns) and the sidecar: subject, fps, trace

@@ -1,60 +1,17 @@
 #include "study/telescopic.hpp"
 
-#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
-#include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
 #include "analysis/telescopic_gait.hpp"
+#include "io/pose_table.hpp"
 #include "model/fields.hpp"
 
 namespace kneewalk::study::telescopic {
-
-using figures::Spec;
-
-Setup setup(const Spec& spec) {
-  Setup s;
-  if (!spec.has("parameters")) throw std::runtime_error(spec.path() + ": key 'parameters' missing");
-  s.path = (std::filesystem::path(spec.path()).parent_path() / spec.text("parameters")).lexically_normal().string();
-  toml::table t;
-  try {
-    t = toml::parse_file(s.path);
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(s.path + ": " + std::string(e.description()));
-  }
-  // Every value is required and nothing else is allowed: a misspelt key would silently be ignored.
-  std::vector<std::string> known;
-  auto get = [&](const std::string& key, const Range& range) {
-    known.push_back(key);
-    const auto v = t.at_path(key).value<double>();
-    if (!v || !t.at_path(key).is_number()) throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");
-    if (!range.contains(*v))
-      throw std::runtime_error(s.path + ": key '" + key + "': " + format_number(*v) + " must be " + range.describe());
-    return *v;
-  };
-  for (const auto& f : telescopic_fields()) s.params.*f.member = get(std::string("model.") + f.name, f.range);
-  for (const auto& f : telescopic_reference_fields()) s.ref.*f.member = get(std::string("reference.") + f.name, f.range);
-  for (const auto& [table, node] : t) {
-    if (!node.is_table()) throw std::runtime_error(s.path + ": unknown key '" + std::string(table.str()) + "'");
-    for (const auto& [key, value] : *node.as_table()) {
-      const std::string name = std::string(table.str()) + "." + std::string(key.str());
-      if (std::find(known.begin(), known.end(), name) == known.end())
-        throw std::runtime_error(s.path + ": unknown key '" + name + "'");
-    }
-  }
-  try {
-    s.params.validate();
-    s.ref.validate();
-  } catch (const ParameterError& e) {
-    throw std::runtime_error(s.path + ": " + e.what());
-  }
-  if (!(s.ref.Am < s.params.b1))
-    throw std::runtime_error(s.path + ": key 'reference.Am': " + format_number(s.ref.Am) +
-                             " must stay below model.b1 = " + format_number(s.params.b1) + " (the mass would pass the hip)");
-  return s;
-}
 
 nlohmann::json to_json(const Setup& s) {
   nlohmann::json model = nlohmann::json::object(), reference = nlohmann::json::object();
@@ -70,10 +27,132 @@ sim::TelescopicWalker walker(const Setup& s, double tolerance) {
   return sim::TelescopicWalker(s.params, s.ref, opt);
 }
 
-analysis::FixedPoint<3> gait(const Spec& spec, const sim::TelescopicWalker& w) {
-  const auto start = spec.numbers("simulation.start");
-  if (start.size() != 3) throw std::runtime_error(spec.path() + ": simulation.start needs th1, dth1, dth2");
-  return analysis::find_telescopic_gait(w, Eigen::Vector3d{start[0], start[1], start[2]});
+analysis::FixedPoint<3> gait(const Config& c, const sim::TelescopicWalker& w) {
+  if (!c.start) throw std::runtime_error(c.source + ": simulation.start needs th1, dth1, dth2");
+  return analysis::find_telescopic_gait(w, *c.start);
+}
+
+Result run(const Config& c, const Progress& progress) {
+  const sim::TelescopicWalker w = walker(c.setup);
+  Result r;
+  r.config = c;
+  r.fixed_point = gait(c, w);
+  const analysis::FixedPoint<3>& fp = r.fixed_point;
+  if (!fp.converged) throw std::runtime_error(c.source + ": no fixed point of the telescopic gait near simulation.start");
+  r.gait = w.step(sim::telescopic_from_section(fp.x));
+
+  // Sustained: from a start far from the gait the walker settles onto it.
+  if (c.far_start) {
+    const sim::TelescopicWalk settle = sim::walk(w, sim::telescopic_from_section(*c.far_start), c.far_steps);
+    r.far_outcome = settle.outcome;
+    r.far_final_distance = settle.outcome == sim::Outcome::Walked
+                               ? (sim::telescopic_to_section(settle.steps.back().next) - fp.x).norm()
+                               : std::numeric_limits<double>::infinity();
+  }
+
+  // The steady gait from the fixed point, recorded on the dense output.
+  const double dt = 1.0 / c.rate;
+  sim::TelescopicState s = sim::telescopic_from_section(fp.x);
+  double t = 0.0, x_foot = 0.0, stick_next = 0.0;
+  r.min_clearance = r.energy_rise = std::numeric_limits<double>::infinity();
+  const analysis::ProgressFn advance = progress.phase("telescopic", static_cast<std::size_t>(c.steps));
+  for (int i = 0; i < c.steps; ++i) {
+    std::vector<sim::TelescopicSample> samples;
+    sim::TelescopicSampler sampler;
+    sampler.dt = dt;
+    sampler.next_t = std::ceil(t / dt) * dt;
+    sampler.step = i;
+    sampler.emit = [&](const sim::TelescopicSample& smp) { samples.push_back(smp); };
+    const sim::TelescopicStep step = w.step(s, x_foot, t, &sampler);
+    if (step.outcome != sim::Outcome::Walked)
+      throw std::runtime_error("the telescopic gait failed in step " + std::to_string(i) + ": " +
+                               std::string(sim::to_string(step.outcome)));
+    // Exact rows just after the previous heel strike and just before this one (at the same time
+    // as the next step's first row), the grid samples strictly between.
+    r.series.push_back({t, i, 0.0, step.start});
+    double b_min = c.setup.params.b1, e_at_b_min = step.energy_start;  // at the end of shortening
+    for (const sim::TelescopicSample& smp : samples) {
+      if (smp.t <= t + 1e-9 || smp.t >= t + step.duration - 1e-9) continue;
+      r.series.push_back({smp.t, i, smp.t - t, smp.state});
+      r.min_clearance = std::min(r.min_clearance, smp.clearance);
+      if (smp.b.b < b_min) b_min = smp.b.b, e_at_b_min = smp.energy;
+      if (smp.t >= stick_next - 1e-9) {
+        r.sticks.push_back(telescopic_pose(c.setup.params, smp.state.th, smp.b.b, smp.x_foot, smp.t, i));
+        stick_next += c.stick_interval;
+      }
+    }
+    r.series.push_back({t + step.duration, i, step.duration, step.before_impact});
+    r.energy_rise = std::min(r.energy_rise, e_at_b_min - step.energy_start);
+    r.periods.push_back(step.duration);
+    t += step.duration;
+    s = step.next;
+    x_foot = step.x_foot_next;
+    if (advance) advance();
+  }
+  return r;
+}
+
+io::Dataset time_series(const Result& r) {
+  const Setup& s = r.config.setup;
+  io::Dataset d({"t", "step", "theta1", "theta2", "dtheta1", "dtheta2", "b2", "db2", "energy", "force", "clearance"});
+  for (const SeriesPoint& p : r.series) {
+    const sim::TelescopicState& st = p.state;
+    const LegReference b = leg_reference(s.params, s.ref, p.t_local);
+    const double force = telescopic_motion(s.params, st.th, st.dth, b).u;
+    const double energy = telescopic_energy(s.params, st.th, st.dth, b);
+    std::vector<std::string> cells{io::number(p.t), std::to_string(p.step)};
+    for (double v : {st.th[0], st.th[1], st.dth[0], st.dth[1], b.b, b.db, energy, force,
+                     telescopic_clearance(s.params, st.th, b.b)})
+      cells.push_back(io::number(v));
+    d.add_row(std::move(cells));
+  }
+  return d;
+}
+
+io::Dataset sticks(const Result& r) {
+  io::Dataset d(io::pose_columns());
+  for (const WalkerPose& p : r.sticks) d.add_row(io::pose_cells(p));
+  return d;
+}
+
+nlohmann::json sidecar(const Result& r) {
+  const Config& c = r.config;
+  const analysis::FixedPoint<3>& fp = r.fixed_point;
+  const sim::TelescopicStep& g = r.gait;
+  std::vector<double> moduli;
+  nlohmann::json multipliers = nlohmann::json::array();  // [re, im] pairs, the moduli beside them
+  for (auto m : fp.multipliers) moduli.push_back(std::abs(m)), multipliers.push_back({m.real(), m.imag()});
+  auto triple = [](const std::optional<Vec3>& v) {
+    return v ? nlohmann::json{(*v)[0], (*v)[1], (*v)[2]} : nlohmann::json();
+  };
+  return {{"telescopic", to_json(c.setup)},
+          {"start", triple(c.start)},
+          {"far_start", triple(c.far_start)},
+          {"far_steps", c.far_steps},
+          {"far_outcome", sim::to_string(r.far_outcome)},
+          {"far_final_distance", r.far_final_distance},
+          {"rate", c.rate},
+          {"fixed_point", {fp.x[0], fp.x[1], fp.x[2]}},
+          {"fixed_point_residual", fp.residual},
+          {"multipliers", multipliers},
+          {"multiplier_moduli", moduli},
+          {"spectral_radius", fp.spectral_radius()},
+          {"stable", fp.stable()},
+          {"period", g.duration},
+          {"Tset", c.setup.ref.Tset},
+          {"period_minus_Tset", g.duration - c.setup.ref.Tset},
+          {"step_length", g.step_length},
+          {"speed", g.step_length / g.duration},
+          {"pumping_work", g.pumping_work},
+          {"shortening_work", g.shortening_work},
+          {"lengthening_work", g.pumping_work - g.shortening_work},
+          {"impact_loss", g.impact_loss},
+          {"pumping_work_minus_impact_loss", g.pumping_work - g.impact_loss},
+          {"energy_start", g.energy_start},
+          {"min_clearance_in_swing", r.min_clearance},
+          {"steady_step_periods", r.periods},
+          // Measured on the recording: the smallest rise over the shown steps.
+          {"energy_rise_while_shortening", r.energy_rise}};
 }
 
 }  // namespace kneewalk::study::telescopic

@@ -1,6 +1,7 @@
 add_executable(video_tests encoder_test.cpp render_test.cpp golden_test.cpp animation_test.cpp)
-# The animation tests check the study's dataset against the frames drawn from it.
-target_link_libraries(video_tests PRIVATE kneewalk_video kneewalk_plot kneewalk_study GTest::gtest_main)
+# The animation tests check the study's dataset against the frames drawn from it; they read the
+# telescopic subject's config as the front ends do (kneewalk_figures).
+target_link_libraries(video_tests PRIVATE kneewalk_video kneewalk_plot kneewalk_figures kneewalk_study GTest::gtest_main)
 target_include_directories(video_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/support)
 target_compile_definitions(video_tests PRIVATE
   KNEEWALK_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden/video"

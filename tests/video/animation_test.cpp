@@ -3,11 +3,13 @@
 // renderer's reading of the sidecar.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <nlohmann/json.hpp>
 
+#include "figures/telescopic_config.hpp"
 #include "io/dataset.hpp"
 #include "io/pose_table.hpp"
 #include "study/animation.hpp"
@@ -29,7 +31,8 @@ AnimationConfig short_clip(Subject s) {
   AnimationConfig cfg = defaults(s);
   cfg.seconds = 0.5;
   cfg.fps = 30;
-  cfg.spec = KNEEWALK_TELESCOPIC_SPEC;  // the default is relative to the repository
+  if (s == Subject::Telescopic)  // the front end's reading of Fig. 4's spec
+    cfg.telescopic = figures::telescopic_config(figures::Spec::load(KNEEWALK_TELESCOPIC_SPEC));
   return cfg;
 }
 
@@ -100,6 +103,45 @@ TEST(AnimationStudy, ImpossibleRequestsAndFailedWalksSayWhy) {
   back.seconds = 2;
   back.init = Vec3{-0.2548, 0.3, 0.9};
   EXPECT_NE(test_support::what_of([&] { run(back); }).find("stepped-back"), std::string::npos);
+}
+
+TEST(AnimationStudy, AFrameLimitNamesBothFieldsForTheFrontEndToWord) {
+  AnimationConfig slow = defaults(Subject::Gait);
+  slow.fps = 1e-9;
+  try {
+    frame_count(slow);
+    FAIL() << "no error for 0 frames";
+  } catch (const FrameLimitError& e) {
+    EXPECT_EQ(e.field, "seconds");
+    EXPECT_EQ(e.value, "10");
+    EXPECT_EQ(e.fps, "1e-09");
+    EXPECT_STREQ(e.what(), "seconds 10 at fps 1e-09 gives 0 frames; a video holds 1 to 360000");
+  }
+  AnimationConfig zero = defaults(Subject::Gait);
+  zero.fps = 0.0;
+  try {
+    run(zero);
+    FAIL() << "no error for fps 0";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field, "fps");
+    EXPECT_EQ(e.detail, "0 must be positive");
+  }
+}
+
+// The telescopic subject runs from its config alone: in an empty folder, where no spec or
+// parameter file could be found, the walk is the one from the repository's folder.
+TEST(AnimationStudy, TheTelescopicSubjectOpensNoFile) {
+  const AnimationConfig cfg = short_clip(Subject::Telescopic);
+  const AnimationResult here = run(cfg);
+  TempDir empty;
+  const std::filesystem::path back = std::filesystem::current_path();
+  std::filesystem::current_path(empty.path());
+  AnimationResult there;
+  const std::string error = test_support::what_of([&] { there = run(cfg); });
+  std::filesystem::current_path(back);
+  ASSERT_EQ(error, "");
+  ASSERT_EQ(there.frames.size(), here.frames.size());
+  for (std::size_t k = 0; k < here.frames.size(); ++k) expect_same(here.frames[k], there.frames[k], k);
 }
 
 TEST(AnimationStudy, ThePendulumKeepsSectionFoursReference) {

@@ -123,6 +123,17 @@ TEST(VideoCli, BadInputIsAOneLineErrorNamingTheCulpritAndLeavesNoFile) {
   }
 }
 
+// The animation study's frame limit names two of its fields; the command words both as its flags.
+TEST(VideoCli, AFrameLimitIsWordedWithTheFlags) {
+  TempDir dir;
+  const std::string out = dir.file("x.mp4");
+  EXPECT_CONTAINS(run("--fps 1e-9 --out " + out).out,
+                  "--seconds 10 at --fps 1e-09 gives 0 frames; a video holds 1 to 360000\n");
+  EXPECT_CONTAINS(run("--steps 100000 --fps 100 --out " + out).out,
+                  "--steps 100000 at --fps 100 may need up to 4e+07 frames, over the limit of 360000\n");
+  EXPECT_TRUE(dir.entries().empty());
+}
+
 TEST(VideoCli, AFailedWalkKeepsAnExistingFile) {
   TempDir dir;
   const std::string out = dir.file("keep.mp4");
