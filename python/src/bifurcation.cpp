@@ -122,9 +122,9 @@ void bind_bifurcation(py::module_& m) {
         io::Dataset table;
         {
           py::gil_scoped_release unlocked;
-          res = study::dfc::run_region(c);
-          meta = study::dfc::region_meta(*res);
-          table = study::dfc::region_dataset(*res);
+          res = study::dfc::run(c);
+          meta = study::dfc::sidecar(*res);
+          table = study::dfc::to_dataset(*res);
         }
         StudyResult out{"dfc_region",
                         std::to_string(res->am_grid.size()) + " values of Am x " + std::to_string(res->k_grid.size()) +
@@ -166,9 +166,9 @@ void bind_bifurcation(py::module_& m) {
         io::Dataset table;
         {
           py::gil_scoped_release unlocked;
-          res = study::dfc::run_compare(c);
-          meta = study::dfc::compare_meta(*res);
-          table = study::dfc::compare_dataset(*res);
+          res = study::dfc::run(c);
+          meta = study::dfc::sidecar(*res);
+          table = study::dfc::to_dataset(*res);
         }
         const double rho = res->controlled_multipliers.empty() ? NAN : std::abs(res->controlled_multipliers[0]);
         StudyResult out{"dfc_compare",
@@ -209,17 +209,20 @@ void bind_bifurcation(py::module_& m) {
         c.am_beyond = checked("am_beyond", am_beyond, {});
         c.res = static_cast<int>(checked_count("res", res, Range::count(2, kMaxBasinRes)));
         c.threads = static_cast<int>(threads_of(threads));
-        std::optional<study::dfc::Basin> b;
+        nlohmann::json meta;
+        io::Dataset table;
         {
           py::gil_scoped_release unlocked;
-          b = study::dfc::run_basin(c);
+          const study::dfc::Basin b = study::dfc::run(c);
+          meta = study::dfc::sidecar(b);
+          table = study::dfc::to_dataset(b);
         }
-        const nlohmann::json& sum = b->meta["summary"];
+        const nlohmann::json& sum = meta["summary"];
         std::string headline = std::to_string(c.res) + "x" + std::to_string(c.res) + " slice (b), basin share";
         for (const char* panel : {"uncontrolled", "controlled", "beyond"})
           headline += std::string(" ") + panel + " " + format_number(100.0 * sum[panel]["basin_share"].get<double>()) + " %";
-        StudyResult out{"dfc_basin", headline, py::none(), json_to_python(b->meta)};
-        out.tables["dfc_basin"] = dataset_to_dict(b->data);
+        StudyResult out{"dfc_basin", headline, py::none(), json_to_python(meta)};
+        out.tables["dfc_basin"] = dataset_to_dict(table);
         return out;
       },
       py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",

@@ -1,5 +1,5 @@
 // Beyond the paper: the basin of the controlled gait on Fig. 15's slice (b)
-// (paper/extra/dfc_basin.toml; study::dfc::run_basin): its three panels from the spec's
+// (paper/extra/dfc_basin.toml; study::dfc::run of a BasinConfig): its three panels from the spec's
 // [basin] rules and resolution and its [dfc] control and Am_beyond.
 #include <nlohmann/json.hpp>
 
@@ -19,9 +19,10 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
   c.am_beyond = spec.number("dfc.Am_beyond", c.am_beyond);
   c.res = spec.integer("basin.res", study::basin::kDefaultSliceRes);
   c.threads = opt.threads;
-  study::dfc::Basin b = study::dfc::run_basin(c);
-  b.meta["figure"] = spec.id();
-  io::write_dataset(dir + "/" + spec.id() + ".csv", b.data, b.meta);
+  const study::dfc::Basin b = study::dfc::run(c);
+  nlohmann::json meta = study::dfc::sidecar(b);
+  meta["figure"] = spec.id();
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::to_dataset(b), meta);
 }
 
 }  // namespace kneewalk::figures

@@ -16,8 +16,8 @@ void dfc_compare_data(const Spec& spec, const std::string& dir, const DataOption
   c.control = dfc_control(spec);
   c.steps = spec.integer("dfc.steps", c.steps);
   c.kick = spec.number("dfc.kick", c.kick);
-  const study::dfc::Compare r = study::dfc::run_compare(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::compare_dataset(r), study::dfc::compare_meta(r));
+  const study::dfc::Compare r = study::dfc::run(c);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::to_dataset(r), study::dfc::sidecar(r));
 }
 
 }  // namespace kneewalk::figures

@@ -20,8 +20,8 @@ void dfc_region_data(const Spec& spec, const std::string& dir, const DataOptions
   c.k_from = spec.number("dfc.K_from", c.k_from);
   c.k_to = spec.number("dfc.K_to", c.k_to);
   c.k_samples = spec.integer("dfc.K_samples", c.k_samples);
-  const study::dfc::Region r = study::dfc::run_region(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::region_dataset(r), study::dfc::region_meta(r));
+  const study::dfc::Region r = study::dfc::run(c);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::to_dataset(r), study::dfc::sidecar(r));
 }
 
 }  // namespace kneewalk::figures

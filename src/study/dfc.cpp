@@ -49,12 +49,13 @@ nlohmann::json pairs(const std::vector<std::complex<double>>& mu) {  // [re, im]
 
 }  // namespace
 
-Region run_region(const RegionConfig& c) {
+Region run(const RegionConfig& c, const Progress& progress) {
   Region r;
   r.config = c;
   r.am_grid = sweep_grid(c.am_from, c.am_to, c.am_step);
   for (int i = 0; i < c.k_samples; ++i) r.k_grid.push_back(c.k_from + (c.k_to - c.k_from) * i / std::max(1, c.k_samples - 1));
   r.values.resize(r.am_grid.size());
+  const ProgressFn advance = progress.phase("dfc region", r.am_grid.size());
   // The fixed point continued from the nominal A_m outward, as the parameter studies do.
   std::size_t s = 0;
   for (std::size_t i = 1; i < r.am_grid.size(); ++i)
@@ -75,6 +76,7 @@ Region run_region(const RegionConfig& c) {
       if (!lin) {
         v.failure = g.fp.converged ? "linearisation failed" : std::string(sim::to_string(g.failure));
         if (g.failure == sim::Outcome::Walked) v.failure = "fold (Newton failed)";
+        if (advance) advance();
         continue;
       }
       v.fp = true;
@@ -85,12 +87,13 @@ Region run_region(const RegionConfig& c) {
         v.by_state.push_back(analysis::dfc::stabilising_gains(*lin, f, c.k_from, c.k_to, c.k_samples));
       Control at = c.control;
       v.rho_at_gain = analysis::dfc::controlled_radius(*lin, at);
+      if (advance) advance();
     }
   }
   return r;
 }
 
-io::Dataset region_dataset(const Region& r) {
+io::Dataset to_dataset(const Region& r) {
   io::Dataset d({"Am", "K", "rho", "rho_uncontrolled"});
   for (const RegionValue& v : r.values)
     for (std::size_t k = 0; k < r.k_grid.size(); ++k)
@@ -99,7 +102,7 @@ io::Dataset region_dataset(const Region& r) {
   return d;
 }
 
-nlohmann::json region_meta(const Region& r) {
+nlohmann::json sidecar(const Region& r) {
   const RegionConfig& c = r.config;
   // The runs of the grid around the nominal A_m where the gait is stable: without control, with
   // the followed gain, and with some gain of the scanned range (of the region's state).
@@ -152,7 +155,7 @@ nlohmann::json region_meta(const Region& r) {
           {"values", values}};
 }
 
-Compare run_compare(const CompareConfig& c) {
+Compare run(const CompareConfig& c) {
   Compare r;
   r.config = c;
   // The walks at Newton's tolerance, so that the controlled walk's limit is the fixed point to
@@ -174,7 +177,7 @@ Compare run_compare(const CompareConfig& c) {
   return r;
 }
 
-io::Dataset compare_dataset(const Compare& r) {
+io::Dataset to_dataset(const Compare& r) {
   io::Dataset d({"k", "dth1_uncontrolled", "dth1_controlled", "Am_controlled", "error_uncontrolled", "error_controlled"});
   const Vec3 x = r.gait.fp.x;
   const std::size_t n = std::max(r.uncontrolled.states.size(), r.controlled.states.size());
@@ -190,7 +193,7 @@ io::Dataset compare_dataset(const Compare& r) {
   return d;
 }
 
-nlohmann::json compare_meta(const Compare& r) {
+nlohmann::json sidecar(const Compare& r) {
   const CompareConfig& c = r.config;
   auto cplx = [](const std::vector<std::complex<double>>& m) {
     nlohmann::json out = nlohmann::json::array();
@@ -257,7 +260,9 @@ nlohmann::json compare_meta(const Compare& r) {
   return j;
 }
 
-Basin run_basin(const BasinConfig& c) {
+Basin run(const BasinConfig& c, const Progress& progress) {
+  Basin b;
+  b.config = c;
   struct Panel {
     const char* name;
     double Am;
@@ -266,9 +271,7 @@ Basin run_basin(const BasinConfig& c) {
   const Panel panels[] = {{"uncontrolled", c.setup.ref.Am, false},
                           {"controlled", c.setup.ref.Am, true},
                           {"beyond", c.am_beyond, true}};
-  io::Dataset all(study::basin::columns());
-  nlohmann::json grids = nlohmann::json::array(), summary = nlohmann::json::object(), rows = nlohmann::json::array(), setup;
-  std::vector<std::vector<std::size_t>> members;  // each panel's member cells (grid index), ascending
+  const ProgressFn advance = progress.phase("dfc basin", std::size(panels));
   for (const Panel& p : panels) {
     study::basin::Config bc;
     bc.setup = c.setup;
@@ -277,11 +280,36 @@ Basin run_basin(const BasinConfig& c) {
     bc.slices = std::string("b");  // a move: GCC 12 warns -Wrestrict (falsely) on assigning the literal
     bc.res = c.res;
     bc.threads = c.threads;
-    const study::basin::Result r = study::basin::run(bc, true);
+    b.panels.push_back({.name = p.name, .Am = p.Am, .controlled = p.controlled, .config = bc,
+                        .run = study::basin::run(bc, true)});
+    if (advance) advance();
+  }
+  return b;
+}
+
+io::Dataset to_dataset(const Basin& b) {
+  io::Dataset all(study::basin::columns());
+  for (const BasinPanel& p : b.panels) {
+    // The panel's rows under its own grid name; the rows come in index order.
+    const io::Dataset& d = p.run.data;
+    for (std::size_t row = 0; row < d.rows(); ++row) {
+      std::vector<std::string> cells(d.columns().size());
+      for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = d.cell(row, k);
+      cells[0] = p.name;  // column "grid"
+      all.add_row(std::move(cells));
+    }
+  }
+  return all;
+}
+
+nlohmann::json sidecar(const Basin& b) {
+  nlohmann::json grids = nlohmann::json::array(), summary = nlohmann::json::object(), rows = nlohmann::json::array();
+  std::vector<std::vector<std::size_t>> members;  // each panel's member cells (grid index), ascending
+  for (const BasinPanel& p : b.panels) {
+    const study::basin::Result& r = p.run;
     analysis::BasinGrid g = r.grids.at(0);
     g.name = p.name;
     grids.push_back(g.to_json());
-    if (setup.is_null()) setup = study::basin::meta(bc.setup, r.model, r.grids);
     const study::basin::Summary sum = study::basin::summarize(r.data);
     const double nearest = study::basin::slice_ball_radius(r.data, r.model.classifier.metric(), "b");
     const double cell = study::basin::cell_diagonal(g, r.model.classifier.metric());
@@ -306,42 +334,33 @@ Basin run_basin(const BasinConfig& c) {
       s["radius"] = std::abs(r.model.gait.fp.multipliers.at(0));
     }
     summary[p.name] = s;
-    rows.push_back({{"panel", std::string(p.controlled ? "controlled" : "uncontrolled") + (p.name == std::string("beyond") ? ", beyond the flip" : "")},
+    rows.push_back({{"panel", std::string(p.controlled ? "controlled" : "uncontrolled") + (p.name == "beyond" ? ", beyond the flip" : "")},
                     {"Am", p.Am},
                     {"basin_share", s["basin_share"]},
                     {"radius", s["radius"]},
                     {"mean_steps", s["mean_steps"]}});
-    // The panel's rows under its own grid name; the rows come in index order.
     const auto classes = r.data.strings("class");
     const auto index = r.data.numbers("i");
     std::vector<std::size_t> in;
-    for (std::size_t row = 0; row < r.data.rows(); ++row) {
-      std::vector<std::string> cells(r.data.columns().size());
-      for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = r.data.cell(row, k);
-      cells[0] = p.name;  // column "grid"
-      all.add_row(std::move(cells));
+    for (std::size_t row = 0; row < r.data.rows(); ++row)
       if (classes[row] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(static_cast<std::size_t>(index[row]));
-    }
     members.push_back(std::move(in));
   }
-  // The comparison with Fig. 15(b) on the same grid (panels 0 and 1 share the fixed point):
-  // the controlled basin's size relative to the uncontrolled one and the share of the
-  // uncontrolled basin that the controlled one keeps.
+  // The comparison with Fig. 15(b) on the same grid (panels 0 and 1 share the fixed point).
   const auto& plain = members[0];
   const auto& ctl = members[1];
   std::size_t kept = 0;
   for (std::size_t i : plain) kept += std::binary_search(ctl.begin(), ctl.end(), i);
-  Basin out;
-  out.data = std::move(all);
-  out.meta = setup;  // the uncontrolled panel's run: model, rules, integrator
-  out.meta["grids"] = grids;
-  out.meta["dfc"] = analysis::dfc::to_json(c.control);
-  out.meta["summary"] = summary;
-  out.meta["rows"] = rows;
-  out.meta["comparison"] = {
+  const BasinPanel& uncontrolled = b.panels.at(0);
+  nlohmann::json j = study::basin::meta(uncontrolled.config.setup, uncontrolled.run.model, uncontrolled.run.grids);
+  j["grids"] = grids;
+  j["dfc"] = analysis::dfc::to_json(b.config.control);
+  j["summary"] = summary;
+  j["rows"] = rows;
+  j["comparison"] = {
       {"size_ratio", summary["controlled"]["basin_share"].get<double>() / summary["uncontrolled"]["basin_share"].get<double>()},
       {"kept_share", plain.empty() ? 0.0 : double(kept) / plain.size()}};
-  return out;
+  return j;
 }
 
 }  // namespace kneewalk::study::dfc

@@ -1,7 +1,12 @@
 #pragma once
-// Delayed feedback control beyond the paper (paper/extra/dfc_*.toml;
-// analysis/dfc.hpp): the gains that stabilise the period-1 gait over a range of A_m, and the
-// controlled walker against the uncontrolled one beyond the flip.
+// Delayed feedback control beyond the paper (paper/extra/dfc_*.toml; analysis/dfc.hpp), three
+// runs, each Config → run → Result with its dataset and sidecar: the gains that stabilise the
+// period-1 gait over a range of A_m (region), the controlled walker against the uncontrolled one
+// beyond the flip (compare), and the controlled gait's basin on Fig. 15's slice (b) (basin).
+//
+//   kneewalk::study::dfc::RegionConfig c;
+//   const auto r = kneewalk::study::dfc::run(c);
+//   kneewalk::io::write_dataset("region.csv", to_dataset(r), sidecar(r));
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +16,7 @@
 #include "analysis/dfc.hpp"
 #include "io/dataset.hpp"
 #include "study/basin.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::dfc {
 
@@ -38,9 +44,11 @@ struct Region {
   std::vector<double> am_grid, k_grid;
   std::vector<RegionValue> values;
 };
-Region run_region(const RegionConfig& c);
-io::Dataset region_dataset(const Region& r);  // Am, K, rho (NaN where no fixed point)
-nlohmann::json region_meta(const Region& r);
+// One "dfc region" phase: a unit per A_m.
+Region run(const RegionConfig& c, const Progress& progress = {});
+io::Dataset to_dataset(const Region& r);  // Am, K, rho, rho_uncontrolled (NaN where no fixed point)
+// The config, the grids, per A_m the stabilising gains by state fed back, the summary.
+nlohmann::json sidecar(const Region& r);
 
 // The controlled walker against the uncontrolled one at one A_m beyond the flip.
 struct CompareConfig {
@@ -60,11 +68,13 @@ struct Compare {
   std::optional<analysis::bif::PeriodicOrbit> period2;       // the uncontrolled period-2 orbit
   std::vector<analysis::GaitDescriptors> period2_steps;
 };
-Compare run_compare(const CompareConfig& c);
+// Throws std::runtime_error when there is no period-1 gait. Two walks, no phase to report.
+Compare run(const CompareConfig& c);
 // k, dth1_uncontrolled, dth1_controlled, Am_controlled, error_uncontrolled, error_controlled
 // (|s_k − s*|∞ to the period-1 fixed point s*).
-io::Dataset compare_dataset(const Compare& r);
-nlohmann::json compare_meta(const Compare& r);
+io::Dataset to_dataset(const Compare& r);
+// The config, the period-1 gait with and without the control, the period-2 orbit beside it.
+nlohmann::json sidecar(const Compare& r);
 
 // The basin of the controlled gait on Fig. 15's slice (b) (paper/extra/dfc_basin.toml). Three
 // panels, each its own basin run through its own fixed point: Fig. 15(b)'s uncontrolled basin
@@ -78,10 +88,24 @@ struct BasinConfig {
   int res = basin::kDefaultSliceRes;  // points per axis of the slice
   int threads = 0;  // 0: KNEEWALK_THREADS or all cores
 };
-struct Basin {
-  io::Dataset data;    // the panels' rows (study::basin::columns()), the grid column naming the panel
-  nlohmann::json meta;  // the uncontrolled panel's run, the grids, the control, per-panel summaries, the comparison
+struct BasinPanel {
+  std::string name;  // "uncontrolled", "controlled", "beyond"
+  double Am = 0.0;
+  bool controlled = false;
+  study::basin::Config config;  // the panel's basin run
+  study::basin::Result run;
 };
-Basin run_basin(const BasinConfig& c);
+struct Basin {
+  BasinConfig config;
+  std::vector<BasinPanel> panels;  // in that order
+};
+// One "dfc basin" phase: a unit per panel.
+Basin run(const BasinConfig& c, const Progress& progress = {});
+// The panels' rows (study::basin::columns()), the grid column naming the panel.
+io::Dataset to_dataset(const Basin& b);
+// The uncontrolled panel's run (model, rules, integrator), the grids, the control, per-panel
+// summaries and the comparison with Fig. 15(b): the controlled basin's size relative to the
+// uncontrolled one, and the share of the uncontrolled basin the controlled one keeps.
+nlohmann::json sidecar(const Basin& b);
 
 }  // namespace kneewalk::study::dfc
