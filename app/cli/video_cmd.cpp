@@ -132,8 +132,8 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + "; " + a.out + " not written");
   }
-  const io::Dataset table = animation::to_dataset(result, cfg);
-  const nlohmann::json sidecar = animation::sidecar(result, cfg);
+  const io::Dataset table = animation::to_dataset(result);
+  const nlohmann::json sidecar = animation::sidecar(result);
   if (!a.data.empty()) io::write_dataset(a.data, table, sidecar);
 
   video::VideoOptions opt;

@@ -116,8 +116,8 @@ void video(const std::string& path, const std::string& subject, const std::optio
     animation::frame_count(cfg);
   py::gil_scoped_release unlocked;
   const animation::AnimationResult result = animation::run(cfg);
-  const io::Dataset table = animation::to_dataset(result, cfg);
-  const nlohmann::json sidecar = animation::sidecar(result, cfg);
+  const io::Dataset table = animation::to_dataset(result);
+  const nlohmann::json sidecar = animation::sidecar(result);
   if (keep_data) io::write_dataset(*keep_data, table, sidecar);
   video::VideoOptions opt;
   opt.out = path;

@@ -165,6 +165,7 @@ AnimationResult run(const AnimationConfig& cfg) {
   if (cfg.steps > 0) check_steps(cfg);
   const int n_frames = cfg.steps > 0 ? 0 : frame_count(cfg);
   AnimationResult r;
+  r.config = cfg;
   switch (cfg.subject) {
     case Subject::Gait:
       r.init = cfg.init.value_or(analysis::paper_fixed_point());
@@ -183,11 +184,12 @@ AnimationResult run(const AnimationConfig& cfg) {
   return r;
 }
 
-io::Dataset to_dataset(const AnimationResult& result, const AnimationConfig&) {
+io::Dataset to_dataset(const AnimationResult& result) {
   return io::animation_table(result.frames);
 }
 
-nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg) {
+nlohmann::json sidecar(const AnimationResult& result) {
+  const AnimationConfig& cfg = result.config;
   nlohmann::json j{{"study", "animation"},
                    {"subject", to_string(cfg.subject)},
                    {"fps", cfg.fps},

@@ -7,7 +7,7 @@
 //   auto cfg = kneewalk::study::animation::defaults(Subject::Gait);
 //   cfg.seconds = 4;                 // (the telescopic subject: cfg.telescopic, as the front end read it)
 //   const auto result = kneewalk::study::animation::run(cfg);
-//   kneewalk::io::write_dataset("gait.csv", to_dataset(result, cfg), sidecar(result, cfg));
+//   kneewalk::io::write_dataset("gait.csv", to_dataset(result), sidecar(result));
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,6 +81,7 @@ int frame_count(const AnimationConfig& cfg);
 void check_steps(const AnimationConfig& cfg);
 
 struct AnimationResult {
+  AnimationConfig config;               // what was run
   std::vector<AnimationSample> frames;  // frames[k] at frames[0].pose.t + k / fps
   TraceLabels labels;                   // what `actuated` and `effort` are, with units
   Vec3 init = Vec3::Zero();             // where the walk started (gait, telescopic)
@@ -94,7 +95,7 @@ AnimationResult run(const AnimationConfig& cfg);
 
 // The frames as rows (io/pose_table's animation columns) and the sidecar: subject, fps, trace
 // labels and what made them.
-io::Dataset to_dataset(const AnimationResult& result, const AnimationConfig& cfg);
-nlohmann::json sidecar(const AnimationResult& result, const AnimationConfig& cfg);
+io::Dataset to_dataset(const AnimationResult& result);
+nlohmann::json sidecar(const AnimationResult& result);
 
 }  // namespace kneewalk::study::animation

@@ -68,10 +68,10 @@ TEST_P(AnimationSubjects, FramesAreAtTheFrameTimesAndTheTableGivesThemBackExactl
   ASSERT_EQ(r.frames.size(), 15u);
   for (std::size_t k = 0; k < r.frames.size(); ++k) EXPECT_NEAR(r.frames[k].pose.t, k / cfg.fps, 1e-9);
   EXPECT_FALSE(r.frames.front().pose.masses.empty());
-  const std::vector<AnimationSample> back = io::read_animation(to_dataset(r, cfg));
+  const std::vector<AnimationSample> back = io::read_animation(to_dataset(r));
   ASSERT_EQ(back.size(), r.frames.size());
   for (std::size_t k = 0; k < back.size(); ++k) expect_same(r.frames[k], back[k], k);
-  const nlohmann::json side = sidecar(r, cfg);
+  const nlohmann::json side = sidecar(r);
   EXPECT_EQ(side["subject"], to_string(cfg.subject));
   EXPECT_EQ(side["fps"].get<double>(), cfg.fps);
   EXPECT_EQ(io::trace_labels(side["traces"]).actuated, r.labels.actuated);
@@ -156,8 +156,8 @@ TEST(AnimationDataset, AVideoFromTheFileIsTheVideoFromMemory) {
   TempDir dir;
   const AnimationConfig cfg = short_clip(Subject::Gait);
   const AnimationResult r = run(cfg);
-  const io::Dataset table = to_dataset(r, cfg);
-  const nlohmann::json side = sidecar(r, cfg);
+  const io::Dataset table = to_dataset(r);
+  const nlohmann::json side = sidecar(r);
   io::write_dataset(dir.file("gait.csv"), table, side);
   video::VideoOptions opt;
   opt.width = 64;
@@ -175,13 +175,13 @@ TEST(AnimationDataset, ASidecarWithoutTheFrameRateOrLabelsIsNamed) {
   const AnimationResult r = run(cfg);
   video::VideoOptions opt;
   opt.out = dir.file("x.mp4");
-  nlohmann::json side = sidecar(r, cfg);
+  nlohmann::json side = sidecar(r);
   side.erase("fps");
-  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r, cfg), side, opt); }).find("fps"),
+  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r), side, opt); }).find("fps"),
             std::string::npos);
-  side = sidecar(r, cfg);
+  side = sidecar(r);
   side["traces"].erase("effort_format");
-  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r, cfg), side, opt); })
+  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r), side, opt); })
                 .find("effort_format"),
             std::string::npos);
   EXPECT_TRUE(dir.entries().empty());
