@@ -1,9 +1,11 @@
 #pragma once
 // A study's progress (study/progress.hpp) drawn as the terminal's bars: one io::Progress per
-// phase, labelled with the phase's name, finished when the next phase begins or when the last
-// copy of the returned Progress goes (pass it as a temporary to end the bar with the run).
-// quiet (-q): nobody listening.
+// phase, labelled with the phase's name. A bar ends (its line finished, its time final) when
+// its last unit is in, as it did when each study owned its bar, or else when the next phase
+// begins or the last copy of the returned Progress goes. quiet (-q): nobody listening.
+#include <cstddef>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "io/progress.hpp"
@@ -13,13 +15,30 @@ namespace kneewalk::figures {
 
 inline study::Progress progress_bar(bool quiet) {
   if (quiet) return {};
-  auto bar = std::make_shared<std::unique_ptr<io::Progress>>();
-  study::Progress p;
-  p.begin = [bar](const std::string& phase, std::size_t units) {
-    bar->reset();  // the previous phase's line ends before the next one starts
-    *bar = std::make_unique<io::Progress>(phase, units);
+  struct Phase {
+    std::mutex mutex;
+    std::shared_ptr<io::Progress> bar;
+    std::size_t units = 0, done = 0;
   };
-  p.advance = [bar] { (*bar)->advance(); };
+  auto phase = std::make_shared<Phase>();
+  study::Progress p;
+  p.begin = [phase](const std::string& name, std::size_t units) {
+    const std::lock_guard lock(phase->mutex);
+    phase->bar.reset();  // the previous phase's line ends before the next one starts
+    phase->bar = std::make_shared<io::Progress>(name, units);
+    phase->units = units;
+    phase->done = 0;
+  };
+  // A worker still advancing the bar keeps it alive: the last one out finishes its line.
+  p.advance = [phase] {
+    std::shared_ptr<io::Progress> bar;
+    {
+      const std::lock_guard lock(phase->mutex);
+      bar = phase->bar;
+      if (++phase->done == phase->units) phase->bar.reset();
+    }
+    if (bar) bar->advance();
+  };
   return p;
 }
 
