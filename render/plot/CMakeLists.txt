@@ -8,6 +8,10 @@ set(KNEEWALK_PLOT_FONT_DIR /usr/share/fonts/truetype/dejavu CACHE PATH
 
 add_library(kneewalk_plot STATIC
   axes.cpp
+  axes_artists.cpp
+  axes_labels.cpp
+  axes_legend.cpp
+  axes_ticks.cpp
   figure.cpp
   image_compare.cpp
   output.cpp

@@ -144,6 +144,8 @@ class Axes {
   void draw(cairo_t* cr, const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
   void draw_axes(cairo_t* cr, const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
   Arranged arrange(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
+  // Sets out.legend (and, for LegendLoc::Best, out.legend_badness) clear of what `out` holds.
+  void place_legend(const Scale& scale, const detail::TextRenderer& text, const Theme& theme, Arranged& out) const;
   // Size of the legend box [pt]; zero when no artist has a label.
   std::pair<double, double> legend_size(const detail::TextRenderer& text, const Theme& theme) const;
   // Whether LegendLoc::Best (or Outside) puts the legend outside at this scale.
