@@ -12,20 +12,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "camera.hpp"
+
 namespace kneewalk::video {
 namespace {
-
-struct V3 {
-  double x, y, z;
-};
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-V3 normalized(V3 a) { return (1.0 / std::sqrt(dot(a, a))) * a; }
 
 struct Rgba {
   float r, g, b, a;
@@ -37,8 +27,8 @@ constexpr Rgba kSkyTop{0.55f, 0.68f, 0.83f, 1}, kHorizon{0.88f, 0.91f, 0.94f, 1}
 constexpr Rgba kGround{0.80f, 0.77f, 0.72f, 1};
 
 // Directions toward the lights (w = 0: directional). The key light casts the shadow.
-constexpr V3 kKeyLight{0.6, -0.45, 1.0};
-constexpr V3 kFillLight{-0.3, -1.0, 0.3};  // from the camera's side, lifting the faces it sees
+const Vec3 kKeyLight{0.6, -0.45, 1.0};
+const Vec3 kFillLight{-0.3, -1.0, 0.3};  // from the camera's side, lifting the faces it sees
 
 constexpr double kFovY = 30.0 * std::numbers::pi / 180.0;
 constexpr double kNear = 0.5, kFar = 60.0;
@@ -53,35 +43,39 @@ class Mesh {
   void clear() { data_.clear(); }
   std::size_t vertices() const { return data_.size() / 10; }
   const float* data() const { return data_.data(); }
-  V3 position(std::size_t v) const {  // each vertex is colour (4), normal (3), position (3)
+  Vec3 position(std::size_t v) const {  // each vertex is colour (4), normal (3), position (3)
     const float* p = data_.data() + 10 * v + 7;
     return {p[0], p[1], p[2]};
   }
 
-  void vertex(V3 p, V3 n, Rgba c) {
-    data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x), float(n.y), float(n.z), float(p.x),
-                               float(p.y), float(p.z)});
+  void vertex(const Vec3& p, const Vec3& n, Rgba c) {
+    data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x()), float(n.y()), float(n.z()),
+                               float(p.x()), float(p.y()), float(p.z())});
   }
-  void quad(V3 a, V3 b, V3 c, V3 d, V3 na, V3 nb, V3 nc, V3 nd, Rgba col) {
+  void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& na,
+            const Vec3& nb, const Vec3& nc, const Vec3& nd, Rgba col) {
     vertex(a, na, col), vertex(b, nb, col), vertex(c, nc, col);
     vertex(a, na, col), vertex(c, nc, col), vertex(d, nd, col);
   }
-  void flat_quad(V3 a, V3 b, V3 c, V3 d, V3 n, Rgba col) { quad(a, b, c, d, n, n, n, n, col); }
+  void flat_quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& n,
+                 Rgba col) {
+    quad(a, b, c, d, n, n, n, n, col);
+  }
 
   // Cylinder from a to b with hemispherical caps.
-  void capsule(V3 a, V3 b, double r, Rgba col) {
+  void capsule(const Vec3& a, const Vec3& b, double r, Rgba col) {
     constexpr int kSlices = 20, kCapRings = 5;
-    const V3 axis = b - a;
-    const double len = std::sqrt(dot(axis, axis));
-    const V3 w = len > 1e-9 ? (1.0 / len) * axis : V3{0, 0, 1};
-    const V3 u = normalized(cross(w, std::abs(w.y) < 0.9 ? V3{0, 1, 0} : V3{1, 0, 0}));
-    const V3 v = cross(w, u);
+    const Vec3 axis = b - a;
+    const double len = std::sqrt(axis.dot(axis));
+    const Vec3 w = len > 1e-9 ? Vec3((1.0 / len) * axis) : Vec3(0, 0, 1);
+    const Vec3 u = unit_vector(w.cross(std::abs(w.y()) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
+    const Vec3 v = w.cross(u);
     // Rings from the pole below a to the pole above b; psi is the angle from -w.
-    std::array<std::pair<double, V3>, 2 * kCapRings + 2> rings;
+    std::array<std::pair<double, Vec3>, 2 * kCapRings + 2> rings;
     for (int i = 0; i <= kCapRings; ++i) rings[i] = {0.5 * std::numbers::pi * i / kCapRings, a};
     for (int i = 0; i <= kCapRings; ++i)
       rings[kCapRings + 1 + i] = {0.5 * std::numbers::pi * (1.0 + double(i) / kCapRings), b};
-    auto normal = [&](double psi, double phi) {
+    auto normal = [&](double psi, double phi) -> Vec3 {
       return -std::cos(psi) * w + std::sin(psi) * (std::cos(phi) * u + std::sin(phi) * v);
     };
     for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
@@ -89,8 +83,8 @@ class Mesh {
       const auto [p1, c1] = rings[i + 1];
       for (int j = 0; j < kSlices; ++j) {
         const double f0 = 2 * std::numbers::pi * j / kSlices, f1 = 2 * std::numbers::pi * (j + 1) / kSlices;
-        const V3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0),
-                 n11 = normal(p1, f1);
+        const Vec3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0),
+                   n11 = normal(p1, f1);
         quad(c0 + r * n00, c0 + r * n01, c1 + r * n11, c1 + r * n10, n00, n01, n11, n10, col);
       }
     }
@@ -98,31 +92,31 @@ class Mesh {
 
   // Half-disc of radius r about centre c in the x-z plane, flat side toward the knee
   // (direction (sin a, cos a)), extruded over y in [centre.y - t/2, centre.y + t/2].
-  void foot(V3 c, double r, double shank_angle, double t, Rgba col) {
+  void foot(const Vec3& c, double r, double shank_angle, double t, Rgba col) {
     constexpr int kSegments = 28;
-    const V3 up{std::sin(shank_angle), 0, std::cos(shank_angle)};
-    const V3 side{std::cos(shank_angle), 0, -std::sin(shank_angle)};
-    const V3 half{0, 0.5 * t, 0};
-    auto rim = [&](int i) {
+    const Vec3 up{std::sin(shank_angle), 0, std::cos(shank_angle)};
+    const Vec3 side{std::cos(shank_angle), 0, -std::sin(shank_angle)};
+    const Vec3 half{0, 0.5 * t, 0};
+    auto rim = [&](int i) -> Vec3 {
       const double f = std::numbers::pi * i / kSegments;  // 0 and pi are the ends of the flat side
       return std::cos(f) * side - std::sin(f) * up;
     };
     for (int i = 0; i < kSegments; ++i) {
-      const V3 n0 = rim(i), n1 = rim(i + 1);
-      const V3 p0 = c + r * n0, p1 = c + r * n1;
+      const Vec3 n0 = rim(i), n1 = rim(i + 1);
+      const Vec3 p0 = c + r * n0, p1 = c + r * n1;
       quad(p0 - half, p1 - half, p1 + half, p0 + half, n0, n1, n1, n0, col);  // the rolling arc
       for (double s : {-1.0, 1.0}) {                                          // the two faces
-        const V3 n{0, s, 0}, o = s * half;
+        const Vec3 n{0, s, 0}, o = s * half;
         vertex(c + o, n, col), vertex(p0 + o, n, col), vertex(p1 + o, n, col);
       }
     }
-    const V3 e0 = c + r * side, e1 = c - r * side;
+    const Vec3 e0 = c + r * side, e1 = c - r * side;
     flat_quad(e0 - half, e1 - half, e1 + half, e0 + half, up, col);
   }
 
-  void box(V3 c, V3 h, Rgba col) {
+  void box(const Vec3& c, const Vec3& h, Rgba col) {
     auto p = [&](double sx, double sy, double sz) {
-      return V3{c.x + sx * h.x, c.y + sy * h.y, c.z + sz * h.z};
+      return Vec3{c.x() + sx * h.x(), c.y() + sy * h.y(), c.z() + sz * h.z()};
     };
     flat_quad(p(1, -1, -1), p(1, 1, -1), p(1, 1, 1), p(1, -1, 1), {1, 0, 0}, col);
     flat_quad(p(-1, -1, -1), p(-1, -1, 1), p(-1, 1, 1), p(-1, 1, -1), {-1, 0, 0}, col);
@@ -136,47 +130,10 @@ class Mesh {
   std::vector<float> data_;
 };
 
-using Mat4 = std::array<double, 16>;  // column-major, as glLoadMatrixd wants
-
-Mat4 perspective(double fovy, double aspect, double near, double far) {
-  const double f = 1.0 / std::tan(0.5 * fovy);
-  Mat4 m{};
-  m[0] = f / aspect;
-  m[5] = f;
-  m[10] = (far + near) / (near - far);
-  m[11] = -1.0;
-  m[14] = 2.0 * far * near / (near - far);
-  return m;
-}
-
-Mat4 look_at(V3 eye, V3 centre, V3 up) {
-  const V3 f = normalized(centre - eye);
-  const V3 s = normalized(cross(f, up));
-  const V3 u = cross(s, f);
-  return {s.x, u.x, -f.x, 0, s.y,          u.y,          -f.y,        0,
-          s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
-}
-
-Mat4 ortho(double l, double r, double b, double t) {
-  Mat4 m{};
-  m[0] = 2.0 / (r - l);
-  m[5] = 2.0 / (t - b);
-  m[10] = -1.0;
-  m[12] = -(r + l) / (r - l);
-  m[13] = -(t + b) / (t - b);
-  m[15] = 1.0;
-  return m;
-}
-
-// Projects along direction l (toward the light) onto the ground plane z = 0.
-Mat4 flatten_onto_ground(V3 l) {
-  return {1, 0, 0, 0, 0, 1, 0, 0, -l.x / l.z, -l.y / l.z, 0, 0, 0, 0, 0, 1};
-}
-
 void color(Rgba c) { glColor4f(c.r, c.g, c.b, c.a); }
 
-void light(GLenum id, V3 dir, float diffuse, float specular, Rgba tint) {
-  const GLfloat pos[4] = {float(dir.x), float(dir.y), float(dir.z), 0.0f};
+void light(GLenum id, const Vec3& dir, float diffuse, float specular, Rgba tint) {
+  const GLfloat pos[4] = {float(dir.x()), float(dir.y()), float(dir.z()), 0.0f};
   const GLfloat dif[4] = {diffuse * tint.r, diffuse * tint.g, diffuse * tint.b, 1};
   const GLfloat spec[4] = {specular, specular, specular, 1};
   const GLfloat none[4] = {0, 0, 0, 1};
@@ -319,7 +276,7 @@ void build_walker(Mesh& m, const WalkerPose& pose) {
   for (int role : {0, 1}) {
     const LegPose& leg = pose.legs[role];
     const double y = Renderer3D::leg_y(role, pose.step);
-    auto at = [&](Vec2 p) { return V3{p.x, y, p.z}; };
+    auto at = [&](Vec2 p) { return Vec3{p.x, y, p.z}; };
     const Rgba link = role == 0 ? kSupport : kSwing;
     m.capsule(at(leg.hip), at(leg.knee), 0.035, link);
     m.capsule(at(leg.knee), at(leg.foot_centre), 0.03, link);
@@ -335,7 +292,7 @@ void build_walker(Mesh& m, const WalkerPose& pose) {
 // view axis) up to the top; the fog below it has the horizon colour, so the end of the
 // ground plane never shows.
 void draw_sky() {
-  const double horizon_ndc = std::tan(kCamPitch) / std::tan(0.5 * kFovY);
+  const double horizon = horizon_ndc(kCamPitch, kFovY);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
   glDisable(GL_FOG);
@@ -346,7 +303,7 @@ void draw_sky() {
   glLoadIdentity();
   glBegin(GL_QUADS);
   color(kHorizon);
-  glVertex2d(-1, horizon_ndc), glVertex2d(1, horizon_ndc);
+  glVertex2d(-1, horizon), glVertex2d(1, horizon);
   color(kSkyTop);
   glVertex2d(1, 1), glVertex2d(-1, 1);
   glEnd();
@@ -420,10 +377,10 @@ void end_decals() {
 }
 
 // The corners of a footprint, on that foot's side.
-std::array<V3, 4> footprint_corners(const Footprint& f) {
+std::array<Vec3, 4> footprint_corners(const Footprint& f) {
   const double y = Renderer3D::leg_y(0, f.step);
-  return {V3{f.x - 0.09, y - 0.035, 0}, V3{f.x + 0.09, y - 0.035, 0}, V3{f.x + 0.09, y + 0.035, 0},
-          V3{f.x - 0.09, y + 0.035, 0}};
+  return {Vec3{f.x - 0.09, y - 0.035, 0}, Vec3{f.x + 0.09, y - 0.035, 0},
+          Vec3{f.x + 0.09, y + 0.035, 0}, Vec3{f.x - 0.09, y + 0.035, 0}};
 }
 
 void draw_shadow_decal(GLuint shadow_texture, double shadow_x, double shadow_y) {
@@ -451,7 +408,7 @@ void draw_footprints(const std::vector<Footprint>& footprints, std::size_t index
   glBegin(GL_QUADS);
   for (const Footprint& f : footprints) {
     if (f.first_sample > index) break;
-    for (const V3& c : footprint_corners(f)) glVertex3d(c.x, c.y, c.z);
+    for (const Vec3& c : footprint_corners(f)) glVertex3d(c.x(), c.y(), c.z());
   }
   glEnd();
   end_decals();
@@ -463,14 +420,13 @@ class PixelBounds {
  public:
   PixelBounds(const Mat4& view_projection, int width, int height)
       : m_(view_projection), width_(width), height_(height) {}
-  void add(V3 p) {
-    auto row = [&](int i) { return m_[i] * p.x + m_[4 + i] * p.y + m_[8 + i] * p.z + m_[12 + i]; };
-    const double w = row(3);
-    if (!(w > 1e-9)) {
+  void add(const Vec3& p) {
+    const auto pixel = project_to_pixel(m_, p, width_, height_);
+    if (!pixel) {
       behind_ = true;
       return;
     }
-    const double x = 0.5 * (row(0) / w + 1.0) * width_, y = 0.5 * (1.0 - row(1) / w) * height_;
+    const double x = pixel->x(), y = pixel->y();
     lo_x_ = std::min(lo_x_, x), hi_x_ = std::max(hi_x_, x);
     lo_y_ = std::min(lo_y_, y), hi_y_ = std::max(hi_y_, y);
   }
@@ -488,14 +444,6 @@ class PixelBounds {
   bool behind_ = false;
   double lo_x_ = 1e300, hi_x_ = -1e300, lo_y_ = 1e300, hi_y_ = -1e300;
 };
-
-Mat4 multiply(const Mat4& a, const Mat4& b) {  // column-major a * b
-  Mat4 m{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 4; ++k) m[4 * c + r] += a[4 * k + r] * b[4 * c + k];
-  return m;
-}
 
 }  // namespace
 
@@ -670,14 +618,12 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
 
   // Centred below the walker's middle along the key light, so the silhouette fits the texture.
   const Vec2 hip = pose.legs[0].hip;
-  const double shadow_x = hip.x - kKeyLight.x / kKeyLight.z * 0.5 * hip.z;
-  const double shadow_y = -kKeyLight.y / kKeyLight.z * 0.5 * hip.z;
+  const double shadow_x = hip.x - kKeyLight.x() / kKeyLight.z() * 0.5 * hip.z;
+  const double shadow_y = -kKeyLight.y() / kKeyLight.z() * 0.5 * hip.z;
   g.make_shadow(shadow_x, shadow_y);
 
-  const V3 target{camera_x_[index] + 0.15, 0.0, 0.5};
-  const V3 eye =
-      target + kCamDistance * V3{std::sin(kCamYaw) * std::cos(kCamPitch),
-                                 -std::cos(kCamYaw) * std::cos(kCamPitch), std::sin(kCamPitch)};
+  const Vec3 target{camera_x_[index] + 0.15, 0.0, 0.5};
+  const Vec3 eye = orbit_eye(target, kCamDistance, kCamYaw, kCamPitch);
   const Mat4 projection = perspective(kFovY, double(width_) / height_, kNear, kFar);
   const Mat4 view = look_at(eye, target, {0, 0, 1});
   const bool edges = supersample_ > 1 && mode_ == Supersampling::Edges;
@@ -722,11 +668,11 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
 
   // The edge layer, supersampled on a transparent background within the box it can cover. The
   // ground is not drawn here; a clip plane hides what of the walker it would.
-  PixelBounds bounds(multiply(projection, view), width_, height_);
+  PixelBounds bounds(projection * view, width_, height_);
   for (std::size_t v = 0; v < g.walker.vertices(); ++v) bounds.add(g.walker.position(v));
   for (const Footprint& f : footprints_) {
     if (f.first_sample > index) break;
-    for (const V3& c : footprint_corners(f)) bounds.add(c);
+    for (const Vec3& c : footprint_corners(f)) bounds.add(c);
   }
   const PixelBox box = bounds.box();
   if (box.empty()) return;

@@ -15,3 +15,7 @@ target_compile_definitions(video_cli_tests PRIVATE KNEEWALK_BIN="$<TARGET_FILE:k
   KNEEWALK_TELESCOPIC_SPEC="${PROJECT_SOURCE_DIR}/paper/figures/fig04.toml")
 add_dependencies(video_cli_tests kneewalk)
 gtest_discover_tests(video_cli_tests DISCOVERY_TIMEOUT 60)
+# The 3-D view's geometry (video/camera.hpp) on its own: no OSMesa context, no encoder.
+add_executable(camera_tests camera_test.cpp)
+target_link_libraries(camera_tests PRIVATE kneewalk_video GTest::gtest_main)
+gtest_discover_tests(camera_tests PROPERTIES LABELS unit)
