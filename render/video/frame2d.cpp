@@ -96,10 +96,7 @@ struct Renderer2D::Cairo {
 Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int height,
                        TraceLabels labels)
     : samples_(std::move(samples)), labels_(std::move(labels)), width_(width), height_(height) {
-  if (samples_.empty()) throw std::invalid_argument("Renderer2D: the sample sequence is empty");
-  if (width <= 0 || height <= 0)
-    throw std::invalid_argument("Renderer2D: size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " must be positive");
+  check_frame_sequence("Renderer2D", samples_.size(), width, height);
   camera_x_ = follow_camera(samples_);
   footprints_ = video::footprints(samples_);
 
@@ -369,12 +366,7 @@ void Renderer2D::draw_panel(std::size_t index) const {
 }
 
 void Renderer2D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_t stride) {
-  if (index >= samples_.size())
-    throw std::out_of_range("Renderer2D: frame " + std::to_string(index) + " requested but only " +
-                            std::to_string(samples_.size()) + " samples");
-  if (!out_rgba || stride < std::ptrdiff_t(4) * width_)
-    throw std::invalid_argument("Renderer2D: output buffer is null or its stride " +
-                                std::to_string(stride) + " < 4 * width");
+  check_render_target("Renderer2D", index, samples_.size(), out_rgba, stride, width_);
   cairo_save(cairo_->cr);
   draw_ground(index);
   draw_walker(index);

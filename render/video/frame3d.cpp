@@ -574,10 +574,7 @@ Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int heig
       height_(height),
       supersample_(supersample),
       mode_(mode) {
-  if (samples_.empty()) throw std::invalid_argument("Renderer3D: the sample sequence is empty");
-  if (width <= 0 || height <= 0)
-    throw std::invalid_argument("Renderer3D: size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " must be positive");
+  check_frame_sequence("Renderer3D", samples_.size(), width, height);
   if (supersample < 1 || supersample > 4 || std::max(width, height) * supersample > 8192)
     throw std::invalid_argument("Renderer3D: supersample " + std::to_string(supersample) +
                                 " must be in [1, 4] with the supersampled size <= 8192");
@@ -605,12 +602,7 @@ Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int heig
 Renderer3D::~Renderer3D() = default;
 
 void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_t stride) {
-  if (index >= samples_.size())
-    throw std::out_of_range("Renderer3D: frame " + std::to_string(index) + " requested but only " +
-                            std::to_string(samples_.size()) + " samples");
-  if (!out_rgba || stride < std::ptrdiff_t(4) * width_)
-    throw std::invalid_argument("Renderer3D: output buffer is null or its stride " +
-                                std::to_string(stride) + " < 4 * width");
+  check_render_target("Renderer3D", index, samples_.size(), out_rgba, stride, width_);
   Gl& g = *gl_;
   g.make_current();
   const WalkerPose& pose = samples_[index].pose;

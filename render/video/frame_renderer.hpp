@@ -16,4 +16,13 @@ class FrameRenderer {
   virtual void render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_t stride) = 0;
 };
 
+// What every renderer's constructor checks before it builds anything: a sequence to draw and a
+// positive size. Throws std::invalid_argument, naming the renderer `who`.
+void check_frame_sequence(const char* who, std::size_t samples, int width, int height);
+
+// What every render() checks before it draws: an index within the sequence (std::out_of_range
+// otherwise) and a buffer with room for `width` pixels a row (std::invalid_argument otherwise).
+void check_render_target(const char* who, std::size_t index, std::size_t samples,
+                         const std::uint8_t* out_rgba, std::ptrdiff_t stride, int width);
+
 }  // namespace kneewalk::video
