@@ -117,13 +117,13 @@ plot::Raster BasinRaster::classes() const {
 }
 
 namespace {
-plot::Range cells(const PlotAxis& a) {
+Interval cells(const PlotAxis& a) {
   const double h = a.n > 1 ? (a.hi_plot() - a.lo_plot()) / (a.n - 1) : 1.0;
   return {a.lo_plot() - h / 2, a.hi_plot() + h / 2};
 }
 }  // namespace
-plot::Range BasinRaster::cell_x() const { return cells(x_axis); }
-plot::Range BasinRaster::cell_y() const { return cells(y_axis); }
+Interval BasinRaster::cell_x() const { return cells(x_axis); }
+Interval BasinRaster::cell_y() const { return cells(y_axis); }
 
 double BasinRaster::plot_coord(const nlohmann::json& p, int which) const {
   const PlotAxis& a = which == 0 ? x_axis : y_axis;

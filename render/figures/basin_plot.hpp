@@ -40,8 +40,8 @@ class BasinRaster {
   PlotAxis x_axis, y_axis;
   plot::Raster membership() const;  // black basin on white
   plot::Raster classes() const;     // coloured by class
-  plot::Range cell_x() const;       // extent of the cells (nodes ± half a cell), plot units
-  plot::Range cell_y() const;
+  Interval cell_x() const;       // extent of the cells (nodes ± half a cell), plot units
+  Interval cell_y() const;
   double plot_coord(const nlohmann::json& section_point, int which) const;  // which: 0 x, 1 y
   std::string caption(const nlohmann::json& fixed_point) const;  // e.g. "θ1 = −0.2548 rad"
   std::size_t count(int k) const;

@@ -17,7 +17,7 @@
 namespace kneewalk::plot {
 namespace detail {
 
-Range checked_range(double lo, double hi, const char* what) {
+Interval checked_range(double lo, double hi, const char* what) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
     throw std::invalid_argument(std::string("kneewalk::plot: ") + what + " needs finite lo < hi");
   return {lo, hi};
@@ -35,10 +35,10 @@ namespace {
 using detail::Artist;
 using detail::TextFont;
 
-std::optional<Range> merge(std::optional<Range> a, std::optional<Range> b) {
+std::optional<Interval> merge(std::optional<Interval> a, std::optional<Interval> b) {
   if (!a) return b;
   if (!b) return a;
-  return Range{std::min(a->lo, b->lo), std::max(a->hi, b->hi)};
+  return Interval{std::min(a->lo, b->lo), std::max(a->hi, b->hi)};
 }
 
 // The part of a segment inside a rectangle, if any.
@@ -123,10 +123,10 @@ Color Axes::next_color() { return palette::cycle[colors_used_++ % palette::cycle
 
 void Axes::add(std::unique_ptr<Artist> artist) { artists_.push_back(std::move(artist)); }
 
-Range Axes::auto_range(bool x_axis) const {
-  std::optional<Range> padded, tight;
+Interval Axes::auto_range(bool x_axis) const {
+  std::optional<Interval> padded, tight;
   for (const auto& a : artists_) {
-    std::optional<Range>& into = a->padded() ? padded : tight;
+    std::optional<Interval>& into = a->padded() ? padded : tight;
     into = merge(into, a->extent(x_axis));
   }
   if (!padded && !tight) return {0.0, 1.0};
@@ -134,22 +134,22 @@ Range Axes::auto_range(bool x_axis) const {
     const double span = padded->span();
     // A single value gets a window around it instead of a zero-width axis.
     const double pad = span > 0 ? margin_ * span : (padded->lo != 0 ? 0.05 * std::abs(padded->lo) : 0.5);
-    padded = Range{padded->lo - pad, padded->hi + pad};
+    padded = Interval{padded->lo - pad, padded->hi + pad};
   }
   return *merge(padded, tight);
 }
 
 Axes::Scale Axes::resolve(const Rect& area, const detail::TextRenderer& text, const Theme& theme) const {
-  Range xr = x_.limits.value_or(auto_range(true));
-  Range yr = y_.limits.value_or(auto_range(false));
+  Interval xr = x_.limits.value_or(auto_range(true));
+  Interval yr = y_.limits.value_or(auto_range(false));
   if (equal_aspect_ && area.w > 0 && area.h > 0) {
     const double s = std::min(area.w / xr.span(), area.h / yr.span());  // pt per data unit
     // keep < 0: the lower limit stays; > 0: the upper; 0: centred.
-    auto grow = [](Range r, double span, int keep) {
-      if (keep < 0) return Range{r.lo, r.lo + span};
-      if (keep > 0) return Range{r.hi - span, r.hi};
+    auto grow = [](Interval r, double span, int keep) {
+      if (keep < 0) return Interval{r.lo, r.lo + span};
+      if (keep > 0) return Interval{r.hi - span, r.hi};
       const double c = 0.5 * (r.lo + r.hi);
-      return Range{c - 0.5 * span, c + 0.5 * span};
+      return Interval{c - 0.5 * span, c + 0.5 * span};
     };
     const Anchor a = aspect_anchor_;
     const int keep_x = (a == Anchor::TopLeft || a == Anchor::Left || a == Anchor::BottomLeft)      ? -1

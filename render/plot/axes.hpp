@@ -36,8 +36,8 @@ struct Raster {
 };
 
 struct DataBox {
-  Range x;
-  Range y;
+  Interval x;
+  Interval y;
 };
 
 // What one panel drew, in figure points: the plot's own geometry, for tests of placement.
@@ -97,7 +97,7 @@ class Axes {
   void fill_between(std::span<const double> x, std::span<const double> y1, std::span<const double> y2,
                     FillStyle style = {});
   void polygon(std::span<const double> x, std::span<const double> y, FillStyle style = {});
-  void image(const Raster& raster, Range x, Range y);
+  void image(const Raster& raster, Interval x, Interval y);
   void text(double x, double y, std::string markup, TextStyle style = {});
   // Text at `text_at` with an arrow from its box to `target` (data coordinates).
   void annotate(std::string markup, Point text_at, Point target, TextStyle style = {},
@@ -110,7 +110,7 @@ class Axes {
   friend class Figure;
 
   struct AxisState {
-    std::optional<Range> limits;
+    std::optional<Interval> limits;
     std::string label;
     std::optional<std::vector<double>> ticks;
     bool visible = true;
@@ -138,7 +138,7 @@ class Axes {
 
   Color next_color();
   void add(std::unique_ptr<detail::Artist> artist);
-  Range auto_range(bool x_axis) const;
+  Interval auto_range(bool x_axis) const;
   Scale resolve(const Rect& area, const detail::TextRenderer& text, const Theme& theme) const;
   Insets insets(const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;
   void draw(cairo_t* cr, const Scale& scale, const detail::TextRenderer& text, const Theme& theme) const;

@@ -42,11 +42,11 @@ using detail::LegendEntry;
 using detail::TextFont;
 using detail::TextSize;
 
-std::optional<Range> finite_range(std::span<const double> v) {
-  std::optional<Range> r;
+std::optional<Interval> finite_range(std::span<const double> v) {
+  std::optional<Interval> r;
   for (double d : v) {
     if (!std::isfinite(d)) continue;
-    if (!r) r = Range{d, d};
+    if (!r) r = Interval{d, d};
     r->lo = std::min(r->lo, d);
     r->hi = std::max(r->hi, d);
   }
@@ -63,7 +63,7 @@ class Series final : public Artist {
  public:
   Series(std::span<const double> x, std::span<const double> y, SeriesStyle s)
       : x_(x.begin(), x.end()), y_(y.begin(), y.end()), s_(std::move(s)) {}
-  std::optional<Range> extent(bool x_axis) const override { return finite_range(x_axis ? x_ : y_); }
+  std::optional<Interval> extent(bool x_axis) const override { return finite_range(x_axis ? x_ : y_); }
   std::optional<LegendEntry> legend() const override {
     if (s_.label.empty()) return std::nullopt;
     return LegendEntry{s_.label, s_, std::nullopt};
@@ -112,17 +112,17 @@ class Series final : public Artist {
 class RefLine final : public Artist {
  public:
   RefLine(double v, bool horizontal, SeriesStyle s) : v_(v), horizontal_(horizontal), s_(std::move(s)) {}
-  std::optional<Range> extent(bool x_axis) const override {
+  std::optional<Interval> extent(bool x_axis) const override {
     if (x_axis == horizontal_) return std::nullopt;
-    return Range{v_, v_};
+    return Interval{v_, v_};
   }
   std::optional<LegendEntry> legend() const override {
     if (s_.label.empty()) return std::nullopt;
     return LegendEntry{s_.label, s_, std::nullopt};
   }
   void draw(const DrawContext& dc) const override {
-    const Range& xl = dc.t.xlim();
-    const Range& yl = dc.t.ylim();
+    const Interval& xl = dc.t.xlim();
+    const Interval& yl = dc.t.ylim();
     const Point a = horizontal_ ? dc.t(xl.lo, v_) : dc.t(v_, yl.lo);
     const Point b = horizontal_ ? dc.t(xl.hi, v_) : dc.t(v_, yl.hi);
     cairo_move_to(dc.cr, a.x, a.y);
@@ -132,8 +132,8 @@ class RefLine final : public Artist {
     cairo_stroke(dc.cr);
   }
   void lines(const Transform& t, std::vector<Segment>& out) const override {
-    const Range& xl = t.xlim();
-    const Range& yl = t.ylim();
+    const Interval& xl = t.xlim();
+    const Interval& yl = t.ylim();
     out.push_back(horizontal_ ? Segment{t(xl.lo, v_), t(xl.hi, v_)} : Segment{t(v_, yl.lo), t(v_, yl.hi)});
   }
 
@@ -146,7 +146,7 @@ class RefLine final : public Artist {
 class Fill final : public Artist {
  public:
   Fill(std::vector<double> x, std::vector<double> y, FillStyle s) : x_(std::move(x)), y_(std::move(y)), s_(std::move(s)) {}
-  std::optional<Range> extent(bool x_axis) const override { return finite_range(x_axis ? x_ : y_); }
+  std::optional<Interval> extent(bool x_axis) const override { return finite_range(x_axis ? x_ : y_); }
   std::optional<LegendEntry> legend() const override {
     if (s_.label.empty()) return std::nullopt;
     return LegendEntry{s_.label, std::nullopt, s_};
@@ -174,7 +174,7 @@ class Fill final : public Artist {
 
 class Image final : public Artist {
  public:
-  Image(const Raster& r, Range x, Range y) : x_(x), y_(y) {
+  Image(const Raster& r, Interval x, Interval y) : x_(x), y_(y) {
     if (r.width <= 0 || r.height <= 0 || (r.channels != 3 && r.channels != 4) ||
         r.pixels.size() != static_cast<std::size_t>(r.width) * r.height * r.channels)
       throw std::invalid_argument("kneewalk::plot: image: raster needs width*height*channels bytes, channels 3 or 4");
@@ -195,7 +195,7 @@ class Image final : public Artist {
     }
     cairo_surface_mark_dirty(surface_.get());
   }
-  std::optional<Range> extent(bool x_axis) const override { return x_axis ? x_ : y_; }
+  std::optional<Interval> extent(bool x_axis) const override { return x_axis ? x_ : y_; }
   bool padded() const override { return false; }
   void draw(const DrawContext& dc) const override {
     const Point tl = dc.t(x_.lo, y_.hi);
@@ -210,7 +210,7 @@ class Image final : public Artist {
 
  private:
   detail::SurfacePtr surface_;
-  Range x_, y_;
+  Interval x_, y_;
 };
 
 class Text final : public Artist {
@@ -286,7 +286,7 @@ class Custom final : public Artist {
     const std::vector<Segment> mine = lines_(t);
     out.insert(out.end(), mine.begin(), mine.end());
   }
-  std::optional<Range> extent(bool x_axis) const override {
+  std::optional<Interval> extent(bool x_axis) const override {
     if (!box_) return std::nullopt;
     return x_axis ? box_->x : box_->y;
   }
@@ -350,7 +350,7 @@ void Axes::polygon(std::span<const double> x, std::span<const double> y, FillSty
                              std::move(style)));
 }
 
-void Axes::image(const Raster& raster, Range x, Range y) {
+void Axes::image(const Raster& raster, Interval x, Interval y) {
   add(std::make_unique<Image>(raster, detail::checked_range(x.lo, x.hi, "image x"),
                               detail::checked_range(y.lo, y.hi, "image y")));
 }

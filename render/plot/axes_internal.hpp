@@ -42,7 +42,7 @@ class Artist {
  public:
   virtual ~Artist() = default;
   // Data extent along one axis, for autoscaling; none: does not take part.
-  virtual std::optional<Range> extent(bool /*x_axis*/) const { return std::nullopt; }
+  virtual std::optional<Interval> extent(bool /*x_axis*/) const { return std::nullopt; }
   // Rasters define their own extent exactly; other extents get the axes' margin.
   virtual bool padded() const { return true; }
   virtual bool clipped() const { return true; }
@@ -56,7 +56,7 @@ class Artist {
 };
 
 // Limits and markup are checked where they are set, so a mistake fails at its call.
-Range checked_range(double lo, double hi, const char* what);
+Interval checked_range(double lo, double hi, const char* what);
 std::string checked_markup(std::string markup);
 
 // The font of a text or annotation label: the theme's unless the style names a size or weight.
@@ -67,7 +67,7 @@ void paint_fill(cairo_t* cr, const FillStyle& s);
 
 // Ticks for one axis over range `r`, `length` points long: the manual ones inside the range,
 // or else the densest nice set whose labels do not collide. `labels` gets their text.
-std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Range r, double length,
+std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Interval r, double length,
                                bool horizontal, const TextRenderer& text, const TextFont& font,
                                TickLabels& labels);
 

@@ -15,7 +15,7 @@
 namespace kneewalk::plot {
 namespace detail {
 
-std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Range r, double length,
+std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Interval r, double length,
                                bool horizontal, const TextRenderer& text, const TextFont& font,
                                TickLabels& labels) {
   std::vector<double> ticks;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "geometry/interval.hpp"
+
 namespace kneewalk::plot {
 
 struct Point {
@@ -62,12 +64,6 @@ inline bool inside(const Point& p, const Rect& r) { return p.x > r.x && p.x < r.
 
 inline Rect inflated(const Rect& r, double by) { return {r.x - by, r.y - by, r.w + 2 * by, r.h + 2 * by}; }
 
-// A closed data interval; lo > hi is never stored (setters sort).
-struct Range {
-  double lo = 0.0;
-  double hi = 1.0;
-  double span() const { return hi - lo; }
-};
 
 // Where a text's bounding box is pinned to its position.
 enum class Anchor { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };
@@ -96,7 +92,7 @@ constexpr Point anchor_gap(Anchor a, double gap) {
 class Transform {
  public:
   Transform() = default;
-  Transform(Rect area, Range x, Range y) : area_(area), x_(x), y_(y) {}
+  Transform(Rect area, Interval x, Interval y) : area_(area), x_(x), y_(y) {}
 
   Point operator()(double x, double y) const { return {to_x(x), to_y(y)}; }
   double to_x(double x) const { return area_.x + (x - x_.lo) * scale_x(); }
@@ -106,13 +102,13 @@ class Transform {
   double scale_y() const { return area_.h / y_.span(); }
 
   const Rect& area() const { return area_; }
-  const Range& xlim() const { return x_; }
-  const Range& ylim() const { return y_; }
+  const Interval& xlim() const { return x_; }
+  const Interval& ylim() const { return y_; }
 
  private:
   Rect area_{0, 0, 1, 1};
-  Range x_;
-  Range y_;
+  Interval x_;
+  Interval y_;
 };
 
 }  // namespace kneewalk::plot

@@ -50,8 +50,8 @@ std::vector<Vec2> sole_outline(const LegPose& leg, double half_span, int segment
   return out;
 }
 
-Range pose_extent(const WalkerPose& pose, const StickStyle& style) {
-  Range r{pose.legs[0].hip.x, pose.legs[0].hip.x};
+Interval pose_extent(const WalkerPose& pose, const StickStyle& style) {
+  Interval r{pose.legs[0].hip.x, pose.legs[0].hip.x};
   auto grow = [&](const Vec2& v) { r = {std::min(r.lo, v.x), std::max(r.hi, v.x)}; };
   for (const LegPose& leg : pose.legs) {
     for (const Vec2& v : {leg.hip, leg.knee, leg.foot_centre}) grow(v);

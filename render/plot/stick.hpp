@@ -47,7 +47,7 @@ std::vector<Vec2> foot_outline(const LegPose& leg, int segments = 32);
 // through the centre, as `segments` + 1 points.
 std::vector<Vec2> sole_outline(const LegPose& leg, double half_span, int segments = 16);
 // Horizontal extent [m] of what draw_sticks draws of one pose (legs and feet).
-Range pose_extent(const WalkerPose& pose, const StickStyle& style = {});
+Interval pose_extent(const WalkerPose& pose, const StickStyle& style = {});
 // The smallest StickStyle::dx with which no pose's extent reaches into the next one's, less
 // `gap` [m]: successive poses side by side, none overprinting another.
 double spacing_apart(std::span<const WalkerPose> poses, double gap, const StickStyle& style = {});

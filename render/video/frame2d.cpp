@@ -41,7 +41,7 @@ enum class Align { Left, Centre, Right };
 struct Renderer2D::Trace {
   const char* label;
   double (*value)(const AnimationSample&);
-  Range range;
+  Interval range;
   const char* format;  // printf format of one value, with its unit
   Rgb colour;
 };
@@ -108,7 +108,7 @@ Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int heig
       hi = std::max(hi, f(s));
     }
     const double pad = hi > lo ? 0.08 * (hi - lo) : std::max(1e-3, 0.1 * std::abs(hi));
-    return Range{lo - pad, hi + pad};
+    return Interval{lo - pad, hi + pad};
   };
   actuated_ = range(actuated);
   energy_ = range(energy_j);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "frame_renderer.hpp"
+#include "geometry/interval.hpp"
 #include "geometry/pose.hpp"
 #include "track.hpp"
 
@@ -32,9 +33,6 @@ class Renderer2D final : public FrameRenderer {
 
  private:
   struct Cairo;
-  struct Range {
-    double lo, hi;
-  };
   struct Trace;
 
   void draw_ground(std::size_t index) const;
@@ -48,7 +46,7 @@ class Renderer2D final : public FrameRenderer {
   int width_, height_;
   std::vector<double> camera_x_;
   std::vector<Footprint> footprints_;
-  Range actuated_, energy_, effort_;
+  Interval actuated_, energy_, effort_;
   // Layout in pixels, fixed for the whole video.
   double unit_, metre_, ground_y_, walker_x_;
   std::array<double, 4> panel_;  // x, y, w, h

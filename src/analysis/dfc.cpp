@@ -110,7 +110,7 @@ double controlled_radius(const Linearisation& l, const Control& c) {
   return std::abs(controlled_multipliers(l, c)[0]);
 }
 
-std::vector<GainInterval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
+std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
                                             int samples) {
   auto rho = [&](double K) { return controlled_radius(l, Control{.gain = K, .state = state}); };
   // The boundary between two scanned gains, by bisection on ρ − 1.
@@ -121,7 +121,7 @@ std::vector<GainInterval> stabilising_gains(const Linearisation& l, Feedback sta
     }
     return stable;
   };
-  std::vector<GainInterval> out;
+  std::vector<Interval> out;
   const int n = std::max(samples, 2);
   bool inside = false;
   double prev_K = k_lo;

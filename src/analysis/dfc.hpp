@@ -17,6 +17,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "analysis/gait.hpp"
+#include "geometry/interval.hpp"
 
 namespace kneewalk::analysis::dfc {
 
@@ -89,10 +90,7 @@ double controlled_radius(const Linearisation& l, const Control& c);
 
 // The gains in [k_lo, k_hi] that stabilise the orbit (spectral radius < 1): a scan of `samples`
 // gains, each interval's ends refined by bisection to 1e-10 in K.
-struct GainInterval {
-  double lo = 0.0, hi = 0.0;
-};
-std::vector<GainInterval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
+std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
                                             int samples);
 
 // A controlled walk from (s0, s0) of up to `steps` steps (stops at the first failure); its

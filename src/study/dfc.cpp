@@ -27,7 +27,7 @@ sim::SimOptions sim_options(sim::Scuffing s) {
   return so;
 }
 
-nlohmann::json intervals_json(const std::vector<analysis::dfc::GainInterval>& v) {
+nlohmann::json intervals_json(const std::vector<Interval>& v) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& i : v) out.push_back({i.lo, i.hi});
   return out;

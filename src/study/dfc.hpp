@@ -36,7 +36,7 @@ struct RegionValue {
   std::string failure;             // otherwise why
   double rho_uncontrolled = 0.0;
   std::vector<double> rho;         // [K sample]
-  std::vector<std::vector<analysis::dfc::GainInterval>> by_state;  // stabilising K per state th1, dth1, dth2
+  std::vector<std::vector<Interval>> by_state;  // stabilising K per state th1, dth1, dth2
   double rho_at_gain = 0.0;        // the controlled radius at control.gain
 };
 struct Region {
