@@ -1,5 +1,6 @@
-# The figure registry, in halves: the compute stages (linked by `kneewalk`, which must not load
-# the drawing stack) and the render stages (`kneewalk-draw`); the whole pairs them for the tests.
+# The figure registry, one table (figure_table.hpp) in halves: the compute stages (linked by
+# `kneewalk`, which must not load the drawing stack) and the render stages (`kneewalk-draw`);
+# the whole pairs them for the tests.
 add_library(kneewalk_pipeline_data STATIC data_stages.cpp)
 target_include_directories(kneewalk_pipeline_data PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(kneewalk_pipeline_data PUBLIC kneewalk_figures kneewalk_base tomlplusplus::tomlplusplus)

@@ -1,25 +1,15 @@
 #include "pipeline/figure_registry.hpp"
 
-#include <stdexcept>
-
-#include "pipeline/data_stages.hpp"
-#include "pipeline/render_stages.hpp"
+#include "pipeline/figure_table.hpp"
 #include "pipeline/stage_lookup.hpp"
 
 namespace kneewalk::pipeline {
 
 const std::map<std::string, FigureStages>& figure_registry() {
-  static const std::map<std::string, FigureStages> registry = [] {
-    std::map<std::string, FigureStages> r;
-    for (const auto& [id, data] : data_stages()) {
-      const auto render = render_stages().find(id);
-      if (render == render_stages().end()) throw std::logic_error("figure '" + id + "' has a compute stage and no render stage");
-      r.emplace(id, FigureStages{data, render->second});
-    }
-    for (const auto& [id, render] : render_stages())
-      if (!r.count(id)) throw std::logic_error("figure '" + id + "' has a render stage and no compute stage");
-    return r;
-  }();
+  using namespace figures;
+#define KNEEWALK_BOTH_COLUMNS(id, compute, render) {id, FigureStages{compute, render}},
+  static const std::map<std::string, FigureStages> registry{KNEEWALK_FIGURE_TABLE(KNEEWALK_BOTH_COLUMNS)};
+#undef KNEEWALK_BOTH_COLUMNS
   return registry;
 }
 

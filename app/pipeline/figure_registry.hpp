@@ -1,8 +1,8 @@
 #pragma once
 // The figure registry whole: every figure id with the compute stage that writes its datasets
-// and the render stage that draws them, paired from the two halves (data_stages.hpp for
-// `kneewalk`, render_stages.hpp for `kneewalk-draw`), which must list the same ids. The image
-// tests read it; it sits above both halves (it links the compute layers and the renderers).
+// and the render stage that draws them, both columns of figure_table.hpp (data_stages.hpp keeps
+// the first for `kneewalk`, render_stages.hpp the second for `kneewalk-draw`). The image tests
+// read it; it sits above both halves (it links the compute layers and the renderers).
 #include <map>
 #include <string>
 
@@ -16,8 +16,7 @@ struct FigureStages {
   figures::RenderFn render;
 };
 
-// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/. Throws std::logic_error
-// when one half names an id the other does not.
+// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/.
 const std::map<std::string, FigureStages>& figure_registry();
 // Throws std::runtime_error naming the id and the known ones.
 const FigureStages& figure_stages(const std::string& id);

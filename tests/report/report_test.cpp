@@ -343,24 +343,20 @@ TEST(PageInTheCheckout, SourceLinksAreRelativeToTheRepository) {
   EXPECT_GE(links, 48);
 }
 
-// The link table against the registry: each id of app/pipeline's two stage tables has its row,
-// and the row's files define that id's compute and render functions.
+// The link table against the registry: each row of app/pipeline's figure table has its row
+// here, and the row's files define that id's compute and render functions.
 TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
-  const auto stages = [](const char* file) {
-    const std::string text = slurp(kSource / file);
-    std::map<std::string, std::string> by_id;
-    const std::regex entry(R"re(\{"([a-z0-9_]+)", ([a-z0-9_]+)\})re");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it)
-      by_id[(*it)[1]] = (*it)[2];
-    return by_id;
-  };
-  const auto data = stages("app/pipeline/data_stages.cpp"), render = stages("app/pipeline/render_stages.cpp");
-  ASSERT_GT(data.size(), 20u);
-  EXPECT_EQ(data.size(), kneewalk::figures::figure_sources().size()) << "the table has ids the registry has not, or lacks some";
-  for (const auto& [id, fn] : data) {
+  const std::string table = slurp(kSource / "app/pipeline/figure_table.hpp");
+  std::map<std::string, std::pair<std::string, std::string>> stages;  // id -> (compute, render)
+  const std::regex row(R"re(ROW\("([a-z0-9_]+)", ([a-z0-9_]+), ([a-z0-9_]+)\))re");
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it)
+    stages[(*it)[1]] = {(*it)[2], (*it)[3]};
+  ASSERT_GT(stages.size(), 20u);
+  EXPECT_EQ(stages.size(), kneewalk::figures::figure_sources().size()) << "the table has ids the registry has not, or lacks some";
+  for (const auto& [id, fns] : stages) {
     const kneewalk::figures::FigureSources* src = kneewalk::figures::figure_sources(id);
     ASSERT_NE(src, nullptr) << "no sources for " << id;
-    for (const auto& [file, function] : {std::pair{src->compute, fn}, std::pair{src->render, render.at(id)}}) {
+    for (const auto& [file, function] : {std::pair{src->compute, fns.first}, std::pair{src->render, fns.second}}) {
       ASSERT_TRUE(fs::is_regular_file(kSource / file)) << id << ": " << file << " does not exist";
       EXPECT_TRUE(std::regex_search(slurp(kSource / file), std::regex("\\n[A-Za-z][^\\n;]*\\b" + function + "\\(")))
           << id << ": " << file << " does not define " << function;
