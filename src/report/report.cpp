@@ -14,10 +14,10 @@
 #include <sys/utsname.h>
 #include <nlohmann/json.hpp>
 
+#include "spec/figure_contract.hpp"
 #include "spec/spec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
-#include "report/figure_sources.hpp"
 
 namespace kneewalk::figures {
 
@@ -503,8 +503,8 @@ ReportSummary write_report(const ReportInputs& in) {
     o.data_cmd = "kneewalk figure-data " + f.id + " --spec " + o.spec_path + ci + " --out figures/data";
     o.render_cmd = "kneewalk figure-render " + f.id + " --spec " + o.spec_path + ci + " --data figures/data --out figures/" + f.id;
     // Once installed there is no source tree: the paths are shown, not linked.
-    if (const FigureSources* src = figure_sources(f.id))
-      for (const std::string& file : {src->compute, src->render}) {
+    if (const FigureContract* contract = find_figure_contract(f.id))
+      for (const std::string& file : {contract->compute_source, contract->render_source}) {
         const fs::path at = fs::path(in.source_root) / file;
         o.code.emplace_back(fs::exists(at) ? link_from(at, in.out_dir) : "", file);
       }

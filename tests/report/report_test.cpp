@@ -17,8 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "report/claims.hpp"
-#include "report/figure_sources.hpp"
 #include "report/report.hpp"
+#include "spec/figure_contract.hpp"
 #include "spec/spec.hpp"
 
 namespace fs = std::filesystem;
@@ -343,8 +343,9 @@ TEST(PageInTheCheckout, SourceLinksAreRelativeToTheRepository) {
   EXPECT_GE(links, 48);
 }
 
-// The link table against the registry: each row of app/pipeline's figure table has its row
-// here, and the row's files define that id's compute and render functions.
+// The links come from the figure contracts' sources, checked against the registry: each row of
+// app/pipeline's figure table has its contract, and the contract's files define that row's
+// compute and render functions.
 TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
   const std::string table = slurp(kSource / "app/pipeline/figure_table.hpp");
   std::map<std::string, std::pair<std::string, std::string>> stages;  // id -> (compute, render)
@@ -352,11 +353,11 @@ TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
   for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it)
     stages[(*it)[1]] = {(*it)[2], (*it)[3]};
   ASSERT_GT(stages.size(), 20u);
-  EXPECT_EQ(stages.size(), kneewalk::figures::figure_sources().size()) << "the table has ids the registry has not, or lacks some";
+  EXPECT_EQ(stages.size(), kneewalk::figures::figure_contracts().size()) << "the contracts have ids the registry has not, or lack some";
   for (const auto& [id, fns] : stages) {
-    const kneewalk::figures::FigureSources* src = kneewalk::figures::figure_sources(id);
-    ASSERT_NE(src, nullptr) << "no sources for " << id;
-    for (const auto& [file, function] : {std::pair{src->compute, fns.first}, std::pair{src->render, fns.second}}) {
+    const kneewalk::figures::FigureContract* contract = kneewalk::figures::find_figure_contract(id);
+    ASSERT_NE(contract, nullptr) << "no contract for " << id;
+    for (const auto& [file, function] : {std::pair{contract->compute_source, fns.first}, std::pair{contract->render_source, fns.second}}) {
       ASSERT_TRUE(fs::is_regular_file(kSource / file)) << id << ": " << file << " does not exist";
       EXPECT_TRUE(std::regex_search(slurp(kSource / file), std::regex("\\n[A-Za-z][^\\n;]*\\b" + function + "\\(")))
           << id << ": " << file << " does not define " << function;
@@ -365,7 +366,7 @@ TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
   for (const char* dir : {"paper/figures", "paper/extra"})
     for (const auto& e : fs::directory_iterator(kSource / dir)) {
       if (e.path().extension() != ".toml") continue;
-      EXPECT_NE(kneewalk::figures::figure_sources(e.path().stem().string()), nullptr) << e.path();
+      EXPECT_NE(kneewalk::figures::find_figure_contract(e.path().stem().string()), nullptr) << e.path();
     }
 }
 
