@@ -12,7 +12,7 @@
 namespace kneewalk::figures {
 
 void dfc_region_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
   const auto am = d.numbers("Am"), K = d.numbers("K"), rho = d.numbers("rho");
@@ -59,7 +59,7 @@ void dfc_region_render(const Spec& spec, const std::string& data_dir, const std:
 }
 
 void dfc_compare_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 2);
   const nlohmann::json side = io::read_sidecar(path);
   const auto k = d.numbers("k");

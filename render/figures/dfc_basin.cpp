@@ -11,7 +11,7 @@
 namespace kneewalk::figures {
 
 void dfc_basin_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
   const nlohmann::json& grids = side.at("grids");

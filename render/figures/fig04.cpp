@@ -9,7 +9,7 @@
 namespace kneewalk::figures {
 
 void fig04_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 2);
   const nlohmann::json meta = io::read_sidecar(path);
   plot::Figure fig = make_figure(spec, 4, 2, meta);
@@ -69,7 +69,7 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
   g.set_ylabel("Foot clearance [m]");
 
   plot::Axes& s = fig.add_panel(3, 0, 1, 2);
-  std::vector<WalkerPose> poses = io::read_poses(io::read_csv(data_dir + "/" + spec.id() + "_sticks.csv", 1));
+  std::vector<WalkerPose> poses = io::read_poses(io::read_csv(dataset_path(data_dir, spec.id(), "_sticks"), 1));
   // Start the diagram at x = 0 (the transient has walked some metres before).
   const double x0 = poses.front().legs[0].foot_centre.x;
   for (auto& p : poses)

@@ -6,7 +6,7 @@
 namespace kneewalk::figures {
 
 void double_pendulum_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 2);
   plot::Figure fig = make_figure(spec, 1, 1, io::read_sidecar(path));
   fig.set_panel_labels(plot::PanelLabels::None);

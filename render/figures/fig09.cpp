@@ -6,7 +6,7 @@
 namespace kneewalk::figures {
 
 void fig09_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
   plot::Figure fig = make_figure(spec, 1, 1, side);

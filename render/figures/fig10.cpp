@@ -13,7 +13,7 @@
 namespace kneewalk::figures {
 
 void fig10_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 2);
   plot::Figure fig = make_figure(spec, 4, 2, io::read_sidecar(path));
   const auto t = d.numbers("t"), step = d.numbers("step");
@@ -60,7 +60,7 @@ void fig10_render(const Spec& spec, const std::string& data_dir, const std::stri
 }
 
 void fig11_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   std::vector<WalkerPose> poses = io::read_poses(d);
   if (poses.empty()) throw std::runtime_error(path + ": no postures");

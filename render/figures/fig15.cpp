@@ -70,7 +70,7 @@ void draw(const Spec& spec, const io::Dataset& d, const nlohmann::json& side, co
 }  // namespace
 
 void fig15_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
   draw(spec, d, side, out_base, false);

@@ -1,10 +1,12 @@
 #pragma once
 // The render stage of the figure pipeline: reads datasets written by the compute stage and
-// writes <out_base>.png, .pdf and .svg. Renderers never call the simulator.
+// writes <out_base>.png, .pdf and .svg. Renderers never call the simulator: they open their
+// datasets through the figure's contract (dataset_path).
 #include <functional>
 #include <map>
 #include <string>
 
+#include "spec/figure_contract.hpp"
 #include "spec/spec.hpp"
 #include "io/dataset.hpp"
 #include "plot/figure.hpp"

@@ -6,12 +6,12 @@
 namespace kneewalk::figures {
 
 void optimize_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string base = data_dir + "/" + spec.id();
-  const io::Dataset prof = io::read_csv(base + ".csv", 1);
-  const io::Dataset gait = io::read_csv(base + "_gait.csv", 2);
-  const io::Dataset front = io::read_csv(base + "_pareto.csv", 1);
-  const nlohmann::json side = io::read_sidecar(base + ".csv");
-  const nlohmann::json pareto_side = io::read_sidecar(base + "_pareto.csv");
+  const std::string path = dataset_path(data_dir, spec.id()), pareto = dataset_path(data_dir, spec.id(), "_pareto");
+  const io::Dataset prof = io::read_csv(path, 1);
+  const io::Dataset gait = io::read_csv(dataset_path(data_dir, spec.id(), "_gait"), 2);
+  const io::Dataset front = io::read_csv(pareto, 1);
+  const nlohmann::json side = io::read_sidecar(path);
+  const nlohmann::json pareto_side = io::read_sidecar(pareto);
   plot::Figure fig = make_figure(spec, 3, 2, side);
   auto black = [](plot::LineStyle ls, std::string label = {}) {
     return plot::SeriesStyle{.color = plot::palette::black, .width = 0.9, .line = ls, .label = std::move(label)};

@@ -40,9 +40,9 @@ void plot_branch(plot::Axes& ax, const std::vector<double>& x, const std::vector
 }  // namespace
 
 void orbit_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
-  const io::Dataset br = io::read_csv(data_dir + "/" + spec.id() + "_branches.csv");
+  const io::Dataset br = io::read_csv(dataset_path(data_dir, spec.id(), "_branches"));
   const nlohmann::json side = io::read_sidecar(path);
   const std::string xname = spec.text("bifurcation.param");
   const auto radii = side.at("radii").get<std::vector<double>>();

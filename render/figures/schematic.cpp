@@ -274,7 +274,7 @@ plot::DataBox extent(const std::vector<const SchematicMark*>& marks) {
 }  // namespace
 
 void schematic_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const Schematic s = Schematic::from_dataset(io::read_csv(path, 1));
   const int panels = std::max(1, s.panels());
   plot::Figure fig = make_figure(spec, 1, panels, io::read_sidecar(path));

@@ -8,7 +8,7 @@
 namespace kneewalk::figures {
 
 void speed_radius_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 2);
   const nlohmann::json side = io::read_sidecar(path);
   const auto R = d.numbers("R");

@@ -24,7 +24,7 @@ std::string axis_label(const std::string& column) {
 }
 
 void sweep_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
   const std::string xname = spec.text("sweep.param");

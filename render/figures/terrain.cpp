@@ -22,7 +22,7 @@ std::string radius_label(double R) {
 }  // namespace
 
 void gsn_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   plot::Figure fig = make_figure(spec, 1, 2, io::read_sidecar(path));
   const auto R = d.numbers("R"), value = d.numbers("value"), gsn = d.numbers("gsn_h"), ok = d.numbers("converged");
@@ -52,7 +52,7 @@ void gsn_render(const Spec& spec, const std::string& data_dir, const std::string
 }
 
 void mfpt_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
-  const std::string path = data_dir + "/" + spec.id() + ".csv";
+  const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   plot::Figure fig = make_figure(spec, 1, 2, io::read_sidecar(path));
   plot::Axes& ax = fig.add_panel(0, 0);
@@ -93,7 +93,7 @@ void mfpt_render(const Spec& spec, const std::string& data_dir, const std::strin
   ax.legend(legend_loc(spec));
 
   // (b) The nominal gait against the one of least specific resistance, Monte Carlo.
-  const io::Dataset t = io::read_csv(data_dir + "/" + spec.id() + "_tradeoff.csv", 1);
+  const io::Dataset t = io::read_csv(dataset_path(data_dir, spec.id(), "_tradeoff"), 1);
   plot::Axes& bx = fig.add_panel(0, 1);
   const auto ts = t.numbers("sigma"), tm = t.numbers("mfpt"), tlo = t.numbers("lo"), thi = t.numbers("hi"),
              tmu = t.numbers("mu"), tfalls = t.numbers("falls");

@@ -21,7 +21,7 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
   c.threads = opt.threads;
   study::dfc::Basin b = study::dfc::run_basin(c);
   b.meta["figure"] = spec.id();
-  io::write_dataset(dir + "/" + spec.id() + ".csv", b.data, b.meta);
+  io::write_dataset(dataset_path(dir, spec.id()), b.data, b.meta);
 }
 
 }  // namespace kneewalk::figures

@@ -17,7 +17,7 @@ void dfc_compare_data(const Spec& spec, const std::string& dir, const DataOption
   c.steps = spec.integer("dfc.steps", c.steps);
   c.kick = spec.number("dfc.kick", c.kick);
   const study::dfc::Compare r = study::dfc::run_compare(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::compare_dataset(r), study::dfc::compare_meta(r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::dfc::compare_dataset(r), study::dfc::compare_meta(r));
 }
 
 }  // namespace kneewalk::figures

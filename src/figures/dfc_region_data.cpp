@@ -21,7 +21,7 @@ void dfc_region_data(const Spec& spec, const std::string& dir, const DataOptions
   c.k_to = spec.number("dfc.K_to", c.k_to);
   c.k_samples = spec.integer("dfc.K_samples", c.k_samples);
   const study::dfc::Region r = study::dfc::run_region(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::region_dataset(r), study::dfc::region_meta(r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::dfc::region_dataset(r), study::dfc::region_meta(r));
 }
 
 }  // namespace kneewalk::figures

@@ -74,7 +74,7 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
                             {"switching", {{"optimal_gain", optimal_gain}, {"shifted", shifted}, {"optimal_is_largest", !offsets.empty() && maximal}}},
                             // Along each arc the energy is conserved: the integrator's drift.
                             {"arc_energy_drift", std::max(std::abs(B.energy - A.energy), std::abs(D.energy - C.energy))}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), d, meta);
 }
 
 }  // namespace kneewalk::figures

@@ -119,8 +119,8 @@ void fig04_data(const Spec& spec, const std::string& dir, const DataOptions&) {
                             {"steady_step_periods", periods},
                             // Measured on the recording: the smallest rise over the shown steps.
                             {"energy_rise_while_shortening", rise_min}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
-  io::write_dataset(dir + "/" + spec.id() + "_sticks.csv", sticks, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), d, meta);
+  io::write_dataset(dataset_path(dir, spec.id(), "_sticks"), sticks, meta);
 }
 
 }  // namespace kneewalk::figures

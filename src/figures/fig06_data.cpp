@@ -79,7 +79,7 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
                             {"half_cycle_time", half},
                             {"actuated_within_first_half", ref.Tset <= half},
                             {"Tset_sensitivity", sensitivity}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), d, meta);
 }
 
 }  // namespace kneewalk::figures

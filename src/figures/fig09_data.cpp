@@ -98,7 +98,7 @@ void fig09_data(const Spec& spec, const std::string& dir, const DataOptions&) {
     meta["dotted_closer_than_dashed"] = closer(2, 0);
     meta["solid_closer_than_dashed"] = closer(1, 0);
   }
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), d, meta);
 }
 
 }  // namespace kneewalk::figures

@@ -161,7 +161,7 @@ void fig10_data(const Spec& spec, const std::string& dir, const DataOptions&) {
       row.push_back(io::number(v));
     d.add_row(std::move(row));
   }
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, gait_meta(spec, w, rec));
+  io::write_dataset(dataset_path(dir, spec.id()), d, gait_meta(spec, w, rec));
 }
 
 void fig11_data(const Spec& spec, const std::string& dir, const DataOptions&) {
@@ -170,7 +170,7 @@ void fig11_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const Recording rec = record(w, start_of(spec), window.at(0), window.at(1), spec.number("simulation.rate"));
   io::Dataset d(io::pose_columns());
   for (const sim::Sample& s : rec.samples) d.add_row(io::pose_cells(pose(w.model(), s.state.th, s.x_foot, s.t, s.step)));
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, gait_meta(spec, w, rec));
+  io::write_dataset(dataset_path(dir, spec.id()), d, gait_meta(spec, w, rec));
 }
 
 }  // namespace kneewalk::figures

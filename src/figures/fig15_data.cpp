@@ -101,7 +101,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   std::vector<double> radii;
   for (const auto& r : readings) radii.push_back(r["radius_percent"].get<double>());
   meta["ball"]["radius_percent_by_reading"] = radii;
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), d, meta);
 }
 
 }  // namespace kneewalk::figures

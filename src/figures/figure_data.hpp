@@ -1,10 +1,12 @@
 #pragma once
 // The compute stage of the figure pipeline: spec -> datasets under the data directory
-// (<dir>/<id>.csv or <dir>/<id>_<part>.csv, each with its .json sidecar).
+// (<dir>/<id>.csv or <dir>/<id>_<part>.csv, each with its .json sidecar), each stage naming the
+// files it writes through its figure's contract (dataset_path).
 #include <functional>
 #include <map>
 #include <string>
 
+#include "spec/figure_contract.hpp"
 #include "spec/spec.hpp"
 
 namespace kneewalk::figures {

@@ -86,7 +86,7 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
                       {"limits_hold", chosen(eq4).verification.holds && chosen(bezier).verification.holds},
                       {"spline_at_or_below_eq4", b->descriptors.specific_resistance <= e->descriptors.specific_resistance},
                       {"seconds", eq4.seconds + bezier.seconds}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", profiles, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), profiles, meta);
 
   // The better optimum walked from its fixed point, sampled on the dense output (Fig. 10's columns).
   const sim::Walker w(c.model.params, best.ref, c.model.sim());
@@ -106,7 +106,7 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
   const sim::WalkResult walked = sim::walk(w, sim::from_section(best.gait.fp.x), steps, &sampler);
   if (walked.outcome != sim::Outcome::Walked)
     throw std::runtime_error(spec.path() + ": the optimal gait failed: " + std::string(sim::to_string(walked.outcome)));
-  io::write_dataset(dir + "/" + spec.id() + "_gait.csv", gait,
+  io::write_dataset(dataset_path(dir, spec.id(), "_gait"), gait,
                     {{"figure", spec.id()}, {"reference", study::optimize::to_json(best, c.limits)}, {"steps", steps}});
 
   io::Dataset front({"min_speed", "speed", "mu", "Tset", "feasible", "limits_hold"});
@@ -116,7 +116,7 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
     front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed), io::number(g.descriptors.specific_resistance),
                    io::number(g.ref.Tset), p.optimum.max_violation <= 1e-6 ? "1" : "0", p.verification.holds ? "1" : "0"});
   }
-  io::write_dataset(dir + "/" + spec.id() + "_pareto.csv", front,
+  io::write_dataset(dataset_path(dir, spec.id(), "_pareto"), front,
                     {{"figure", spec.id()}, {"family", "eq4"}, {"optimum_speed", e->descriptors.speed},
                      {"optimum_mu", e->descriptors.specific_resistance}});
 }

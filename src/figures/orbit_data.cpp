@@ -29,8 +29,8 @@ void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.threads = opt.threads;
   const bf::Result r = bf::run(c, true);
   nlohmann::json meta = bf::meta(r);
-  io::write_dataset(dir + "/" + spec.id() + "_branches.csv", bf::branch_dataset(r), meta);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", bf::orbit_dataset(r), meta);
+  io::write_dataset(dataset_path(dir, spec.id(), "_branches"), bf::branch_dataset(r), meta);
+  io::write_dataset(dataset_path(dir, spec.id()), bf::orbit_dataset(r), meta);
 }
 
 }  // namespace kneewalk::figures

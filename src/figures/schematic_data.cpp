@@ -31,7 +31,7 @@ Vec3 posture(const Spec& spec) {
 
 void write(const Spec& spec, const std::string& dir, const Schematic& s, nlohmann::json meta) {
   meta["figure"] = spec.id();
-  io::write_dataset(dir + "/" + spec.id() + ".csv", s.dataset(), std::move(meta));
+  io::write_dataset(dataset_path(dir, spec.id()), s.dataset(), std::move(meta));
 }
 
 // The masses' labels in the order of KneedBiped::mass_points (m1, mH, m2, m3).

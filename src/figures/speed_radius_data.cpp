@@ -16,7 +16,7 @@ void speed_radius_data(const Spec& spec, const std::string& dir, const DataOptio
   c.to = spec.number("speed_radius.to", c.to);
   c.step = spec.number("speed_radius.step", c.step);
   const study::speed_radius::Result r = study::speed_radius::run(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::speed_radius::to_dataset(r), study::speed_radius::sidecar(r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::speed_radius::to_dataset(r), study::speed_radius::sidecar(r));
 }
 
 }  // namespace kneewalk::figures

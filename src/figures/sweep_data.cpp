@@ -216,7 +216,7 @@ void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptio
   }
   meta["first_scuffing"] = first_scuff;
   if (spec.has("readings")) meta["readings"] = readings(spec, s, r, opt.quiet);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", table, meta);
+  io::write_dataset(dataset_path(dir, spec.id()), table, meta);
 }
 
 }  // namespace kneewalk::figures

@@ -38,7 +38,7 @@ void gsn_data(const Spec& spec, const std::string& dir, const DataOptions& opt) 
   meta["variance_check"] = check;
   const auto g = study::terrain::terrain_gait(c.model, analysis::paper_fixed_point());
   if (g) meta["nominal"] = {{"gsn_h", g->gsn.norm[0]}, {"gsn_v", g->gsn.norm[1]}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::terrain::gsn_run(c), meta);
+  io::write_dataset(dataset_path(dir, spec.id()), study::terrain::gsn_run(c), meta);
 }
 
 namespace {
@@ -125,8 +125,8 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   for (std::size_t r = 0; r < nominal_rows.size(); ++r)
     sooner = sooner && !optimal_rows[r]["hi"].is_null() && optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
   meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
-  io::write_dataset(dir + "/" + spec.id() + "_tradeoff.csv", trade, trade_meta);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", s.data, meta);
+  io::write_dataset(dataset_path(dir, spec.id(), "_tradeoff"), trade, trade_meta);
+  io::write_dataset(dataset_path(dir, spec.id()), s.data, meta);
 }
 
 }  // namespace kneewalk::figures

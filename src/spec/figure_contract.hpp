@@ -1,8 +1,9 @@
 #pragma once
 // Each figure's contract: the datasets its compute stage writes (<id>.csv, <id>_<part>.csv, each
 // with its <file>.json sidecar), what each holds, and the top-level keys its sidecar publishes.
-// The report links the sources it names. It sits in the spec layer because compute, render and
-// report all see that layer.
+// The compute stages name the files they write through it, the renderers the files they read
+// and the report the sources it links, so a dataset is spelled in one place. It sits in the
+// spec layer because compute, render and report all see that layer.
 #include <string>
 #include <vector>
 
@@ -38,7 +39,7 @@ const FigureContract* find_figure_contract(const std::string& id);
 const FigureContract& figure_contract(const std::string& id);
 
 // <dir>/<id><part>.csv, for a part the figure's contract declares; throws std::logic_error
-// otherwise.
+// otherwise, so a stage cannot write or read a dataset the contract does not name.
 std::string dataset_path(const std::string& dir, const std::string& id, const std::string& part = "");
 
 }  // namespace kneewalk::figures
