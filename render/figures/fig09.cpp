@@ -13,9 +13,10 @@ void fig09_render(const Spec& spec, const std::string& data_dir, const std::stri
   fig.set_panel_labels(plot::PanelLabels::None);
   plot::Axes& ax = fig.add_panel(0, 0);
   const auto t = d.numbers("t");
-  const auto deltas = spec.numbers("curves.delta"), tsets = spec.numbers("curves.Tset");
-  const auto styles = spec.texts("curves.styles");
-  if (styles.size() != deltas.size()) throw std::runtime_error(spec.path() + ": curves.styles needs one style per curve");
+  const auto deltas = side.at("curves").at("delta").get<std::vector<double>>(),
+             tsets = side.at("curves").at("Tset").get<std::vector<double>>();
+  const auto styles = spec.texts("plot.line_styles");
+  if (styles.size() != deltas.size()) throw std::runtime_error(spec.path() + ": plot.line_styles needs one style per curve");
   ax.plot(t, d.numbers("optimal"),
           {.color = plot::palette::grey, .width = 1.0, .line = plot::LineStyle::DashDot, .label = "optimal (Fig. 2)"});
   for (std::size_t k = 0; k < deltas.size(); ++k) {
@@ -27,7 +28,7 @@ void fig09_render(const Spec& spec, const std::string& data_dir, const std::stri
   ax.set_xlabel("Time [s]").set_ylabel("Knee flexion θ<sub>3</sub> − θ<sub>2</sub> [rad]");
   ax.set_xlim(0, spec.number("plot.t_end", 1.4));
   // Head room above the peaks for the legend, so that it covers no curve.
-  ax.set_ylim(-0.05, 1.65 * spec.number("reference.Am"));
+  ax.set_ylim(-0.05, 1.65 * side.at("Am").get<double>());
   ax.legend();  // where it covers no curve
   save_all(fig, out_base);
 }

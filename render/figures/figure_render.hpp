@@ -1,7 +1,8 @@
 #pragma once
 // The render stage of the figure pipeline: reads datasets written by the compute stage and
 // writes <out_base>.png, .pdf and .svg. Renderers never call the simulator: they open their
-// datasets through the figure's contract (dataset_path).
+// datasets through the figure's contract (dataset_path) and read what the compute stage found
+// from the sidecars, the spec only for their own [plot] table.
 #include <functional>
 #include <map>
 #include <string>

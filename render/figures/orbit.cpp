@@ -44,7 +44,7 @@ void orbit_render(const Spec& spec, const std::string& data_dir, const std::stri
   const io::Dataset d = io::read_csv(path, 1);
   const io::Dataset br = io::read_csv(dataset_path(data_dir, spec.id(), "_branches"));
   const nlohmann::json side = io::read_sidecar(path);
-  const std::string xname = spec.text("bifurcation.param");
+  const std::string xname = side.at("study").get<std::string>();
   const auto radii = side.at("radii").get<std::vector<double>>();
   plot::Figure fig = make_figure(spec, 1, static_cast<int>(radii.size()), side);
   const auto R = d.numbers("R"), x = d.numbers(xname), y = d.numbers("dth1");
@@ -76,7 +76,7 @@ void orbit_render(const Spec& spec, const std::string& data_dir, const std::stri
     const nlohmann::json& info = side.at("per_radius").at(k);
     for (const auto& f : info.at("flips"))
       ax.axvline(f.at("value").get<double>(), {.color = plot::palette::black, .width = 0.5, .line = plot::LineStyle::Dotted});
-    ax.set_xlim(spec.number("bifurcation.from"), spec.number("bifurcation.to"));
+    ax.set_xlim(side.at("from").get<double>(), side.at("to").get<double>());
     char title[48];
     std::snprintf(title, sizeof title, "<i>R</i> = %.2f m", radii[k]);
     ax.set_title(title);

@@ -27,7 +27,7 @@ void sweep_render(const Spec& spec, const std::string& data_dir, const std::stri
   const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
   const nlohmann::json side = io::read_sidecar(path);
-  const std::string xname = spec.text("sweep.param");
+  const std::string xname = side.at("study").get<std::string>();
   const std::vector<std::string> ys = spec.texts("plot.y");
   if (ys.empty()) throw std::runtime_error(spec.path() + ": plot.y needs at least one column");
   const std::vector<double> radii = side.at("radii").get<std::vector<double>>();
@@ -57,7 +57,7 @@ void sweep_render(const Spec& spec, const std::string& data_dir, const std::stri
                     .label = p == legend_panel ? std::string(label) : std::string()});
       }
       ax.set_xlabel(axis_label(xname)).set_ylabel(axis_label(ys[p]));
-      ax.set_xlim(spec.number("sweep.from"), spec.number("sweep.to"));
+      ax.set_xlim(side.at("from").get<double>(), side.at("to").get<double>());
       if (p == legend_panel) ax.legend(legend_loc(spec));
     }
     return fig;

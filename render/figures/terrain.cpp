@@ -24,10 +24,11 @@ std::string radius_label(double R) {
 void gsn_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
-  plot::Figure fig = make_figure(spec, 1, 2, io::read_sidecar(path));
+  const nlohmann::json side = io::read_sidecar(path);
+  plot::Figure fig = make_figure(spec, 1, 2, side);
   const auto R = d.numbers("R"), value = d.numbers("value"), gsn = d.numbers("gsn_h"), ok = d.numbers("converged");
   const auto family = d.strings("family");
-  const auto radii = spec.numbers("gsn.radii");
+  const auto radii = side.at("radii").get<std::vector<double>>();
   const char* names[] = {"Am", "delta"};
   const char* xlabels[] = {"<i>A</i><sub>m</sub> [rad]", "δ [s]"};
   for (int p = 0; p < 2; ++p) {
@@ -54,12 +55,13 @@ void gsn_render(const Spec& spec, const std::string& data_dir, const std::string
 void mfpt_render(const Spec& spec, const std::string& data_dir, const std::string& out_base) {
   const std::string path = dataset_path(data_dir, spec.id());
   const io::Dataset d = io::read_csv(path, 1);
-  plot::Figure fig = make_figure(spec, 1, 2, io::read_sidecar(path));
+  const nlohmann::json side = io::read_sidecar(path);
+  plot::Figure fig = make_figure(spec, 1, 2, side);
   plot::Axes& ax = fig.add_panel(0, 0);
   const auto R = d.numbers("R"), sigma = d.numbers("sigma"), mfpt = d.numbers("mfpt"), lo = d.numbers("lo"),
              hi = d.numbers("hi"), markov = d.numbers("markov_from_gait"), qsd = d.numbers("markov_mfpt"),
              falls = d.numbers("falls");
-  const auto radii = spec.numbers("mfpt.radii");
+  const auto radii = side.at("radii").get<std::vector<double>>();
   for (std::size_t k = 0; k < radii.size() && k < 3; ++k) {
     std::vector<double> x, y, xm, ym, xq, yq;
     for (std::size_t r = 0; r < d.rows(); ++r) {

@@ -69,7 +69,9 @@ const std::map<std::string, Table>& tables() {
         {"samples", Kind::Count, Range::count(2, 1e6)},
         {"t_end", Kind::Number, up_to(1e3)},
         {"stick_shift", Kind::Number, kAny},
-        {"stick_rows", Kind::Count, Range::count(1, 100)}}},
+        {"stick_rows", Kind::Count, Range::count(1, 100)},
+        // One line style per curve of a figure's curves (Fig. 9's references).
+        {"line_styles", Kind::Texts, {}, kLineStyles}}},
       {"simulation",
        {{"theta0", Kind::Number, Range::between(-std::numbers::pi, std::numbers::pi)},
         {"t_end", Kind::Number, up_to(1e4)},
@@ -177,8 +179,7 @@ const std::map<std::string, Table>& tables() {
         {"pareto", Kind::Numbers, kPositive}}},
       {"history", {{"steps", Kind::Count, Range::count(1, 1000)}, {"rate", Kind::Number, up_to(1e5)}}},
       {"curves",
-       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()},
-        {"styles", Kind::Texts, {}, kLineStyles}}},
+       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()}}},
   };
   return t;
 }
