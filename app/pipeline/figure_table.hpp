@@ -4,7 +4,8 @@
 // figure_data.hpp) and its render stage (render/figures, figure_render.hpp).
 // KNEEWALK_FIGURE_TABLE(ROW) expands ROW(id, compute, render) for every row. data_stages.cpp
 // keeps the compute column and render_stages.cpp the render column, so `kneewalk` links no
-// renderer and the two halves cannot list different ids.
+// renderer and the two halves cannot list different ids. Each id has its contract in
+// src/spec/figure_contract.cpp (tests/figures/contract_test.cpp checks that they agree).
 #define KNEEWALK_FIGURE_TABLE(ROW)                            \
   ROW("fig01", fig01_data, schematic_render)                  \
   ROW("fig02", fig02_data, fig02_render)                      \

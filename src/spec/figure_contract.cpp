@@ -6,7 +6,8 @@
 namespace kneewalk::figures {
 
 // The keys are those the compute stages (src/figures) and the studies' sidecars (src/study)
-// write.
+// write; tests/figures/contract_test.cpp checks them against the sidecars written and the
+// claims of paper/claims.toml and paper/extra/claims/ against them.
 const std::vector<FigureContract>& figure_contracts() {
   static const std::vector<FigureContract> table{
       {"basin3d", "src/figures/basin3d_data.cpp", "render/figures/basin3d.cpp",

@@ -2,7 +2,8 @@
 // Each figure's contract: the datasets its compute stage writes (<id>.csv, <id>_<part>.csv, each
 // with its <file>.json sidecar), what each holds, and the top-level keys its sidecar publishes.
 // The compute stages name the files they write through it, the renderers the files they read
-// and the report the sources it links, so a dataset is spelled in one place. It sits in the
+// and the report the sources it links; tests/figures/contract_test.cpp checks every claim's
+// dataset and field against it, so a dataset or a key is spelled in one place. It sits in the
 // spec layer because compute, render and report all see that layer.
 #include <string>
 #include <vector>

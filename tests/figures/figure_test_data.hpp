@@ -1,6 +1,6 @@
 #pragma once
 // The figure tests' scratch directory and the paper figures' datasets, each computed once per
-// test process from its real spec (paper/figures/<id>.toml).
+// test process from its real spec (paper/figures/<id>.toml); the extras' at their CI profile.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -35,6 +35,17 @@ inline const std::filesystem::path& data_of(const std::string& id) {
   if (it != done.end()) return it->second;
   pipeline::figure_stages(id).data(paper_spec(id), work_dir().string(), {});
   return done[id] = work_dir() / (id + ".csv");
+}
+
+// Directory of an extra's datasets (paper/extra/<id>.toml at its [ci] profile), computed on first use.
+inline const std::filesystem::path& extra_data_dir_of(const std::string& id) {
+  static std::map<std::string, std::filesystem::path> done;
+  auto it = done.find(id);
+  if (it != done.end()) return it->second;
+  const std::filesystem::path dir = work_dir() / "ci";
+  std::filesystem::create_directories(dir);
+  pipeline::figure_stages(id).data(Spec::load(kSource + "/paper/extra/" + id + ".toml", Profile::Ci), dir.string(), {});
+  return done[id] = dir;
 }
 
 inline io::Dataset dataset(const std::string& id) { return io::read_csv(data_of(id).string()); }
