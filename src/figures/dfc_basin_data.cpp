@@ -22,7 +22,7 @@ void dfc_basin_data(const Spec& spec, const std::string& dir, const DataOptions&
   const study::dfc::Basin b = study::dfc::run(c);
   nlohmann::json meta = study::dfc::sidecar(b);
   meta["figure"] = spec.id();
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::dfc::to_dataset(b), meta);
+  io::write_dataset(dataset_path(dir, spec.id()), study::dfc::to_dataset(b), meta);
 }
 
 }  // namespace kneewalk::figures

@@ -21,8 +21,8 @@ void fig04_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const study::telescopic::Result r = study::telescopic::run(c);
   nlohmann::json meta = study::telescopic::sidecar(r);
   meta["figure"] = spec.id();
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::telescopic::time_series(r), meta);
-  io::write_dataset(dir + "/" + spec.id() + "_sticks.csv", study::telescopic::sticks(r), meta);
+  io::write_dataset(dataset_path(dir, spec.id()), study::telescopic::time_series(r), meta);
+  io::write_dataset(dataset_path(dir, spec.id(), "_sticks"), study::telescopic::sticks(r), meta);
 }
 
 }  // namespace kneewalk::figures

@@ -38,12 +38,12 @@ nlohmann::json sidecar(const Spec& spec, const study::steady_gait::Result& r) {
 
 void fig10_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const study::steady_gait::Result r = study::steady_gait::run(config_of(spec));
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::steady_gait::time_series(r), sidecar(spec, r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::steady_gait::time_series(r), sidecar(spec, r));
 }
 
 void fig11_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const study::steady_gait::Result r = study::steady_gait::run(config_of(spec));
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::steady_gait::poses(r), sidecar(spec, r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::steady_gait::poses(r), sidecar(spec, r));
 }
 
 }  // namespace kneewalk::figures

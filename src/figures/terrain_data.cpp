@@ -34,7 +34,7 @@ void gsn_data(const Spec& spec, const std::string& dir, const DataOptions& opt) 
   c.check.seed = static_cast<std::uint64_t>(spec.integer("gsn.check_seed", 1));
   c.threads = opt.threads;
   const study::gsn::Families r = study::gsn::run(c);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::gsn::to_dataset(r), study::gsn::sidecar(r));
+  io::write_dataset(dataset_path(dir, spec.id()), study::gsn::to_dataset(r), study::gsn::sidecar(r));
 }
 
 namespace {
@@ -120,8 +120,8 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   for (std::size_t r = 0; r < nominal_rows.size(); ++r)
     sooner = sooner && !optimal_rows[r]["hi"].is_null() && optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
   meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
-  io::write_dataset(dir + "/" + spec.id() + "_tradeoff.csv", trade, trade_meta);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", study::mfpt::to_dataset(s), meta);
+  io::write_dataset(dataset_path(dir, spec.id(), "_tradeoff"), trade, trade_meta);
+  io::write_dataset(dataset_path(dir, spec.id()), study::mfpt::to_dataset(s), meta);
 }
 
 }  // namespace kneewalk::figures

@@ -14,11 +14,11 @@
 #include <sys/utsname.h>
 #include <nlohmann/json.hpp>
 
+#include "spec/figure_contract.hpp"
 #include "spec/spec.hpp"
 #include "io/atomic_file.hpp"
 #include "io/dataset.hpp"
 #include "report/document.hpp"
-#include "report/figure_sources.hpp"
 
 namespace kneewalk::figures {
 
@@ -558,8 +558,9 @@ ReportSummary write_report(const ReportInputs& in) {
       const std::string spec_path = link_from(f.spec, in.source_root);
       d::Inline origin{d::text("Spec "), d::link(spec_path, link_from(f.spec, in.out_dir), "src")};
       // Once installed there is no source tree: the paths are shown, not linked.
-      if (const FigureSources* src = figure_sources(f.id)) {
-        const std::pair<const std::string*, const char*> stages[] = {{&src->compute, " (compute)"}, {&src->render, " (render)"}};
+      if (const FigureContract* contract = find_figure_contract(f.id)) {
+        const std::pair<const std::string*, const char*> stages[] = {{&contract->compute_source, " (compute)"},
+                                                                     {&contract->render_source, " (render)"}};
         for (const auto& [file, role] : stages) {
           const fs::path at = fs::path(in.source_root) / *file;
           origin.push_back(d::text(role == stages[0].second ? "; code " : ", "));
