@@ -149,8 +149,8 @@ TEST(Report, ShortfallsHaveTheirSectionAndConsistencyIsCountedApart) {
   const std::string text = md.str();
   const auto section = text.find("## Not reproduced");
   ASSERT_NE(section, std::string::npos);
-  EXPECT_NE(text.find("**off**", section), std::string::npos);
-  EXPECT_EQ(text.find("**same**", section), std::string::npos);
+  EXPECT_NE(text.find("[off](#claim-off)", section), std::string::npos);
+  EXPECT_EQ(text.find("[same](#claim-same)", section), std::string::npos);
   EXPECT_NE(text.find("## Consistency checks"), std::string::npos);
   EXPECT_TRUE(sum.problems().empty());
   fs::remove_all(dir);
