@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +41,33 @@ std::string format(const nlohmann::json& j) {
     os << j.dump();
   }
   return os.str();
+}
+
+std::vector<Placeholder> placeholders(const std::string& text) {
+  static const std::regex form(R"(^(?:([A-Za-z0-9_]+):)?(/[^\s{}|:]*)(?:\|dist (-?\d+(?:\.\d+)?))?(?::\.(\d))?$)");
+  std::vector<Placeholder> out;
+  for (std::size_t at = 0; at < text.size(); ++at) {
+    if (text[at] == '}') throw std::invalid_argument("a '}' that closes no placeholder at character " + std::to_string(at));
+    if (text[at] != '{') continue;
+    const std::size_t close = text.find_first_of("{}", at + 1);
+    if (close == std::string::npos || text[close] != '}')
+      throw std::invalid_argument("unclosed placeholder '" + text.substr(at, close == std::string::npos ? close : close - at) + "'");
+    const std::string body = text.substr(at + 1, close - at - 1);
+    std::smatch m;
+    if (!std::regex_match(body, m, form))
+      throw std::invalid_argument("malformed placeholder '{" + body + "}' (expected {[dataset:]/pointer[|dist X][:.N]})");
+    Placeholder p{at, close - at + 1, m[1].str(), m[2].str(), std::nullopt, -1};
+    if (m[3].matched) p.distance_from = std::stod(m[3].str());
+    if (m[4].matched) p.decimals = std::stoi(m[4].str());
+    try {
+      (void)nlohmann::json::json_pointer(p.pointer);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument("placeholder '{" + body + "}': " + e.what());
+    }
+    out.push_back(std::move(p));
+    at = close;
+  }
+  return out;
 }
 
 namespace {
@@ -83,6 +113,11 @@ Claim parse_claim(const toml::table& c, const std::string& path) {
   cl.field = str("field", true);
   cl.check = str("check", true);
   cl.explanation = str("explanation", false);
+  try {
+    placeholders(cl.explanation);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(path + ": claim " + cl.id + ": explanation: " + e.what());
+  }
   cl.tolerance_basis = str("tolerance_basis", false);
   const std::string kind = str("kind", false);
   if (kind == "consistency") cl.kind = ClaimKind::Consistency;
@@ -158,7 +193,7 @@ ClaimsFile load_claims_file(const std::string& path) {
 std::vector<Claim> load_claims(const std::string& path) { return load_claims_file(path).claims; }
 
 ClaimResult judge(const Claim& c, const nlohmann::json& ours) {
-  ClaimResult r{c, ours, format(ours), "", Verdict::NotComputed};
+  ClaimResult r{c, ours, format(ours), "", Verdict::NotComputed, c.explanation};
   bool ok = false;
   if (ours.is_null()) {
     // e.g. no bifurcation found in the range, or the range ran to the end of our grid
@@ -200,9 +235,48 @@ ClaimResult judge(const Claim& c, const nlohmann::json& ours) {
   return r;
 }
 
-ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
-  const std::string data = data_dir + "/" + c.dataset + ".csv";
-  if (!std::filesystem::exists(data + ".json")) return ClaimResult{c, std::nullopt, "", "", Verdict::NotComputed};
+namespace {
+
+// The text with each placeholder replaced by its value, in order.
+std::string filled(const std::string& text, const std::vector<Placeholder>& ps, const std::vector<std::string>& values) {
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    out.append(text, at, ps[i].begin - at).append(values[i]);
+    at = ps[i].begin + ps[i].length;
+  }
+  return out.append(text, at);
+}
+
+// The explanation as the data reads it; none when a sidecar a placeholder reads is not built.
+std::optional<std::string> explanation_from_data(const Claim& c, const std::vector<Placeholder>& ps,
+                                                 const std::string& data_dir) {
+  std::map<std::string, nlohmann::json> sidecars;
+  std::vector<std::string> values;
+  for (const Placeholder& p : ps) {
+    const std::string data = data_dir + "/" + (p.dataset.empty() ? c.dataset : p.dataset) + ".csv";
+    auto side = sidecars.find(data);
+    if (side == sidecars.end()) {
+      if (!std::filesystem::exists(data + ".json")) return std::nullopt;
+      side = sidecars.emplace(data, io::read_sidecar(data)).first;
+    }
+    const nlohmann::json::json_pointer ptr(p.pointer);
+    if (!side->second.contains(ptr) || !side->second.at(ptr).is_number())
+      throw std::runtime_error(data + ".json: no number at " + p.pointer + " (explanation of claim " + c.id + ")");
+    double v = side->second.at(ptr).get<double>();
+    if (p.distance_from) v = std::abs(v - *p.distance_from);
+    if (p.decimals < 0) {
+      values.push_back(format(v));
+    } else {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*f", p.decimals, v);
+      values.push_back(buf);
+    }
+  }
+  return filled(c.explanation, ps, values);
+}
+
+ClaimResult judge_field(const Claim& c, const std::string& data) {
   const nlohmann::json side = io::read_sidecar(data);
   const nlohmann::json::json_pointer ptr(c.field);
   // An element past the end of an array (e.g. the first of no period doublings) is "none".
@@ -210,6 +284,24 @@ ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
     return judge(c, nullptr);
   if (!side.contains(ptr)) throw std::runtime_error(data + ".json: no field " + c.field + " (claim " + c.id + ")");
   return judge(c, side.at(ptr));
+}
+
+}  // namespace
+
+ClaimResult evaluate(const Claim& c, const std::string& data_dir) {
+  const std::string data = data_dir + "/" + c.dataset + ".csv";
+  const std::vector<Placeholder> ps = placeholders(c.explanation);
+  const std::string unfilled = filled(c.explanation, ps, std::vector<std::string>(ps.size(), "–"));
+  if (!std::filesystem::exists(data + ".json"))
+    return ClaimResult{c, std::nullopt, "", "", Verdict::NotComputed, unfilled};
+  ClaimResult r = judge_field(c, data);
+  if (const std::optional<std::string> text = explanation_from_data(c, ps, data_dir)) {
+    r.explanation = *text;
+  } else {
+    r.verdict = Verdict::NotComputed;
+    r.explanation = unfilled;
+  }
+  return r;
 }
 
 }  // namespace kneewalk::figures

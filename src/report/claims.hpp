@@ -31,7 +31,28 @@ struct ClaimResult {
   std::optional<nlohmann::json> ours;  // the measured value, when the dataset exists
   std::string ours_text, difference;
   Verdict verdict = Verdict::NotComputed;
+  // The claim's explanation with each placeholder filled from the data ("–" where a sidecar it
+  // reads is not built); `judge`, which sees no sidecar, carries the text as written.
+  std::string explanation;
 };
+
+// A number an explanation reads from the data, so that the text follows the data it explains:
+//   {/pointer}            the value at a JSON pointer into the claim's own dataset's sidecar
+//   {fig13:/pointer}      the same in another dataset's sidecar
+//   {/pointer|dist 0.31}  the distance |value − 0.31| (e.g. to the printed value)
+//   {/pointer:.2}         printed with two decimals (without it, as `format` prints numbers)
+// `|dist` comes before `:.N` when a placeholder has both.
+struct Placeholder {
+  std::size_t begin = 0, length = 0;  // where it stands in the text, braces included
+  std::string dataset;                // empty: the claim's own
+  std::string pointer;
+  std::optional<double> distance_from;
+  int decimals = -1;  // -1: as `format` prints numbers
+};
+
+// The placeholders of a text in order. Throws std::invalid_argument naming the malformed one
+// (an unclosed or stray brace, an unknown operation, a pointer that does not start with '/').
+std::vector<Placeholder> placeholders(const std::string& text);
 
 // A table the report shows beside the claims (e.g. the basin ball under each reading): the
 // rows are the objects of a JSON array in a dataset's sidecar, the columns their keys.
@@ -52,7 +73,10 @@ std::vector<Claim> load_claims(const std::string& path);
 // The verdict on a given value of "ours" (the JSON the claim's field holds; null: none found).
 ClaimResult judge(const Claim& c, const nlohmann::json& ours);
 
-// Reads <data_dir>/<dataset>.csv.json and the field (a JSON pointer, e.g. /fixed_point_state).
+// Reads <data_dir>/<dataset>.csv.json and the field (a JSON pointer, e.g. /fixed_point_state),
+// and fills the explanation's placeholders from the sidecars they name. Not computed when any
+// of those sidecars is not built; throws std::runtime_error naming the file, the pointer and the
+// claim when a built sidecar lacks the field or a placeholder's value.
 ClaimResult evaluate(const Claim& c, const std::string& data_dir);
 
 // Short text of a JSON value as the report prints it (numbers to 5 significant digits).

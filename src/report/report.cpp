@@ -507,7 +507,7 @@ ReportSummary write_report(const ReportInputs& in) {
     t.header[0].css = "verdict";
     for (const ClaimResult* r : rows) {
       d::Inline verdict{d::text(verdict_text(*r, extra))};
-      if (!r->claim.explanation.empty()) verdict.push_back(d::note(r->claim.explanation));
+      if (!r->explanation.empty()) verdict.push_back(d::note(r->explanation));
       d::Row row{cells({"", r->claim.id, r->claim.where, r->claim.claim, r->claim.printed, ours_text(*r),
                         difference_text(*r), tolerance_text(r->claim)}),
                  "claim " + css_class(r->verdict), with_id ? "claim-" + r->claim.id : ""};
@@ -525,7 +525,7 @@ ReportSummary write_report(const ReportInputs& in) {
     for (const ClaimResult* r : short_of)
       l.items.push_back({d::link(r->claim.id, "#claim-" + r->claim.id),
                          d::text(" (" + r->claim.where + ", " + to_string(r->verdict) + "): printed " + r->claim.printed +
-                                 ", ours " + ours_text(*r) + ". " + r->claim.explanation)});
+                                 ", ours " + ours_text(*r) + ". " + r->explanation)});
     add(std::move(l));
   }
   heading(2, "consistency", "Consistency checks");
