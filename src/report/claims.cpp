@@ -156,10 +156,16 @@ ClaimsFile load_claims_file(const std::string& path) {
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(path + ": " + std::string(e.description()));
   }
-  check_keys(t, {"claims", "tables"}, path);
+  check_keys(t, {"claims", "tables", "explanation_literals"}, path);
   const toml::array* arr = t["claims"].as_array();
   if (!arr) throw std::runtime_error(path + ": no [[claims]]");
   ClaimsFile out;
+  if (t.contains("explanation_literals")) {
+    const toml::array* literals = t["explanation_literals"].as_array();
+    if (!literals || !std::all_of(literals->begin(), literals->end(), [](const auto& x) { return x.is_string(); }))
+      throw std::runtime_error(path + ": explanation_literals must be an array of strings");
+    out.explanation_literals = strings(t, "explanation_literals");
+  }
   for (const auto& node : *arr) {
     const toml::table* c = node.as_table();
     if (!c) throw std::runtime_error(path + ": [[claims]] entries must be tables");

@@ -64,6 +64,9 @@ struct ReportTable {
 struct ClaimsFile {
   std::vector<Claim> claims;
   std::vector<ReportTable> tables;
+  // The decimal numbers an explanation may write out rather than read from the data (printed
+  // values, the setup's parameters), exactly as written: a new static number is caught by test.
+  std::vector<std::string> explanation_literals;
 };
 
 // Throws std::runtime_error naming the file and claim on malformed entries.
