@@ -10,6 +10,7 @@
 #include "analysis/basin.hpp"
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
+#include "figures/terminal_progress.hpp"
 
 namespace kneewalk::cli {
 
@@ -28,7 +29,7 @@ void run_basin(const BasinArgs& a) {
     if (a.out.empty() || is_stdout(a.out))
       throw std::invalid_argument("--shard needs -o/--out FILE.csv (the part file to merge later)");
   }
-  const study::basin::Result r = study::basin::run(c, a.quiet);
+  const study::basin::Result r = study::basin::run(c, a.quiet ? study::Progress{} : figures::terminal_progress());
   report_basin(a, c.setup, r.model, r.grids, r.data, shard, seconds_since(t0));
 }
 
@@ -63,7 +64,8 @@ void run_ball(const BallArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const analysis::BasinSetup s = basin_setup(a.basin);
   const analysis::BasinModel m = analysis::make_basin_model(s);
-  const analysis::BallResult r = study::basin::ball(m, a.ball, a.basin.threads, a.basin.quiet);
+  const analysis::BallResult r = study::basin::ball(m, a.ball, a.basin.threads,
+                                                          a.basin.quiet ? study::Progress{} : figures::terminal_progress());
   const double secs = seconds_since(t0);
   constexpr double kPaper = 0.0538;
   nlohmann::json slices = nlohmann::json::object();

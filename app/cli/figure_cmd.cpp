@@ -12,6 +12,7 @@
 #include "cli/figure_spec.hpp"
 #include "cli/options.hpp"
 #include "cli/paths.hpp"
+#include "figures/terminal_progress.hpp"
 #include "pipeline/data_stages.hpp"
 #include "report/report.hpp"
 
@@ -69,7 +70,8 @@ void register_figure(CLI::App& app) {
     std::filesystem::create_directories(a->out);
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      pipeline::data_stage(a->id)(spec, a->out, {.threads = a->threads, .quiet = a->quiet});
+      pipeline::data_stage(a->id)(
+          spec, a->out, {.threads = a->threads, .progress = a->quiet ? study::Progress{} : figures::terminal_progress()});
     } catch (const ParameterError& e) {  // a value the spec implies (e.g. a basin grid too large)
       throw std::runtime_error(spec.path() + ": " + e.what());
     }

@@ -70,6 +70,11 @@ class EvaluationCount {
   std::chrono::steady_clock::time_point start_, last_{};
 };
 
+// The study's evaluations as an EvaluationCount, made when the study announces its budget.
+study::Progress counted(std::optional<EvaluationCount>& count) {
+  return {[&count](const std::string&, std::size_t budget) { count.emplace(budget); }, [&count] { count->advance(); }};
+}
+
 std::vector<double> parse_speeds(const std::string& text) {
   std::vector<double> out;
   std::istringstream in(text);
@@ -112,14 +117,9 @@ void run(OptimizeArgs a) {
   if (a.min_speed) a.config.limits.min_speed = a.min_speed;
   for (const std::string& name : a.fix) a.config.free[name == "Am" ? 0 : name == "Tset" ? 1 : 2] = false;
   if (!a.pareto.empty()) a.config.pareto_speeds = parse_speeds(a.pareto);
-  const std::size_t budget = static_cast<std::size_t>(a.config.starts) * 2 * a.config.options.max_evaluations;
-  std::optional<EvaluationCount> bar;
-  if (!a.quiet) {
-    bar.emplace(budget);
-    a.config.on_evaluation = [&bar] { bar->advance(); };
-  }
-  const study::optimize::Result r = study::optimize::run(a.config);
-  bar.reset();
+  std::optional<EvaluationCount> count;
+  const study::optimize::Result r = study::optimize::run(a.config, a.quiet ? study::Progress{} : counted(count));
+  count.reset();
   if (a.json) return emit(a.out, study::optimize::to_json(r).dump(2) + "\n");
   emit(a.out, printed([&](std::FILE* f) { print_result(f, a, r); }));
 }

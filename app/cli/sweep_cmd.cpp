@@ -10,6 +10,7 @@
 #include "study/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "figures/terminal_progress.hpp"
 #include "io/dataset.hpp"
 
 namespace kneewalk::cli {
@@ -77,7 +78,7 @@ void run(const SweepArgs& a) {
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
-  const study::sweep::Result r = study::sweep::run(spec, a.quiet);
+  const study::sweep::Result r = study::sweep::run(spec, a.quiet ? study::Progress{} : figures::terminal_progress());
   if (!a.out.empty()) io::write_dataset(a.out, study::sweep::to_dataset(r), study::sweep::meta(r));
   if (a.json) {
     const nlohmann::json j{{"param", a.param}, {"summary", study::sweep::summary_json(r)}};

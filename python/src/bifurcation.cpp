@@ -66,7 +66,7 @@ void bind_bifurcation(py::module_& m) {
         io::Dataset orbit, branches;
         {
           py::gil_scoped_release unlocked;
-          res = bf::run(c, /*quiet=*/true);
+          res = bf::run(c, interrupt_progress());
           meta = bf::meta(*res);
           orbit = bf::orbit_dataset(*res);
           branches = bf::branch_dataset(*res);

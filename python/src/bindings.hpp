@@ -16,6 +16,7 @@
 #include "analysis/basin.hpp"
 #include "analysis/dfc.hpp"
 #include "study/basin.hpp"
+#include "study/progress.hpp"
 #include "io/dataset.hpp"
 #include "model/telescopic_biped.hpp"
 #include "sim/hybrid.hpp"
@@ -53,6 +54,10 @@ struct StudyResult {
   py::dict tables;       // name -> {column: array}, in the CLI's order of files
   py::dict extras;       // convenient attributes beyond the JSON (optimize: `reference`)
 };
+
+// A study's progress as the interpreter hears it: each unit finished on the calling thread checks
+// for Ctrl-C, at most every 50 ms, and a KeyboardInterrupt stops the study.
+study::Progress interrupt_progress();
 
 // The model every kneed-biped function takes: params and reference (defaults Table I and the
 // Section 5.2 reference), the --scuffing word and the --slope [rad], validated.

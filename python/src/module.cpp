@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -68,6 +69,13 @@ std::vector<std::pair<std::string, sim::Outcome>> outcome_members() {
 }
 
 }  // namespace
+
+study::Progress interrupt_progress() {
+  // Only the calling thread checks: a worker taking the GIL could wait on a caller that holds it.
+  return {.begin = {}, .advance = [caller = std::this_thread::get_id()] {
+            if (std::this_thread::get_id() == caller) check_python_signals();
+          }};
+}
 
 py::handle outcome_enum() { return outcome_type(); }
 py::handle basin_class_enum() { return basin_class_type(); }

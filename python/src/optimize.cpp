@@ -46,7 +46,7 @@ void bind_optimize(py::module_& m) {
         std::optional<study::optimize::Result> res;
         {
           py::gil_scoped_release unlocked;
-          res = study::optimize::run(c);
+          res = study::optimize::run(c, interrupt_progress());
         }
         // The least-mu feasible optimum: SLSQP's, else COBYLA's (as the figure stages take it).
         const study::optimize::Best& b = res->slsqp.run >= 0 ? res->slsqp : res->cobyla;

@@ -44,7 +44,7 @@ std::vector<std::string> figure(const std::string& id, const std::string& out_di
     // figure-data, then figure-render (app/cli/figure_cmd.cpp, figure_render_cmd.cpp).
     auto t0 = std::chrono::steady_clock::now();
     try {
-      pipeline::data_stage(id)(spec, data, {.threads = n, .quiet = true});
+      pipeline::data_stage(id)(spec, data, {.threads = n, .progress = interrupt_progress()});
     } catch (const ParameterError& e) {  // a value the spec implies (e.g. a basin grid too large)
       throw std::runtime_error(spec.path() + ": " + e.what());
     }

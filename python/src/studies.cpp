@@ -105,7 +105,7 @@ void bind_studies(py::module_& m) {
         analysis::SweepResult res;
         {
           py::gil_scoped_release unlocked;
-          res = study::sweep::run(spec, /*quiet=*/true);
+          res = study::sweep::run(spec, interrupt_progress());
         }
         std::vector<double> grid = res.grid;
         const io::Dataset table = study::sweep::to_dataset(res);
@@ -149,7 +149,7 @@ void bind_studies(py::module_& m) {
         std::optional<study::basin::Result> run;
         {
           py::gil_scoped_release unlocked;
-          run = study::basin::run(c, /*quiet=*/true);
+          run = study::basin::run(c, interrupt_progress());
         }
         py::dict out = dataset_to_dict(run->data);
         out["fixed_point"] = run->model.gait.fp.x;
@@ -226,7 +226,7 @@ void bind_studies(py::module_& m) {
         {
           py::gil_scoped_release unlocked;
           const analysis::BasinModel model = analysis::make_basin_model(s);
-          const analysis::BallResult b = study::basin::ball(model, o, n, /*quiet=*/true);
+          const analysis::BallResult b = study::basin::ball(model, o, n, interrupt_progress());
           const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           nlohmann::json radii = nlohmann::json::object();
           if (slices) {

@@ -65,7 +65,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.setup = basin_setup(spec);
   c.res = spec.integer("basin.res", study::basin::kDefaultSliceRes);
   c.threads = opt.threads;
-  const study::basin::Result r = study::basin::run(c, opt.quiet);
+  const study::basin::Result r = study::basin::run(c, opt.progress);
   const analysis::BasinSetup& s = c.setup;
   const analysis::BasinModel& m = r.model;
   const std::vector<analysis::BasinGrid>& grids = r.grids;
@@ -91,7 +91,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   bo.directions = spec.integer("ball.directions", bo.directions);
   bo.minimum_only = true;  // only the minima under the readings below are kept
   bo.gauges = gauges(std::make_index_sequence<kReadings>{});
-  const analysis::BallResult ball = study::basin::ball(m, bo, opt.threads, opt.quiet);
+  const analysis::BallResult ball = study::basin::ball(m, bo, opt.threads, opt.progress);
   meta["ball"] = {{"radius_percent", 100.0 * ball.radius},
                   {"directions", bo.directions},
                   {"worst_direction", {ball.worst_direction[0], ball.worst_direction[1], ball.worst_direction[2]}},

@@ -6,12 +6,13 @@
 #include <string>
 
 #include "spec/spec.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::figures {
 
 struct DataOptions {
   int threads = 0;     // 0: KNEEWALK_THREADS or all cores
-  bool quiet = false;  // no progress bars (figure-data -q)
+  study::Progress progress;  // the studies' phases; empty: nobody listens (figure-data -q)
 };
 
 using DataFn = std::function<void(const Spec&, const std::string& data_dir, const DataOptions&)>;

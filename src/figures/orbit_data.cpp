@@ -27,7 +27,7 @@ void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.orbit.record = spec.integer("bifurcation.record", c.orbit.record);
   c.branches.max_period = spec.integer("bifurcation.max_period", c.branches.max_period);
   c.threads = opt.threads;
-  const bf::Result r = bf::run(c, true);
+  const bf::Result r = bf::run(c);
   nlohmann::json meta = bf::meta(r);
   io::write_dataset(dir + "/" + spec.id() + "_branches.csv", bf::branch_dataset(r), meta);
   io::write_dataset(dir + "/" + spec.id() + ".csv", bf::orbit_dataset(r), meta);

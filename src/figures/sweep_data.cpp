@@ -161,7 +161,7 @@ analysis::SweepSpec sweep_spec(const Spec& spec, const DataOptions& opt) {
 // period doublings under each of the four readings (spec: [readings] stance, scuffing).
 // The spec's own reading is `main`, already computed.
 nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const analysis::SweepResult& main,
-                        bool quiet) {
+                        const study::Progress& progress) {
   nlohmann::json rows = nlohmann::json::array();
   const BipedParams table1;
   for (const std::string& stance : spec.texts("readings.stance"))
@@ -173,7 +173,7 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
       s.continuation.scuffing = *sim::scuffing_from_string(scuffing);
       const bool same = s.base.stance_kept.has_value() == base.base.stance_kept.has_value() &&
                         s.continuation.scuffing == base.continuation.scuffing;
-      const nlohmann::json sum = study::sweep::summary_json(same ? main : study::sweep::run(s, quiet));
+      const nlohmann::json sum = study::sweep::summary_json(same ? main : study::sweep::run(s, progress));
       for (const auto& x : sum) {
         auto end = [&](const char* side) {
           if (!x.value("any_convergent", false)) return std::string("no gait");
@@ -198,7 +198,7 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
 void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
   const analysis::SweepSpec s = sweep_spec(spec, opt);
   const std::string name(analysis::to_string(s.param));
-  const analysis::SweepResult r = study::sweep::run(s, opt.quiet);
+  const analysis::SweepResult r = study::sweep::run(s, opt.progress);
   nlohmann::json meta = study::sweep::meta(r);
   meta["figure"] = spec.id();
   meta["trends"] = trends(spec, r);
@@ -215,7 +215,7 @@ void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptio
     first_scuff.push_back(v);
   }
   meta["first_scuffing"] = first_scuff;
-  if (spec.has("readings")) meta["readings"] = readings(spec, s, r, opt.quiet);
+  if (spec.has("readings")) meta["readings"] = readings(spec, s, r, opt.progress);
   io::write_dataset(dir + "/" + spec.id() + ".csv", table, meta);
 }
 

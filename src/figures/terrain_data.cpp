@@ -61,7 +61,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   c.markov.dims = spec.integer("mfpt.markov_dims", c.markov.dims);
   c.markov.span = spec.number("mfpt.markov_span", c.markov.span);
   c.markov.threads = c.threads = opt.threads;
-  const study::terrain::MfptSweep s = study::terrain::mfpt_sweep(c, opt.quiet);
+  const study::terrain::MfptSweep s = study::terrain::mfpt_sweep(c, /*quiet=*/!opt.progress.begin);
   nlohmann::json meta = study::terrain::mfpt_sweep_meta(c);
   meta["summary"] = s.summary;
   // The chain's mesh refinement at one (R, σ), beside that point's Monte Carlo.
@@ -101,7 +101,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
     t.radii = {oc.model.params.R};
     t.sigmas = spec.numbers("mfpt.tradeoff_sigmas");
     t.with_markov = false;
-    const study::terrain::MfptSweep ts = study::terrain::mfpt_sweep(t, opt.quiet);
+    const study::terrain::MfptSweep ts = study::terrain::mfpt_sweep(t, /*quiet=*/!opt.progress.begin);
     for (std::size_t r = 0; r < ts.data.rows(); ++r)
       trade.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),
                      ts.data.cell(r, 1), ts.data.cell(r, 2), ts.data.cell(r, 3), ts.data.cell(r, 4), ts.data.cell(r, 5),

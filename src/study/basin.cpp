@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
-#include "io/progress.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::basin {
@@ -32,12 +31,12 @@ std::vector<BasinGrid> grids(const Config& c, const Vec3& fp) {
   return g;
 }
 
-BallResult ball(const BasinModel& m, const BallOptions& o, int threads, bool quiet) {
-  io::Progress progress(quiet ? std::string() : "basin-ball", static_cast<std::size_t>(o.directions));
-  return basin_ball(m.classifier, o, thread_count(threads), progress.callback());
+BallResult ball(const BasinModel& m, const BallOptions& o, int threads, const Progress& progress) {
+  return basin_ball(m.classifier, o, thread_count(threads),
+                    progress.phase("basin-ball", static_cast<std::size_t>(o.directions)));
 }
 
-Result run(const Config& c, bool quiet) {
+Result run(const Config& c, const Progress& progress) {
   (void)grids(c, paper_fixed_point());  // a bad grid fails before the fixed point
   Result r{make_basin_model(c.setup), {}, io::Dataset(columns())};
   r.grids = grids(c, r.model.gait.fp.x);
@@ -47,11 +46,11 @@ Result run(const Config& c, bool quiet) {
     indices.push_back(shard_indices(r.grids[g].size(), c.shard));
     for (std::size_t i : indices.back()) work.emplace_back(g, i);
   }
-  io::Progress progress(quiet ? std::string() : "basin", work.size());
+  const analysis::ProgressFn advance = progress.phase("basin", work.size());
   std::vector<BasinPoint> points(work.size());
   parallel_for(work.size(), thread_count(c.threads), [&](std::size_t k) {
     points[k] = r.model.classifier.classify(r.grids[work[k].first].point(work[k].second));
-    progress.advance();
+    if (advance) advance();
   });
   std::size_t pos = 0;
   for (std::size_t g = 0; g < r.grids.size(); ++g) {

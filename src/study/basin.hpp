@@ -11,6 +11,7 @@
 
 #include "analysis/basin.hpp"
 #include "io/dataset.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::basin {
 
@@ -41,13 +42,13 @@ struct Result {
   io::Dataset data;  // the shard's rows of every grid, grid by grid, in index order
 };
 // Finds the gait, then classifies the shard's points of every grid in one parallel loop (the
-// threads stay busy to the end), with a progress bar on a terminal unless `quiet`.
-Result run(const Config& c, bool quiet = false);
+// threads stay busy to the end): one progress phase, "basin", of one unit per point.
+Result run(const Config& c, const Progress& progress = {});
 
-// The largest ball around the model's fixed point inside the basin (the paper's 5.38 %), with a
-// progress bar on a terminal unless `quiet`.
+// The largest ball around the model's fixed point inside the basin (the paper's 5.38 %): one
+// progress phase, "basin-ball", of one unit per direction.
 analysis::BallResult ball(const analysis::BasinModel& m, const analysis::BallOptions& o, int threads,
-                          bool quiet = false);
+                          const Progress& progress = {});
 
 // Parses "I/N" (the command line's --shard); throws std::invalid_argument with a one-line
 // message ("--shard 3/2: ...").

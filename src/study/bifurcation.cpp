@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
-#include "io/progress.hpp"
 #include "model/fields.hpp"
 #include "study/params_json.hpp"
 
@@ -26,7 +25,7 @@ constexpr int kMaxPeriod = 16;
 
 }  // namespace
 
-Result run(const Config& c, bool quiet) {
+Result run(const Config& c, const Progress& progress) {
   Result res;
   res.config = c;
   res.grid = sweep_grid(c.from, c.to, c.step);
@@ -56,8 +55,10 @@ Result run(const Config& c, bool quiet) {
     set_param(c.param, res.grid[s], b, r);
     seeds[k] = initial_state(b, r, co);
   });
-  io::Progress progress(quiet ? std::string() : "bifurcation " + std::string(to_string(c.param)), 2 * nr);
-  auto tick = progress.callback();
+  const analysis::ProgressFn advance = progress.phase("bifurcation " + std::string(to_string(c.param)), 2 * nr);
+  const auto tick = [&advance] {
+    if (advance) advance();
+  };
   // Tasks: the orbit diagram and the cascade of each radius, the costlier diagrams first.
   parallel_for(2 * nr, threads, [&](std::size_t t) {
     const std::size_t k = t % nr;

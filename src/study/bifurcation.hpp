@@ -8,6 +8,7 @@
 
 #include "analysis/bifurcation.hpp"
 #include "io/dataset.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::bifurcation {
 
@@ -36,8 +37,9 @@ struct Result {
   std::vector<RadiusResult> radii;
 };
 
-// Orbit diagrams and cascades of every radius, in parallel (results independent of threads).
-Result run(const Config& c, bool quiet = false);
+// Orbit diagrams and cascades of every radius, in parallel (results independent of threads):
+// one progress phase, "bifurcation <param>", of two units per radius (its diagram, its cascade).
+Result run(const Config& c, const Progress& progress = {});
 
 // One row per recorded section state (a failed value: one row with its outcome and NaN state).
 // Columns: R, <param>, n, th1, dth1, dth2, outcome, lyapunov.

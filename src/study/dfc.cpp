@@ -277,7 +277,7 @@ Basin run_basin(const BasinConfig& c) {
     bc.slices = std::string("b");  // a move: GCC 12 warns -Wrestrict (falsely) on assigning the literal
     bc.res = c.res;
     bc.threads = c.threads;
-    const study::basin::Result r = study::basin::run(bc, true);
+    const study::basin::Result r = study::basin::run(bc);
     analysis::BasinGrid g = r.grids.at(0);
     g.name = p.name;
     grids.push_back(g.to_json());

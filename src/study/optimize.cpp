@@ -68,11 +68,12 @@ std::vector<ReferenceParams> seeded_starts(const Config& c) {
   return out;
 }
 
-Result run(const Config& c) {
+Result run(const Config& c, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const analysis::ProgressFn advance =
+      progress.phase("optimize", static_cast<std::size_t>(c.starts) * 2 * c.options.max_evaluations);
   Result r;
   r.config = c;
-  r.config.on_evaluation = {};
   const std::optional<analysis::GaitPoint> paper = analysis::gait_point(c.model, analysis::paper_fixed_point(), 200);
   if (!paper) throw std::runtime_error("the start reference has no period-1 gait");
   r.paper = *paper;
@@ -87,8 +88,8 @@ Result run(const Config& c) {
     m.ref = r.starts[i];
     start_gaits[i] = analysis::gait_point(m, r.paper.gait.fp.x, 200);
   });
-  std::function<void(double)> tick = [&c](double) {
-    if (c.on_evaluation) c.on_evaluation();
+  std::function<void(double)> tick = [&advance](double) {
+    if (advance) advance();
   };
   analysis::parallel_for(r.runs.size(), threads, [&](std::size_t k) {
     Run& run = r.runs[k];

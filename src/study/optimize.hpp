@@ -10,7 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "analysis/optimize.hpp"
-#include "analysis/progress.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::optimize {
 
@@ -29,7 +29,6 @@ struct Config {
   std::vector<double> pareto_speeds;  // least speeds V̄ of the front [m/s]; empty: no front
   int verify_steps = 100;
   int threads = 0;
-  analysis::ProgressFn on_evaluation;  // once per objective evaluation, any thread
 };
 
 struct Run {
@@ -59,8 +58,11 @@ struct Result {
   double seconds = 0.0;
 };
 
-// Throws std::runtime_error when the paper's reference has no gait, or a start count < 1.
-Result run(const Config& c);
+// Throws std::runtime_error when the paper's reference has no gait, or a start count < 1. One
+// progress phase, "optimize", of the solvers' budget (starts × 2 × max_evaluations) with one
+// unit per objective evaluation: they mostly converge long before it, and the Pareto front's
+// evaluations come on top.
+Result run(const Config& c, const Progress& progress = {});
 
 // The seeded starts: start 0 is model.ref, the others uniform in the start box (free components);
 // for the Bezier family each is replaced by its least-squares Bézier fit (fit_shape), δ = 0.

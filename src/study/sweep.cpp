@@ -4,17 +4,15 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 
-#include "io/progress.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::sweep {
 
 using namespace analysis;
 
-Result run(const Config& c, bool quiet) {
+Result run(const Config& c, const Progress& progress) {
   const std::size_t work = c.radii.size() * sweep_grid(c.from, c.to, c.step).size();
-  io::Progress progress(quiet ? std::string() : "sweep " + std::string(to_string(c.param)), work);
-  return run_sweep(c, progress.callback());
+  return run_sweep(c, progress.phase("sweep " + std::string(to_string(c.param)), work));
 }
 
 nlohmann::json meta(const Result& r) {

@@ -8,6 +8,7 @@
 
 #include "analysis/sweep.hpp"
 #include "io/dataset.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::sweep {
 
@@ -16,8 +17,8 @@ namespace kneewalk::study::sweep {
 using Config = analysis::SweepSpec;
 using Result = analysis::SweepResult;
 
-// Walks the study, with a progress bar on a terminal unless `quiet`.
-Result run(const Config& c, bool quiet = false);
+// Walks the study: one progress phase, "sweep <param>", of one unit per (radius, value).
+Result run(const Config& c, const Progress& progress = {});
 
 // Rows: one per branch point of every value (one row with empty gait columns for values that did
 // not converge). Columns: R, <param>, branch, period, T, V, mu, clearance, min_clearance,
