@@ -10,6 +10,7 @@
 #include "analysis/basin.hpp"
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
+#include "study/basin_ball.hpp"
 #include "figures/terminal_progress.hpp"
 
 namespace kneewalk::cli {
@@ -23,14 +24,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void run_basin(const BasinArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const study::basin::Config c = basin_config(a);
-  std::optional<analysis::Shard> shard;
-  if (!a.shard.empty()) {
-    shard = c.shard;
-    if (a.out.empty() || is_stdout(a.out))
-      throw std::invalid_argument("--shard needs -o/--out FILE.csv (the part file to merge later)");
-  }
+  if (c.shard && (a.out.empty() || is_stdout(a.out)))
+    throw std::invalid_argument("--shard needs -o/--out FILE.csv (the part file to merge later)");
   const study::basin::Result r = study::basin::run(c, a.quiet ? study::Progress{} : figures::terminal_progress());
-  report_basin(a, c.setup, r.model, r.grids, r.data, shard, seconds_since(t0));
+  report_basin(a, r, seconds_since(t0));
 }
 
 struct MergeArgs {
@@ -57,61 +54,29 @@ struct BallArgs {
 };
 
 void run_ball(const BallArgs& a) {
-  analysis::check_ball_options(a.ball);  // before the fixed point: a bad march fails at once
+  analysis::check_ball_options(a.ball);  // the first refusal, as before (the study checks it again)
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
-  const auto t0 = std::chrono::steady_clock::now();
-  const analysis::BasinSetup s = basin_setup(a.basin);
-  const analysis::BasinModel m = analysis::make_basin_model(s);
-  const analysis::BallResult r = study::basin::ball(m, a.ball, a.basin.threads,
-                                                          a.basin.quiet ? study::Progress{} : figures::terminal_progress());
-  const double secs = seconds_since(t0);
-  constexpr double kPaper = 0.0538;
-  nlohmann::json slices = nlohmann::json::object();
-  if (!a.slices.empty()) {
-    const io::Dataset d = io::read_csv(a.slices);
-    for (const char* g : {"a", "b", "c"}) {
-      const double sr = study::basin::slice_ball_radius(d, m.classifier.metric(), g);
-      if (std::isfinite(sr)) slices[g] = sr;
-    }
-  }
+  study::basin_ball::Config c{basin_setup(a.basin), a.ball, std::nullopt, a.basin.threads};
+  if (!a.slices.empty()) c.slices = io::read_csv(a.slices);
+  const study::basin_ball::Result r =
+      study::basin_ball::run(c, a.basin.quiet ? study::Progress{} : figures::terminal_progress());
   if (!a.out.empty()) {
     if (!is_stdout(a.out)) ensure_parent(a.out);
-    io::Dataset d({"direction", "u_theta1", "u_dtheta1", "u_dtheta2", "exit", "exit_class"});
-    for (std::size_t k = 0; k < r.directions.size(); ++k) {
-      const auto& b = r.directions[k];
-      d.add_row({std::to_string(k), io::number(b.direction[0]), io::number(b.direction[1]), io::number(b.direction[2]),
-                 io::number(b.exit), std::string(analysis::to_string(b.exit_class))});
-    }
-    nlohmann::json meta = study::basin::meta(s, m, {});
-    meta.erase("grids");
-    meta["ball"] = {{"directions", a.ball.directions}, {"march", a.ball.march},
-                    {"max_radius", a.ball.max_radius}, {"tolerance", a.ball.tolerance}, {"radius", r.radius}};
-    io::write_dataset(a.out, d, meta);
+    io::write_dataset(a.out, study::basin_ball::to_dataset(r), study::basin_ball::sidecar(r));
   }
-  const Vec3 worst = m.classifier.metric().along(r.worst_direction, r.radius);
-  if (a.json) {
-    nlohmann::json j{{"radius", r.radius},
-                     {"paper", kPaper},
-                     {"directions", a.ball.directions},
-                     {"worst_direction", {r.worst_direction[0], r.worst_direction[1], r.worst_direction[2]}},
-                     {"worst_point", {worst[0], worst[1], worst[2]}},
-                     {"exit_class", analysis::to_string(r.worst_class)},
-                     {"slice_radii", slices},
-                     {"seconds", secs}};
-    io::write_stdout(j.dump(2) + "\n");
-    return;
-  }
+  if (a.json) return io::write_stdout(study::basin_ball::summary(r).dump(2) + "\n");
+  const Vec3 worst = r.model.classifier.metric().along(r.ball.worst_direction, r.ball.radius);
   std::FILE* f = summary_stream(a.out);
   std::fprintf(f, "ball radius %.2f %% (paper: 5.38 %%), relative metric sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) "
-               "over (theta1, dtheta1, dtheta2)\n", 100.0 * r.radius);
+               "over (theta1, dtheta1, dtheta2)\n", 100.0 * r.ball.radius);
   std::fprintf(f, "  %d directions (Fibonacci sphere), march %.2f %%, bisection to %.3f %%, %.1f s\n",
-               a.ball.directions, 100.0 * a.ball.march, 100.0 * a.ball.tolerance, secs);
+               a.ball.directions, 100.0 * a.ball.march, 100.0 * a.ball.tolerance, r.seconds);
   std::fprintf(f, "  nearest exit at (theta1, dtheta1, dtheta2) = (%.4f, %.4f, %.4f): %s\n", worst[0], worst[1],
-               worst[2], std::string(analysis::to_string(r.worst_class)).c_str());
-  for (const auto& [g, v] : slices.items())
-    std::fprintf(f, "  slice %s: nearest non-member grid point at %.2f %%\n", g.c_str(), 100.0 * v.get<double>());
+               worst[2], std::string(analysis::to_string(r.ball.worst_class)).c_str());
+  for (const auto& [g, v] : r.slice_radii)
+    std::fprintf(f, "  slice %s: nearest non-member grid point at %.2f %%\n", g.c_str(), 100.0 * v);
 }
 
 }  // namespace

@@ -66,20 +66,17 @@ void ensure_parent(const std::string& path) {
   if (!dir.empty()) std::filesystem::create_directories(dir);
 }
 
-void report_basin(const BasinArgs& a, const analysis::BasinSetup& s, const analysis::BasinModel& m,
-                  const std::vector<analysis::BasinGrid>& grids, const io::Dataset& d,
-                  const std::optional<analysis::Shard>& shard, double seconds) {
+void report_basin(const BasinArgs& a, const study::basin::Result& r, double seconds) {
   std::FILE* f = summary_stream(a.out);
+  const io::Dataset d = study::basin::to_dataset(r);
   if (!a.out.empty()) {
     if (!is_stdout(a.out)) ensure_parent(a.out);
-    nlohmann::json meta = study::basin::meta(s, m, grids);
-    if (shard) meta["shard"] = {{"index", shard->index}, {"count", shard->count}};
-    io::write_dataset(a.out, d, meta);
+    io::write_dataset(a.out, d, study::basin::sidecar(r));
   }
   std::size_t total = 0;
   double steps = 0.0;
   nlohmann::json jgrids = nlohmann::json::array();
-  for (const auto& g : grids) {
+  for (const auto& g : r.grids) {
     const study::basin::Summary sum = study::basin::summarize(d, g.name);
     total += sum.points;
     steps += sum.mean_steps * sum.points;

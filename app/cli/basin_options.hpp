@@ -40,10 +40,8 @@ std::vector<analysis::BasinGrid> basin_grids(const BasinArgs& a, const Vec3& fix
 
 void ensure_parent(const std::string& path);  // creates the folder a file will go to
 
-// Writes the run's dataset (+ sidecar) to a.out, and prints a per-grid summary to stdout (to
+// Writes the run's dataset and sidecar to a.out, and prints a per-grid summary to stdout (to
 // stderr when the dataset goes to stdout).
-void report_basin(const BasinArgs& a, const analysis::BasinSetup& s, const analysis::BasinModel& m,
-                  const std::vector<analysis::BasinGrid>& grids, const io::Dataset& d,
-                  const std::optional<analysis::Shard>& shard, double seconds);
+void report_basin(const BasinArgs& a, const study::basin::Result& r, double seconds);
 
 }  // namespace kneewalk::cli

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/basin_ball.hpp"
 #include "study/sweep.hpp"
 #include "bindings.hpp"
 #include "model/fields.hpp"
@@ -151,7 +152,7 @@ void bind_studies(py::module_& m) {
           py::gil_scoped_release unlocked;
           run = study::basin::run(c, interrupt_progress());
         }
-        py::dict out = dataset_to_dict(run->data);
+        py::dict out = dataset_to_dict(study::basin::to_dataset(*run));
         out["fixed_point"] = run->model.gait.fp.x;
         return out;
       },
@@ -211,45 +212,23 @@ void bind_studies(py::module_& m) {
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          double slope, int directions, double march, double max_radius, double tolerance, double capture_tol,
          const std::optional<std::string>& slices, int threads) {
-        const auto t0 = std::chrono::steady_clock::now();
         // As `kneewalk basin-ball`: the basin's default rules but --capture-tol, no control.
         const analysis::BasinSetup s = basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps,
                                                    capture_tol, analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
-        analysis::BallOptions o;
-        o.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
-        o.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-        o.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
-        o.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-        analysis::check_ball_options(o);
-        const int n = static_cast<int>(threads_of(threads));
+        study::basin_ball::Config c{s, {}, std::nullopt, static_cast<int>(threads_of(threads))};
+        c.ball.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
+        c.ball.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        c.ball.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
+        c.ball.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
         nlohmann::json j;
         {
           py::gil_scoped_release unlocked;
-          const analysis::BasinModel model = analysis::make_basin_model(s);
-          const analysis::BallResult b = study::basin::ball(model, o, n, interrupt_progress());
-          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          nlohmann::json radii = nlohmann::json::object();
-          if (slices) {
-            const io::Dataset d = io::read_csv(*slices);
-            for (const char* g : {"a", "b", "c"}) {
-              const double sr = study::basin::slice_ball_radius(d, model.classifier.metric(), g);
-              if (std::isfinite(sr)) radii[g] = sr;
-            }
-          }
-          const Vec3 worst = model.classifier.metric().along(b.worst_direction, b.radius);
-          // The keys and order of `kneewalk basin-ball --json` (app/cli/basin_cmd.cpp).
-          j = {{"radius", b.radius},
-               {"paper", 0.0538},
-               {"directions", o.directions},
-               {"worst_direction", {b.worst_direction[0], b.worst_direction[1], b.worst_direction[2]}},
-               {"worst_point", {worst[0], worst[1], worst[2]}},
-               {"exit_class", analysis::to_string(b.worst_class)},
-               {"slice_radii", radii},
-               {"seconds", secs}};
+          if (slices) c.slices = io::read_csv(*slices);
+          j = study::basin_ball::summary(study::basin_ball::run(c, interrupt_progress()));
         }
         return StudyResult{"basin-ball",
                            "radius " + format_number(100.0 * j["radius"].get<double>()) + " % (paper 5.38 %), " +
-                               std::to_string(o.directions) + " directions, nearest exit " +
+                               std::to_string(c.ball.directions) + " directions, nearest exit " +
                                j["exit_class"].get<std::string>(),
                            json_to_python(j)};
       },

@@ -16,7 +16,7 @@ void basin3d_data(const Spec& spec, const std::string& dir, const DataOptions& o
   c.threads = opt.threads;
   const study::basin::Result r = study::basin::run(c, opt.progress);
   // The same meta as `kneewalk basin --volume`, so a merged cluster run renders the same way.
-  io::write_dataset(dir + "/" + spec.id() + ".csv", r.data, study::basin::meta(c.setup, r.model, r.grids));
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::basin::to_dataset(r), study::basin::sidecar(r));
 }
 
 }  // namespace kneewalk::figures

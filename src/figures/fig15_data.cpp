@@ -8,6 +8,7 @@
 
 #include "analysis/basin.hpp"
 #include "study/basin.hpp"
+#include "study/basin_ball.hpp"
 #include "figures/figure_data.hpp"
 #include "figures/basin_spec.hpp"
 
@@ -66,11 +67,10 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.res = spec.integer("basin.res", study::basin::kDefaultSliceRes);
   c.threads = opt.threads;
   const study::basin::Result r = study::basin::run(c, opt.progress);
-  const analysis::BasinSetup& s = c.setup;
   const analysis::BasinModel& m = r.model;
   const std::vector<analysis::BasinGrid>& grids = r.grids;
-  const io::Dataset& d = r.data;
-  nlohmann::json meta = study::basin::meta(s, m, grids);
+  const io::Dataset d = study::basin::to_dataset(r);
+  nlohmann::json meta = study::basin::sidecar(r);
   meta["figure"] = spec.id();
   for (const auto& g : grids) {
     const study::basin::Summary sum = study::basin::summarize(d, g.name);
@@ -91,7 +91,7 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   bo.directions = spec.integer("ball.directions", bo.directions);
   bo.minimum_only = true;  // only the minima under the readings below are kept
   bo.gauges = gauges(std::make_index_sequence<kReadings>{});
-  const analysis::BallResult ball = study::basin::ball(m, bo, opt.threads, opt.progress);
+  const analysis::BallResult ball = study::basin_ball::run({c.setup, bo, std::nullopt, opt.threads}, opt.progress).ball;
   meta["ball"] = {{"radius_percent", 100.0 * ball.radius},
                   {"directions", bo.directions},
                   {"worst_direction", {ball.worst_direction[0], ball.worst_direction[1], ball.worst_direction[2]}},

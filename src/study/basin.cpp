@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/field_error.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::basin {
@@ -31,20 +32,14 @@ std::vector<BasinGrid> grids(const Config& c, const Vec3& fp) {
   return g;
 }
 
-BallResult ball(const BasinModel& m, const BallOptions& o, int threads, const Progress& progress) {
-  return basin_ball(m.classifier, o, thread_count(threads),
-                    progress.phase("basin-ball", static_cast<std::size_t>(o.directions)));
-}
-
 Result run(const Config& c, const Progress& progress) {
   (void)grids(c, paper_fixed_point());  // a bad grid fails before the fixed point
-  Result r{make_basin_model(c.setup), {}, io::Dataset(columns())};
+  Result r{c, make_basin_model(c.setup), {}, {}};
   r.grids = grids(c, r.model.gait.fp.x);
   std::vector<std::pair<std::size_t, std::size_t>> work;  // (grid, point)
-  std::vector<std::vector<std::size_t>> indices;
-  for (std::size_t g = 0; g < r.grids.size(); ++g) {
-    indices.push_back(shard_indices(r.grids[g].size(), c.shard));
-    for (std::size_t i : indices.back()) work.emplace_back(g, i);
+  for (const BasinGrid& g : r.grids) {
+    r.classified.push_back({shard_indices(g.size(), c.shard.value_or(Shard{})), {}});
+    for (std::size_t i : r.classified.back().indices) work.emplace_back(r.classified.size() - 1, i);
   }
   const analysis::ProgressFn advance = progress.phase("basin", work.size());
   std::vector<BasinPoint> points(work.size());
@@ -52,18 +47,44 @@ Result run(const Config& c, const Progress& progress) {
     points[k] = r.model.classifier.classify(r.grids[work[k].first].point(work[k].second));
     if (advance) advance();
   });
-  std::size_t pos = 0;
-  for (std::size_t g = 0; g < r.grids.size(); ++g) {
-    const std::size_t n = indices[g].size();
-    append_rows(r.data, r.grids[g], indices[g], {points.begin() + pos, points.begin() + pos + n});
-    pos += n;
+  auto next = points.begin();
+  for (GridPoints& g : r.classified) {
+    g.points.assign(next, next + static_cast<std::ptrdiff_t>(g.indices.size()));
+    next += static_cast<std::ptrdiff_t>(g.indices.size());
   }
   return r;
 }
 
+io::Dataset to_dataset(const Result& r) {
+  io::Dataset d(columns());
+  for (std::size_t g = 0; g < r.grids.size(); ++g) {
+    const BasinGrid& grid = r.grids[g];
+    const GridPoints& c = r.classified[g];
+    for (std::size_t k = 0; k < c.indices.size(); ++k) {
+      const std::size_t i = c.indices[k];
+      const auto idx = grid.indices(i);
+      const Vec3 x = grid.point(i);
+      const BasinPoint& p = c.points[k];
+      d.add_row({grid.name, std::to_string(i), std::to_string(idx[0]), std::to_string(idx[1]), std::to_string(idx[2]),
+                 io::number(x[0]), io::number(x[1]), io::number(x[2]), std::string(to_string(p.cls)),
+                 std::to_string(p.steps), std::to_string(p.period)});
+    }
+  }
+  return d;
+}
+
+nlohmann::json sidecar(const Result& r) {
+  nlohmann::json j = model_json(r.config.setup, r.model);
+  nlohmann::json g = nlohmann::json::array();
+  for (const auto& grid : r.grids) g.push_back(grid.to_json());
+  j["grids"] = g;
+  if (r.config.shard) j["shard"] = {{"index", r.config.shard->index}, {"count", r.config.shard->count}};
+  return j;
+}
+
 Shard parse_shard(const std::string& text) {
   const auto fail = [&](const std::string& why) -> Shard {
-    throw std::invalid_argument("--shard " + text + ": " + why);
+    throw FieldError("shard", text + ": " + why);
   };
   const auto slash = text.find('/');
   if (slash == std::string::npos) return fail("expected I/N, e.g. 0/4");
@@ -85,23 +106,7 @@ std::vector<std::string> columns() {
   return {"grid", "i", "ix", "iy", "iz", "theta1", "dtheta1", "dtheta2", "class", "steps", "period"};
 }
 
-void append_rows(io::Dataset& d, const BasinGrid& g, const std::vector<std::size_t>& indices,
-                 const std::vector<BasinPoint>& points) {
-  if (indices.size() != points.size()) throw std::invalid_argument("append_rows: one result per index");
-  for (std::size_t k = 0; k < indices.size(); ++k) {
-    const std::size_t i = indices[k];
-    const auto idx = g.indices(i);
-    const Vec3 x = g.point(i);
-    const BasinPoint& p = points[k];
-    d.add_row({g.name, std::to_string(i), std::to_string(idx[0]), std::to_string(idx[1]), std::to_string(idx[2]),
-               io::number(x[0]), io::number(x[1]), io::number(x[2]), std::string(to_string(p.cls)),
-               std::to_string(p.steps), std::to_string(p.period)});
-  }
-}
-
-nlohmann::json meta(const BasinSetup& s, const BasinModel& m, const std::vector<BasinGrid>& grids) {
-  nlohmann::json g = nlohmann::json::array();
-  for (const auto& grid : grids) g.push_back(grid.to_json());
+nlohmann::json model_json(const BasinSetup& s, const BasinModel& m) {
   const Vec3& x = m.gait.fp.x;
   const sim::JointState j = sim::from_section(x);
   // Multipliers as [re, im] pairs, their moduli beside them (the one form in every JSON).
@@ -113,8 +118,7 @@ nlohmann::json meta(const BasinSetup& s, const BasinModel& m, const std::vector<
   std::vector<double> mods;
   for (auto mu : m.gait.fp.multipliers) mods.push_back(std::abs(mu));
   const BasinOptions& o = s.basin;
-  nlohmann::json out{{"grids", g},
-          {"model", study::to_json(s.params)},
+  nlohmann::json out{{"model", study::to_json(s.params)},
           {"reference", study::to_json(s.ref)},
           {"scuffing", sim::to_string(s.sim.scuffing)},
           {"integrator", {{"abs", s.sim.tol.abs}, {"rel", s.sim.tol.rel}}},

@@ -1,7 +1,8 @@
 #pragma once
-// The basin study (Section 6.3, Fig. 15): what analysis/basin.hpp classifies, as a dataset —
-// one row per grid point — with the sidecar that describes the run, shards that merge back into
-// one run byte for byte, and the summaries the command line and the figure print.
+// The basin study (Section 6.3, Fig. 15, `kneewalk basin`, Python's basin()): the class of every
+// point of the paper's slices or of the 3-D volume under analysis/basin.hpp's rules — or of one
+// shard of those points — as plain results, their dataset (one row per point) and the sidecar
+// that describes the run; shards merge back into one run byte for byte.
 #include <array>
 #include <optional>
 #include <string>
@@ -26,9 +27,9 @@ struct Config {
   analysis::BasinSetup setup;
   std::string slices = "abc";
   bool volume = false;
-  std::optional<int> res;  // points per axis; default kDefaultSliceRes or kDefaultVolumeRes
-  analysis::Shard shard;   // {0, 1}: every point
-  int threads = 0;         // 0: KNEEWALK_THREADS or all cores
+  std::optional<int> res;               // points per axis; default kDefaultSliceRes or kDefaultVolumeRes
+  std::optional<analysis::Shard> shard;  // one shard of the points, named in the sidecar; none: every point
+  int threads = 0;                       // 0: KNEEWALK_THREADS or all cores
 };
 
 // The grids a configuration names, through a fixed point. Throws std::invalid_argument (one
@@ -36,32 +37,36 @@ struct Config {
 // printed fixed point.
 std::vector<analysis::BasinGrid> grids(const Config& c, const Vec3& fixed_point);
 
+// The points of one grid a run classified: grid indices ascending, and their classes.
+struct GridPoints {
+  std::vector<std::size_t> indices;
+  std::vector<analysis::BasinPoint> points;
+};
+
 struct Result {
+  Config config;
   analysis::BasinModel model;
   std::vector<analysis::BasinGrid> grids;
-  io::Dataset data;  // the shard's rows of every grid, grid by grid, in index order
+  std::vector<GridPoints> classified;  // [grid]: the shard's points of that grid
 };
 // Finds the gait, then classifies the shard's points of every grid in one parallel loop (the
 // threads stay busy to the end): one progress phase, "basin", of one unit per point.
 Result run(const Config& c, const Progress& progress = {});
 
-// The largest ball around the model's fixed point inside the basin (the paper's 5.38 %): one
-// progress phase, "basin-ball", of one unit per direction.
-analysis::BallResult ball(const analysis::BasinModel& m, const analysis::BallOptions& o, int threads,
-                          const Progress& progress = {});
+// One row per classified point, grid by grid, in index order, in columns().
+io::Dataset to_dataset(const Result& r);
+// The run: grids, model, reference, options, fixed point (model_json), and "shard" when the
+// configuration names one.
+nlohmann::json sidecar(const Result& r);
 
-// Parses "I/N" (the command line's --shard); throws std::invalid_argument with a one-line
-// message ("--shard 3/2: ...").
+// Parses "I/N" (the command line's --shard); throws FieldError naming "shard".
 analysis::Shard parse_shard(const std::string& text);
 
-// The dataset of a grid (or a shard of it): one row per point, in index order, columns
-//   grid,i,ix,iy,iz,theta1,dtheta1,dtheta2,class,steps,period
+// The dataset's columns: grid,i,ix,iy,iz,theta1,dtheta1,dtheta2,class,steps,period
 std::vector<std::string> columns();
-void append_rows(io::Dataset& d, const analysis::BasinGrid& g, const std::vector<std::size_t>& indices,
-                 const std::vector<analysis::BasinPoint>& points);
-// The sidecar's description of a run: grids, model, reference, options, fixed point.
-nlohmann::json meta(const analysis::BasinSetup& s, const analysis::BasinModel& m,
-                    const std::vector<analysis::BasinGrid>& grids);
+// The description of the model a basin was classified under: model, reference, scuffing,
+// integrator, fixed point with its multipliers, metric, membership rules and any control.
+nlohmann::json model_json(const analysis::BasinSetup& s, const analysis::BasinModel& m);
 
 // Share of each class in a dataset's rows (optionally only those of one grid).
 struct Summary {

@@ -278,12 +278,13 @@ Basin run_basin(const BasinConfig& c) {
     bc.res = c.res;
     bc.threads = c.threads;
     const study::basin::Result r = study::basin::run(bc);
+    const io::Dataset data = study::basin::to_dataset(r);
     analysis::BasinGrid g = r.grids.at(0);
     g.name = p.name;
     grids.push_back(g.to_json());
-    if (setup.is_null()) setup = study::basin::meta(bc.setup, r.model, r.grids);
-    const study::basin::Summary sum = study::basin::summarize(r.data);
-    const double nearest = study::basin::slice_ball_radius(r.data, r.model.classifier.metric(), "b");
+    if (setup.is_null()) setup = study::basin::sidecar(r);
+    const study::basin::Summary sum = study::basin::summarize(data);
+    const double nearest = study::basin::slice_ball_radius(data, r.model.classifier.metric(), "b");
     const double cell = study::basin::cell_diagonal(g, r.model.classifier.metric());
     const Vec3& x = r.model.gait.fp.x;
     nlohmann::json s{{"Am", p.Am},
@@ -312,12 +313,12 @@ Basin run_basin(const BasinConfig& c) {
                     {"radius", s["radius"]},
                     {"mean_steps", s["mean_steps"]}});
     // The panel's rows under its own grid name; the rows come in index order.
-    const auto classes = r.data.strings("class");
-    const auto index = r.data.numbers("i");
+    const auto classes = data.strings("class");
+    const auto index = data.numbers("i");
     std::vector<std::size_t> in;
-    for (std::size_t row = 0; row < r.data.rows(); ++row) {
-      std::vector<std::string> cells(r.data.columns().size());
-      for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = r.data.cell(row, k);
+    for (std::size_t row = 0; row < data.rows(); ++row) {
+      std::vector<std::string> cells(data.columns().size());
+      for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = data.cell(row, k);
       cells[0] = p.name;  // column "grid"
       all.add_row(std::move(cells));
       if (classes[row] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(static_cast<std::size_t>(index[row]));

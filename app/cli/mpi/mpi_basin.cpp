@@ -144,20 +144,18 @@ int run(int argc, char** argv, int rank, int size) {
   }
   local.join();
 
-  io::Dataset d(study::basin::columns());
+  // The single-process study's result: every point of every grid, in index order.
+  study::basin::Result r{cli::basin_config(a), m, grids, {}};
   std::size_t pos = 0;
   for (const auto& g : grids) {
-    std::vector<std::size_t> idx(g.size());
-    std::vector<analysis::BasinPoint> pts(g.size());
+    study::basin::GridPoints& c = r.classified.emplace_back();
     for (std::size_t i = 0; i < g.size(); ++i, ++pos) {
       if (results[3 * pos] < 0) throw std::runtime_error("kneewalk-mpi-basin: point " + std::to_string(pos) + " missing");
-      idx[i] = i;
-      pts[i] = {static_cast<analysis::BasinClass>(results[3 * pos]), results[3 * pos + 1], results[3 * pos + 2]};
+      c.indices.push_back(i);
+      c.points.push_back({static_cast<analysis::BasinClass>(results[3 * pos]), results[3 * pos + 1], results[3 * pos + 2]});
     }
-    study::basin::append_rows(d, g, idx, pts);
   }
-  cli::report_basin(a, s, m, grids, d, std::nullopt,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  cli::report_basin(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   std::printf("(%d ranks × %u threads, chunks of %d points)\n", size, threads, chunk);
   return 0;
 }
