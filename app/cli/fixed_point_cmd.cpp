@@ -30,7 +30,7 @@ void run(FixedPointArgs a) {
   if (!a.guess.empty()) a.config.guess = parse_triple(a.guess, "--guess");
   a.config.control = a.dfc.control();
   const study::gait::Result r = study::gait::run(a.config);
-  if (a.json) return emit(a.out, study::gait::to_json(r, a.config).dump(2) + "\n");
+  if (a.json) return emit(a.out, study::gait::sidecar(r).dump(2) + "\n");
   emit(a.out, printed([&](std::FILE* f) { print(f, a, r); }));
 }
 

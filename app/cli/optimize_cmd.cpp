@@ -120,7 +120,7 @@ void run(OptimizeArgs a) {
   std::optional<EvaluationCount> count;
   const study::optimize::Result r = study::optimize::run(a.config, a.quiet ? study::Progress{} : counted(count));
   count.reset();
-  if (a.json) return emit(a.out, study::optimize::to_json(r).dump(2) + "\n");
+  if (a.json) return emit(a.out, study::optimize::sidecar(r).dump(2) + "\n");
   emit(a.out, printed([&](std::FILE* f) { print_result(f, a, r); }));
 }
 

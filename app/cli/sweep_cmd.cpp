@@ -62,7 +62,7 @@ void run(const SweepArgs& a) {
   if (!std::isfinite(a.step) || !(a.step > 0.0)) throw CLI::ValidationError("--step", "must be positive");
   if (!(a.to >= a.from))
     throw CLI::ValidationError("--to " + format_number(a.to) + " is below --from " + format_number(a.from));
-  analysis::SweepSpec spec;
+  study::sweep::Config spec;
   spec.param = *param;
   spec.from = a.from;
   spec.to = a.to;
@@ -79,9 +79,10 @@ void run(const SweepArgs& a) {
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
   const study::sweep::Result r = study::sweep::run(spec, a.quiet ? study::Progress{} : figures::terminal_progress());
-  if (!a.out.empty()) io::write_dataset(a.out, study::sweep::to_dataset(r), study::sweep::meta(r));
+  const nlohmann::json sidecar = study::sweep::sidecar(r);
+  if (!a.out.empty()) io::write_dataset(a.out, study::sweep::to_dataset(r), sidecar);
   if (a.json) {
-    const nlohmann::json j{{"param", a.param}, {"summary", study::sweep::summary_json(r)}};
+    const nlohmann::json j{{"param", a.param}, {"summary", sidecar.at("summary")}};
     return io::write_stdout(j.dump(2) + "\n");
   }
   std::FILE* f = summary_stream(a.out);

@@ -67,9 +67,9 @@ void bind_bifurcation(py::module_& m) {
         {
           py::gil_scoped_release unlocked;
           res = bf::run(c, interrupt_progress());
-          meta = bf::meta(*res);
-          orbit = bf::orbit_dataset(*res);
-          branches = bf::branch_dataset(*res);
+          meta = bf::sidecar(*res);
+          orbit = bf::to_orbit_dataset(*res);
+          branches = bf::to_branch_dataset(*res);
         }
         std::string headline = param + " from " + format_number(start) + " to " + format_number(stop) + " by " +
                                format_number(step) + ", " + std::to_string(radii.size()) + " radii";

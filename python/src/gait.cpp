@@ -41,12 +41,10 @@ struct Step {
 Step describe_step(const BipedParams& p, const sim::StepResult& s) { return {s, analysis::describe(p, s)}; }
 
 // The gait with the configuration that found it (its control is part of the JSON form).
-struct Gait : study::gait::Result {
-  study::gait::Config config;
-};
+struct Gait : study::gait::Result {};
 
 // The dictionary `kneewalk fixed-point --json` prints: the library's one JSON form of a gait.
-py::dict cli_json(const Gait& r) { return json_to_python(study::gait::to_json(r, r.config)).cast<py::dict>(); }
+py::dict cli_json(const Gait& r) { return json_to_python(study::gait::sidecar(r)).cast<py::dict>(); }
 
 py::dict simulate(const study::trajectory::Config& c) {
   checked_count("steps", c.steps, Range::count(1, 1e6));

@@ -56,7 +56,7 @@ void bind_optimize(py::module_& m) {
         headline += best ? "specific resistance " + format_number(best->descriptors.specific_resistance) + " (paper's " +
                                format_number(mu0) + ") by " + (&b == &res->slsqp ? "SLSQP" : "COBYLA")
                          : "no feasible optimum (paper's specific resistance " + format_number(mu0) + ")";
-        StudyResult out{"optimize", headline, json_to_python(study::optimize::to_json(*res))};
+        StudyResult out{"optimize", headline, json_to_python(study::optimize::sidecar(*res))};
         out.extras["reference"] = best ? py::cast(best->ref) : py::none();
         out.extras["specific_resistance"] = best ? py::cast(best->descriptors.specific_resistance) : py::none();
         return out;

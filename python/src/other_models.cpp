@@ -180,7 +180,7 @@ void bind_other_models(py::module_& m) {
         py::capsule owner(run, [](void* x) { delete static_cast<sim::PendulumRun*>(x); });
         {
           py::gil_scoped_release unlocked;
-          *run = study::pendulum::run(c);
+          *run = study::pendulum::run(c).run;
         }
         const auto& s = run->samples;
         py::dict out;  // dt <= t_end: at least the samples at 0 and dt

@@ -21,7 +21,7 @@ void bind_speed_radius(py::module_& m) {
         std::optional<study::speed_radius::Result> res;
         {
           py::gil_scoped_release unlocked;
-          res = study::speed_radius::run(c);
+          res = study::speed_radius::run(c, interrupt_progress());
         }
         int found = 0;
         for (const auto& pt : res->points) found += pt.gait.fp.converged;

@@ -86,7 +86,7 @@ void bind_studies(py::module_& m) {
          const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          int max_steps, bool fixed_points, int threads, double slope, const std::optional<double>& dfc_gain,
          const std::string& dfc_state) {
-        analysis::SweepSpec spec;
+        study::sweep::Config spec;
         const auto which = analysis::parse_sweep_param(param);
         if (!which) throw std::invalid_argument("unknown parameter '" + param + "' (expected Am, delta or a2)");
         spec.param = *which;
@@ -103,7 +103,7 @@ void bind_studies(py::module_& m) {
         spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
-        analysis::SweepResult res;
+        study::sweep::Result res;
         {
           py::gil_scoped_release unlocked;
           res = study::sweep::run(spec, interrupt_progress());
@@ -115,8 +115,9 @@ void bind_studies(py::module_& m) {
                                std::to_string(radii.size()) + " radii, " + std::to_string(table.rows()) + " rows";
         for (const auto& rs : res.summary)
           if (rs.any) headline += "; R=" + format_number(rs.R) + " converges";
-        return Sweep{dataset_to_dict(table), json_to_python(study::sweep::summary_json(res)), to_numpy(std::move(grid)),
-                     json_to_python(study::sweep::meta(res)), headline};
+        const nlohmann::json sidecar = study::sweep::sidecar(res);
+        return Sweep{dataset_to_dict(table), json_to_python(sidecar.at("summary")), to_numpy(std::move(grid)),
+                     json_to_python(sidecar), headline};
       },
       py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = study::sweep::Config{}.step,
       py::arg("radii") = study::sweep::Config{}.radii, py::arg("params") = py::none(),

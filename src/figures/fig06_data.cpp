@@ -3,7 +3,6 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "study/params_json.hpp"
 #include "figures/figure_data.hpp"
 #include "io/dataset.hpp"
 #include "sim/double_pendulum.hpp"
@@ -38,16 +37,13 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
                                   .dt = spec.number("simulation.dt")};
   const ReferenceParams& ref = c.ref;
   const double t_end = c.t_end;
-  const sim::PendulumRun run = study::pendulum::run(c);
-  io::Dataset d({"t", "theta2", "theta3", "dtheta2", "dtheta3", "energy", "torque", "pivot_to_com", "flexion"});
+  const study::pendulum::Result result = study::pendulum::run(c);
+  const sim::PendulumRun& run = result.run;
   // Energy at the end of bending (peak flexion) separates the rise from the fall.
   const double t_peak = ref.delta + (ref.Tset - ref.delta) / 2;
   double e_peak = run.energy_start, d_start = run.samples.front().pivot_to_com, d_peak = d_start;
-  for (const auto& s : run.samples) {
-    d.add_row({io::number(s.t), io::number(s.th2), io::number(s.th3), io::number(s.dth2), io::number(s.dth3),
-               io::number(s.energy), io::number(s.torque), io::number(s.pivot_to_com), io::number(s.th3 - s.th2)});
+  for (const auto& s : run.samples)
     if (s.t <= t_peak + 1e-12) e_peak = s.energy, d_peak = s.pivot_to_com;
-  }
   // "The joint is actuated during only the first half of cycle": does T_set come before the
   // pendulum reaches the other extreme? And how the cycle's gain depends on the assumed T_set.
   const double half = half_cycle_time(model.params(), run);
@@ -56,30 +52,23 @@ void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOp
     study::pendulum::Config cx = c;
     cx.ref.Tset = tset;
     cx.t_end = std::max(t_end, tset + 0.1);
-    const sim::PendulumRun x = study::pendulum::run(cx);
+    const sim::PendulumRun x = study::pendulum::run(cx).run;
     const double h = half_cycle_time(model.params(), x);
     sensitivity.push_back({{"Tset", tset},
                            {"energy_gain", x.energy_end - x.energy_start},
                            {"half_cycle", h},
                            {"within_first_half", tset <= h}});
   }
-  const nlohmann::json meta{{"figure", spec.id()},
-                            {"model", study::to_json(model.params())},
-                            {"reference", study::to_json(ref)},
-                            {"theta0", spec.number("simulation.theta0")},
-                            {"energy_start", run.energy_start},
-                            {"energy_peak_flexion", e_peak},
-                            {"energy_rise_bending", e_peak - run.energy_start},
-                            {"energy_change_stretching", run.energy_at_lock - e_peak},
-                            {"energy_at_lock", run.energy_at_lock},
-                            {"knee_lock_loss", run.knee_lock_loss},
-                            {"energy_end", run.energy_end},
-                            {"energy_gain", run.energy_end - run.energy_start},
-                            {"pivot_to_com_change_bending", d_peak - d_start},
-                            {"half_cycle_time", half},
-                            {"actuated_within_first_half", ref.Tset <= half},
-                            {"Tset_sensitivity", sensitivity}};
-  io::write_dataset(dir + "/" + spec.id() + ".csv", d, meta);
+  nlohmann::json meta = study::pendulum::sidecar(result);
+  meta.update({{"figure", spec.id()},
+               {"energy_peak_flexion", e_peak},
+               {"energy_rise_bending", e_peak - run.energy_start},
+               {"energy_change_stretching", run.energy_at_lock - e_peak},
+               {"pivot_to_com_change_bending", d_peak - d_start},
+               {"half_cycle_time", half},
+               {"actuated_within_first_half", ref.Tset <= half},
+               {"Tset_sensitivity", sensitivity}});
+  io::write_dataset(dir + "/" + spec.id() + ".csv", study::pendulum::to_dataset(result), meta);
 }
 
 }  // namespace kneewalk::figures

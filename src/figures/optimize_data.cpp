@@ -77,8 +77,8 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
   const double mu0 = eq4.paper.descriptors.specific_resistance;
   nlohmann::json meta{{"figure", spec.id()},
                       {"model", study::to_json(c.model.params)},
-                      {"eq4", study::optimize::to_json(eq4)},
-                      {"spline", study::optimize::to_json(bezier)},
+                      {"eq4", study::optimize::sidecar(eq4)},
+                      {"spline", study::optimize::sidecar(bezier)},
                       {"table", {table_row("paper (eq. 4: A_m 1.2, T_set 0.8, δ 0.2)", eq4.paper, mu0),
                                  table_row("best eq. (4)", *e, mu0), table_row("best Bézier (spline)", *b, mu0)}},
                       {"improvement_percent", {{"eq4", 100.0 * (mu0 - e->descriptors.specific_resistance) / mu0},
@@ -109,14 +109,7 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
   io::write_dataset(dir + "/" + spec.id() + "_gait.csv", gait,
                     {{"figure", spec.id()}, {"reference", study::optimize::to_json(best, c.limits)}, {"steps", steps}});
 
-  io::Dataset front({"min_speed", "speed", "mu", "Tset", "feasible", "limits_hold"});
-  for (const study::optimize::ParetoPoint& p : eq4.pareto) {
-    if (!p.optimum.best) continue;
-    const analysis::GaitPoint& g = *p.optimum.best;
-    front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed), io::number(g.descriptors.specific_resistance),
-                   io::number(g.ref.Tset), p.optimum.max_violation <= 1e-6 ? "1" : "0", p.verification.holds ? "1" : "0"});
-  }
-  io::write_dataset(dir + "/" + spec.id() + "_pareto.csv", front,
+  io::write_dataset(dir + "/" + spec.id() + "_pareto.csv", study::optimize::to_pareto_dataset(eq4),
                     {{"figure", spec.id()}, {"family", "eq4"}, {"optimum_speed", e->descriptors.speed},
                      {"optimum_mu", e->descriptors.specific_resistance}});
 }

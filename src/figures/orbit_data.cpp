@@ -28,9 +28,9 @@ void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.branches.max_period = spec.integer("bifurcation.max_period", c.branches.max_period);
   c.threads = opt.threads;
   const bf::Result r = bf::run(c);
-  nlohmann::json meta = bf::meta(r);
-  io::write_dataset(dir + "/" + spec.id() + "_branches.csv", bf::branch_dataset(r), meta);
-  io::write_dataset(dir + "/" + spec.id() + ".csv", bf::orbit_dataset(r), meta);
+  const nlohmann::json sidecar = bf::sidecar(r);
+  io::write_dataset(dir + "/" + spec.id() + "_branches.csv", bf::to_branch_dataset(r), sidecar);
+  io::write_dataset(dir + "/" + spec.id() + ".csv", bf::to_orbit_dataset(r), sidecar);
 }
 
 }  // namespace kneewalk::figures

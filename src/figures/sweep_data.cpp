@@ -80,7 +80,7 @@ nlohmann::json valley(const std::vector<double>& grid, const std::vector<Value>&
 
 // At every value where both radii converge, does the larger foot have the larger y (sign +1)
 // or the smaller (−1)?
-nlohmann::json larger_foot(const analysis::SweepResult& r, const Range& in, double (*y)(const Value&), int sign) {
+nlohmann::json larger_foot(const study::sweep::Result& r, const Range& in, double (*y)(const Value&), int sign) {
   int compared = 0, broken = 0;
   for (std::size_t k = 0; k + 1 < r.values.size(); ++k)
     for (std::size_t i = 0; i < r.grid.size(); ++i) {
@@ -104,13 +104,13 @@ std::string until_text(const nlohmann::json& m) {
   return m["holds"].get<bool>() ? "holds" : "holds up to " + (m["holds_until"].is_null() ? std::string("–") : short_number(m["holds_until"].get<double>()));
 }
 
-nlohmann::json trends(const Spec& spec, const analysis::SweepResult& r) {
+nlohmann::json trends(const Spec& spec, const study::sweep::Result& r) {
   const Range in{spec.number("trends.from", r.grid.front()), spec.number("trends.to", r.grid.back())};
   nlohmann::json per_radius = nlohmann::json::array(), table = nlohmann::json::array();
-  const bool a2 = r.spec.param == analysis::SweepParam::A2;
+  const bool a2 = r.config.param == analysis::SweepParam::A2;
   for (std::size_t k = 0; k < r.values.size(); ++k) {
     const auto& v = r.values[k];
-    nlohmann::json t{{"R", r.spec.radii[k]}};
+    nlohmann::json t{{"R", r.config.radii[k]}};
     if (a2) {
       t["clearance_falls"] = monotone(r.grid, v, in, mean_clearance, -1);
     } else {
@@ -120,7 +120,7 @@ nlohmann::json trends(const Spec& spec, const analysis::SweepResult& r) {
       t["period1_T_grows"] = monotone(r.grid, v, in, period1_T, +1, walks_period1);
       t["period1_V_grows"] = monotone(r.grid, v, in, period1_V, +1, walks_period1);
       t["mu_falls_then_rises"] = valley(r.grid, v, in);
-      table.push_back({{"R", r.spec.radii[k]},
+      table.push_back({{"R", r.config.radii[k]},
                        {"orbit_T", until_text(t["T_grows"])},
                        {"orbit_V", until_text(t["V_grows"])},
                        {"period1_T", until_text(t["period1_T_grows"])},
@@ -138,8 +138,8 @@ nlohmann::json trends(const Spec& spec, const analysis::SweepResult& r) {
   return {{"from", in.from}, {"to", in.to}, {"per_radius", per_radius}, {"larger_foot", foot}, {"readings", table}};
 }
 
-analysis::SweepSpec sweep_spec(const Spec& spec, const DataOptions& opt) {
-  analysis::SweepSpec s;
+study::sweep::Config sweep_config(const Spec& spec, const DataOptions& opt) {
+  study::sweep::Config s;
   const std::string name = spec.text("sweep.param");
   const auto param = analysis::parse_sweep_param(name);
   if (!param) throw std::runtime_error(spec.path() + ": sweep.param must be Am, delta or a2, not '" + name + "'");
@@ -160,7 +160,7 @@ analysis::SweepSpec sweep_spec(const Spec& spec, const DataOptions& opt) {
 // follows the segments, and Fig. 12's scuffing rule is not printed: the study's range ends and
 // period doublings under each of the four readings (spec: [readings] stance, scuffing).
 // The spec's own reading is `main`, already computed.
-nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const analysis::SweepResult& main,
+nlohmann::json readings(const Spec& spec, const study::sweep::Config& base, const study::sweep::Result& main,
                         const study::Progress& progress) {
   nlohmann::json rows = nlohmann::json::array();
   const BipedParams table1;
@@ -168,12 +168,12 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
     for (const std::string& scuffing : spec.texts("readings.scuffing")) {
       if (stance != "derived" && stance != "table1")
         throw std::runtime_error(spec.path() + ": readings.stance must be \"derived\" or \"table1\"");
-      analysis::SweepSpec s = base;
+      study::sweep::Config s = base;
       if (stance == "table1") s.base.stance_kept = BipedParams::StanceLeg{table1.m1(), table1.r1(), table1.I()};
       s.continuation.scuffing = *sim::scuffing_from_string(scuffing);
       const bool same = s.base.stance_kept.has_value() == base.base.stance_kept.has_value() &&
                         s.continuation.scuffing == base.continuation.scuffing;
-      const nlohmann::json sum = study::sweep::summary_json(same ? main : study::sweep::run(s, progress));
+      const nlohmann::json sum = study::sweep::sidecar(same ? main : study::sweep::run(s, progress)).at("summary");
       for (const auto& x : sum) {
         auto end = [&](const char* side) {
           if (!x.value("any_convergent", false)) return std::string("no gait");
@@ -196,10 +196,10 @@ nlohmann::json readings(const Spec& spec, const analysis::SweepSpec& base, const
 }  // namespace
 
 void sweep_figure_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
-  const analysis::SweepSpec s = sweep_spec(spec, opt);
+  const study::sweep::Config s = sweep_config(spec, opt);
   const std::string name(analysis::to_string(s.param));
-  const analysis::SweepResult r = study::sweep::run(s, opt.progress);
-  nlohmann::json meta = study::sweep::meta(r);
+  const study::sweep::Result r = study::sweep::run(s, opt.progress);
+  nlohmann::json meta = study::sweep::sidecar(r);
   meta["figure"] = spec.id();
   meta["trends"] = trends(spec, r);
   const io::Dataset table = study::sweep::to_dataset(r);

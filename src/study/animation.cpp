@@ -97,7 +97,7 @@ std::vector<AnimationSample> pendulum_frames(const AnimationConfig& cfg, int n_f
   cfg.model.ref.validate();
   const double dt = 1.0 / cfg.fps;
   const sim::PendulumRun run = pendulum::run(
-      {.params = cfg.model.params, .ref = cfg.model.ref, .theta0 = cfg.pendulum_theta0, .t_end = (n_frames - 1) * dt, .dt = dt});
+      {.params = cfg.model.params, .ref = cfg.model.ref, .theta0 = cfg.pendulum_theta0, .t_end = (n_frames - 1) * dt, .dt = dt}).run;
   std::vector<AnimationSample> out;
   for (const sim::PendulumSample& s : run.samples) {
     if (int(out.size()) >= n_frames) break;

@@ -83,7 +83,7 @@ Result run(const Config& c, const Progress& progress) {
   return res;
 }
 
-io::Dataset orbit_dataset(const Result& r) {
+io::Dataset to_orbit_dataset(const Result& r) {
   const std::string pname(to_string(r.config.param));
   io::Dataset d({"R", pname, "n", "th1", "dth1", "dth2", "outcome", "lyapunov"});
   for (const RadiusResult& rr : r.radii)
@@ -103,7 +103,7 @@ io::Dataset orbit_dataset(const Result& r) {
   return d;
 }
 
-io::Dataset branch_dataset(const Result& r) {
+io::Dataset to_branch_dataset(const Result& r) {
   const std::string pname(to_string(r.config.param));
   io::Dataset d({"R", pname, "period", "point", "th1", "dth1", "dth2", "stable", "mult_neg_real", "rho"});
   for (const RadiusResult& rr : r.radii)
@@ -123,7 +123,7 @@ io::Dataset branch_dataset(const Result& r) {
   return d;
 }
 
-nlohmann::json meta(const Result& r) {
+nlohmann::json sidecar(const Result& r) {
   const Config& c = r.config;
   nlohmann::json radii = nlohmann::json::array(), rows = nlohmann::json::array();
   const double nominal = param_value(c.param, c.base, c.ref);

@@ -41,14 +41,15 @@ struct Result {
 // one progress phase, "bifurcation <param>", of two units per radius (its diagram, its cascade).
 Result run(const Config& c, const Progress& progress = {});
 
-// One row per recorded section state (a failed value: one row with its outcome and NaN state).
-// Columns: R, <param>, n, th1, dth1, dth2, outcome, lyapunov.
-io::Dataset orbit_dataset(const Result& r);
-// One row per orbit point of every Newton branch value. Columns: R, <param>, period, point, th1,
-// dth1, dth2, stable, mult_neg_real (most negative real multiplier of DP^n), rho.
-io::Dataset branch_dataset(const Result& r);
-// Per radius: the walk's range ends and why, the flips, their interval ratios, the branches'
-// ends and the largest Lyapunov exponent along the diagram.
-nlohmann::json meta(const Result& r);
+// The orbit diagrams: one row per recorded section state (a failed value: one row with its
+// outcome and NaN state). Columns: R, <param>, n, th1, dth1, dth2, outcome, lyapunov.
+io::Dataset to_orbit_dataset(const Result& r);
+// The Newton branches: one row per orbit point of every branch value. Columns: R, <param>,
+// period, point, th1, dth1, dth2, stable, mult_neg_real (most negative real multiplier of DP^n),
+// rho.
+io::Dataset to_branch_dataset(const Result& r);
+// The grid, model and orbit settings and, per radius, the walk's range ends and why, the flips,
+// their interval ratios, the branches' ends and the largest Lyapunov exponent along the diagram.
+nlohmann::json sidecar(const Result& r);
 
 }  // namespace kneewalk::study::bifurcation

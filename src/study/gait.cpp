@@ -7,6 +7,7 @@ namespace kneewalk::study::gait {
 Result run(const Config& c) {
   const sim::Walker w(c.model.params, c.model.ref, c.model.sim());
   Result r;
+  r.config = c;
   r.gait = analysis::locate_gait(w, c.guess.value_or(analysis::paper_fixed_point()), c.settle);
   if (!r.gait.fp.converged) {
     const std::string why = r.gait.failure == sim::Outcome::Walked ? "Newton did not converge"
@@ -26,7 +27,8 @@ Result run(const Config& c) {
   return r;
 }
 
-nlohmann::json to_json(const Result& r, const Config& c) {
+nlohmann::json sidecar(const Result& r) {
+  const Config& c = r.config;
   nlohmann::json j = analysis::gait_json(r.gait, r.descriptors, r.sensitivities ? &*r.sensitivities : nullptr);
   if (c.control) {
     nlohmann::json moduli = nlohmann::json::array(), complex = nlohmann::json::array();

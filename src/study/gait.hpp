@@ -23,6 +23,7 @@ struct Config {
 };
 
 struct Result {
+  Config config;
   analysis::GaitFixedPoint gait;
   analysis::GaitDescriptors descriptors;
   std::optional<analysis::GaitSensitivities> sensitivities;
@@ -40,8 +41,9 @@ struct NoGait : std::runtime_error {
 // the fixed point fails when differentiated.
 Result run(const Config& c);
 
-// The JSON form (`fixed-point --json`, Python's GaitFixedPoint.to_dict()).
-// With a control in `c`, also "dfc": the gain, the state fed back and the augmented multipliers.
-nlohmann::json to_json(const Result& r, const Config& c = {});
+// The gait's one JSON form (`fixed-point --json`, Python's GaitFixedPoint.to_dict()): fixed
+// point, multipliers, descriptors, any sensitivities and, with a control, "dfc": the gain, the
+// state fed back and the augmented multipliers. The study writes no dataset.
+nlohmann::json sidecar(const Result& r);
 
 }  // namespace kneewalk::study::gait

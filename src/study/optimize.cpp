@@ -176,7 +176,18 @@ nlohmann::json optimum_json(const analysis::Optimum& o, const analysis::GaitLimi
 
 }  // namespace
 
-nlohmann::json to_json(const Result& r) {
+io::Dataset to_pareto_dataset(const Result& r) {
+  io::Dataset front({"min_speed", "speed", "mu", "Tset", "feasible", "limits_hold"});
+  for (const ParetoPoint& p : r.pareto) {
+    if (!p.optimum.best) continue;
+    const analysis::GaitPoint& g = *p.optimum.best;
+    front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed), io::number(g.descriptors.specific_resistance),
+                   io::number(g.ref.Tset), p.optimum.max_violation <= kFeasible ? "1" : "0", p.verification.holds ? "1" : "0"});
+  }
+  return front;
+}
+
+nlohmann::json sidecar(const Result& r) {
   const Config& c = r.config;
   const analysis::GaitLimits& lim = c.limits;
   nlohmann::json j;

@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "analysis/optimize.hpp"
+#include "io/dataset.hpp"
 #include "study/progress.hpp"
 
 namespace kneewalk::study::optimize {
@@ -68,7 +69,13 @@ Result run(const Config& c, const Progress& progress = {});
 // for the Bezier family each is replaced by its least-squares Bézier fit (fit_shape), δ = 0.
 std::vector<ReferenceParams> seeded_starts(const Config& c);
 
-nlohmann::json to_json(const Result& r);
+// The Pareto front: one row per least speed with an optimum. Columns: min_speed, speed, mu,
+// Tset, feasible, limits_hold.
+io::Dataset to_pareto_dataset(const Result& r);
+// The run (`optimize --json`, Python's optimize().to_dict()): family, bounds, limits, the
+// paper's gait, every run, each solver's best with its verification, their agreement, the front.
+nlohmann::json sidecar(const Result& r);
+// One gait of the study: its reference, fixed point, descriptors, multipliers and constraints.
 nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim);
 
 }  // namespace kneewalk::study::optimize

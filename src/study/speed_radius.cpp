@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/fields.hpp"
+#include "study/field_error.hpp"
 #include "study/params_json.hpp"
 
 namespace kneewalk::study::speed_radius {
@@ -15,11 +16,12 @@ namespace kneewalk::study::speed_radius {
 namespace {
 
 std::vector<double> grid(const Config& c) {
-  if (!(c.step > 0.0)) throw std::invalid_argument("step = " + format_number(c.step) + ": must be > 0");
-  if (!(c.to >= c.from)) throw std::invalid_argument("to = " + format_number(c.to) + " is below from = " + format_number(c.from));
+  if (!(c.step > 0.0)) throw FieldError("step", "= " + format_number(c.step) + ": must be > 0");
+  if (!(c.to >= c.from)) throw FieldError("to", "= " + format_number(c.to) + " is below from = " + format_number(c.from));
   const double count = std::floor((c.to - c.from) / c.step + 1e-9) + 1.0;
-  if (count > 1e4) throw std::invalid_argument("step = " + format_number(c.step) + ": the grid would hold " +
-                                               format_number(count) + " radii, at most 10000");
+  if (count > 1e4)
+    throw FieldError("step", "= " + format_number(c.step) + ": the grid would hold " + format_number(count) +
+                                 " radii, at most 10000");
   std::vector<double> out;
   for (int i = 0; i < static_cast<int>(count); ++i) out.push_back(c.from + i * c.step);
   return out;
@@ -38,11 +40,16 @@ Point gait_at(const Config& c, double R, const Vec3& guess) {
 
 }  // namespace
 
-Result run(const Config& c) {
+Result run(const Config& c, const Progress& progress) {
   Result r;
   r.config = c;
   const std::vector<double> radii = grid(c);
   r.points.resize(radii.size());
+  const analysis::ProgressFn advance = progress.phase("speed_radius", radii.size());
+  const auto at = [&](std::size_t i, const Vec3& guess) {
+    r.points[i] = gait_at(c, radii[i], guess);
+    if (advance) advance();
+  };
   // Start at the radius nearest the model's own and continue outward both ways, each fixed
   // point the next one's guess, so that a branch is followed rather than jumped between.
   std::size_t start = 0;
@@ -50,12 +57,12 @@ Result run(const Config& c) {
     if (std::abs(radii[i] - c.model.params.R) < std::abs(radii[start] - c.model.params.R)) start = i;
   Vec3 guess = analysis::paper_fixed_point();
   for (std::size_t i = start; i < radii.size(); ++i) {
-    r.points[i] = gait_at(c, radii[i], guess);
+    at(i, guess);
     if (r.points[i].gait.fp.converged) guess = r.points[i].gait.fp.x;
   }
   guess = r.points[start].gait.fp.converged ? r.points[start].gait.fp.x : analysis::paper_fixed_point();
   for (std::size_t i = start; i-- > 0;) {
-    r.points[i] = gait_at(c, radii[i], guess);
+    at(i, guess);
     if (r.points[i].gait.fp.converged) guess = r.points[i].gait.fp.x;
   }
   return r;

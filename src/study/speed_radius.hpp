@@ -10,6 +10,7 @@
 #include "analysis/gait.hpp"
 #include "io/dataset.hpp"
 #include "sim/walker.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::speed_radius {
 
@@ -30,9 +31,9 @@ struct Result {
   std::vector<Point> points;  // in grid order
 };
 
-// Throws std::invalid_argument naming the field for an empty or inverted grid, or one of more
-// than 10^4 values.
-Result run(const Config& c);
+// Throws FieldError ("step", "to") for an empty or inverted grid, or one of more than 10^4
+// values. One progress phase, "speed_radius", of one unit per radius.
+Result run(const Config& c, const Progress& progress = {});
 
 // One row per radius: R, found, speed, step_period, step_length, specific_resistance,
 // max_multiplier (NaN where no gait).

@@ -10,13 +10,47 @@ namespace kneewalk::study::sweep {
 
 using namespace analysis;
 
-Result run(const Config& c, const Progress& progress) {
-  const std::size_t work = c.radii.size() * sweep_grid(c.from, c.to, c.step).size();
-  return run_sweep(c, progress.phase("sweep " + std::string(to_string(c.param)), work));
+namespace {
+
+nlohmann::json summary_json(const Result& r) {
+  nlohmann::json out = nlohmann::json::array();
+  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+  for (const RadiusSummary& s : r.summary) {
+    nlohmann::json j{{"R", s.R}, {"any_convergent", s.any}};
+    if (s.any) {
+      // range_end: the last convergent value when walking ended inside the grid; null when it
+      // ran to the grid's end (then the grid, not the gait, ended the range).
+      auto end = [](const RangeEnd& e) {
+        const nlohmann::json found = e.found ? nlohmann::json(e.last) : nlohmann::json(nullptr);
+        return nlohmann::json{{"last_convergent", e.last},
+                              {"range_end", found},
+                              {"first_failing", e.found ? nlohmann::json(e.first_bad) : nlohmann::json(nullptr)},
+                              {"why", e.why}};
+      };
+      j["lower"] = end(s.lower);
+      j["upper"] = end(s.upper);
+      j["optimum"] = s.optimum;
+      j["optimum_specific_resistance"] = s.optimum_mu;
+      j["period_doublings"] = s.period_doublings;
+      j["first_period2"] = opt(s.first_period2);
+    }
+    out.push_back(j);
+  }
+  return out;
 }
 
-nlohmann::json meta(const Result& r) {
-  const Config& s = r.spec;
+}  // namespace
+
+Result run(const Config& c, const Progress& progress) {
+  const std::size_t work = c.radii.size() * sweep_grid(c.from, c.to, c.step).size();
+  SweepResult s = run_sweep({.param = c.param, .from = c.from, .to = c.to, .step = c.step, .radii = c.radii,
+                             .base = c.base, .ref = c.ref, .continuation = c.continuation, .threads = c.threads},
+                            progress.phase("sweep " + std::string(to_string(c.param)), work));
+  return {c, std::move(s.grid), s.start_index, std::move(s.values), std::move(s.summary)};
+}
+
+nlohmann::json sidecar(const Result& r) {
+  const Config& s = r.config;
   nlohmann::json j{{"study", std::string(to_string(s.param))},
           {"from", s.from},
           {"to", s.to},
@@ -34,8 +68,8 @@ nlohmann::json meta(const Result& r) {
   return j;
 }
 
-io::Dataset to_dataset(const SweepResult& r) {
-  const std::string pname(to_string(r.spec.param));
+io::Dataset to_dataset(const Result& r) {
+  const std::string pname(to_string(r.config.param));
   io::Dataset d({"R", pname, "branch", "period", "T", "V", "mu", "clearance", "min_clearance", "scuffed",
                  "orbit_T", "orbit_V", "orbit_mu", "steps", "outcome", "fp_T", "fp_V", "fp_mu", "fp_clearance",
                  "mult1_re", "mult1_im", "mult2_re", "mult2_im", "mult3_re", "mult3_im", "mult_max_abs"});
@@ -57,7 +91,7 @@ io::Dataset to_dataset(const SweepResult& r) {
         fp_cells.assign(11, nan);
       }
       auto row_start = [&](int branch) {
-        return std::vector<std::string>{io::number(r.spec.radii[k]), io::number(r.grid[i]), std::to_string(branch),
+        return std::vector<std::string>{io::number(r.config.radii[k]), io::number(r.grid[i]), std::to_string(branch),
                                         std::to_string(v.period())};
       };
       if (!v.branches.empty()) {
@@ -86,33 +120,6 @@ io::Dataset to_dataset(const SweepResult& r) {
     }
   }
   return d;
-}
-
-nlohmann::json summary_json(const SweepResult& r) {
-  nlohmann::json out = nlohmann::json::array();
-  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
-  for (const RadiusSummary& s : r.summary) {
-    nlohmann::json j{{"R", s.R}, {"any_convergent", s.any}};
-    if (s.any) {
-      // range_end: the last convergent value when walking ended inside the grid; null when it
-      // ran to the grid's end (then the grid, not the gait, ended the range).
-      auto end = [](const RangeEnd& e) {
-        const nlohmann::json found = e.found ? nlohmann::json(e.last) : nlohmann::json(nullptr);
-        return nlohmann::json{{"last_convergent", e.last},
-                              {"range_end", found},
-                              {"first_failing", e.found ? nlohmann::json(e.first_bad) : nlohmann::json(nullptr)},
-                              {"why", e.why}};
-      };
-      j["lower"] = end(s.lower);
-      j["upper"] = end(s.upper);
-      j["optimum"] = s.optimum;
-      j["optimum_specific_resistance"] = s.optimum_mu;
-      j["period_doublings"] = s.period_doublings;
-      j["first_period2"] = opt(s.first_period2);
-    }
-    out.push_back(j);
-  }
-  return out;
 }
 
 }  // namespace kneewalk::study::sweep

@@ -52,10 +52,10 @@ void run(const Config& c, const RowFn& row) {
 void write(const Config& c, const std::string& csv_path) {
   io::DatasetWriter out(csv_path, kColumns);
   run(c, [&](std::span<const double> values) { out.add_row(values); });
-  out.commit(meta(c));
+  out.commit(sidecar(c));
 }
 
-nlohmann::json meta(const Config& c) {
+nlohmann::json sidecar(const Config& c) {
   const Vec3 x = c.init.value_or(analysis::paper_fixed_point());
   nlohmann::json j{{"study", "trajectory"},
                    {"model", to_json(c.model.params)},

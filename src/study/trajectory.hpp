@@ -52,8 +52,10 @@ struct WalkEnded : std::runtime_error {
 using RowFn = std::function<void(std::span<const double>)>;
 void run(const Config& c, const RowFn& row);
 
-// run() into a dataset file and its sidecar, both written only when the walk completes.
+// run() into a dataset file and its sidecar, both written only when the walk completes: the
+// study streams its rows (a walk may hold 10^7), so it has no Result to hold and hand back.
 void write(const Config& c, const std::string& csv_path);
-nlohmann::json meta(const Config& c);  // model, reference, scuffing, steps, rate, start
+// The model, reference, scuffing, steps, rate, start, and any rough ground or control.
+nlohmann::json sidecar(const Config& c);
 
 }  // namespace kneewalk::study::trajectory

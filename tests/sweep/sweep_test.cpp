@@ -287,7 +287,8 @@ TEST(Sweep, IdenticalBytesForAnyThreadCount) {
     s.radii = {0.5, 0.55};
     s.threads = t;
     const auto path = std::filesystem::temp_directory_path() / ("kneewalk_sweep_det_" + std::to_string(t) + ".csv");
-    io::write_dataset(path.string(), study::sweep::to_dataset(run_sweep(s)), {});
+    const study::sweep::Config c{s.param, s.from, s.to, s.step, s.radii, s.base, s.ref, s.continuation, s.threads};
+    io::write_dataset(path.string(), study::sweep::to_dataset(study::sweep::run(c)), {});
     std::ifstream in(path, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
