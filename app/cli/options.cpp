@@ -1,5 +1,6 @@
 #include "cli/options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -136,6 +137,12 @@ std::string flag_names(const std::string& symbol) {
   for (const auto& [paper, flag] : kSpelled)
     if (symbol == paper) return std::string("--") + flag + ",--" + paper;
   return "--" + symbol;
+}
+
+std::string flag_of(const std::string& field) {
+  std::string flag = "--" + field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
 }
 
 void add_model_options(CLI::App& app, ModelOptions& m) {

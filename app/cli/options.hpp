@@ -101,6 +101,9 @@ void add_scuffing_option(CLI::App& app, sim::Scuffing& s);
 // The flag names of a field (fields.hpp names it by the paper's symbol): lower-case kebab-case
 // first, the symbol after as a silent alias where it differs ("--foot-radius,--R", "--delta").
 std::string flag_names(const std::string& symbol);
+// The flag a study's config field is set by (study::FieldError names the field): "shard" ->
+// "--shard", "max_steps" -> "--max-steps".
+std::string flag_of(const std::string& field);
 
 // --dfc-gain K [--dfc-state th1|dth1|dth2]: step-to-step delayed feedback control of A_m
 // (analysis/dfc.hpp); absent or zero gain: no control.

@@ -11,6 +11,7 @@
 #include "analysis/parallel.hpp"
 #include "cli/options.hpp"
 #include "io/build_info.hpp"
+#include "study/field_error.hpp"
 
 namespace kneewalk::cli {
 
@@ -56,6 +57,9 @@ int run_app(CLI::App& app, int argc, char** argv) {
     return checked_stdout([&] { return app.exit(e); });
   } catch (const CLI::ParseError& e) {
     std::cerr << "kneewalk: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const study::FieldError& e) {  // a config value a study refused, named by its flag
+    std::cerr << "kneewalk: " << flag_of(e.field) << " " << e.detail << "\n";
     return kExitUsage;
   } catch (const std::invalid_argument& e) {  // ParameterError among them: an impossible value
     std::cerr << "kneewalk: " << e.what() << "\n";

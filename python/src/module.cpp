@@ -14,6 +14,7 @@
 #include "bindings.hpp"
 #include "io/build_info.hpp"
 #include "model/fields.hpp"
+#include "study/field_error.hpp"
 
 namespace kneewalk::python {
 
@@ -68,6 +69,15 @@ std::vector<std::pair<std::string, sim::Outcome>> outcome_members() {
   }
 }
 
+}  // namespace
+
+namespace {
+// A config field's keyword: the grids' ends are start and stop here, as in range().
+std::string keyword_of(const std::string& field) {
+  if (field == "from") return "start";
+  if (field == "to") return "stop";
+  return field;
+}
 }  // namespace
 
 study::Progress interrupt_progress() {
@@ -270,6 +280,8 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const study::FieldError& e) {
+      PyErr_SetString(PyExc_ValueError, (keyword_of(e.field) + " " + e.detail).c_str());
     } catch (const WalkFailure& e) {
       // py::exception's own operator() only sets the error; calling the class makes an instance.
       py::object err = py::handle(walk_error.ptr())(e.what());

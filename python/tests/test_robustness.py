@@ -68,3 +68,9 @@ def test_ctrl_c_stops_a_long_basin_within_a_second():
         timer.cancel()
     assert sent, "the basin ended before the signal was sent"
     assert time.monotonic() - sent[0] < 1.0
+
+
+def test_a_field_the_study_refuses_is_named_by_its_keyword():
+    # The study names its config field "to"; Python's keyword for it is stop.
+    with pytest.raises(ValueError, match=r"^stop = 0\.4 is below from = 0\.5$"):
+        kw.speed_radius(0.5, 0.4, 0.01)

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/field_error.hpp"
 
 namespace kneewalk::study::optimize {
 
@@ -44,7 +45,7 @@ Best best_of(const std::vector<Run>& runs, analysis::Solver solver) {
 }  // namespace
 
 std::vector<ReferenceParams> seeded_starts(const Config& c) {
-  if (c.starts < 1) throw std::runtime_error("--starts must be at least 1");
+  if (c.starts < 1) throw FieldError("starts", "must be at least 1");
   std::vector<ReferenceParams> out{c.model.ref};
   std::mt19937_64 gen(c.seed);
   for (int i = 1; i < c.starts; ++i) {

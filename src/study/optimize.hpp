@@ -59,7 +59,8 @@ struct Result {
   double seconds = 0.0;
 };
 
-// Throws std::runtime_error when the paper's reference has no gait, or a start count < 1. One
+// Throws FieldError ("starts") for a start count < 1, std::runtime_error when the paper's
+// reference has no gait. One
 // progress phase, "optimize", of the solvers' budget (starts × 2 × max_evaluations) with one
 // unit per objective evaluation: they mostly converge long before it, and the Pareto front's
 // evaluations come on top.

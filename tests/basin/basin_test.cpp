@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -411,5 +413,27 @@ TEST(BasinBall, RadiusMatchesThePaperWithinTheMetricAmbiguity) {
       EXPECT_EQ(c.classify(c.metric().along(u, 0.97 * r.radius)).cls, BasinClass::Basin)
           << "plane " << pl[0] << pl[1] << " angle " << k;
     }
+  }
+}
+
+// A study reports each phase once with its number of units, then one advance per unit done:
+// the basin's one phase over a 3 × 3 slice, whole and as the second of two shards.
+TEST(BasinStudy, ReportsOnePhaseAndOneAdvancePerPoint) {
+  for (const std::optional<Shard> shard : {std::optional<Shard>{}, std::optional<Shard>{Shard{1, 2}}}) {
+    study::basin::Config c;
+    c.slices = "a";
+    c.res = 3;
+    c.shard = shard;
+    c.threads = 2;
+    std::vector<std::pair<std::string, std::size_t>> phases;
+    std::atomic<std::size_t> advances{0};
+    const study::basin::Result r = study::basin::run(
+        c, {[&](const std::string& name, std::size_t units) { phases.emplace_back(name, units); }, [&] { ++advances; }});
+    const std::size_t points = r.classified.at(0).indices.size();
+    EXPECT_EQ(points, shard ? 4u : 9u);
+    ASSERT_EQ(phases.size(), 1u);
+    EXPECT_EQ(phases[0].first, "basin");
+    EXPECT_EQ(phases[0].second, points);
+    EXPECT_EQ(advances.load(), points);
   }
 }

@@ -269,6 +269,9 @@ INSTANTIATE_TEST_SUITE_P(
                       std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
                       std::pair{"mfpt --sigma 0.01 --walks 1000000000 -o {out}", "--walks 1000000000: about 200 GB"},
                       std::pair{"basin all --res 4472 -o {out}", "3 slices at --res 4472 hold 5.99964e+07 points"},
+                      // The basin study's FieldError, named "shard", in the flag's words.
+                      std::pair{"basin a --res 2 --shard 3/2 -o {out}",
+                                "kneewalk: --shard 3/2: the shard index I must lie in 0..1 (0-based)\n"},
                       std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
                                 "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
                       std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
