@@ -60,10 +60,9 @@ struct Result {
 };
 
 // Throws FieldError ("starts") for a start count < 1, std::runtime_error when the paper's
-// reference has no gait. One
-// progress phase, "optimize", of the solvers' budget (starts × 2 × max_evaluations) with one
-// unit per objective evaluation: they mostly converge long before it, and the Pareto front's
-// evaluations come on top.
+// reference has no gait. One progress phase, "optimize", of the solvers' budget (starts × 2 ×
+// max_evaluations), one unit per objective evaluation: they mostly converge long before it, and
+// the Pareto front's evaluations come on top.
 Result run(const Config& c, const Progress& progress = {});
 
 // The seeded starts: start 0 is model.ref, the others uniform in the start box (free components);

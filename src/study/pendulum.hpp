@@ -1,7 +1,8 @@
 #pragma once
 // Section 4's double pendulum (Figs. 6–8, `kneewalk video --subject pendulum`, Python's
 // double_pendulum()): Table I's swing leg hanging from a fixed hip, from rest at θ2 = θ3 = θ0,
-// its knee bent by eq. (3) until T_set and then locked. The section's values live here, once.
+// its knee bent by eq. (3) until T_set and then locked. The section's values live here, once;
+// the samples are its dataset, the energies its sidecar.
 #include <nlohmann/json_fwd.hpp>
 
 #include "io/dataset.hpp"
