@@ -14,7 +14,7 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/options.hpp"
 #include "study/basin.hpp"
-#include "figures/progress_bar.hpp"
+#include "figures/terminal_progress.hpp"
 #include "study/gsn.hpp"
 #include "study/mfpt.hpp"
 
@@ -83,7 +83,7 @@ void run_mfpt(MfptArgs a) {
   check_out(a.out, Output::Dataset);
   if (a.json && is_stdout(a.out))
     throw CLI::ValidationError("--json and --out " + a.out + " would both write standard output");
-  const study::mfpt::Result r = study::mfpt::run(a.config, figures::progress_bar(a.quiet));
+  const study::mfpt::Result r = study::mfpt::run(a.config, a.quiet ? study::Progress{} : figures::terminal_progress());
   report_mfpt(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 

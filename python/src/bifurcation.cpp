@@ -66,10 +66,10 @@ void bind_bifurcation(py::module_& m) {
         io::Dataset orbit, branches;
         {
           py::gil_scoped_release unlocked;
-          res = bf::run(c, /*quiet=*/true);
-          meta = bf::meta(*res);
-          orbit = bf::orbit_dataset(*res);
-          branches = bf::branch_dataset(*res);
+          res = bf::run(c, interrupt_progress());
+          meta = bf::sidecar(*res);
+          orbit = bf::to_orbit_dataset(*res);
+          branches = bf::to_branch_dataset(*res);
         }
         std::string headline = param + " from " + format_number(start) + " to " + format_number(stop) + " by " +
                                format_number(step) + ", " + std::to_string(radii.size()) + " radii";

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/basin_ball.hpp"
 #include "study/sweep.hpp"
 #include "bindings.hpp"
 #include "model/fields.hpp"
@@ -85,7 +86,7 @@ void bind_studies(py::module_& m) {
          const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          int max_steps, bool fixed_points, int threads, double slope, const std::optional<double>& dfc_gain,
          const std::string& dfc_state) {
-        analysis::SweepSpec spec;
+        study::sweep::Config spec;
         const auto which = analysis::parse_sweep_param(param);
         if (!which) throw std::invalid_argument("unknown parameter '" + param + "' (expected Am, delta or a2)");
         spec.param = *which;
@@ -102,10 +103,10 @@ void bind_studies(py::module_& m) {
         spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
-        analysis::SweepResult res;
+        study::sweep::Result res;
         {
           py::gil_scoped_release unlocked;
-          res = study::sweep::run(spec, /*quiet=*/true);
+          res = study::sweep::run(spec, interrupt_progress());
         }
         std::vector<double> grid = res.grid;
         const io::Dataset table = study::sweep::to_dataset(res);
@@ -114,8 +115,9 @@ void bind_studies(py::module_& m) {
                                std::to_string(radii.size()) + " radii, " + std::to_string(table.rows()) + " rows";
         for (const auto& rs : res.summary)
           if (rs.any) headline += "; R=" + format_number(rs.R) + " converges";
-        return Sweep{dataset_to_dict(table), json_to_python(study::sweep::summary_json(res)), to_numpy(std::move(grid)),
-                     json_to_python(study::sweep::meta(res)), headline};
+        const nlohmann::json sidecar = study::sweep::sidecar(res);
+        return Sweep{dataset_to_dict(table), json_to_python(sidecar.at("summary")), to_numpy(std::move(grid)),
+                     json_to_python(sidecar), headline};
       },
       py::arg("param"), py::arg("start"), py::arg("stop"), py::arg("step") = study::sweep::Config{}.step,
       py::arg("radii") = study::sweep::Config{}.radii, py::arg("params") = py::none(),
@@ -149,9 +151,9 @@ void bind_studies(py::module_& m) {
         std::optional<study::basin::Result> run;
         {
           py::gil_scoped_release unlocked;
-          run = study::basin::run(c, /*quiet=*/true);
+          run = study::basin::run(c, interrupt_progress());
         }
-        py::dict out = dataset_to_dict(run->data);
+        py::dict out = dataset_to_dict(study::basin::to_dataset(*run));
         out["fixed_point"] = run->model.gait.fp.x;
         return out;
       },
@@ -211,45 +213,23 @@ void bind_studies(py::module_& m) {
       [](const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r, const std::string& scuffing,
          double slope, int directions, double march, double max_radius, double tolerance, double capture_tol,
          const std::optional<std::string>& slices, int threads) {
-        const auto t0 = std::chrono::steady_clock::now();
         // As `kneewalk basin-ball`: the basin's default rules but --capture-tol, no control.
         const analysis::BasinSetup s = basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps,
                                                    capture_tol, analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
-        analysis::BallOptions o;
-        o.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
-        o.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-        o.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
-        o.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-        analysis::check_ball_options(o);
-        const int n = static_cast<int>(threads_of(threads));
+        study::basin_ball::Config c{s, {}, std::nullopt, static_cast<int>(threads_of(threads))};
+        c.ball.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
+        c.ball.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
+        c.ball.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
+        c.ball.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});
         nlohmann::json j;
         {
           py::gil_scoped_release unlocked;
-          const analysis::BasinModel model = analysis::make_basin_model(s);
-          const analysis::BallResult b = study::basin::ball(model, o, n, /*quiet=*/true);
-          const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          nlohmann::json radii = nlohmann::json::object();
-          if (slices) {
-            const io::Dataset d = io::read_csv(*slices);
-            for (const char* g : {"a", "b", "c"}) {
-              const double sr = study::basin::slice_ball_radius(d, model.classifier.metric(), g);
-              if (std::isfinite(sr)) radii[g] = sr;
-            }
-          }
-          const Vec3 worst = model.classifier.metric().along(b.worst_direction, b.radius);
-          // The keys and order of `kneewalk basin-ball --json` (app/cli/basin_cmd.cpp).
-          j = {{"radius", b.radius},
-               {"paper", 0.0538},
-               {"directions", o.directions},
-               {"worst_direction", {b.worst_direction[0], b.worst_direction[1], b.worst_direction[2]}},
-               {"worst_point", {worst[0], worst[1], worst[2]}},
-               {"exit_class", analysis::to_string(b.worst_class)},
-               {"slice_radii", radii},
-               {"seconds", secs}};
+          if (slices) c.slices = io::read_csv(*slices);
+          j = study::basin_ball::summary(study::basin_ball::run(c, interrupt_progress()));
         }
         return StudyResult{"basin-ball",
                            "radius " + format_number(100.0 * j["radius"].get<double>()) + " % (paper 5.38 %), " +
-                               std::to_string(o.directions) + " directions, nearest exit " +
+                               std::to_string(c.ball.directions) + " directions, nearest exit " +
                                j["exit_class"].get<std::string>(),
                            json_to_python(j)};
       },

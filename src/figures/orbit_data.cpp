@@ -27,10 +27,10 @@ void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.orbit.record = spec.integer("bifurcation.record", c.orbit.record);
   c.branches.max_period = spec.integer("bifurcation.max_period", c.branches.max_period);
   c.threads = opt.threads;
-  const bf::Result r = bf::run(c, true);
-  nlohmann::json meta = bf::meta(r);
-  io::write_dataset(dataset_path(dir, spec.id(), "_branches"), bf::branch_dataset(r), meta);
-  io::write_dataset(dataset_path(dir, spec.id()), bf::orbit_dataset(r), meta);
+  const bf::Result r = bf::run(c);
+  const nlohmann::json sidecar = bf::sidecar(r);
+  io::write_dataset(dataset_path(dir, spec.id(), "_branches"), bf::to_branch_dataset(r), sidecar);
+  io::write_dataset(dataset_path(dir, spec.id()), bf::to_orbit_dataset(r), sidecar);
 }
 
 }  // namespace kneewalk::figures

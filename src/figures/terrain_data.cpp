@@ -5,7 +5,6 @@
 
 #include "figures/figure_data.hpp"
 #include "study/optimize.hpp"
-#include "figures/progress_bar.hpp"
 #include "study/gsn.hpp"
 #include "study/mfpt.hpp"
 
@@ -57,7 +56,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   c.markov.dims = spec.integer("mfpt.markov_dims", c.markov.dims);
   c.markov.span = spec.number("mfpt.markov_span", c.markov.span);
   c.markov.threads = c.threads = opt.threads;
-  const study::mfpt::Sweep s = study::mfpt::run(c, progress_bar(opt.quiet));
+  const study::mfpt::Sweep s = study::mfpt::run(c, opt.progress);
   nlohmann::json meta = study::mfpt::sidecar(s);
   // The chain's mesh refinement at one (R, σ), beside that point's Monte Carlo.
   study::mfpt::ConvergenceConfig conv;
@@ -94,7 +93,7 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
     t.radii = {oc.model.params.R};
     t.sigmas = spec.numbers("mfpt.tradeoff_sigmas");
     t.with_markov = false;
-    const study::mfpt::Sweep ts = study::mfpt::run(t, progress_bar(opt.quiet));
+    const study::mfpt::Sweep ts = study::mfpt::run(t, opt.progress);
     const io::Dataset rows = study::mfpt::to_dataset(ts);
     for (std::size_t r = 0; r < rows.rows(); ++r)
       trade.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),

@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
-#include "io/progress.hpp"
 #include "model/fields.hpp"
 #include "study/params_json.hpp"
 
@@ -26,7 +25,7 @@ constexpr int kMaxPeriod = 16;
 
 }  // namespace
 
-Result run(const Config& c, bool quiet) {
+Result run(const Config& c, const Progress& progress) {
   Result res;
   res.config = c;
   res.grid = sweep_grid(c.from, c.to, c.step);
@@ -56,8 +55,10 @@ Result run(const Config& c, bool quiet) {
     set_param(c.param, res.grid[s], b, r);
     seeds[k] = initial_state(b, r, co);
   });
-  io::Progress progress(quiet ? std::string() : "bifurcation " + std::string(to_string(c.param)), 2 * nr);
-  auto tick = progress.callback();
+  const analysis::ProgressFn advance = progress.phase("bifurcation " + std::string(to_string(c.param)), 2 * nr);
+  const auto tick = [&advance] {
+    if (advance) advance();
+  };
   // Tasks: the orbit diagram and the cascade of each radius, the costlier diagrams first.
   parallel_for(2 * nr, threads, [&](std::size_t t) {
     const std::size_t k = t % nr;
@@ -82,7 +83,7 @@ Result run(const Config& c, bool quiet) {
   return res;
 }
 
-io::Dataset orbit_dataset(const Result& r) {
+io::Dataset to_orbit_dataset(const Result& r) {
   const std::string pname(to_string(r.config.param));
   io::Dataset d({"R", pname, "n", "th1", "dth1", "dth2", "outcome", "lyapunov"});
   for (const RadiusResult& rr : r.radii)
@@ -102,7 +103,7 @@ io::Dataset orbit_dataset(const Result& r) {
   return d;
 }
 
-io::Dataset branch_dataset(const Result& r) {
+io::Dataset to_branch_dataset(const Result& r) {
   const std::string pname(to_string(r.config.param));
   io::Dataset d({"R", pname, "period", "point", "th1", "dth1", "dth2", "stable", "mult_neg_real", "rho"});
   for (const RadiusResult& rr : r.radii)
@@ -122,7 +123,7 @@ io::Dataset branch_dataset(const Result& r) {
   return d;
 }
 
-nlohmann::json meta(const Result& r) {
+nlohmann::json sidecar(const Result& r) {
   const Config& c = r.config;
   nlohmann::json radii = nlohmann::json::array(), rows = nlohmann::json::array();
   const double nominal = param_value(c.param, c.base, c.ref);

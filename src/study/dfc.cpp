@@ -281,7 +281,7 @@ Basin run(const BasinConfig& c, const Progress& progress) {
     bc.res = c.res;
     bc.threads = c.threads;
     b.panels.push_back({.name = p.name, .Am = p.Am, .controlled = p.controlled, .config = bc,
-                        .run = study::basin::run(bc, true)});
+                        .run = study::basin::run(bc)});
     if (advance) advance();
   }
   return b;
@@ -291,7 +291,7 @@ io::Dataset to_dataset(const Basin& b) {
   io::Dataset all(study::basin::columns());
   for (const BasinPanel& p : b.panels) {
     // The panel's rows under its own grid name; the rows come in index order.
-    const io::Dataset& d = p.run.data;
+    const io::Dataset d = study::basin::to_dataset(p.run);
     for (std::size_t row = 0; row < d.rows(); ++row) {
       std::vector<std::string> cells(d.columns().size());
       for (std::size_t k = 0; k < cells.size(); ++k) cells[k] = d.cell(row, k);
@@ -307,11 +307,12 @@ nlohmann::json sidecar(const Basin& b) {
   std::vector<std::vector<std::size_t>> members;  // each panel's member cells (grid index), ascending
   for (const BasinPanel& p : b.panels) {
     const study::basin::Result& r = p.run;
+    const io::Dataset data = study::basin::to_dataset(r);
     analysis::BasinGrid g = r.grids.at(0);
     g.name = p.name;
     grids.push_back(g.to_json());
-    const study::basin::Summary sum = study::basin::summarize(r.data);
-    const double nearest = study::basin::slice_ball_radius(r.data, r.model.classifier.metric(), "b");
+    const study::basin::Summary sum = study::basin::summarize(data);
+    const double nearest = study::basin::slice_ball_radius(data, r.model.classifier.metric(), "b");
     const double cell = study::basin::cell_diagonal(g, r.model.classifier.metric());
     const Vec3& x = r.model.gait.fp.x;
     nlohmann::json s{{"Am", p.Am},
@@ -339,10 +340,10 @@ nlohmann::json sidecar(const Basin& b) {
                     {"basin_share", s["basin_share"]},
                     {"radius", s["radius"]},
                     {"mean_steps", s["mean_steps"]}});
-    const auto classes = r.data.strings("class");
-    const auto index = r.data.numbers("i");
+    const auto classes = data.strings("class");
+    const auto index = data.numbers("i");
     std::vector<std::size_t> in;
-    for (std::size_t row = 0; row < r.data.rows(); ++row)
+    for (std::size_t row = 0; row < data.rows(); ++row)
       if (classes[row] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(static_cast<std::size_t>(index[row]));
     members.push_back(std::move(in));
   }
@@ -352,7 +353,7 @@ nlohmann::json sidecar(const Basin& b) {
   std::size_t kept = 0;
   for (std::size_t i : plain) kept += std::binary_search(ctl.begin(), ctl.end(), i);
   const BasinPanel& uncontrolled = b.panels.at(0);
-  nlohmann::json j = study::basin::meta(uncontrolled.config.setup, uncontrolled.run.model, uncontrolled.run.grids);
+  nlohmann::json j = study::basin::sidecar(uncontrolled.run);
   j["grids"] = grids;
   j["dfc"] = analysis::dfc::to_json(b.config.control);
   j["summary"] = summary;

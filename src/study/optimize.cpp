@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/field_error.hpp"
 
 namespace kneewalk::study::optimize {
 
@@ -44,7 +45,7 @@ Best best_of(const std::vector<Run>& runs, analysis::Solver solver) {
 }  // namespace
 
 std::vector<ReferenceParams> seeded_starts(const Config& c) {
-  if (c.starts < 1) throw std::runtime_error("--starts must be at least 1");
+  if (c.starts < 1) throw FieldError("starts", "must be at least 1");
   std::vector<ReferenceParams> out{c.model.ref};
   std::mt19937_64 gen(c.seed);
   for (int i = 1; i < c.starts; ++i) {
@@ -68,11 +69,12 @@ std::vector<ReferenceParams> seeded_starts(const Config& c) {
   return out;
 }
 
-Result run(const Config& c) {
+Result run(const Config& c, const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
+  const analysis::ProgressFn advance =
+      progress.phase("optimize", static_cast<std::size_t>(c.starts) * 2 * c.options.max_evaluations);
   Result r;
   r.config = c;
-  r.config.on_evaluation = {};
   const std::optional<analysis::GaitPoint> paper = analysis::gait_point(c.model, analysis::paper_fixed_point(), 200);
   if (!paper) throw std::runtime_error("the start reference has no period-1 gait");
   r.paper = *paper;
@@ -87,8 +89,8 @@ Result run(const Config& c) {
     m.ref = r.starts[i];
     start_gaits[i] = analysis::gait_point(m, r.paper.gait.fp.x, 200);
   });
-  std::function<void(double)> tick = [&c](double) {
-    if (c.on_evaluation) c.on_evaluation();
+  std::function<void(double)> tick = [&advance](double) {
+    if (advance) advance();
   };
   analysis::parallel_for(r.runs.size(), threads, [&](std::size_t k) {
     Run& run = r.runs[k];
@@ -175,7 +177,18 @@ nlohmann::json optimum_json(const analysis::Optimum& o, const analysis::GaitLimi
 
 }  // namespace
 
-nlohmann::json to_json(const Result& r) {
+io::Dataset to_pareto_dataset(const Result& r) {
+  io::Dataset front({"min_speed", "speed", "mu", "Tset", "feasible", "limits_hold"});
+  for (const ParetoPoint& p : r.pareto) {
+    if (!p.optimum.best) continue;
+    const analysis::GaitPoint& g = *p.optimum.best;
+    front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed), io::number(g.descriptors.specific_resistance),
+                   io::number(g.ref.Tset), p.optimum.max_violation <= kFeasible ? "1" : "0", p.verification.holds ? "1" : "0"});
+  }
+  return front;
+}
+
+nlohmann::json sidecar(const Result& r) {
   const Config& c = r.config;
   const analysis::GaitLimits& lim = c.limits;
   nlohmann::json j;

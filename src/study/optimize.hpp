@@ -10,7 +10,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "analysis/optimize.hpp"
-#include "analysis/progress.hpp"
+#include "io/dataset.hpp"
+#include "study/progress.hpp"
 
 namespace kneewalk::study::optimize {
 
@@ -29,7 +30,6 @@ struct Config {
   std::vector<double> pareto_speeds;  // least speeds V̄ of the front [m/s]; empty: no front
   int verify_steps = 100;
   int threads = 0;
-  analysis::ProgressFn on_evaluation;  // once per objective evaluation, any thread
 };
 
 struct Run {
@@ -59,14 +59,23 @@ struct Result {
   double seconds = 0.0;
 };
 
-// Throws std::runtime_error when the paper's reference has no gait, or a start count < 1.
-Result run(const Config& c);
+// Throws FieldError ("starts") for a start count < 1, std::runtime_error when the paper's
+// reference has no gait. One progress phase, "optimize", of the solvers' budget (starts × 2 ×
+// max_evaluations), one unit per objective evaluation: they mostly converge long before it, and
+// the Pareto front's evaluations come on top.
+Result run(const Config& c, const Progress& progress = {});
 
 // The seeded starts: start 0 is model.ref, the others uniform in the start box (free components);
 // for the Bezier family each is replaced by its least-squares Bézier fit (fit_shape), δ = 0.
 std::vector<ReferenceParams> seeded_starts(const Config& c);
 
-nlohmann::json to_json(const Result& r);
+// The Pareto front: one row per least speed with an optimum. Columns: min_speed, speed, mu,
+// Tset, feasible, limits_hold.
+io::Dataset to_pareto_dataset(const Result& r);
+// The run (`optimize --json`, Python's optimize().to_dict()): family, bounds, limits, the
+// paper's gait, every run, each solver's best with its verification, their agreement, the front.
+nlohmann::json sidecar(const Result& r);
+// One gait of the study: its reference, fixed point, descriptors, multipliers and constraints.
 nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim);
 
 }  // namespace kneewalk::study::optimize

@@ -16,7 +16,7 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/mpi/mpi_main.hpp"
 #include "cli/options.hpp"
-#include "figures/progress_bar.hpp"
+#include "figures/terminal_progress.hpp"
 
 using namespace kneewalk;
 
@@ -38,7 +38,7 @@ int run(int argc, char** argv, int rank, int size) {
   const auto t0 = std::chrono::steady_clock::now();
   study::mfpt::Config shard = a.config;
   shard.shard = {rank, size};
-  const study::mfpt::Result part = study::mfpt::run(shard, figures::progress_bar(/*quiet=*/rank != 0));
+  const study::mfpt::Result part = study::mfpt::run(shard, rank != 0 ? study::Progress{} : figures::terminal_progress());
   // Per walk of the part, in its walk order: (steps, fell).
   std::vector<int> mine;
   for (const analysis::FirstPassage& p : part.passages) {
