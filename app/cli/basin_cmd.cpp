@@ -99,7 +99,7 @@ void register_basin(CLI::App& app) {
       "basin-ball", "largest ball around the fixed point inside the basin (paper: 5.38 %, with --scuffing ignored as Section 6.3)");
   add_model_options(*ball, b->basin.model);
   ball->add_option("--directions", b->ball.directions, "directions on a Fibonacci sphere")
-      ->check(in(Range::count(1, 1e6)))
+      ->check(in(ValueDomain::count(1, 1e6)))
       ->capture_default_str();
   ball->add_option("--march", b->ball.march, "outward march step (relative)")->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))->capture_default_str();
   ball->add_option("--max-radius", b->ball.max_radius, "largest radius tried (relative)")

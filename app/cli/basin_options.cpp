@@ -14,20 +14,20 @@ void add_basin_options(CLI::App& app, BasinArgs& a, bool with_shard) {
       ->capture_default_str();
   app.add_flag("--volume", a.volume, "the 3-D grid θ1 ∈ [−0.4, 0] × θ̇1 ∈ [0, 3] × θ̇2 ∈ [0, 3] instead of slices");
   app.add_option("--res", a.res, "points per axis (default 101 for slices, 41 for --volume)")
-      ->check(in(Range::count(2, kMaxBasinRes)));
+      ->check(in(ValueDomain::count(2, kMaxBasinRes)));
   if (with_shard) app.add_option("--shard", a.shard, help::kShard);
   add_jobs(app, a.threads);
   add_dataset_out(app, a.out);
   add_quiet(app, a.quiet);
   add_json(app, a.json);
   app.add_option("--max-steps", a.rules.max_steps, help::kMaxSteps)
-      ->check(in(Range::count(1, 1e6)))
+      ->check(in(ValueDomain::count(1, 1e6)))
       ->capture_default_str();
   app.add_option("--capture-tol", a.rules.capture_tol, help::kCaptureTol)
       ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
       ->capture_default_str();
   app.add_option("--cycle-tol", a.rules.cycle_tol, "relative |x_n − x_(n−k)| that counts as a period-k gait (0: off)")
-      ->check(in(Range::between(0.0, 1.0)))
+      ->check(in(ValueDomain::between(0.0, 1.0)))
       ->capture_default_str();
   add_dfc_options(app, a.dfc);
 }

@@ -81,7 +81,7 @@ void register_fixed_point(CLI::App& app) {
   add_model_options(*cmd, a->config.model);
   cmd->add_option("--guess", a->guess, "initial guess th1,dth1,dth2 (default: the paper's fixed point)");
   cmd->add_option("--settle", a->config.settle, "steps to walk before retrying Newton when it fails")
-      ->check(in(Range::count(0, 1e6)));
+      ->check(in(ValueDomain::count(0, 1e6)));
   add_json(*cmd, a->json);
   add_out(*cmd, a->out, Output::Result);
   add_dfc_options(*cmd, a->dfc);

@@ -13,9 +13,9 @@ void add_mfpt_options(CLI::App& app, MfptArgs& a, bool with_shard) {
   add_model_options(app, a.config.model);
   app.add_option("--sigma", a.config.sigma, "terrain height standard deviation [m]")
       ->check(in({.lo = 0.0, .hi = 0.2, .lo_open = true}))->required();
-  app.add_option("--walks", a.config.walks, "walks")->check(in(Range::count(1, 1e9)))->capture_default_str();
+  app.add_option("--walks", a.config.walks, "walks")->check(in(ValueDomain::count(1, 1e9)))->capture_default_str();
   app.add_option("--cap", a.config.cap, "steps after which a walk counts as censored")
-      ->check(in(Range::count(1, 1e9)))->capture_default_str();
+      ->check(in(ValueDomain::count(1, 1e9)))->capture_default_str();
   add_seed(app, a.config.seed);
   if (with_shard) app.add_option("--shard", a.shard, help::kShard);
   add_jobs(app, a.config.threads);

@@ -170,27 +170,27 @@ void register_optimize(CLI::App& app) {
   cmd->add_option("--objective", a->objective, "what is minimised: specific-resistance (mu: its old name)")
       ->check(CLI::IsMember({"specific-resistance", "mu"}))
       ->capture_default_str();
-  cmd->add_option("--min-speed", a->min_speed, "least walking speed V [m/s]")->check(in(Range::positive()));
+  cmd->add_option("--min-speed", a->min_speed, "least walking speed V [m/s]")->check(in(ValueDomain::positive()));
   cmd->add_option("--starts", a->config.starts, "starts (the first is --am --t-set --delta)")
-      ->check(in(Range::count(1, 64)))
+      ->check(in(ValueDomain::count(1, 64)))
       ->capture_default_str();
   cmd->add_option("--shape-size", a->config.shape_size, "spline: free Bezier ordinates")
-      ->check(in(Range::count(1, kMaxShape)))
+      ->check(in(ValueDomain::count(1, kMaxShape)))
       ->capture_default_str();
   add_seed(*cmd, a->config.seed);
   cmd->add_option("--fix", a->fix, "hold these parameters (Am, Tset, delta) at their --am/--t-set/--delta values")
       ->check(CLI::IsMember({"Am", "Tset", "delta"}));
   cmd->add_option("--max-torque", a->config.limits.max_torque, "limit on peak |u_K| while the knee is driven [N m]")
-      ->check(in(Range::positive()))
+      ->check(in(ValueDomain::positive()))
       ->capture_default_str();
   cmd->add_option("--max-multiplier", a->config.limits.max_multiplier, "limit on the largest |multiplier|")
-      ->check(in(Range::between(0.0, 1.0)))
+      ->check(in(ValueDomain::between(0.0, 1.0)))
       ->capture_default_str();
   cmd->add_option("--min-clearance", a->config.limits.min_clearance, "least mid-swing clearance [m]")
-      ->check(in(Range::positive()))
+      ->check(in(ValueDomain::positive()))
       ->capture_default_str();
   cmd->add_option("--settle-margin", a->config.limits.settle_margin, "T >= Tset + this [s]")
-      ->check(in(Range::non_negative()))
+      ->check(in(ValueDomain::non_negative()))
       ->capture_default_str();
   cmd->add_option("--pareto", a->pareto, "also the front: least specific resistance for each least speed, comma-separated [m/s]");
   add_jobs(*cmd, a->config.threads);

@@ -103,8 +103,8 @@ void check_out(const std::string& path, Output kind, bool json, const std::strin
 }
 
 void add_jobs(CLI::App& app, int& threads) {
-  app.add_option("-j,--jobs", threads, help::kJobs)->check(in(Range::count(0, 1024)));
-  add_stale_alias(app, "--threads", "-j/--jobs", threads)->check(in(Range::count(0, 1024)))->excludes("--jobs");
+  app.add_option("-j,--jobs", threads, help::kJobs)->check(in(ValueDomain::count(0, 1024)));
+  add_stale_alias(app, "--threads", "-j/--jobs", threads)->check(in(ValueDomain::count(0, 1024)))->excludes("--jobs");
 }
 
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed) {
@@ -151,7 +151,7 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
   for (const auto& f : biped_fields())
     app.add_option(flag_names(f.name), m.params.*f.member, f.help)->check(in(f.range))->capture_default_str();
   app.add_option("--slope", m.params.slope, "ground slope, downhill toward +x [rad]")
-      ->check(in(Range::between(-0.5, 0.5)))
+      ->check(in(ValueDomain::between(-0.5, 0.5)))
       ->capture_default_str();
   add_scuffing_option(app, m.scuffing);
   // One's own flexion instead of eq. (4). The callbacks run after those of the eq. (4) flags, so
@@ -167,7 +167,7 @@ void add_model_options(CLI::App& app, ModelOptions& m) {
              "at both ends; Am is unused, delta 0")
           ->delimiter(',')
           ->expected(1, static_cast<int>(kMaxShape))
-          ->check(in(Range::between(-std::numbers::pi, std::numbers::pi)));
+          ->check(in(ValueDomain::between(-std::numbers::pi, std::numbers::pi)));
   app.add_option_function<std::string>(
          "--knee-table",
          [&m, &app](const std::string& path) {
@@ -188,7 +188,7 @@ void add_scuffing_option(CLI::App& app, sim::Scuffing& s) {
                              std::string(sim::to_string(sim::Scuffing::Ignored))}))
       ->default_str(std::string(sim::to_string(s)));
 }
-CLI::Validator in(const Range& r) {
+CLI::Validator in(const ValueDomain& r) {
   return CLI::Validator(
       [r](std::string& text) -> std::string {
         char* end = nullptr;
@@ -225,7 +225,7 @@ void add_dfc_options(CLI::App& app, DfcOptions& d) {
                  "delayed feedback control: A_m of step k is A_m + K (x_k - x_k-1), x the state of --dfc-state "
                  "after heel strikes k and k-1 (clamped to +-0.3 rad; the first step has x_-1 = x_0); it vanishes on a "
                  "period-1 gait; 0: no control")
-      ->check(in(Range{}));
+      ->check(in(ValueDomain{}));
   app.add_option("--dfc-state", d.state, "the state the control feeds back: th1, dth1 or dth2")
       ->check(CLI::IsMember({"th1", "dth1", "dth2"}))
       ->needs(app.get_option("--dfc-gain"));

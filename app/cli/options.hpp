@@ -114,9 +114,9 @@ struct DfcOptions {
 };
 void add_dfc_options(CLI::App& app, DfcOptions& d);
 
-// Checks an option's text against a Range (NaN and infinities are refused): the same words as
+// Checks an option's text against a ValueDomain (NaN and infinities are refused): the same words as
 // the model's own validation and the spec files'.
-CLI::Validator in(const Range& r);
+CLI::Validator in(const ValueDomain& r);
 
 // Exit status, the same for every command: 0 done, 1 the work failed, 2 a usage error.
 inline constexpr int kExitFailure = 1, kExitUsage = 2;

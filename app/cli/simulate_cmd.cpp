@@ -41,12 +41,12 @@ void register_simulate(CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "simulate N steps and write a sampled trajectory (a dataset)");
   add_model_options(*cmd, a->config.model);
-  cmd->add_option("--steps", a->config.steps, help::kSteps)->check(in(Range::count(1, 1e6)))->capture_default_str();
+  cmd->add_option("--steps", a->config.steps, help::kSteps)->check(in(ValueDomain::count(1, 1e6)))->capture_default_str();
   cmd->add_option("--rate", a->config.rate, "samples per second")->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))->capture_default_str();
   cmd->add_option("--init", a->init, help::kInit);
   cmd->add_option("--terrain-sigma", a->config.terrain_sigma,
                   "rough ground: step k lands h_k ~ N(0, S^2) above its stance level [m]")
-      ->check(in(Range::between(0.0, 0.2)));
+      ->check(in(ValueDomain::between(0.0, 0.2)));
   add_seed(*cmd, a->config.seed);
   add_dfc_options(*cmd, a->dfc);
   add_dataset_out(*cmd, a->out);

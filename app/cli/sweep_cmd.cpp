@@ -112,11 +112,11 @@ void register_sweep(CLI::App& app) {
   cmd->add_option("--param", a->param, "swept parameter: Am, delta or a2")->required();
   cmd->add_option("--from", a->from, "first value")->required()->check(in({}));
   cmd->add_option("--to", a->to, "last value")->required()->check(in({}));
-  cmd->add_option("--step", a->step, "grid step")->capture_default_str()->check(in(Range::positive()));
+  cmd->add_option("--step", a->step, "grid step")->capture_default_str()->check(in(ValueDomain::positive()));
   cmd->add_option("--foot-radii,--R", a->radii, "foot radii, comma-separated [m]")->capture_default_str();
   add_jobs(*cmd, a->threads);
   cmd->add_option("--max-steps", a->max_steps, help::kMaxSteps)
-      ->check(in(Range::count(1, 1e6)))
+      ->check(in(ValueDomain::count(1, 1e6)))
       ->capture_default_str();
   add_dfc_options(*cmd, a->dfc);
   cmd->add_flag("--no-fixed-points", a->no_fixed_points, "skip the period-1 fixed points and multipliers");

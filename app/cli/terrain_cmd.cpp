@@ -119,13 +119,13 @@ void register_terrain(CLI::App& app) {
   CLI::App* gsn = app.add_subcommand("gsn", "gait sensitivity norm of the gait to ground height and a hip kick");
   add_model_options(*gsn, g->model);
   gsn->add_option("--check-sigma", g->sigma, "also walk on N(0, sigma^2) ground and compare variances [m]")
-      ->check(in(Range::between(0.0, 0.05)));
+      ->check(in(ValueDomain::between(0.0, 0.05)));
   gsn->add_option("--check-walks", g->walks, "walks of the variance check (walk i: terrain walk i of --seed)")
-      ->check(in(Range::count(2, 1e6)))->capture_default_str();
+      ->check(in(ValueDomain::count(2, 1e6)))->capture_default_str();
   gsn->add_option("--check-steps", g->steps, "steps of each walk of the variance check")
-      ->check(in(Range::count(10, 1e7)))->capture_default_str();
-  add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(Range::count(2, 1e6)));
-  add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(Range::count(10, 1e7)));
+      ->check(in(ValueDomain::count(10, 1e7)))->capture_default_str();
+  add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(ValueDomain::count(2, 1e6)));
+  add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(ValueDomain::count(10, 1e7)));
   add_jobs(*gsn, g->threads);
   add_seed(*gsn, g->seed);
   add_json(*gsn, g->json);

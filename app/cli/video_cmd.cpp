@@ -164,7 +164,7 @@ void register_video(CLI::App& app) {
   cmd->add_option("--poster", a->poster, "also write the first frame here as a PNG (the report's poster frame)");
   add_quiet(*cmd, a->quiet);
   auto* steps = cmd->add_option("--steps", a->steps, help::kSteps)
-                    ->check(in(Range::count(1, 1e5)));
+                    ->check(in(ValueDomain::count(1, 1e5)));
   cmd->add_option("--seconds", a->seconds, "length of the video [s]")
       ->check(in({.lo = 0.0, .hi = 1e5, .lo_open = true}))
       ->capture_default_str()

@@ -20,11 +20,11 @@ namespace {
 // A control with a gain of any value (0 included: the uncontrolled walker), as the specs' [dfc].
 analysis::dfc::Control control_of(double gain, const std::string& state, double max_change) {
   analysis::dfc::Control c;
-  c.gain = checked("dfc_gain", gain, Range{});
+  c.gain = checked("dfc_gain", gain, ValueDomain{});
   const auto s = analysis::dfc::parse_feedback(state);
   if (!s) throw std::invalid_argument("dfc_state = '" + state + "': expected 'th1', 'dth1' or 'dth2'");
   c.state = *s;
-  c.max_change = checked("max_change", max_change, Range::positive());
+  c.max_change = checked("max_change", max_change, ValueDomain::positive());
   return c;
 }
 
@@ -56,9 +56,9 @@ void bind_bifurcation(py::module_& m) {
         c.base = in.params;
         c.ref = in.ref;
         c.scuffing = in.scuffing;
-        c.orbit.transient = static_cast<int>(checked_count("transient", transient, Range::count(0, 1e6)));
-        c.orbit.record = static_cast<int>(checked_count("record", record, Range::count(1, 1e6)));
-        c.branches.max_period = static_cast<int>(checked_count("max_period", max_period, Range::count(1, 1024)));
+        c.orbit.transient = static_cast<int>(checked_count("transient", transient, ValueDomain::count(0, 1e6)));
+        c.orbit.record = static_cast<int>(checked_count("record", record, ValueDomain::count(1, 1e6)));
+        c.branches.max_period = static_cast<int>(checked_count("max_period", max_period, ValueDomain::count(1, 1024)));
         c.cascade = cascade;
         c.threads = static_cast<int>(threads_of(threads));
         std::optional<bf::Result> res;
@@ -111,12 +111,12 @@ void bind_bifurcation(py::module_& m) {
         c.control = control_of(dfc_gain, dfc_state, max_change);
         c.am_from = checked("am_from", am_from, {});
         c.am_to = checked("am_to", am_to, {});
-        c.am_step = checked("am_step", am_step, Range::positive());
+        c.am_step = checked("am_step", am_step, ValueDomain::positive());
         if (!(c.am_to >= c.am_from))
           throw std::invalid_argument("am_to = " + format_number(am_to) + " is below am_from = " + format_number(am_from));
         c.k_from = checked("k_from", k_from, {});
         c.k_to = checked("k_to", k_to, {});
-        c.k_samples = static_cast<int>(checked_count("k_samples", k_samples, Range::count(1, 1e6)));
+        c.k_samples = static_cast<int>(checked_count("k_samples", k_samples, ValueDomain::count(1, 1e6)));
         std::optional<study::dfc::Region> res;
         nlohmann::json meta;
         io::Dataset table;
@@ -159,7 +159,7 @@ void bind_bifurcation(py::module_& m) {
         c.ref = in.ref;
         c.scuffing = in.scuffing;
         c.control = control_of(dfc_gain, dfc_state, max_change);
-        c.steps = static_cast<int>(checked_count("steps", steps, Range::count(1, 1e6)));
+        c.steps = static_cast<int>(checked_count("steps", steps, ValueDomain::count(1, 1e6)));
         c.kick = checked("kick", kick, {});
         std::optional<study::dfc::Compare> res;
         nlohmann::json meta;
@@ -201,13 +201,13 @@ void bind_bifurcation(py::module_& m) {
         c.setup.params = in.params;
         c.setup.ref = in.ref;
         c.setup.sim.scuffing = in.scuffing;
-        c.setup.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
+        c.setup.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
         c.setup.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-        c.setup.basin.cycle_tol = checked("cycle_tol", cycle_tol, Range::between(0.0, 1.0));
-        c.setup.basin.max_period = static_cast<int>(checked_count("max_period", max_period, Range::count(1, 1024)));
+        c.setup.basin.cycle_tol = checked("cycle_tol", cycle_tol, ValueDomain::between(0.0, 1.0));
+        c.setup.basin.max_period = static_cast<int>(checked_count("max_period", max_period, ValueDomain::count(1, 1024)));
         c.control = control_of(dfc_gain, dfc_state, max_change);
         c.am_beyond = checked("am_beyond", am_beyond, {});
-        c.res = static_cast<int>(checked_count("res", res, Range::count(2, kMaxBasinRes)));
+        c.res = static_cast<int>(checked_count("res", res, ValueDomain::count(2, kMaxBasinRes)));
         c.threads = static_cast<int>(threads_of(threads));
         nlohmann::json meta;
         io::Dataset table;

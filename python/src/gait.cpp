@@ -47,7 +47,7 @@ struct Gait : study::gait::Result {};
 py::dict cli_json(const Gait& r) { return json_to_python(study::gait::sidecar(r)).cast<py::dict>(); }
 
 py::dict simulate(const study::trajectory::Config& c) {
-  checked_count("steps", c.steps, Range::count(1, 1e6));
+  checked_count("steps", c.steps, ValueDomain::count(1, 1e6));
   checked("rate", c.rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
   const double worst = study::trajectory::worst_rows(c);
   if (worst > study::trajectory::kMaxRows)
@@ -194,7 +194,7 @@ void bind_gait(py::module_& m) {
         Gait g;
         g.config = {.model = walker_inputs(p, r, scuffing, slope),
                     .guess = guess,
-                    .settle = static_cast<int>(checked_count("settle", settle, Range::count(0, 1e6))),
+                    .settle = static_cast<int>(checked_count("settle", settle, ValueDomain::count(0, 1e6))),
                     .sensitivities = sensitivities,
                     .control = dfc_arg(dfc_gain, dfc_state)};
         try {
@@ -234,7 +234,7 @@ void bind_gait(py::module_& m) {
       "walk",
       [](const Vec3& x, int steps, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
          const std::string& scuffing, double slope) {
-        checked_count("steps", steps, Range::count(1, 1e6));
+        checked_count("steps", steps, ValueDomain::count(1, 1e6));
         const Model mdl = walker_inputs(p, r, scuffing, slope);
         const sim::Walker w(mdl.params, mdl.ref, mdl.sim());
         sim::WalkResult res;
@@ -261,7 +261,7 @@ void bind_gait(py::module_& m) {
                          .steps = steps,
                          .rate = rate,
                          .init = init,
-                         .terrain_sigma = checked("terrain_sigma", terrain_sigma, Range::between(0.0, 0.2)),
+                         .terrain_sigma = checked("terrain_sigma", terrain_sigma, ValueDomain::between(0.0, 0.2)),
                          .seed = seed,
                          .control = dfc_arg(dfc_gain, dfc_state)});
       },

@@ -93,14 +93,14 @@ py::handle basin_class_enum() { return basin_class_type(); }
 py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 SweptGrid swept_grid(double start, double stop, double step, const std::vector<double>& radii) {
-  const SweptGrid g{checked("start", start, {}), checked("stop", stop, {}), checked("step", step, Range::positive())};
+  const SweptGrid g{checked("start", start, {}), checked("stop", stop, {}), checked("step", step, ValueDomain::positive())};
   if (!(g.to >= g.from))
     throw std::invalid_argument("stop = " + format_number(stop) + " is below start = " + format_number(start));
   if (radii.empty()) throw std::invalid_argument("radii: expected at least one foot radius");
   return g;
 }
 
-unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, Range::count(0, 1024))); }
+unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, ValueDomain::count(0, 1024))); }
 
 sim::WalkerInputs walker_inputs(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
                                 const std::string& scuffing, double slope) {
@@ -115,7 +115,7 @@ std::optional<analysis::dfc::Control> dfc_arg(const std::optional<double>& gain,
   if (!s) throw std::invalid_argument("dfc_state = '" + state + "': expected 'th1', 'dth1' or 'dth2'");
   if (!gain || *gain == 0.0) return std::nullopt;
   analysis::dfc::Control c;
-  c.gain = checked("dfc_gain", *gain, Range{});
+  c.gain = checked("dfc_gain", *gain, ValueDomain{});
   c.state = *s;
   return c;
 }

@@ -32,15 +32,15 @@ void bind_optimize(py::module_& m) {
             throw std::invalid_argument("fix: '" + name + "' is not one of Am, Tset, delta");
           c.free[name == "Am" ? 0 : name == "Tset" ? 1 : 2] = false;
         }
-        if (min_speed) c.limits.min_speed = checked("min_speed", *min_speed, Range::positive());
-        c.starts = static_cast<int>(checked_count("starts", starts, Range::count(1, 64)));
-        c.shape_size = static_cast<int>(checked_count("shape_size", shape_size, Range::count(1, kMaxShape)));
+        if (min_speed) c.limits.min_speed = checked("min_speed", *min_speed, ValueDomain::positive());
+        c.starts = static_cast<int>(checked_count("starts", starts, ValueDomain::count(1, 64)));
+        c.shape_size = static_cast<int>(checked_count("shape_size", shape_size, ValueDomain::count(1, kMaxShape)));
         c.seed = seed;
-        c.limits.max_torque = checked("max_torque", max_torque, Range::positive());
-        c.limits.max_multiplier = checked("max_multiplier", max_multiplier, Range::between(0.0, 1.0));
-        c.limits.min_clearance = checked("min_clearance", min_clearance, Range::positive());
-        c.limits.settle_margin = checked("settle_margin", settle_margin, Range::non_negative());
-        for (double v : pareto) checked("pareto", v, Range::positive());
+        c.limits.max_torque = checked("max_torque", max_torque, ValueDomain::positive());
+        c.limits.max_multiplier = checked("max_multiplier", max_multiplier, ValueDomain::between(0.0, 1.0));
+        c.limits.min_clearance = checked("min_clearance", min_clearance, ValueDomain::positive());
+        c.limits.settle_margin = checked("settle_margin", settle_margin, ValueDomain::non_negative());
+        for (double v : pareto) checked("pareto", v, ValueDomain::positive());
         c.pareto_speeds = pareto;
         c.threads = static_cast<int>(threads_of(threads));
         std::optional<study::optimize::Result> res;

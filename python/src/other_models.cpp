@@ -114,7 +114,7 @@ void bind_other_models(py::module_& m) {
       "telescopic_simulate",
       [](const Vec3& init, int steps, double rate, const std::optional<TelescopicParams>& p,
          const std::optional<TelescopicReference>& r) {
-        checked_count("steps", steps, Range::count(1, 1e6));
+        checked_count("steps", steps, ValueDomain::count(1, 1e6));
         checked("rate", rate, {.lo = 0.0, .hi = 1e6, .lo_open = true});
         const study::telescopic::Setup s = setup_of(p, r);
         std::vector<double> t, th1, th2, dth1, dth2, b2, db2, energy, force, clearance;
@@ -167,7 +167,7 @@ void bind_other_models(py::module_& m) {
       "double_pendulum",
       [](double theta0, double t_end, double dt, const std::optional<BipedParams>& p,
          const std::optional<ReferenceParams>& r) {
-        checked("theta0", theta0, Range::between(-std::numbers::pi, std::numbers::pi));
+        checked("theta0", theta0, ValueDomain::between(-std::numbers::pi, std::numbers::pi));
         checked("t_end", t_end, {.lo = 0.0, .hi = 1e4, .lo_open = true});
         checked("dt", dt, {.lo = 0.0, .hi = t_end, .lo_open = true});
         if (t_end / dt > 1e7) throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");

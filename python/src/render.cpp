@@ -80,7 +80,7 @@ void video(const std::string& path, const std::string& subject, const std::optio
   }
   checked("fps", fps, {.lo = 0.0, .hi = video::kMaxVideoFps, .lo_open = true});
   if (seconds) checked("seconds", *seconds, {.lo = 0.0, .hi = 1e5, .lo_open = true});
-  if (steps != 0) checked_count("steps", steps, Range::count(1, 1e5));
+  if (steps != 0) checked_count("steps", steps, ValueDomain::count(1, 1e5));
   if (steps != 0 && seconds) throw std::invalid_argument("give steps or seconds, not both");
   const bool pendulum = subject == "pendulum", telescopic = subject == "telescopic";
   // The refusals of `kneewalk video`, in its order (app/cli/video_cmd.cpp).

@@ -15,9 +15,9 @@ void bind_speed_radius(py::module_& m) {
          const std::optional<ReferenceParams>& r, const std::string& scuffing, double slope) {
         study::speed_radius::Config c;
         c.model = walker_inputs(p, r, scuffing, slope);
-        c.from = checked("start", start, Range::between(0.0, 1.0));
-        c.to = checked("stop", stop, Range::between(0.0, 1.0));
-        c.step = checked("step", step, Range::positive());
+        c.from = checked("start", start, ValueDomain::between(0.0, 1.0));
+        c.to = checked("stop", stop, ValueDomain::between(0.0, 1.0));
+        c.step = checked("step", step, ValueDomain::positive());
         std::optional<study::speed_radius::Result> res;
         {
           py::gil_scoped_release unlocked;

@@ -34,9 +34,9 @@ analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std:
   s.params = in.params;
   s.ref = in.ref;
   s.sim.scuffing = in.scuffing;
-  s.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
+  s.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
   s.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
-  s.basin.cycle_tol = checked("cycle_tol", cycle_tol, Range::between(0.0, 1.0));
+  s.basin.cycle_tol = checked("cycle_tol", cycle_tol, ValueDomain::between(0.0, 1.0));
   s.control = dfc_arg(dfc_gain, dfc_state);
   return s;
 }
@@ -100,7 +100,7 @@ void bind_studies(py::module_& m) {
         spec.ref = in.ref;
         spec.continuation.scuffing = in.scuffing;
         spec.continuation.control = dfc_arg(dfc_gain, dfc_state);
-        spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, Range::count(1, 1e6)));
+        spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
         study::sweep::Result res;
@@ -217,7 +217,7 @@ void bind_studies(py::module_& m) {
         const analysis::BasinSetup s = basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps,
                                                    capture_tol, analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
         study::basin_ball::Config c{s, {}, std::nullopt, static_cast<int>(threads_of(threads))};
-        c.ball.directions = static_cast<int>(checked_count("directions", directions, Range::count(1, 1e6)));
+        c.ball.directions = static_cast<int>(checked_count("directions", directions, ValueDomain::count(1, 1e6)));
         c.ball.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});
         c.ball.max_radius = checked("max_radius", max_radius, {.lo = 0.0, .hi = 10.0, .lo_open = true});
         c.ball.tolerance = checked("tolerance", tolerance, {.lo = 0.0, .hi = 1.0, .lo_open = true});

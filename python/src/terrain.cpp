@@ -36,9 +36,9 @@ void bind_terrain(py::module_& m) {
          double slope, double check_sigma, int check_walks, int check_steps, std::uint64_t seed, int threads) {
         study::gsn::Config c;
         c.model = walker_inputs(p, r, scuffing, slope);
-        c.check.sigma = checked("check_sigma", check_sigma, Range::between(0.0, 0.05));
-        c.check.walks = static_cast<int>(checked_count("check_walks", check_walks, Range::count(2, 1e6)));
-        c.check.steps = static_cast<int>(checked_count("check_steps", check_steps, Range::count(10, 1e7)));
+        c.check.sigma = checked("check_sigma", check_sigma, ValueDomain::between(0.0, 0.05));
+        c.check.walks = static_cast<int>(checked_count("check_walks", check_walks, ValueDomain::count(2, 1e6)));
+        c.check.steps = static_cast<int>(checked_count("check_steps", check_steps, ValueDomain::count(10, 1e7)));
         c.check.seed = seed;
         c.threads = static_cast<int>(threads_of(threads));
         nlohmann::json j;
@@ -71,8 +71,8 @@ void bind_terrain(py::module_& m) {
         study::mfpt::Config c;
         c.model = walker_inputs(p, r, scuffing, slope);
         c.sigma = checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
-        c.walks = static_cast<int>(checked_count("walks", walks, Range::count(1, 1e9)));
-        c.cap = static_cast<int>(checked_count("cap", cap, Range::count(1, 1e9)));
+        c.walks = static_cast<int>(checked_count("walks", walks, ValueDomain::count(1, 1e9)));
+        c.cap = static_cast<int>(checked_count("cap", cap, ValueDomain::count(1, 1e9)));
         c.seed = seed;
         if (shard) c.shard = study::basin::parse_shard(*shard);
         c.threads = static_cast<int>(threads_of(threads));
@@ -116,10 +116,10 @@ void bind_terrain(py::module_& m) {
         c.model = walker_inputs(p, r, scuffing, slope);
         c.sigma = checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
         analysis::MarkovOptions o;
-        o.res = static_cast<int>(checked_count("res", res, Range::count(2, 1000)));
-        o.dims = static_cast<int>(checked_count("dims", dims, Range::count(1, 6)));
-        o.span = checked("span", span, Range::positive());
-        o.nodes = static_cast<int>(checked_count("nodes", nodes, Range::count(1, 64)));
+        o.res = static_cast<int>(checked_count("res", res, ValueDomain::count(2, 1000)));
+        o.dims = static_cast<int>(checked_count("dims", dims, ValueDomain::count(1, 6)));
+        o.span = checked("span", span, ValueDomain::positive());
+        o.nodes = static_cast<int>(checked_count("nodes", nodes, ValueDomain::count(1, 64)));
         o.threads = static_cast<int>(threads_of(threads));
         nlohmann::json j;
         {

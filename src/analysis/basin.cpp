@@ -208,7 +208,7 @@ nlohmann::json BasinGrid::to_json() const {
 namespace {
 // Refused before any work: a grid whose rows alone would not fit in memory.
 void check_res(int res, int dims) {
-  checked_count("basin resolution", res, Range::count(2, kMaxBasinRes));
+  checked_count("basin resolution", res, ValueDomain::count(2, kMaxBasinRes));
   const double points = std::pow(double(res), dims);
   if (points > kMaxBasinPoints)
     throw ParameterError("invalid parameter basin resolution = " + std::to_string(res) + ": a grid of " +

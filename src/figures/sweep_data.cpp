@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/sweep.hpp"
+#include "geometry/interval.hpp"
 #include "study/sweep.hpp"
 #include "io/dataset.hpp"
 
@@ -34,21 +35,20 @@ double period1_V(const Value& v) { return v.fp_gait.speed; }
 bool walks(const Value& v) { return v.convergent(); }
 bool walks_period1(const Value& v) { return v.convergent() && v.fp_converged; }
 
-struct Range {
-  double from, to;
-  bool contains(double x) const { return x >= from - 1e-9 && x <= to + 1e-9; }
-};
+// The stretch of the grid a trend is read over; grid values come from repeated steps and may
+// miss its ends by rounding.
+constexpr double kGridSlack = 1e-9;
 
 // Does y grow (sign +1) or fall (−1) strictly between successive counted values of one radius?
 // "until": the last value before the first pair that breaks it (null when none does).
-nlohmann::json monotone(const std::vector<double>& grid, const std::vector<Value>& vals, const Range& in,
+nlohmann::json monotone(const std::vector<double>& grid, const std::vector<Value>& vals, const Interval& in,
                         double (*y)(const Value&), int sign, bool (*counted)(const Value&) = walks) {
   const Value* prev = nullptr;
   double prev_x = 0.0;
   int pairs = 0, broken = 0;
   nlohmann::json until = nullptr;
   for (std::size_t i = 0; i < grid.size(); ++i) {
-    if (!in.contains(grid[i]) || !counted(vals[i])) continue;
+    if (!in.contains(grid[i], kGridSlack) || !counted(vals[i])) continue;
     if (prev) {
       ++pairs;
       if (!(sign * (y(vals[i]) - y(*prev)) > 0.0)) {
@@ -64,10 +64,10 @@ nlohmann::json monotone(const std::vector<double>& grid, const std::vector<Value
 
 // μ first falls, then rises: strictly down to its least value, strictly up after it, and the
 // least value is not at an end of the convergent range.
-nlohmann::json valley(const std::vector<double>& grid, const std::vector<Value>& vals, const Range& in) {
+nlohmann::json valley(const std::vector<double>& grid, const std::vector<Value>& vals, const Interval& in) {
   std::vector<double> x, m;
   for (std::size_t i = 0; i < grid.size(); ++i)
-    if (in.contains(grid[i]) && vals[i].convergent()) x.push_back(grid[i]), m.push_back(mu(vals[i]));
+    if (in.contains(grid[i], kGridSlack) && vals[i].convergent()) x.push_back(grid[i]), m.push_back(mu(vals[i]));
   if (m.size() < 3) return {{"holds", false}};
   std::size_t lo = 0;
   for (std::size_t i = 1; i < m.size(); ++i)
@@ -80,12 +80,12 @@ nlohmann::json valley(const std::vector<double>& grid, const std::vector<Value>&
 
 // At every value where both radii converge, does the larger foot have the larger y (sign +1)
 // or the smaller (−1)?
-nlohmann::json larger_foot(const study::sweep::Result& r, const Range& in, double (*y)(const Value&), int sign) {
+nlohmann::json larger_foot(const study::sweep::Result& r, const Interval& in, double (*y)(const Value&), int sign) {
   int compared = 0, broken = 0;
   for (std::size_t k = 0; k + 1 < r.values.size(); ++k)
     for (std::size_t i = 0; i < r.grid.size(); ++i) {
       const Value &a = r.values[k][i], &b = r.values[k + 1][i];
-      if (!in.contains(r.grid[i]) || !a.convergent() || !b.convergent()) continue;
+      if (!in.contains(r.grid[i], kGridSlack) || !a.convergent() || !b.convergent()) continue;
       ++compared;
       if (!(sign * (y(b) - y(a)) > 0.0)) ++broken;
     }
@@ -105,7 +105,7 @@ std::string until_text(const nlohmann::json& m) {
 }
 
 nlohmann::json trends(const Spec& spec, const study::sweep::Result& r) {
-  const Range in{spec.number("trends.from", r.grid.front()), spec.number("trends.to", r.grid.back())};
+  const Interval in{spec.number("trends.from", r.grid.front()), spec.number("trends.to", r.grid.back())};
   nlohmann::json per_radius = nlohmann::json::array(), table = nlohmann::json::array();
   const bool a2 = r.config.param == analysis::SweepParam::A2;
   for (std::size_t k = 0; k < r.values.size(); ++k) {
@@ -135,7 +135,7 @@ nlohmann::json trends(const Spec& spec, const study::sweep::Result& r) {
     foot["faster"] = larger_foot(r, in, speed, +1);
     foot["lower_mu"] = larger_foot(r, in, mu, -1);
   }
-  return {{"from", in.from}, {"to", in.to}, {"per_radius", per_radius}, {"larger_foot", foot}, {"readings", table}};
+  return {{"from", in.lo}, {"to", in.hi}, {"per_radius", per_radius}, {"larger_foot", foot}, {"readings", table}};
 }
 
 study::sweep::Config sweep_config(const Spec& spec, const DataOptions& opt) {

@@ -22,7 +22,7 @@ study::telescopic::Setup telescopic_setup(const Spec& spec) {
   }
   // Every value is required and nothing else is allowed: a misspelt key would silently be ignored.
   std::vector<std::string> known;
-  auto get = [&](const std::string& key, const kneewalk::Range& range) {
+  auto get = [&](const std::string& key, const kneewalk::ValueDomain& range) {
     known.push_back(key);
     const auto v = t.at_path(key).value<double>();
     if (!v || !t.at_path(key).is_number()) throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");

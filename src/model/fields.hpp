@@ -1,5 +1,6 @@
 #pragma once
-// Valid values, named once. A Range says what a number may be; a field table names each
+// Valid values, named once. A ValueDomain says what a number may be (its bounds, open or closed,
+// and whether it must be whole); a field table names each
 // parameter of a struct with its meaning and range. Every source of a value (command-line
 // flag, TOML spec, JSON sidecar or dataset) is checked through these, so a value is accepted
 // or refused with the same words wherever it comes from.
@@ -18,16 +19,16 @@ namespace kneewalk {
 inline constexpr int kMaxBasinRes = 100000;
 inline constexpr double kMaxBasinPoints = 2e7;
 
-struct Range {
+struct ValueDomain {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false, hi_open = false;
   bool integer = false;
 
-  static Range positive() { return {.lo = 0.0, .lo_open = true}; }
-  static Range non_negative() { return {.lo = 0.0}; }
-  static Range between(double lo, double hi) { return {.lo = lo, .hi = hi}; }
-  static Range count(double lo, double hi) { return {.lo = lo, .hi = hi, .integer = true}; }
+  static ValueDomain positive() { return {.lo = 0.0, .lo_open = true}; }
+  static ValueDomain non_negative() { return {.lo = 0.0}; }
+  static ValueDomain between(double lo, double hi) { return {.lo = lo, .hi = hi}; }
+  static ValueDomain count(double lo, double hi) { return {.lo = lo, .hi = hi, .integer = true}; }
 
   // Finite, inside the bounds and, for a count, a whole number.
   bool contains(double v) const;
@@ -36,8 +37,8 @@ struct Range {
 
 // Returns `value` when `r` contains it; otherwise throws ParameterError
 // "invalid parameter NAME = VALUE: must be <r.describe()>" with VALUE printed as %g.
-double checked(const std::string& name, double value, const Range& r);
-std::int64_t checked_count(const std::string& name, double value, const Range& r);
+double checked(const std::string& name, double value, const ValueDomain& r);
+std::int64_t checked_count(const std::string& name, double value, const ValueDomain& r);
 std::string format_number(double v);  // %g: a message never prints 17 digits
 
 template <class P>
@@ -45,7 +46,7 @@ struct Field {
   const char* name;
   double P::*member;
   const char* help;
-  Range range;
+  ValueDomain range;
 };
 
 // Table I's parameters and eq. (4)'s, in the order flags and sidecars list them.

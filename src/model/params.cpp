@@ -34,7 +34,7 @@ void BipedParams::validate() const {
   require(std::isfinite(slope) && std::abs(slope) <= 0.5, "slope", slope, "must lie in [-0.5, 0.5] rad");
   if (stance_kept) {
     checked("m1", stance_kept->m1, {.lo = 0.0, .hi = 2e6, .lo_open = true});
-    checked("I", stance_kept->I, Range::between(0.0, 1e12));
+    checked("I", stance_kept->I, ValueDomain::between(0.0, 1e12));
     require(std::isfinite(stance_kept->r1) && stance_kept->r1 >= 0.0 && stance_kept->r1 <= l, "r1", stance_kept->r1,
             "must lie on the leg (0 <= r1 <= l)");
   }

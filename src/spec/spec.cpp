@@ -20,14 +20,14 @@ enum class Kind { Number, Count, Text, Numbers, Texts };
 struct Key {
   std::string name;
   Kind kind;
-  Range range{};                     // numbers and each element of a number array
+  ValueDomain range{};                     // numbers and each element of a number array
   std::vector<std::string> choices{};  // texts: the allowed values (empty: any)
 };
 using Table = std::vector<Key>;
 
-const Range kAny{};
-const Range kPositive = Range::positive();
-Range up_to(double hi) { return {.lo = 0.0, .hi = hi, .lo_open = true}; }
+const ValueDomain kAny{};
+const ValueDomain kPositive = ValueDomain::positive();
+ValueDomain up_to(double hi) { return {.lo = 0.0, .hi = hi, .lo_open = true}; }
 const std::vector<std::string> kLineStyles{"solid", "dashed", "dashdot", "dotted"};
 // Samples a compute stage may write per curve (t_end / dt, t_end × rate): beyond this the
 // dataset would not fit in memory.
@@ -43,7 +43,7 @@ Table reference_table() {
   for (const auto& f : reference_fields()) t.push_back({f.name, Kind::Number, f.range});
   // One's own flexion instead of eq. (4): the Bézier ordinates c_1..c_m, or a CSV of samples
   // (t, angle) relative to the spec's folder.
-  t.push_back({"bezier", Kind::Numbers, Range::between(-std::numbers::pi, std::numbers::pi)});
+  t.push_back({"bezier", Kind::Numbers, ValueDomain::between(-std::numbers::pi, std::numbers::pi)});
   t.push_back({"table", Kind::Text});
   return t;
 }
@@ -59,21 +59,21 @@ const std::map<std::string, Table>& tables() {
       {"plot",
        {{"size_mm", Kind::Numbers, up_to(2000)},
         {"dpi", Kind::Number, up_to(2400)},
-        {"margin", Kind::Number, Range::between(0.0, 0.5)},
+        {"margin", Kind::Number, ValueDomain::between(0.0, 0.5)},
         // Absent or "best": placed where it covers no data (outside the axes when nothing is free).
         {"legend", Kind::Text, {}, {"best", "outside", "upper-left", "upper-right", "lower-left", "lower-right"}},
         // Schematic labels pinned to a compass place, "label@place" (place: e, ne, n, nw, w, sw, s,
         // se, c); the others move clear of the drawn lines.
         {"label_places", Kind::Texts},
         {"y", Kind::Texts, {}, {"T", "V", "mu", "clearance", "min_clearance"}},
-        {"samples", Kind::Count, Range::count(2, 1e6)},
+        {"samples", Kind::Count, ValueDomain::count(2, 1e6)},
         {"t_end", Kind::Number, up_to(1e3)},
         {"stick_shift", Kind::Number, kAny},
-        {"stick_rows", Kind::Count, Range::count(1, 100)},
+        {"stick_rows", Kind::Count, ValueDomain::count(1, 100)},
         // One line style per curve of a figure's curves (Fig. 9's references).
         {"line_styles", Kind::Texts, {}, kLineStyles}}},
       {"simulation",
-       {{"theta0", Kind::Number, Range::between(-std::numbers::pi, std::numbers::pi)},
+       {{"theta0", Kind::Number, ValueDomain::between(-std::numbers::pi, std::numbers::pi)},
         {"t_end", Kind::Number, up_to(1e4)},
         {"dt", Kind::Number, up_to(10)},
         {"rate", Kind::Number, up_to(1e5)},
@@ -81,10 +81,10 @@ const std::map<std::string, Table>& tables() {
         {"tolerance", Kind::Number, up_to(1e-2)},
         {"init", Kind::Numbers, kAny},
         {"start", Kind::Numbers, kAny},
-        {"window", Kind::Numbers, Range::between(0.0, 1e4)},
+        {"window", Kind::Numbers, ValueDomain::between(0.0, 1e4)},
         {"far_start", Kind::Numbers, kAny},
-        {"far_steps", Kind::Count, Range::count(1, 1e6)},
-        {"steps", Kind::Count, Range::count(1, 1e5)}}},
+        {"far_steps", Kind::Count, ValueDomain::count(1, 1e6)},
+        {"steps", Kind::Count, ValueDomain::count(1, 1e5)}}},
       {"sweep",
        {{"param", Kind::Text, {}, {"Am", "delta", "a2"}},
         {"from", Kind::Number, kAny},
@@ -92,14 +92,14 @@ const std::map<std::string, Table>& tables() {
         {"step", Kind::Number, kPositive},
         {"radii", Kind::Numbers, up_to(1e3)},
         {"scuffing", Kind::Text, {}, {"ends-step", "ignored"}},
-        {"max_steps", Kind::Count, Range::count(1, 1e6)}}},
+        {"max_steps", Kind::Count, ValueDomain::count(1, 1e6)}}},
       {"basin",
-       {{"res", Kind::Count, Range::count(2, kMaxBasinRes)},
-        {"max_steps", Kind::Count, Range::count(1, 1e6)},
+       {{"res", Kind::Count, ValueDomain::count(2, kMaxBasinRes)},
+        {"max_steps", Kind::Count, ValueDomain::count(1, 1e6)},
         {"capture_tol", Kind::Number, up_to(1.0)},
-        {"cycle_tol", Kind::Number, Range::between(0.0, 1.0)},
-        {"max_period", Kind::Count, Range::count(1, 1000)}}},
-      {"ball", {{"directions", Kind::Count, Range::count(1, 1e6)}}},
+        {"cycle_tol", Kind::Number, ValueDomain::between(0.0, 1.0)},
+        {"max_period", Kind::Count, ValueDomain::count(1, 1000)}}},
+      {"ball", {{"directions", Kind::Count, ValueDomain::count(1, 1e6)}}},
       // Beyond the paper: orbit diagrams and delayed feedback control.
       {"bifurcation",
        {{"param", Kind::Text, {}, {"Am", "delta"}},
@@ -108,78 +108,78 @@ const std::map<std::string, Table>& tables() {
         {"step", Kind::Number, kPositive},
         {"radii", Kind::Numbers, up_to(1e3)},
         {"scuffing", Kind::Text, {}, {"ends-step", "ignored"}},
-        {"transient", Kind::Count, Range::count(0, 1e6)},
-        {"record", Kind::Count, Range::count(1, 1e6)},
-        {"max_period", Kind::Count, Range::count(1, 1024)}}},
+        {"transient", Kind::Count, ValueDomain::count(0, 1e6)},
+        {"record", Kind::Count, ValueDomain::count(1, 1e6)},
+        {"max_period", Kind::Count, ValueDomain::count(1, 1024)}}},
       // Walking speed against the foot radius: the grid of R.
       {"speed_radius", {{"from", Kind::Number, up_to(1.0)}, {"to", Kind::Number, up_to(1.0)}, {"step", Kind::Number, kPositive}}},
       {"dfc",
        {{"gain", Kind::Number, kAny},
         {"state", Kind::Text, {}, {"th1", "dth1", "dth2"}},
         {"max_change", Kind::Number, kPositive},
-        {"Am_from", Kind::Number, Range::between(0.0, std::numbers::pi)},
-        {"Am_to", Kind::Number, Range::between(0.0, std::numbers::pi)},
+        {"Am_from", Kind::Number, ValueDomain::between(0.0, std::numbers::pi)},
+        {"Am_to", Kind::Number, ValueDomain::between(0.0, std::numbers::pi)},
         {"Am_step", Kind::Number, kPositive},
         {"K_from", Kind::Number, kAny},
         {"K_to", Kind::Number, kAny},
-        {"K_samples", Kind::Count, Range::count(2, 1e5)},
-        {"steps", Kind::Count, Range::count(1, 1e5)},
-        {"kick", Kind::Number, Range::between(0.0, 1.0)},
-        {"Am_beyond", Kind::Number, Range::between(0.0, std::numbers::pi)}}},
+        {"K_samples", Kind::Count, ValueDomain::count(2, 1e5)},
+        {"steps", Kind::Count, ValueDomain::count(1, 1e5)},
+        {"kick", Kind::Number, ValueDomain::between(0.0, 1.0)},
+        {"Am_beyond", Kind::Number, ValueDomain::between(0.0, std::numbers::pi)}}},
       // Rough ground: the GSN families and the variance check; MFPT versus σ.
       {"gsn",
        {{"radii", Kind::Numbers, up_to(1.0)},
-        {"Am", Kind::Numbers, Range::between(0.0, 3.0)},
-        {"delta", Kind::Numbers, Range::between(0.0, 1e3)},
-        {"check_sigma", Kind::Number, Range::between(0.0, 0.05)},
-        {"check_walks", Kind::Count, Range::count(2, 1e6)},
-        {"check_steps", Kind::Count, Range::count(10, 1e7)},
-        {"check_seed", Kind::Count, Range::count(0, 1e9)}}},
+        {"Am", Kind::Numbers, ValueDomain::between(0.0, 3.0)},
+        {"delta", Kind::Numbers, ValueDomain::between(0.0, 1e3)},
+        {"check_sigma", Kind::Number, ValueDomain::between(0.0, 0.05)},
+        {"check_walks", Kind::Count, ValueDomain::count(2, 1e6)},
+        {"check_steps", Kind::Count, ValueDomain::count(10, 1e7)},
+        {"check_seed", Kind::Count, ValueDomain::count(0, 1e9)}}},
       {"mfpt",
        {{"radii", Kind::Numbers, up_to(1.0)},
         {"sigmas", Kind::Numbers, up_to(0.2)},
-        {"walks", Kind::Count, Range::count(1, 1e9)},
-        {"cap", Kind::Count, Range::count(1, 1e9)},
-        {"seed", Kind::Count, Range::count(0, 1e9)},
-        {"markov_res", Kind::Count, Range::count(2, 41)},
+        {"walks", Kind::Count, ValueDomain::count(1, 1e9)},
+        {"cap", Kind::Count, ValueDomain::count(1, 1e9)},
+        {"seed", Kind::Count, ValueDomain::count(0, 1e9)},
+        {"markov_res", Kind::Count, ValueDomain::count(2, 41)},
         {"markov_span", Kind::Number, up_to(10.0)},
-        {"markov_dims", Kind::Count, Range::count(1, 4)},
-        {"markov_nodes", Kind::Count, Range::count(1, 1e4)},
+        {"markov_dims", Kind::Count, ValueDomain::count(1, 4)},
+        {"markov_nodes", Kind::Count, ValueDomain::count(1, 1e4)},
         {"convergence_R", Kind::Number, up_to(1.0)},
         {"convergence_sigma", Kind::Number, up_to(0.2)},
-        {"convergence_res", Kind::Numbers, Range::count(3, 41)},
+        {"convergence_res", Kind::Numbers, ValueDomain::count(3, 41)},
         {"tradeoff_sigmas", Kind::Numbers, up_to(0.2)},
-        {"optimum_starts", Kind::Count, Range::count(1, 64)}}},
+        {"optimum_starts", Kind::Count, ValueDomain::count(1, 64)}}},
       {"schematic",
        {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
-      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, Range::between(-std::numbers::pi, std::numbers::pi)}}},
+      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, ValueDomain::between(-std::numbers::pi, std::numbers::pi)}}},
       // Claims' inputs: the text's ranges for trends, the readings of Section 6.1, the
       // sensitivity to an assumed T_set, moved switching instants, the distance to Fig. 9's optimum.
       {"trends", {{"from", Kind::Number, kAny}, {"to", Kind::Number, kAny}}},
       {"readings",
        {{"stance", Kind::Texts, {}, {"derived", "table1"}}, {"scuffing", Kind::Texts, {}, {"ends-step", "ignored"}}}},
       {"sensitivity", {{"Tset", Kind::Numbers, up_to(1e3)}}},
-      {"switching", {{"offsets", Kind::Numbers, Range::between(-1.0, 1.0)}}},
+      {"switching", {{"offsets", Kind::Numbers, ValueDomain::between(-1.0, 1.0)}}},
       {"distance",
        {{"Tset", Kind::Number, up_to(1e3)},
         {"delta_step", Kind::Number, up_to(1.0)},
-        {"delta_to", Kind::Number, Range::between(0.0, 1e3)},
-        {"cells", Kind::Count, Range::count(1, 1e7)}}},
-      {"section51", {{"Tset", Kind::Number, up_to(1e3)}, {"steps", Kind::Count, Range::count(1, 1e5)}}},
+        {"delta_to", Kind::Number, ValueDomain::between(0.0, 1e3)},
+        {"cells", Kind::Count, ValueDomain::count(1, 1e7)}}},
+      {"section51", {{"Tset", Kind::Number, up_to(1e3)}, {"steps", Kind::Count, ValueDomain::count(1, 1e5)}}},
       // The gait optimisation (kneewalk optimize): starts, limits, the Bézier size, the front's least speeds.
       {"optimize",
-       {{"starts", Kind::Count, Range::count(1, 64)},
-        {"seed", Kind::Count, Range::count(0, 1e9)},
+       {{"starts", Kind::Count, ValueDomain::count(1, 64)},
+        {"seed", Kind::Count, ValueDomain::count(0, 1e9)},
         {"max_torque", Kind::Number, kPositive},
-        {"max_multiplier", Kind::Number, Range::between(0.0, 1.0)},
+        {"max_multiplier", Kind::Number, ValueDomain::between(0.0, 1.0)},
         {"min_clearance", Kind::Number, kPositive},
-        {"settle_margin", Kind::Number, Range::non_negative()},
-        {"shape_size", Kind::Count, Range::count(1, 12)},
+        {"settle_margin", Kind::Number, ValueDomain::non_negative()},
+        {"shape_size", Kind::Count, ValueDomain::count(1, 12)},
         {"pareto", Kind::Numbers, kPositive}}},
-      {"history", {{"steps", Kind::Count, Range::count(1, 1000)}, {"rate", Kind::Number, up_to(1e5)}}},
+      {"history", {{"steps", Kind::Count, ValueDomain::count(1, 1000)}, {"rate", Kind::Number, up_to(1e5)}}},
       {"curves",
-       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, Range::non_negative()}}},
+       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, ValueDomain::non_negative()}}},
   };
   return t;
 }

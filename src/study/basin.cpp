@@ -168,7 +168,7 @@ void check_basin_rows(const std::string& path, const io::Dataset& d) {
   for (const char* col : {"i", "ix", "iy", "iz", "steps", "period"}) {
     const auto v = d.numbers(col);
     for (std::size_t r = 0; r < v.size(); ++r)
-      if (!Range::count(0, 9e15).contains(v[r]))
+      if (!ValueDomain::count(0, 9e15).contains(v[r]))
         throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be a whole number >= 0");
   }
   for (const char* col : {"theta1", "dtheta1", "dtheta2"}) {

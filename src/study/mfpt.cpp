@@ -109,7 +109,7 @@ void check_rows(const std::string& path, const io::Dataset& d, double walks, dou
   auto fail = [&](std::size_t r, const char* col, double v, const std::string& why) {
     throw std::runtime_error(path + ": row " + std::to_string(r + 1) + ", " + col + " = " + format_number(v) + ": " + why);
   };
-  const Range walk_index = Range::count(0, walks - 1), step_count = Range::count(0, cap);
+  const ValueDomain walk_index = ValueDomain::count(0, walks - 1), step_count = ValueDomain::count(0, cap);
   for (std::size_t r = 0; r < d.rows(); ++r) {
     if (!walk_index.contains(walk[r])) fail(r, "walk", walk[r], "must be " + walk_index.describe());
     if (!step_count.contains(steps[r])) fail(r, "steps", steps[r], "must be " + step_count.describe() + " (the cap)");

@@ -62,7 +62,7 @@ int run(int argc, char** argv, int rank, int size) {
   app.footer(cli::kExitFooter);
   cli::add_basin_options(app, a, /*with_shard=*/false);
   int chunk = 64;
-  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")->check(cli::in(Range::count(1, 1e9)))->capture_default_str();
+  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")->check(cli::in(ValueDomain::count(1, 1e9)))->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
