@@ -11,7 +11,7 @@ CI_FLAGS := $(if $(CI),-DKNEEWALK_WERROR=ON)
 .PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all extras extras-all FORCE
 
 KW        := $(BUILD)/bin/kneewalk
-SPECS     := $(wildcard paper/figures/*.toml)
+SPECS     := $(wildcard paper/specs/*.toml)
 FIG_IDS   := $(basename $(notdir $(SPECS)))
 FIG_PNGS  := $(FIG_IDS:%=figures/%.png)
 # Studies beyond the paper (make extras): every paper/extra spec but those naming a target of
@@ -23,7 +23,7 @@ EXTRA_PROFILE ?= full
 EXTRA_FLAGS := $(if $(filter ci,$(EXTRA_PROFILE)),--ci)
 EXTRA_STAMP := figures/data/.extras-profile
 # Data depend on the compute layers only, so a style or report change re-renders without re-simulating.
-DATA_CODE := $(foreach l,model sim analysis io spec study figures,$(BUILD)/src/libkneewalk_$(l).a)
+DATA_CODE := $(foreach l,model sim analysis io spec study compute,$(BUILD)/src/libkneewalk_$(l).a)
 
 all: build
 
@@ -113,7 +113,7 @@ figures: build
 
 figures-all: $(FIG_PNGS)
 
-figures/data/%.csv: paper/figures/%.toml $(DATA_CODE)
+figures/data/%.csv: paper/specs/%.toml $(DATA_CODE)
 	@mkdir -p figures/data
 	@echo "data   $*"
 	@$(TIMED) figures $(KW) figure-data $* --spec $< --out figures/data
@@ -137,11 +137,11 @@ figures/data/%.csv: paper/extra/%.toml $(DATA_CODE) $(EXTRA_STAMP)
 # Figs. 3 and 4 read the telescopic biped's assumed parameters from the file their specs name.
 figures/data/fig03.csv figures/data/fig04.csv: paper/telescopic.toml
 
-figures/%.png: figures/data/%.csv paper/figures/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
+figures/%.png: figures/data/%.csv paper/specs/%.toml $(BUILD)/render/draw/libkneewalk_draw.a $(BUILD)/render/plot/libkneewalk_plot.a
 	@echo "render $*"
-	@$(TIMED) figures $(KW) figure-render $* --spec paper/figures/$*.toml --data figures/data --out figures/$*
+	@$(TIMED) figures $(KW) figure-render $* --spec paper/specs/$*.toml --data figures/data --out figures/$*
 
-figures/%.png: figures/data/%.csv paper/extra/%.toml $(BUILD)/render/figures/libkneewalk_figrender.a $(BUILD)/render/plot/libkneewalk_plot.a
+figures/%.png: figures/data/%.csv paper/extra/%.toml $(BUILD)/render/draw/libkneewalk_draw.a $(BUILD)/render/plot/libkneewalk_plot.a
 	@echo "render $*"
 	@$(TIMED) extras $(KW) figure-render $* --spec paper/extra/$*.toml $(EXTRA_FLAGS) --data figures/data --out figures/$*
 
@@ -180,6 +180,6 @@ clean:
 
 # Rewrites the golden images of the image tests; run on purpose, inspect the diff, commit.
 golden: build
-	@KNEEWALK_UPDATE_GOLDEN=1 $(BUILD)/tests/figures/figure_tests >/dev/null
+	@KNEEWALK_UPDATE_GOLDEN=1 $(BUILD)/tests/draw/figure_tests >/dev/null
 	@KNEEWALK_UPDATE_GOLDEN=1 $(BUILD)/tests/video/video_tests >/dev/null
 	@git status --short tests/golden

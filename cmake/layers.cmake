@@ -1,8 +1,8 @@
 # The layers of kneewalk and what each may include. Data flows one way:
 #
-#   geometry <- model <- sim <- analysis <- study <- figures (compute stage) <- app
-#   geometry <- io <- study;   model <- spec <- figures, report, render/figures
-#   geometry, io <- plot <- video, render/figures (renderers read datasets; no sim, no analysis)
+#   geometry <- model <- sim <- analysis <- study <- compute (the figures' compute stage) <- app
+#   geometry <- io <- study;   model <- spec <- compute, report, render/draw
+#   geometry, io <- plot <- video, render/draw (renderers read datasets; no sim, no analysis)
 #
 # A library sees only the layers named for it: its include root (build/include-roots/<target>)
 # holds links to those layers' directories and nothing else of ours, so an #include of another
@@ -15,11 +15,11 @@ set(KW_LAYER_analysis src/analysis)
 set(KW_LAYER_io       src/io)
 set(KW_LAYER_spec     src/spec)
 set(KW_LAYER_study    src/study)
-set(KW_LAYER_figures  src/figures)
+set(KW_LAYER_compute  src/compute)
 set(KW_LAYER_report   src/report)
 set(KW_LAYER_plot     render/plot)
 set(KW_LAYER_video    render/video)
-set(KW_LAYER_figrender render/figures)
+set(KW_LAYER_draw render/draw)
 
 # kw_sees(<target> <layer>...): <target> may include the headers of these layers, as
 # "<dir name>/<header>", and of no other layer of ours.

@@ -3,7 +3,7 @@
 #   P/lib/libkneewalk_<layer>.a             the layers' static libraries
 #   P/lib/cmake/kneewalk/                   kneewalkConfig.cmake, its version file, the targets
 # so that `find_package(kneewalk)` gives the namespaced targets kneewalk::<layer> (model, sim,
-# analysis, io, spec, study, figures, report; plot, video, figrender when the renderers are
+# analysis, io, spec, study, compute, report; plot, video, draw when the renderers are
 # built), the umbrellas kneewalk::kneewalk (every compute layer) and kneewalk::render, and
 # include/kneewalk on each target's include path (docs/cpp.md).
 #
@@ -19,10 +19,10 @@ set(KNEEWALK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/kneewalk CACHE STRIN
 set(KNEEWALK_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/kneewalk)
 
 # The compute layers (src/) and the umbrella over them.
-set(KW_PACKAGE_LAYERS geometry model sim analysis io spec study figures report)
+set(KW_PACKAGE_LAYERS geometry model sim analysis io spec study compute report)
 add_library(kneewalk_all INTERFACE)
 target_link_libraries(kneewalk_all INTERFACE kneewalk_model kneewalk_sim kneewalk_analysis kneewalk_io
-  kneewalk_spec kneewalk_study kneewalk_figures kneewalk_report)
+  kneewalk_spec kneewalk_study kneewalk_compute kneewalk_report)
 set_target_properties(kneewalk_base PROPERTIES EXPORT_NAME base)
 set_target_properties(kneewalk_all PROPERTIES EXPORT_NAME kneewalk)
 set(KW_PACKAGE_TARGETS kneewalk_base kneewalk_all)
@@ -40,15 +40,15 @@ install(EXPORT kneewalkTargets NAMESPACE kneewalk:: DESTINATION ${KNEEWALK_INSTA
 # The renderers, in an export set of their own: kneewalkConfig.cmake loads it when it is there
 # (find_package(kneewalk COMPONENTS render) requires it) after recreating the pkg-config targets.
 if(KNEEWALK_BUILD_RENDER)
-  set(KW_RENDER_LAYERS plot video figrender)
+  set(KW_RENDER_LAYERS plot video draw)
   add_library(kneewalk_render_all INTERFACE)
-  target_link_libraries(kneewalk_render_all INTERFACE kneewalk_plot kneewalk_video kneewalk_figrender)
+  target_link_libraries(kneewalk_render_all INTERFACE kneewalk_plot kneewalk_video kneewalk_draw)
   set_target_properties(kneewalk_render_all PROPERTIES EXPORT_NAME render)
   set(KW_RENDER_TARGETS kneewalk_render_all)
   foreach(layer ${KW_RENDER_LAYERS})
     set_target_properties(kneewalk_${layer} PROPERTIES EXPORT_NAME ${layer})
     list(APPEND KW_RENDER_TARGETS kneewalk_${layer})
-    get_filename_component(dir ${KW_LAYER_${layer}} NAME)  # render/figures -> figures/
+    get_filename_component(dir ${KW_LAYER_${layer}} NAME)  # render/draw -> figures/
     install(DIRECTORY ${CMAKE_SOURCE_DIR}/${KW_LAYER_${layer}}/ DESTINATION ${KNEEWALK_INSTALL_INCLUDEDIR}/${dir}
       COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
   endforeach()

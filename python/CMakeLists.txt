@@ -17,7 +17,7 @@ pybind11_add_module(kneewalk_python NO_EXTRAS ${KNEEWALK_PY_SOURCES})
 set_target_properties(kneewalk_python PROPERTIES OUTPUT_NAME kneewalk CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(kneewalk_python PRIVATE ${KW_ALL_INCLUDES})
-target_link_libraries(kneewalk_python PRIVATE kneewalk_figures kneewalk_base)
+target_link_libraries(kneewalk_python PRIVATE kneewalk_compute kneewalk_base)
 # GCC 12 false positive inside pybind11's Eigen caster (a fixed-size vector built as Type(3, 1)).
 target_compile_options(kneewalk_python PRIVATE -Wno-maybe-uninitialized)
 # figure() and video(): the figure pipeline's stages (app/pipeline, with the spec lookup of
@@ -28,7 +28,7 @@ if(KNEEWALK_BUILD_RENDER AND KNEEWALK_BUILD_CLI)
   target_link_libraries(kneewalk_python PRIVATE kneewalk_pipeline kneewalk_cli_options kneewalk_video)
   # Linked into a shared module: position-independent, as the compute layers already are.
   set_target_properties(kneewalk_pipeline kneewalk_pipeline_data kneewalk_pipeline_render kneewalk_cli_options
-    kneewalk_figrender kneewalk_plot kneewalk_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    kneewalk_draw kneewalk_plot kneewalk_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
 # The installed form is the package the wheel holds (setup.py): site-packages/kneewalk/ with

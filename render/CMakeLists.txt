@@ -1,4 +1,4 @@
 # The renderers read datasets and poses; they never see the simulator or the analyses.
 add_subdirectory(plot)
 add_subdirectory(video)
-add_subdirectory(figures)
+add_subdirectory(draw)

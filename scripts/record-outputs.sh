@@ -10,7 +10,7 @@ BUILD=${1:?usage: record-outputs.sh BUILD_DIR OUT_DIR}
 OUT=${2:?usage: record-outputs.sh BUILD_DIR OUT_DIR}
 KW="$BUILD/bin/kneewalk"
 mkdir -p "$OUT/data" "$OUT/cli"
-for spec in paper/figures/*.toml; do
+for spec in paper/specs/*.toml; do
   "$KW" figure-data "$(basename "$spec" .toml)" -o "$OUT/data" -q >/dev/null
 done
 for spec in paper/extra/*.toml; do

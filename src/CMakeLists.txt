@@ -20,13 +20,13 @@ kw_layer(study    SEES geometry model sim analysis io spec   LINKS kneewalk_base
 # The compute stage of the figure pipeline: specs -> datasets. The Makefile's data rules depend
 # on this library and the layers below it only, so a renderer's or the report's change never
 # recomputes a dataset.
-kw_layer(figures  SEES geometry model sim analysis io spec study LINKS kneewalk_base)
+kw_layer(compute  SEES geometry model sim analysis io spec study LINKS kneewalk_base)
 # The report (HTML/CSS) and the claims check: reads specs, claims and datasets.
 kw_layer(report   SEES geometry model io spec               LINKS kneewalk_base tomlplusplus::tomlplusplus)
 
 # Position-independent, so that the Python module and a user's shared library can link them.
 set_target_properties(kneewalk_model kneewalk_sim kneewalk_analysis kneewalk_io kneewalk_spec kneewalk_study
-  kneewalk_figures PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  kneewalk_compute PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The kneed step's value and variational instantiations compile side by side, not in one batch.
 set_source_files_properties(sim/kneed_system_value.cpp sim/kneed_system_section.cpp sim/kneed_system_params.cpp

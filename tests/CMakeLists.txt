@@ -2,7 +2,7 @@ include(GoogleTest)
 # Tests sit above the layers: they include any layer, and link only the layers they test.
 include_directories(${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/tests/support)
 # Every suite, named: a missing directory is a configure error, not a silently dropped suite.
-foreach(part model sim analysis cli plot figures video sweep basin telescopic report robustness extra docs package)
+foreach(part model sim analysis cli plot draw video sweep basin telescopic report robustness extra docs package)
   add_subdirectory(${part})
 endforeach()
 

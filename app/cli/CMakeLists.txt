@@ -16,7 +16,7 @@ target_link_libraries(kneewalk_cli_options PUBLIC kneewalk_study kneewalk_spec k
 
 add_executable(kneewalk ${KNEEWALK_CLI_SOURCES})
 target_include_directories(kneewalk PRIVATE ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(kneewalk PRIVATE kneewalk_cli_options kneewalk_pipeline_data kneewalk_figures kneewalk_report kneewalk_study
+target_link_libraries(kneewalk PRIVATE kneewalk_cli_options kneewalk_pipeline_data kneewalk_compute kneewalk_report kneewalk_study
   kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
   tomlplusplus::tomlplusplus)
 
@@ -24,8 +24,8 @@ set(KNEEWALK_CLI_BINARIES kneewalk)
 if(KNEEWALK_BUILD_RENDER)
   add_executable(kneewalk-draw ${KNEEWALK_DRAW_SOURCES})
   target_include_directories(kneewalk-draw PRIVATE ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(kneewalk-draw PRIVATE kneewalk_cli_options kneewalk_pipeline_render kneewalk_figrender kneewalk_video kneewalk_plot
-    kneewalk_figures kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
+  target_link_libraries(kneewalk-draw PRIVATE kneewalk_cli_options kneewalk_pipeline_render kneewalk_draw kneewalk_video kneewalk_plot
+    kneewalk_compute kneewalk_study kneewalk_spec kneewalk_analysis kneewalk_sim kneewalk_model kneewalk_io kneewalk_base CLI11::CLI11
     tomlplusplus::tomlplusplus)
   # `kneewalk video` and `figure-render` need their other half built.
   add_dependencies(kneewalk kneewalk-draw)

@@ -11,7 +11,7 @@
 #include "cli/basin_options.hpp"
 #include "cli/commands.hpp"
 #include "study/basin_ball.hpp"
-#include "figures/terminal_progress.hpp"
+#include "compute/terminal_progress.hpp"
 
 namespace kneewalk::cli {
 

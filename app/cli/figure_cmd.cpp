@@ -12,7 +12,7 @@
 #include "cli/figure_spec.hpp"
 #include "cli/options.hpp"
 #include "cli/paths.hpp"
-#include "figures/terminal_progress.hpp"
+#include "compute/terminal_progress.hpp"
 #include "pipeline/data_stages.hpp"
 #include "report/report.hpp"
 
@@ -55,7 +55,7 @@ void register_figure(CLI::App& app) {
   auto a = std::make_shared<DataArgs>();
   CLI::App* data = app.add_subcommand(
       "figure-data",
-      "compute a figure's datasets from its spec (default: the project's paper/figures/<id>.toml, else "
+      "compute a figure's datasets from its spec (default: the project's paper/specs/<id>.toml, else "
       "paper/extra/<id>.toml) into -o (default: the project's figures/data; ./figures/data once installed)");
   data->add_option("id", a->id, "figure id, e.g. fig10")->required();
   data->add_option("--spec", a->spec, help::kSpec);
@@ -94,7 +94,7 @@ void register_figure(CLI::App& app) {
       "report", "write index.html and REPORT.md, the paper's claims beside ours, into -o (default: the project's "
                 "figures/; ./figures once installed) from the datasets in --data (default: the same figures/data)");
   report->add_option("--claims", rep->claims, "claims file (default: the project's paper/claims.toml)");
-  report->add_option("--specs", rep->specs_dir, "figure specs directory (default: the project's paper/figures)");
+  report->add_option("--specs", rep->specs_dir, "figure specs directory (default: the project's paper/specs)");
   report->add_option("--extra-specs", rep->extra_specs_dir,
                      "specs of the studies beyond the paper (default: the project's paper/extra)");
   report->add_option("--extra-claims", rep->extra_claims_dir,

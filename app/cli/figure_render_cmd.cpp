@@ -22,7 +22,7 @@ struct RenderArgs {
 void register_figure_render(CLI::App& app) {
   auto r = std::make_shared<RenderArgs>();
   CLI::App* render = app.add_subcommand(
-      "figure-render", "render a figure from its datasets (PNG, PDF, SVG; spec by default the project's paper/figures/<id>.toml, else paper/extra/<id>.toml)");
+      "figure-render", "render a figure from its datasets (PNG, PDF, SVG; spec by default the project's paper/specs/<id>.toml, else paper/extra/<id>.toml)");
   render->add_option("id", r->id, "figure id, e.g. fig10")->required();
   render->add_option("--spec", r->spec, help::kSpec);
   render->add_option("--data", r->data, help::kDataDir)->required();

@@ -8,7 +8,7 @@
 
 namespace kneewalk::cli {
 
-// The project's paper/figures/<id>.toml, else paper/extra/<id>.toml (cli/paths.hpp: found from
+// The project's paper/specs/<id>.toml, else paper/extra/<id>.toml (cli/paths.hpp: found from
 // any working directory); `path` (when given, relative to the working directory) wins. Throws
 // when the file's id is not `id`.
 figures::Spec load_figure_spec(const std::string& id, const std::string& path, bool ci);

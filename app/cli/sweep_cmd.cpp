@@ -10,7 +10,7 @@
 #include "study/sweep.hpp"
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "figures/terminal_progress.hpp"
+#include "compute/terminal_progress.hpp"
 #include "io/dataset.hpp"
 
 namespace kneewalk::cli {

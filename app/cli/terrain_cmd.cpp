@@ -14,7 +14,7 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/options.hpp"
 #include "study/basin.hpp"
-#include "figures/terminal_progress.hpp"
+#include "compute/terminal_progress.hpp"
 #include "study/gsn.hpp"
 #include "study/mfpt.hpp"
 

@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "cli/paths.hpp"
-#include "figures/telescopic_config.hpp"
+#include "compute/telescopic_config.hpp"
 #include "io/progress.hpp"
 #include "study/animation.hpp"
 #include "video/walk_video.hpp"
@@ -153,7 +153,7 @@ void register_video(CLI::App& app) {
   auto a = std::make_shared<VideoArgs>();
   CLI::App* cmd =
       app.add_subcommand("video", "render the gait (or the double pendulum, or the telescopic biped, its spec by default "
-                                  "the project's paper/figures/fig04.toml) to MP4");
+                                  "the project's paper/specs/fig04.toml) to MP4");
   const std::size_t before = cmd->get_options().size();
   add_model_options(*cmd, a->model);
   const auto options = cmd->get_options();

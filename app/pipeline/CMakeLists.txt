@@ -3,14 +3,14 @@
 # the whole pairs them for the tests.
 add_library(kneewalk_pipeline_data STATIC data_stages.cpp)
 target_include_directories(kneewalk_pipeline_data PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(kneewalk_pipeline_data PUBLIC kneewalk_figures kneewalk_base tomlplusplus::tomlplusplus)
+target_link_libraries(kneewalk_pipeline_data PUBLIC kneewalk_compute kneewalk_base tomlplusplus::tomlplusplus)
 
 if(NOT KNEEWALK_BUILD_RENDER)
   return()
 endif()
 add_library(kneewalk_pipeline_render STATIC render_stages.cpp)
 target_include_directories(kneewalk_pipeline_render PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(kneewalk_pipeline_render PUBLIC kneewalk_figrender kneewalk_base tomlplusplus::tomlplusplus PkgConfig::CAIRO)
+target_link_libraries(kneewalk_pipeline_render PUBLIC kneewalk_draw kneewalk_base tomlplusplus::tomlplusplus PkgConfig::CAIRO)
 
 add_library(kneewalk_pipeline STATIC figure_registry.cpp)
 target_include_directories(kneewalk_pipeline PUBLIC ${KW_ALL_INCLUDES} ${CMAKE_SOURCE_DIR}/app)

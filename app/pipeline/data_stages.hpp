@@ -5,11 +5,11 @@
 #include <map>
 #include <string>
 
-#include "figures/figure_data.hpp"
+#include "compute/figure_data.hpp"
 
 namespace kneewalk::pipeline {
 
-// By spec id: paper/figures/<id>.toml, and the studies of paper/extra/.
+// By spec id: paper/specs/<id>.toml, and the studies of paper/extra/.
 const std::map<std::string, figures::DataFn>& data_stages();
 // Throws std::runtime_error naming the id and the known ones.
 const figures::DataFn& data_stage(const std::string& id);

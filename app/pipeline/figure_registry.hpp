@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "figures/figure_data.hpp"
-#include "figures/figure_render.hpp"
+#include "compute/figure_data.hpp"
+#include "draw/figure_render.hpp"
 
 namespace kneewalk::pipeline {
 
@@ -16,7 +16,7 @@ struct FigureStages {
   figures::RenderFn render;
 };
 
-// By spec id: paper/figures/<id>.toml, and the extras of paper/extra/.
+// By spec id: paper/specs/<id>.toml, and the extras of paper/extra/.
 const std::map<std::string, FigureStages>& figure_registry();
 // Throws std::runtime_error naming the id and the known ones.
 const FigureStages& figure_stages(const std::string& id);

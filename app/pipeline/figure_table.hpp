@@ -1,11 +1,11 @@
 #pragma once
-// The figure registry's one table, one row a figure: its id (paper/figures/<id>.toml, or
-// paper/extra/<id>.toml for the studies beyond the paper), its compute stage (src/figures,
-// figure_data.hpp) and its render stage (render/figures, figure_render.hpp).
+// The figure registry's one table, one row a figure: its id (paper/specs/<id>.toml, or
+// paper/extra/<id>.toml for the studies beyond the paper), its compute stage (src/compute,
+// figure_data.hpp) and its render stage (render/draw, figure_render.hpp).
 // KNEEWALK_FIGURE_TABLE(ROW) expands ROW(id, compute, render) for every row. data_stages.cpp
 // keeps the compute column and render_stages.cpp the render column, so `kneewalk` links no
 // renderer and the two halves cannot list different ids. Each id has its contract in
-// src/spec/figure_contract.cpp (tests/figures/contract_test.cpp checks that they agree).
+// src/spec/figure_contract.cpp (tests/draw/contract_test.cpp checks that they agree).
 #define KNEEWALK_FIGURE_TABLE(ROW)                            \
   ROW("fig01", fig01_data, schematic_render)                  \
   ROW("fig02", fig02_data, fig02_render)                      \

@@ -4,7 +4,7 @@
 #include <map>
 #include <string>
 
-#include "figures/figure_render.hpp"
+#include "draw/figure_render.hpp"
 
 namespace kneewalk::pipeline {
 

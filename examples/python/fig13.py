@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fig. 13 from the kneewalk module: step period, speed and specific resistance against A_m.
 
-Computes the study of paper/figures/fig13.toml with kneewalk.sweep, checks that every number
+Computes the study of paper/specs/fig13.toml with kneewalk.sweep, checks that every number
 equals the dataset `make figures` wrote (figures/data/fig13.csv), and draws the figure with
 matplotlib when it is installed (the check runs either way). From the repository root:
 
@@ -20,7 +20,7 @@ import numpy as np
 import kneewalk as kw
 
 ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-ap.add_argument("--spec", default="paper/figures/fig13.toml")
+ap.add_argument("--spec", default="paper/specs/fig13.toml")
 ap.add_argument("--data", default="figures/data/fig13.csv", help="the dataset to check against")
 ap.add_argument("-o", "--out", default="fig13_python.png", help="the figure (PNG, PDF or SVG)")
 ap.add_argument("--no-plot", action="store_true", help="only check the numbers")

@@ -1,6 +1,6 @@
 // The studies beyond the paper that only the figure pipeline runs (no CLI command): the orbit
 // diagram with the Newton cascade (study/bifurcation.hpp) and delayed feedback control
-// (study/dfc.hpp), set up as their figure stages set them up (src/figures/orbit_data.cpp,
+// (study/dfc.hpp), set up as their figure stages set them up (src/compute/orbit_data.cpp,
 // dfc_region_data.cpp, dfc_compare_data.cpp, dfc_basin_data.cpp), so `kneewalk figure-data`
 // writes the same numbers.
 #include <cmath>

@@ -1,5 +1,5 @@
 // The telescopic-leg biped of Figs. 3-4 and Section 4's double pendulum (Figs. 6-8), set up as
-// their figures set them up (src/figures/fig04_data.cpp, fig06_data.cpp).
+// their figures set them up (src/compute/fig04_data.cpp, fig06_data.cpp).
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -9,7 +9,7 @@
 #include "spec/spec.hpp"
 #include "analysis/telescopic_gait.hpp"
 #include "study/pendulum.hpp"
-#include "figures/telescopic_config.hpp"
+#include "compute/telescopic_config.hpp"
 #include "study/telescopic.hpp"
 #include "model/fields.hpp"
 #include "sim/double_pendulum.hpp"
@@ -80,7 +80,7 @@ void bind_other_models(py::module_& m) {
         if (start.size() != 3) throw std::invalid_argument(path + ": simulation.start needs th1, dth1, dth2");
         return py::make_tuple(s.params, s.ref, Vec3(start[0], start[1], start[2]));
       },
-      py::arg("path") = "paper/figures/fig04.toml",
+      py::arg("path") = "paper/specs/fig04.toml",
       "The telescopic biped of a figure spec (the assumed parameters of the file its `parameters` key\n"
       "names, paper/telescopic.toml for Fig. 4): (TelescopicParams, TelescopicReference, start), start\n"
       "being the spec's Newton guess (theta1, dtheta1, dtheta2). Paths are relative to the current folder.");

@@ -14,8 +14,8 @@
 #ifdef KNEEWALK_PY_RENDER
 #include "cli/figure_spec.hpp"
 #include "cli/paths.hpp"
-#include "figures/figure_render.hpp"
-#include "figures/telescopic_config.hpp"
+#include "draw/figure_render.hpp"
+#include "compute/telescopic_config.hpp"
 #include "io/dataset.hpp"
 #include "pipeline/data_stages.hpp"
 #include "pipeline/render_stages.hpp"
@@ -156,7 +156,7 @@ void bind_render(py::module_& m) {
         "Computes figure `id`'s datasets into data_dir (default out_dir/data) and renders\n"
         "out_dir/<id>.png, .pdf and .svg, exactly as `kneewalk figure-data ID --out DATA` and `kneewalk\n"
         "figure-render ID --data DATA --out OUT_DIR/ID` (with their timing files). spec: the spec file\n"
-        "(default the project's paper/figures/<id>.toml, else paper/extra/<id>.toml); ci: its [ci]\n"
+        "(default the project's paper/specs/<id>.toml, else paper/extra/<id>.toml); ci: its [ci]\n"
         "reductions; dpi: the PNG resolution instead of the spec's; threads as -j.\n\n"
         "Returns the three image paths. Raises RuntimeError in a build without the renderers\n"
         "(kneewalk.renderers is False).");
@@ -168,7 +168,7 @@ void bind_render(py::module_& m) {
         py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1",
         "Renders an MP4 (H.264) to `path` as `kneewalk video` does: subject 'gait', 'pendulum' (Section 4's\n"
         "double pendulum, with its own reference unless one is given) or 'telescopic' (the biped of Fig. 3,\n"
-        "its parameters from `spec`, default paper/figures/fig04.toml); steps (whole steps) or seconds\n"
+        "its parameters from `spec`, default paper/specs/fig04.toml); steps (whole steps) or seconds\n"
         "(default 10) at fps frames per second; size (width, height), even; view '2d' or '3d'; init the\n"
         "post-impact start; keep_data: also the animation dataset (.csv with its sidecar); poster: the\n"
         "first frame as a PNG; params, reference (objects or dicts), scuffing, slope, dfc_gain, dfc_state\n"

@@ -124,7 +124,7 @@ void bind_terrain(py::module_& m) {
         nlohmann::json j;
         {
           py::gil_scoped_release unlocked;
-          // The figure stage's own door (src/figures/terrain_data.cpp's markov_convergence rows).
+          // The figure stage's own door (src/compute/terrain_data.cpp's markov_convergence rows).
           c.res = {o.res};
           c.markov = o;
           j = study::mfpt::sidecar(study::mfpt::run(c)).at("rows").at(0);

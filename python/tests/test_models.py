@@ -9,7 +9,7 @@ import kneewalk as kw
 
 @pytest.fixture(scope="module")
 def telescopic(root):
-    p, r, start = kw.telescopic_spec(str(root / "paper/figures/fig04.toml"))
+    p, r, start = kw.telescopic_spec(str(root / "paper/specs/fig04.toml"))
     return p, r, kw.telescopic_fixed_point(start, p, r)
 
 

@@ -124,7 +124,7 @@ def test_params_as_plain_dicts(cli, root):
         kw.fixed_point(slope=0.7)
     with pytest.raises(ValueError, match="dfc_state = 'x'"):
         kw.fixed_point(dfc_gain=1.0, dfc_state="x")
-    t = kw.telescopic_spec(str(root / "paper/figures/fig04.toml"))
+    t = kw.telescopic_spec(str(root / "paper/specs/fig04.toml"))
     assert kw.telescopic_fixed_point(t[2], params=t[0].to_dict(), reference=t[1].to_dict()).section.tolist() == \
         kw.telescopic_fixed_point(t[2], params=t[0], reference=t[1]).section.tolist()
 

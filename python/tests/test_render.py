@@ -16,7 +16,7 @@ def test_figure_is_figure_data_and_figure_render(cli, tmp_path):
     assert written == [str(py_dir / f"fig10.{ext}") for ext in ("png", "pdf", "svg")]
     for name in ("data/fig10.csv", "data/fig10.csv.json", "fig10.png", "fig10.pdf", "fig10.svg"):
         assert (py_dir / name).read_bytes() == (cli_dir / name).read_bytes(), name
-    with pytest.raises(ValueError, match=r"unknown figure .fig99.: no paper/figures/fig99\.toml"):
+    with pytest.raises(ValueError, match=r"unknown figure .fig99.: no paper/specs/fig99\.toml"):
         kw.figure("fig99", str(py_dir))
 
 

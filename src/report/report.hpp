@@ -11,7 +11,7 @@ namespace kneewalk::figures {
 
 struct ReportInputs {
   std::string claims = "paper/claims.toml";
-  std::string specs_dir = "paper/figures";
+  std::string specs_dir = "paper/specs";
   std::string data_dir = "figures/data";
   std::string out_dir = "figures";
   // The studies beyond the paper (make extras): their specs, and their results in claims files

@@ -2,7 +2,7 @@
 // Each figure's contract: the datasets its compute stage writes (<id>.csv, <id>_<part>.csv, each
 // with its <file>.json sidecar), what each holds, and the top-level keys its sidecar publishes.
 // The compute stages name the files they write through it, the renderers the files they read
-// and the report the sources it links; tests/figures/contract_test.cpp checks every claim's
+// and the report the sources it links; tests/draw/contract_test.cpp checks every claim's
 // dataset and field against it, so a dataset or a key is spelled in one place. It sits in the
 // spec layer because compute, render and report all see that layer.
 #include <string>
@@ -22,8 +22,8 @@ inline const std::vector<std::string> kWriterSidecarKeys{"data", "provenance"};
 
 struct FigureContract {
   std::string id;
-  std::string compute_source;  // the file defining its compute stage, e.g. src/figures/fig10_data.cpp
-  std::string render_source;   // the file defining its render stage, e.g. render/figures/fig10.cpp
+  std::string compute_source;  // the file defining its compute stage, e.g. src/compute/fig10_data.cpp
+  std::string render_source;   // the file defining its render stage, e.g. render/draw/fig10.cpp
   std::vector<DatasetContract> datasets;  // the first is <id>.csv, the make target
 
   // Throws std::logic_error naming the figure and the part when the contract does not declare it.
@@ -32,7 +32,7 @@ struct FigureContract {
   std::string dataset_name(const std::string& part) const;
 };
 
-// Every figure id (paper/figures/<id>.toml and paper/extra/<id>.toml), in id order.
+// Every figure id (paper/specs/<id>.toml and paper/extra/<id>.toml), in id order.
 const std::vector<FigureContract>& figure_contracts();
 // Null for an id without a contract.
 const FigureContract* find_figure_contract(const std::string& id);

@@ -1,5 +1,5 @@
 #pragma once
-// A figure's declarative spec (paper/figures/<id>.toml): what to simulate, with which
+// A figure's declarative spec (paper/specs/<id>.toml): what to simulate, with which
 // parameters, and what to plot. Typed look-ups throw std::runtime_error naming file and key.
 #include <string>
 #include <vector>

@@ -38,7 +38,7 @@ inline constexpr double kMaxFrames = 360000;
 // The defaults a front end shows before it has a config, and the spec it reads the telescopic
 // subject's config from unless told another (figures/telescopic_config.hpp).
 inline constexpr double kDefaultFps = 60.0, kDefaultSeconds = 10.0;
-inline constexpr const char* kTelescopicSpec = "paper/figures/fig04.toml";
+inline constexpr const char* kTelescopicSpec = "paper/specs/fig04.toml";
 
 struct AnimationConfig {
   Subject subject = Subject::Gait;
@@ -59,7 +59,7 @@ struct AnimationConfig {
 };
 
 // The defaults for a subject. The pendulum keeps Section 4 / Fig. 6's reference
-// (paper/figures/fig06.toml): T_set = 1 s, δ = 0.
+// (paper/specs/fig06.toml): T_set = 1 s, δ = 0.
 AnimationConfig defaults(Subject subject);
 
 // A frame count a video cannot hold. It names two fields, `field` (seconds or steps) and fps:

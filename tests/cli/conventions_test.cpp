@@ -221,13 +221,13 @@ TEST(Conventions, FigureDataAndReportRunOutsideTheCheckout) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("data/fig06.csv")));
   EXPECT_TRUE(std::filesystem::exists(dir.file("data/fig06.csv.json")));
   // A spec given on the command line is relative to where it was typed.
-  std::filesystem::copy_file(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig06.toml", dir.file("mine.toml"));
+  std::filesystem::copy_file(std::string(KNEEWALK_SOURCE_DIR) + "/paper/specs/fig06.toml", dir.file("mine.toml"));
   const SplitRun s = kw_in(dir, "figure-data fig06 --spec mine.toml -o mine");
   ASSERT_EQ(s.code, 0) << s.err;
   EXPECT_EQ(slurp(dir.file("mine/fig06.csv")), slurp(dir.file("data/fig06.csv")));
-  const SplitRun missing = kw_in(dir, "figure-data fig06 --spec paper/figures/fig06.toml -o x");
+  const SplitRun missing = kw_in(dir, "figure-data fig06 --spec paper/specs/fig06.toml -o x");
   EXPECT_EQ(missing.code, 1);
-  EXPECT_NE(missing.err.find("paper/figures/fig06.toml"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("paper/specs/fig06.toml"), std::string::npos) << missing.err;
   // The report reads the project's claims and specs, whatever the working directory.
   const SplitRun r = kw_in(dir, "report --data data -o out");
   ASSERT_EQ(r.code, 0) << r.err;

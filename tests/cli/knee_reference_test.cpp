@@ -99,7 +99,7 @@ TEST(KneeReferenceCli, SpecTableFeedsTheFigure) {
   write_eq4_table(dir, 81);
   const std::string spec = (dir.path() / "fig11.toml").string();
   {
-    std::ifstream in(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig11.toml");
+    std::ifstream in(std::string(KNEEWALK_SOURCE_DIR) + "/paper/specs/fig11.toml");
     std::ofstream out(spec);
     bool in_reference = false;  // eq. (4)'s values give way to the table
     for (std::string line; std::getline(in, line);) {

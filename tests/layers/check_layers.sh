@@ -37,10 +37,10 @@ check kneewalk_plot     analysis/gait.hpp        forbidden
 check kneewalk_video    plot/text.hpp            allowed
 check kneewalk_video    sim/walker.hpp           forbidden
 check kneewalk_video    analysis/gait.hpp        forbidden
-check kneewalk_figrender spec/spec.hpp           allowed
-check kneewalk_figrender sim/walker.hpp          forbidden
-check kneewalk_figrender analysis/basin.hpp      forbidden
-check kneewalk_figrender study/sweep.hpp         forbidden
+check kneewalk_draw spec/spec.hpp           allowed
+check kneewalk_draw sim/walker.hpp          forbidden
+check kneewalk_draw analysis/basin.hpp      forbidden
+check kneewalk_draw study/sweep.hpp         forbidden
 check kneewalk_report   spec/spec.hpp            allowed
 check kneewalk_report   study/sweep.hpp          forbidden
 [ $fail -eq 0 ] && echo "layers: every direction holds"

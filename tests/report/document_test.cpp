@@ -25,7 +25,7 @@ d::Document every_block() {
   doc.blocks.push_back(t);
   doc.blocks.push_back(d::Thumbs{"Figures", {{"fig01", "The model", "alt words", "1 reproduced", "reproduced", true}}});
   doc.blocks.push_back(d::Figure{"fig02", "Pumping", "alt of two", "θ<sub>1</sub> rises", true, true, "no claims",
-                                 {d::text("Spec "), d::link("paper/figures/fig02.toml", "../paper/figures/fig02.toml", "src")}, 3});
+                                 {d::text("Spec "), d::link("paper/specs/fig02.toml", "../paper/specs/fig02.toml", "src")}, 3});
   doc.blocks.push_back(d::Videos{{{"gait_2d", "The gait", true, true}, {"gait_3d", "In 3-D", false, false}}});
   return doc;
 }
@@ -36,7 +36,7 @@ TEST(ReportDocument, BothWritersSayEveryTextOfTheDocument) {
   for (const char* words : {"A title", "First heading", "plain words", "bold words", "italic words", "code words",
                             "small words", "Readings", "A reading", "a link", "src/unlinked.cpp", "column one",
                             "column two", "an explanation", "The model", "1 reproduced", "Pumping", "no claims",
-                            "paper/figures/fig02.toml", "The gait", "In 3-D", "computed at CI resolution"}) {
+                            "paper/specs/fig02.toml", "The gait", "In 3-D", "computed at CI resolution"}) {
     EXPECT_NE(html.find(words), std::string::npos) << "page lacks: " << words;
     EXPECT_NE(md.find(words), std::string::npos) << "Markdown lacks: " << words;
   }

@@ -196,14 +196,14 @@ class Page : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("kneewalk_report_page_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "data");
-    for (const auto& e : fs::directory_iterator(kSource / "paper/figures"))
+    for (const auto& e : fs::directory_iterator(kSource / "paper/specs"))
       std::ofstream(dir_ / (e.path().stem().string() + ".png")) << "png";
     std::ofstream(dir_ / "data/fig09.timing.json") << R"({"data_s": 0.38999999999999999})";
     std::ofstream(dir_ / "fig10.timing.json") << R"({"render_s": 46.119999999999997})";
   }
   void TearDown() override { fs::remove_all(dir_); }
   kneewalk::figures::ReportInputs inputs() const {
-    kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
+    kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/specs").string(),
                                        (dir_ / "data").string(), dir_.string()};
     in.source_root = kSource.string();
     return in;
@@ -222,10 +222,10 @@ TEST_F(Page, ThumbnailsOfEveryFigureWithTheirAltTextsComeFirst) {
   const auto nav = page.find("<nav class=\"thumbs\"");
   ASSERT_NE(nav, std::string::npos);
   EXPECT_LT(nav, page.find("id=\"claims\"")) << "the thumbnails are not at the top";
-  for (const auto& e : fs::directory_iterator(kSource / "paper/figures")) {
+  for (const auto& e : fs::directory_iterator(kSource / "paper/specs")) {
     const kneewalk::figures::Spec spec = kneewalk::figures::Spec::load(e.path().string());
     const std::string alt = spec.text("alt");
-    EXPECT_FALSE(alt.empty()) << spec.id() << " has no alt text (paper/figures/" << spec.id() << ".toml: alt)";
+    EXPECT_FALSE(alt.empty()) << spec.id() << " has no alt text (paper/specs/" << spec.id() << ".toml: alt)";
     EXPECT_NE(alt, spec.text("title")) << spec.id() << ": the alt text only repeats the title";
     EXPECT_NE(page.find("<a href=\"#" + spec.id() + "\"><img src=\"" + spec.id() + ".png\""), std::string::npos)
         << "no thumbnail for " << spec.id();
@@ -295,7 +295,7 @@ TEST_F(Page, CaptionTagsAreTagsAndOtherTextIsEscaped) {
   EXPECT_EQ(page.find("&lt;sub&gt;"), std::string::npos);
   const fs::path specs = dir_ / "specs";
   fs::create_directories(specs);
-  std::string spec = slurp(kSource / "paper/figures/fig01.toml");
+  std::string spec = slurp(kSource / "paper/specs/fig01.toml");
   spec.replace(spec.find("caption = \"\"\""), 13, "caption = \"\"\"<script>x()</script> a<sub>1</sub> & <b>b</b> ");
   std::ofstream(specs / "fig01.toml") << spec;
   auto in = inputs();
@@ -312,19 +312,19 @@ TEST_F(Page, CaptionsLinkFilesThatExist) {
   const std::string page = write();
   std::map<std::string, int> links;  // by figure
   for (const auto& [id, body] : figures_of(page)) {
-    if (!fs::exists(kSource / "paper/figures" / (id + ".toml"))) continue;  // the extras, when run from the checkout
+    if (!fs::exists(kSource / "paper/specs" / (id + ".toml"))) continue;  // the extras, when run from the checkout
     const std::regex src(R"re(class="src" href="([^"]+)")re");
     for (auto l = std::sregex_iterator(body.begin(), body.end(), src); l != std::sregex_iterator(); ++l) {
       ++links[id];
       EXPECT_TRUE(fs::is_regular_file(dir_ / (*l)[1].str())) << id << " links " << (*l)[1] << ", which does not exist";
     }
-    EXPECT_NE(body.find("<code>kneewalk figure-data " + id + " --spec paper/figures/" + id + ".toml --out figures/data</code>"),
+    EXPECT_NE(body.find("<code>kneewalk figure-data " + id + " --spec paper/specs/" + id + ".toml --out figures/data</code>"),
               std::string::npos) << id;
-    EXPECT_NE(body.find("<code>kneewalk figure-render " + id + " --spec paper/figures/" + id +
+    EXPECT_NE(body.find("<code>kneewalk figure-render " + id + " --spec paper/specs/" + id +
                         ".toml --data figures/data --out figures/" + id + "</code>"),
               std::string::npos) << id;
   }
-  for (const auto& e : fs::directory_iterator(kSource / "paper/figures"))
+  for (const auto& e : fs::directory_iterator(kSource / "paper/specs"))
     EXPECT_EQ(links[e.path().stem().string()], 3) << e.path().stem() << ": spec, compute and render";
 }
 
@@ -334,8 +334,8 @@ TEST(PageInTheCheckout, SourceLinksAreRelativeToTheRepository) {
   const fs::path page = kSource / "figures/index.html";
   if (!fs::exists(page)) GTEST_SKIP() << "no " << page << " (make figures writes it)";
   const std::string text = slurp(page);
-  EXPECT_NE(text.find("class=\"src\" href=\"../paper/figures/fig11.toml\""), std::string::npos);
-  EXPECT_NE(text.find("class=\"src\" href=\"../src/figures/fig10_data.cpp\""), std::string::npos);
+  EXPECT_NE(text.find("class=\"src\" href=\"../paper/specs/fig11.toml\""), std::string::npos);
+  EXPECT_NE(text.find("class=\"src\" href=\"../src/compute/fig10_data.cpp\""), std::string::npos);
   const std::regex src(R"re(class="src" href="([^"]+)")re");
   int links = 0;
   for (auto l = std::sregex_iterator(text.begin(), text.end(), src); l != std::sregex_iterator(); ++l, ++links)
@@ -363,7 +363,7 @@ TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
           << id << ": " << file << " does not define " << function;
     }
   }
-  for (const char* dir : {"paper/figures", "paper/extra"})
+  for (const char* dir : {"paper/specs", "paper/extra"})
     for (const auto& e : fs::directory_iterator(kSource / dir)) {
       if (e.path().extension() != ".toml") continue;
       EXPECT_NE(kneewalk::figures::find_figure_contract(e.path().stem().string()), nullptr) << e.path();
@@ -412,7 +412,7 @@ TEST(Badge, WorstVerdictAndCountsThatSumToTheClaims) {
   std::size_t on_badges = 0;
   for (const bool extra : {false, true}) {
     const auto& claims = extra ? beyond : paper;
-    for (const auto& e : fs::directory_iterator(kSource / (extra ? "paper/extra" : "paper/figures"))) {
+    for (const auto& e : fs::directory_iterator(kSource / (extra ? "paper/extra" : "paper/specs"))) {
       if (e.path().extension() != ".toml") continue;
       const std::string id = e.path().stem().string();
       const auto badge = kneewalk::figures::figure_badge(id, claims, extra);
@@ -458,7 +458,7 @@ field = "/y"
 check = "greater"
 value = 0.0
 )";
-  kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
+  kneewalk::figures::ReportInputs in{(kSource / "paper/claims.toml").string(), (kSource / "paper/specs").string(),
                                      (dir_ / "data").string(), dir_.string()};
   in.extra_specs_dir = (kSource / "paper/extra").string();
   in.extra_claims_dir = claims.string();
@@ -498,7 +498,7 @@ TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
   if (!fs::exists(data)) GTEST_SKIP() << "no " << data << " (make figures writes it)";
   const fs::path dir = fs::temp_directory_path() / ("kneewalk_report_data_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  kneewalk::figures::write_report({(kSource / "paper/claims.toml").string(), (kSource / "paper/figures").string(),
+  kneewalk::figures::write_report({(kSource / "paper/claims.toml").string(), (kSource / "paper/specs").string(),
                                    data.string(), dir.string()});
   const std::string page = slurp(dir / "index.html");
   fs::remove_all(dir);

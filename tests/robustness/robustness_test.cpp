@@ -53,7 +53,7 @@ void expect_error(const CommandRun& r, int code, const std::string& names) {
 }
 
 std::string spec_with(const TempDir& dir, const std::string& id, const std::string& from, const std::string& to) {
-  std::string text = slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/" + id + ".toml");
+  std::string text = slurp(std::string(KNEEWALK_SOURCE_DIR) + "/paper/specs/" + id + ".toml");
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);

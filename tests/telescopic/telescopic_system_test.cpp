@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "analysis/telescopic_gait.hpp"
-#include "figures/telescopic_config.hpp"
+#include "compute/telescopic_config.hpp"
 #include "study/telescopic.hpp"
 #include "sim/telescopic_walker.hpp"
 
@@ -19,7 +19,7 @@ using System = TelescopicSystem;
 
 TelescopicWalker walker() {
   return study::telescopic::walker(
-      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml")));
+      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/specs/fig04.toml")));
 }
 const Eigen::Vector3d kGuess{-0.0674, 0.4138, 0.3426};
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/telescopic_gait.hpp"
-#include "figures/telescopic_config.hpp"
+#include "compute/telescopic_config.hpp"
 #include "study/telescopic.hpp"
 #include "sim/telescopic_walker.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 sim::TelescopicWalker walker(double tol = 1e-12) {
   // The assumed parameters, from the one file that sets them (named by Fig. 4's spec).
   return study::telescopic::walker(
-      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/figures/fig04.toml")),
+      figures::telescopic_setup(figures::Spec::load(std::string(KNEEWALK_SOURCE_DIR) + "/paper/specs/fig04.toml")),
       tol);
 }
 const Eigen::Vector3d kGuess{-0.0674, 0.4138, 0.3426};

@@ -9,7 +9,7 @@
 #include <string>
 #include <nlohmann/json.hpp>
 
-#include "figures/telescopic_config.hpp"
+#include "compute/telescopic_config.hpp"
 #include "io/dataset.hpp"
 #include "io/pose_table.hpp"
 #include "study/animation.hpp"

@@ -16,7 +16,7 @@
 #include "cli/mfpt_options.hpp"
 #include "cli/mpi/mpi_main.hpp"
 #include "cli/options.hpp"
-#include "figures/terminal_progress.hpp"
+#include "compute/terminal_progress.hpp"
 
 using namespace kneewalk;
 

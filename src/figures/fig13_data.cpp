@@ -1,6 +1,0 @@
-// Fig. 13: parameter study (see paper/figures/fig13.toml and analysis/sweep.hpp).
-#include "figures/sweep_data.hpp"
-
-namespace kneewalk::figures {
-void fig13_data(const Spec& spec, const std::string& dir, const DataOptions& opt) { sweep_figure_data(spec, dir, opt); }
-}  // namespace kneewalk::figures
