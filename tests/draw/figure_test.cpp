@@ -3,6 +3,7 @@
 // KNEEWALK_UPDATE_GOLDEN=1 rewrites the goldens instead (make golden), never automatically.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -215,13 +216,16 @@ TEST(FigureClaims, TelescopicEnergyRisesWhileTheLegShortens) {
   EXPECT_GT(sidecar("fig04")["energy_rise_while_shortening"].get<double>(), 0.0);
 }
 
-// Every claim of paper/claims.toml whose dataset these tests compute must reach its expected
-// verdict: the same file and evaluation as the report.
+// Every claim of paper/claims.toml whose datasets these tests compute (its own, and those its
+// explanation reads) must reach its expected verdict: the same file and evaluation as the report.
 TEST(FigureClaims, PaperClaimsOnTheseFiguresAreReproduced) {
   int checked = 0;
   for (const figures::Claim& c : figures::load_claims(kSource + "/paper/claims.toml")) {
     static const std::set<std::string> here{"fig02", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
     if (!here.count(c.dataset)) continue;
+    const auto read = figures::placeholders(c.explanation);
+    if (std::any_of(read.begin(), read.end(), [](const auto& p) { return !p.dataset.empty() && !here.count(p.dataset); }))
+      continue;
     data_of(c.dataset);
     const figures::ClaimResult r = figures::evaluate(c, work_dir().string());
     EXPECT_LE(static_cast<int>(r.verdict), static_cast<int>(c.expected))
