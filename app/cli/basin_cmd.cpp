@@ -69,8 +69,10 @@ void run_ball(const BallArgs& a) {
   if (a.json) return io::write_stdout(study::basin_ball::summary(r).dump(2) + "\n");
   const Vec3 worst = r.model.classifier.metric().along(r.ball.worst_direction, r.ball.radius);
   std::FILE* f = summary_stream(a.out);
-  std::fprintf(f, "ball radius %.2f %% (paper: 5.38 %%), relative metric sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) "
-               "over (theta1, dtheta1, dtheta2)\n", 100.0 * r.ball.radius);
+  std::fprintf(f,
+               "ball radius %.2f %% (paper: 5.38 %%), relative metric sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) "
+               "over (theta1, dtheta1, dtheta2)\n",
+               100.0 * r.ball.radius);
   std::fprintf(f, "  %d directions (Fibonacci sphere), march %.2f %%, bisection to %.3f %%, %.1f s\n",
                a.ball.directions, 100.0 * a.ball.march, 100.0 * a.ball.tolerance, r.seconds);
   std::fprintf(f, "  nearest exit at (theta1, dtheta1, dtheta2) = (%.4f, %.4f, %.4f): %s\n", worst[0], worst[1],
@@ -96,19 +98,23 @@ void register_basin(CLI::App& app) {
 
   auto b = std::make_shared<BallArgs>();
   CLI::App* ball = app.add_subcommand(
-      "basin-ball", "largest ball around the fixed point inside the basin (paper: 5.38 %, with --scuffing ignored as Section 6.3)");
+      "basin-ball",
+      "largest ball around the fixed point inside the basin (paper: 5.38 %, with --scuffing ignored as Section 6.3)");
   add_model_options(*ball, b->basin.model);
   ball->add_option("--directions", b->ball.directions, "directions on a Fibonacci sphere")
       ->check(in(ValueDomain::count(1, 1e6)))
       ->capture_default_str();
-  ball->add_option("--march", b->ball.march, "outward march step (relative)")->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))->capture_default_str();
+  ball->add_option("--march", b->ball.march, "outward march step (relative)")
+      ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
+      ->capture_default_str();
   ball->add_option("--max-radius", b->ball.max_radius, "largest radius tried (relative)")
       ->check(in({.lo = 0.0, .hi = 10.0, .lo_open = true}))
       ->capture_default_str();
   ball->add_option("--tolerance", b->ball.tolerance, "bisection tolerance (relative)")
       ->check(in({.lo = 0.0, .hi = 1.0, .lo_open = true}))
       ->capture_default_str();
-  ball->add_option("--slices", b->slices, "a basin dataset (e.g. figures/data/fig15.csv; '-': standard input) to verify the radius on");
+  ball->add_option("--slices", b->slices,
+                   "a basin dataset (e.g. figures/data/fig15.csv; '-': standard input) to verify the radius on");
   add_dataset_out(*ball, b->out);
   add_jobs(*ball, b->basin.threads);
   add_quiet(*ball, b->basin.quiet);

@@ -91,12 +91,13 @@ void report_basin(const BasinArgs& a, const study::basin::Result& r, double seco
                  100.0 * sum.share(analysis::BasinClass::Basin), sum.mean_steps);
     for (int k = 1; k < analysis::kBasinClassCount; ++k)
       if (sum.counts[k])
-        std::fprintf(f, "  %-24s %6.2f %%\n", std::string(analysis::to_string(static_cast<analysis::BasinClass>(k))).c_str(),
+        std::fprintf(f, "  %-24s %6.2f %%\n",
+                     std::string(analysis::to_string(static_cast<analysis::BasinClass>(k))).c_str(),
                      100.0 * sum.counts[k] / sum.points);
   }
   if (a.json) {
-    const nlohmann::json j{{"grids", jgrids}, {"points", total}, {"steps_per_point", total ? steps / total : 0.0},
-                           {"seconds", seconds}};
+    const nlohmann::json j{
+        {"grids", jgrids}, {"points", total}, {"steps_per_point", total ? steps / total : 0.0}, {"seconds", seconds}};
     return io::write_stdout(j.dump(2) + "\n");
   }
   std::fprintf(f, "%zu points in %.2f s (%.1f steps/point)%s%s\n", total, seconds, total ? steps / total : 0.0,

@@ -14,11 +14,11 @@
 namespace kneewalk::cli {
 
 struct BasinArgs {
-  ModelOptions model;  // scuffing ends a step unless --scuffing ignored (Section 6.3's basin)
-  std::string slice = "all";    // a, b, c or all (the three of Fig. 15)
+  ModelOptions model;         // scuffing ends a step unless --scuffing ignored (Section 6.3's basin)
+  std::string slice = "all";  // a, b, c or all (the three of Fig. 15)
   bool volume = false;
-  std::optional<int> res;       // default study::basin::kDefaultSliceRes / kDefaultVolumeRes
-  std::string shard;            // "I/N"
+  std::optional<int> res;  // default study::basin::kDefaultSliceRes / kDefaultVolumeRes
+  std::string shard;       // "I/N"
   int threads = 0;
   std::string out;
   bool quiet = false, json = false;  // json: the summary as one JSON object

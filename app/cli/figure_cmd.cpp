@@ -32,7 +32,9 @@ nlohmann::json report_json(const figures::ReportSummary& s) {
   };
   nlohmann::json extras{{"hold", 0}, {"fail", 0}, {"not_computed", 0}, {"total", s.extras.size()}};
   for (const auto& r : s.extras) {  // the extras hold or fail: the words of extras_totals()
-    const char* key = r.verdict == Verdict::Reproduced ? "hold" : r.verdict == Verdict::NotComputed ? "not_computed" : "fail";
+    const char* key = r.verdict == Verdict::Reproduced    ? "hold"
+                      : r.verdict == Verdict::NotComputed ? "not_computed"
+                                                          : "fail";
     extras[key] = extras[key].get<int>() + 1;
   }
   return {{"reproductions", counts(ClaimKind::Reproduction)},
@@ -71,7 +73,8 @@ void register_figure(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       pipeline::data_stage(a->id)(
-          spec, a->out, {.threads = a->threads, .progress = a->quiet ? study::Progress{} : figures::terminal_progress()});
+          spec, a->out,
+          {.threads = a->threads, .progress = a->quiet ? study::Progress{} : figures::terminal_progress()});
     } catch (const ParameterError& e) {  // a value the spec implies (e.g. a basin grid too large)
       throw std::runtime_error(spec.path() + ": " + e.what());
     }
@@ -91,8 +94,9 @@ void register_figure(CLI::App& app) {
   auto check = std::make_shared<bool>(false);
   auto json = std::make_shared<bool>(false);
   CLI::App* report = app.add_subcommand(
-      "report", "write index.html and REPORT.md, the paper's claims beside ours, into -o (default: the project's "
-                "figures/; ./figures once installed) from the datasets in --data (default: the same figures/data)");
+      "report",
+      "write index.html and REPORT.md, the paper's claims beside ours, into -o (default: the project's "
+      "figures/; ./figures once installed) from the datasets in --data (default: the same figures/data)");
   report->add_option("--claims", rep->claims, "claims file (default: the project's paper/claims.toml)");
   report->add_option("--specs", rep->specs_dir, "figure specs directory (default: the project's paper/specs)");
   report->add_option("--extra-specs", rep->extra_specs_dir,
@@ -121,7 +125,8 @@ void register_figure(CLI::App& app) {
       std::cout << "claims: " << s.totals() << "\n" << s.extras_totals() << "\n";
     const auto problems = s.problems();
     for (const auto& p : problems) std::cerr << "kneewalk: report: " << p << "\n";
-    if (*check && !problems.empty()) throw std::runtime_error("report check failed: " + std::to_string(problems.size()) + " problem(s)");
+    if (*check && !problems.empty())
+      throw std::runtime_error("report check failed: " + std::to_string(problems.size()) + " problem(s)");
   });
 }
 

@@ -22,12 +22,14 @@ struct RenderArgs {
 void register_figure_render(CLI::App& app) {
   auto r = std::make_shared<RenderArgs>();
   CLI::App* render = app.add_subcommand(
-      "figure-render", "render a figure from its datasets (PNG, PDF, SVG; spec by default the project's paper/specs/<id>.toml, else paper/extra/<id>.toml)");
+      "figure-render",
+      "render a figure from its datasets (PNG, PDF, SVG; spec by default the project's paper/specs/<id>.toml, else paper/extra/<id>.toml)");
   render->add_option("id", r->id, "figure id, e.g. fig10")->required();
   render->add_option("--spec", r->spec, help::kSpec);
   render->add_option("--data", r->data, help::kDataDir)->required();
   add_out(*render, r->out, Output::Figure);
-  render->add_option("--dpi", r->dpi, "PNG resolution, overriding the spec")->check(in({.lo = 0.0, .hi = 2400.0, .lo_open = true}));
+  render->add_option("--dpi", r->dpi, "PNG resolution, overriding the spec")
+      ->check(in({.lo = 0.0, .hi = 2400.0, .lo_open = true}));
   render->add_flag("--ci", r->ci, help::kCi);
   render->callback([r] {
     require_out(r->out);

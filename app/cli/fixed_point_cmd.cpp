@@ -41,8 +41,8 @@ void print(std::FILE* f, const FixedPointArgs& a, const study::gait::Result& r) 
   const sim::JointState s = sim::from_section(g.fp.x);
   std::vector<double> moduli;
   for (auto m : g.fp.multipliers) moduli.push_back(std::abs(m));
-  std::fprintf(f, "fixed point [th1 th2 th3 dth1 dth2 dth3] = [%.4f %.4f %.4f %.4f %.4f %.4f]\n",
-               s.th[0], s.th[1], s.th[2], s.dth[0], s.dth[1], s.dth[2]);
+  std::fprintf(f, "fixed point [th1 th2 th3 dth1 dth2 dth3] = [%.4f %.4f %.4f %.4f %.4f %.4f]\n", s.th[0], s.th[1],
+               s.th[2], s.dth[0], s.dth[1], s.dth[2]);
   std::fprintf(f, "|multipliers| =");
   for (double m : moduli) std::fprintf(f, " %.4f", m);
   std::fprintf(f, "  (%s)\n", g.fp.stable() ? "stable" : "unstable");
@@ -54,10 +54,10 @@ void print(std::FILE* f, const FixedPointArgs& a, const study::gait::Result& r) 
     for (auto m : r.controlled_multipliers) std::fprintf(f, " %.4f", std::abs(m));
     std::fprintf(f, "  (%s)\n", std::abs(r.controlled_multipliers[0]) < 1.0 ? "stable" : "unstable");
   }
-  std::fprintf(f, "step period T = %.4f s, step length = %.4f m, speed = %.4f m/s\n", d.step_period,
-               d.step_length, d.speed);
-  std::fprintf(f, "specific resistance = %.5f, mid-swing clearance = %.4f m%s\n",
-               d.specific_resistance, d.clearance, d.scuffed ? " (scuffs)" : "");
+  std::fprintf(f, "step period T = %.4f s, step length = %.4f m, speed = %.4f m/s\n", d.step_period, d.step_length,
+               d.speed);
+  std::fprintf(f, "specific resistance = %.5f, mid-swing clearance = %.4f m%s\n", d.specific_resistance, d.clearance,
+               d.scuffed ? " (scuffs)" : "");
   if (!sens) return;
   std::fprintf(f, "sensitivities d/d(Am [rad], Tset [s], delta [s]):\n");
   auto row = [f](const char* name, const Eigen::RowVector3d& r) {

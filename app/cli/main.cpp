@@ -28,7 +28,8 @@ int forward_to_draw(char** argv) {
     draw = exe.substr(0, exe.rfind('/') + 1) + draw;
   }
   execv(draw.c_str(), argv);  // argv[0] stays: usage lines read "kneewalk video ..."
-  std::cerr << "kneewalk: " << argv[1] << " runs " << draw << ", which could not start: " << std::strerror(errno) << "\n";
+  std::cerr << "kneewalk: " << argv[1] << " runs " << draw << ", which could not start: " << std::strerror(errno)
+            << "\n";
   return kneewalk::cli::kExitFailure;
 }
 

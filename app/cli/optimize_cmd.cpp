@@ -98,7 +98,8 @@ void print_gait(std::FILE* f, const char* label, const analysis::GaitPoint& g, c
     for (double c : g.ref.shape) std::fprintf(f, " %.5f", c);
     std::fprintf(f, "\n");
   }
-  std::fprintf(f, "  specific resistance = %.6f, V = %.5f m/s, T = %.5f s, |multipliers| =", d.specific_resistance, d.speed, d.step_period);
+  std::fprintf(f, "  specific resistance = %.6f, V = %.5f m/s, T = %.5f s, |multipliers| =", d.specific_resistance,
+               d.speed, d.step_period);
   for (auto z : g.gait.fp.multipliers) std::fprintf(f, " %.4f", std::abs(z));
   std::fprintf(f, "\n  clearance = %.5f m, peak |u_K| (t <= Tset) = %.4f N m\n", d.clearance, g.torque);
   std::fprintf(f, "  constraints (<= 0):");
@@ -139,10 +140,12 @@ void print_result(std::FILE* f, const OptimizeArgs& a, const study::optimize::Re
     print_gait(f, label.c_str(), *o.best, lim);
     const double mu = o.best->descriptors.specific_resistance;
     const analysis::Verification& v = b->verification;
-    std::fprintf(f, "  specific resistance %.2f %% below the paper's; %d-step walk: %s (T - Tset >= %.4f s, clearance >= %.5f m, "
-                 "peak |u_K| <= %.4f N m, multiplier ~ %.4f)\n",
-                 100.0 * (mu0 - mu) / mu0, v.steps, v.holds ? "limits hold" : "LIMITS VIOLATED",
-                 v.min_settling_margin, v.min_clearance, v.max_torque, v.multiplier_estimate);
+    std::fprintf(
+        f,
+        "  specific resistance %.2f %% below the paper's; %d-step walk: %s (T - Tset >= %.4f s, clearance >= %.5f m, "
+        "peak |u_K| <= %.4f N m, multiplier ~ %.4f)\n",
+        100.0 * (mu0 - mu) / mu0, v.steps, v.holds ? "limits hold" : "LIMITS VIOLATED", v.min_settling_margin,
+        v.min_clearance, v.max_torque, v.multiplier_estimate);
   }
   for (const auto& p : r.pareto) {
     if (!p.optimum.best) {
@@ -161,7 +164,8 @@ void print_result(std::FILE* f, const OptimizeArgs& a, const study::optimize::Re
 
 void register_optimize(CLI::App& app) {
   auto a = std::make_shared<OptimizeArgs>();
-  CLI::App* cmd = app.add_subcommand("optimize", "the knee reference of least specific resistance: eq. (4) or a Bezier flexion, NLopt");
+  CLI::App* cmd = app.add_subcommand(
+      "optimize", "the knee reference of least specific resistance: eq. (4) or a Bezier flexion, NLopt");
   add_model_options(*cmd, a->config.model);
   cmd->add_option("--family", a->family,
                   "reference family: eq4 (Am, Tset, delta) or spline (Tset and the Bezier ordinates of the flexion)")
@@ -192,7 +196,8 @@ void register_optimize(CLI::App& app) {
   cmd->add_option("--settle-margin", a->config.limits.settle_margin, "T >= Tset + this [s]")
       ->check(in(ValueDomain::non_negative()))
       ->capture_default_str();
-  cmd->add_option("--pareto", a->pareto, "also the front: least specific resistance for each least speed, comma-separated [m/s]");
+  cmd->add_option("--pareto", a->pareto,
+                  "also the front: least specific resistance for each least speed, comma-separated [m/s]");
   add_jobs(*cmd, a->config.threads);
   add_json(*cmd, a->json);
   add_quiet(*cmd, a->quiet);

@@ -81,7 +81,8 @@ void check_out(const std::string& path, Output kind, bool json, const std::strin
   switch (kind) {
     case Output::Dataset:
       if (!to_stdout && ext != ".csv")
-        throw CLI::ValidationError(named + "a dataset is a .csv file (its sidecar .csv.json beside it); '-' for standard output");
+        throw CLI::ValidationError(
+            named + "a dataset is a .csv file (its sidecar .csv.json beside it); '-' for standard output");
       return;
     case Output::Result:
       if (!to_stdout && json && ext != ".json") throw CLI::ValidationError(named + "--json writes a .json file");
@@ -97,7 +98,8 @@ void check_out(const std::string& path, Output kind, bool json, const std::strin
     case Output::Figure:
       if (to_stdout) throw CLI::ValidationError(named + "a figure is three files, not standard output");
       if (ext == ".png" || ext == ".pdf" || ext == ".svg")
-        throw CLI::ValidationError(named + "give the path without extension (PATH.png, PATH.pdf and PATH.svg are written)");
+        throw CLI::ValidationError(named +
+                                   "give the path without extension (PATH.png, PATH.pdf and PATH.svg are written)");
       return;
   }
 }
@@ -184,8 +186,8 @@ void add_scuffing_option(CLI::App& app, sim::Scuffing& s) {
          "--scuffing", [&s](const std::string& word) { s = *sim::scuffing_from_string(word); },
          "ends-step: a swing foot below the ground mid-swing ends the step; ignored: it passes "
          "through (Sections 6.2-6.3)")
-      ->check(CLI::IsMember({std::string(sim::to_string(sim::Scuffing::EndsStep)),
-                             std::string(sim::to_string(sim::Scuffing::Ignored))}))
+      ->check(CLI::IsMember(
+          {std::string(sim::to_string(sim::Scuffing::EndsStep)), std::string(sim::to_string(sim::Scuffing::Ignored))}))
       ->default_str(std::string(sim::to_string(s)));
 }
 CLI::Validator in(const ValueDomain& r) {

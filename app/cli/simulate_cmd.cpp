@@ -31,7 +31,8 @@ void run(SimulateArgs a) {
   try {
     study::trajectory::write(a.config, a.out);
   } catch (const study::trajectory::WalkEnded& e) {
-    throw std::runtime_error(std::string(e.what()) + (is_stdout(a.out) ? "; standard output incomplete" : "; " + a.out + " not written"));
+    throw std::runtime_error(std::string(e.what()) +
+                             (is_stdout(a.out) ? "; standard output incomplete" : "; " + a.out + " not written"));
   }
 }
 
@@ -41,8 +42,12 @@ void register_simulate(CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "simulate N steps and write a sampled trajectory (a dataset)");
   add_model_options(*cmd, a->config.model);
-  cmd->add_option("--steps", a->config.steps, help::kSteps)->check(in(ValueDomain::count(1, 1e6)))->capture_default_str();
-  cmd->add_option("--rate", a->config.rate, "samples per second")->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))->capture_default_str();
+  cmd->add_option("--steps", a->config.steps, help::kSteps)
+      ->check(in(ValueDomain::count(1, 1e6)))
+      ->capture_default_str();
+  cmd->add_option("--rate", a->config.rate, "samples per second")
+      ->check(in({.lo = 0.0, .hi = 1e6, .lo_open = true}))
+      ->capture_default_str();
   cmd->add_option("--init", a->init, help::kInit);
   cmd->add_option("--terrain-sigma", a->config.terrain_sigma,
                   "rough ground: step k lands h_k ~ N(0, S^2) above its stance level [m]")

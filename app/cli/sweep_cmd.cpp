@@ -91,9 +91,10 @@ void run(const SweepArgs& a) {
       std::fprintf(f, "R = %.3f: no convergent walking at the start value\n", s.R);
       continue;
     }
-    std::fprintf(f, "R = %.3f: convergent %g .. %g (below: %s at %g; above: %s at %g); least specific resistance %.5f at %g",
-                 s.R, s.lower.last, s.upper.last, s.lower.why.c_str(), s.lower.first_bad, s.upper.why.c_str(),
-                 s.upper.first_bad, s.optimum_mu, s.optimum);
+    std::fprintf(
+        f, "R = %.3f: convergent %g .. %g (below: %s at %g; above: %s at %g); least specific resistance %.5f at %g",
+        s.R, s.lower.last, s.upper.last, s.lower.why.c_str(), s.lower.first_bad, s.upper.why.c_str(), s.upper.first_bad,
+        s.optimum_mu, s.optimum);
     for (double x : s.period_doublings) std::fprintf(f, "; multiplier crosses -1 at %.4f", x);
     if (s.first_period2) std::fprintf(f, "; period-2 from %g", *s.first_period2);
     std::fprintf(f, "\n");
@@ -104,7 +105,8 @@ void run(const SweepArgs& a) {
 
 void register_sweep(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
-  CLI::App* cmd = app.add_subcommand("sweep", "parameter study along Am, delta or a2 for several foot radii (Figs. 12-14)");
+  CLI::App* cmd =
+      app.add_subcommand("sweep", "parameter study along Am, delta or a2 for several foot radii (Figs. 12-14)");
   add_model_options(*cmd, a->model);
   // --foot-radii here is a list of radii; the model's single --foot-radius is replaced (and
   // the paper's symbol --R names the list).

@@ -108,8 +108,8 @@ void run_merge(const MergeArgs& a) {
     io::write_stdout(j.dump(2) + "\n");
     return;
   }
-  std::fprintf(summary_stream(a.out), "merged %zu parts, %zu walks, into %s: MFPT = %.4g steps, 95 %% [%.4g, %.4g]\n", a.parts.size(),
-               e.walks, is_stdout(a.out) ? "standard output" : a.out.c_str(), e.mfpt, e.lo, e.hi);
+  std::fprintf(summary_stream(a.out), "merged %zu parts, %zu walks, into %s: MFPT = %.4g steps, 95 %% [%.4g, %.4g]\n",
+               a.parts.size(), e.walks, is_stdout(a.out) ? "standard output" : a.out.c_str(), e.mfpt, e.lo, e.hi);
 }
 
 }  // namespace
@@ -121,9 +121,11 @@ void register_terrain(CLI::App& app) {
   gsn->add_option("--check-sigma", g->sigma, "also walk on N(0, sigma^2) ground and compare variances [m]")
       ->check(in(ValueDomain::between(0.0, 0.05)));
   gsn->add_option("--check-walks", g->walks, "walks of the variance check (walk i: terrain walk i of --seed)")
-      ->check(in(ValueDomain::count(2, 1e6)))->capture_default_str();
+      ->check(in(ValueDomain::count(2, 1e6)))
+      ->capture_default_str();
   gsn->add_option("--check-steps", g->steps, "steps of each walk of the variance check")
-      ->check(in(ValueDomain::count(10, 1e7)))->capture_default_str();
+      ->check(in(ValueDomain::count(10, 1e7)))
+      ->capture_default_str();
   add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(ValueDomain::count(2, 1e6)));
   add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(ValueDomain::count(10, 1e7)));
   add_jobs(*gsn, g->threads);

@@ -54,8 +54,7 @@ Size parse_size(const std::string& text) {
     const std::string what = "--size " + text + ": " + name + " " + std::to_string(v);
     if (v <= 0) throw CLI::ValidationError(what + " must be positive");
     if (v % 2 != 0) throw CLI::ValidationError(what + " must be even (yuv420p halves chroma)");
-    if (v > video::kMaxVideoSize)
-      throw CLI::ValidationError(what + " exceeds " + std::to_string(video::kMaxVideoSize));
+    if (v > video::kMaxVideoSize) throw CLI::ValidationError(what + " exceeds " + std::to_string(video::kMaxVideoSize));
   }
   return s;
 }
@@ -110,15 +109,15 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
     throw CLI::ValidationError("--init", "the pendulum starts at rest; --init is for the gait");
   if ((pendulum || telescopic) && cmd.count("--dfc-gain"))
     throw CLI::ValidationError("--dfc-gain", "controls the kneed gait; --subject " + a.subject + " takes none");
-  if (!telescopic && cmd.count("--spec"))
-    throw CLI::ValidationError("--spec", "is for --subject telescopic");
+  if (!telescopic && cmd.count("--spec")) throw CLI::ValidationError("--spec", "is for --subject telescopic");
   if (telescopic) {
     if (a.view == "3d")
       throw CLI::ValidationError("--view", "3d draws kneed legs only (no masses); the telescopic biped has --view 2d");
     for (const CLI::Option* o : a.model_options)
       if (o->count())
-        throw CLI::ValidationError(o->get_name(), "is a kneed-biped option; the telescopic biped takes its "
-                                                  "parameters from --spec");
+        throw CLI::ValidationError(o->get_name(),
+                                   "is a kneed-biped option; the telescopic biped takes its "
+                                   "parameters from --spec");
   }
   animation::AnimationConfig cfg = config(a, cmd);
 
@@ -152,19 +151,21 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
 void register_video(CLI::App& app) {
   auto a = std::make_shared<VideoArgs>();
   CLI::App* cmd =
-      app.add_subcommand("video", "render the gait (or the double pendulum, or the telescopic biped, its spec by default "
-                                  "the project's paper/specs/fig04.toml) to MP4");
+      app.add_subcommand("video",
+                         "render the gait (or the double pendulum, or the telescopic biped, its spec by default "
+                         "the project's paper/specs/fig04.toml) to MP4");
   const std::size_t before = cmd->get_options().size();
   add_model_options(*cmd, a->model);
   const auto options = cmd->get_options();
   a->model_options.assign(options.begin() + std::ptrdiff_t(before), options.end());
   add_out(*cmd, a->out, Output::Video);
-  cmd->add_option("--keep-data", a->data, "also keep the animation dataset the video is drawn from (.csv with its .json sidecar; '-': the CSV on standard output)");
+  cmd->add_option(
+      "--keep-data", a->data,
+      "also keep the animation dataset the video is drawn from (.csv with its .json sidecar; '-': the CSV on standard output)");
   add_stale_alias(*cmd, "--data", "--keep-data", a->data);
   cmd->add_option("--poster", a->poster, "also write the first frame here as a PNG (the report's poster frame)");
   add_quiet(*cmd, a->quiet);
-  auto* steps = cmd->add_option("--steps", a->steps, help::kSteps)
-                    ->check(in(ValueDomain::count(1, 1e5)));
+  auto* steps = cmd->add_option("--steps", a->steps, help::kSteps)->check(in(ValueDomain::count(1, 1e5)));
   cmd->add_option("--seconds", a->seconds, "length of the video [s]")
       ->check(in({.lo = 0.0, .hi = 1e5, .lo_open = true}))
       ->capture_default_str()

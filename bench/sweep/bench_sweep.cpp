@@ -40,5 +40,12 @@ void BM_AllThree(benchmark::State& state) {
 }
 }  // namespace
 
-BENCHMARK(BM_Study)->Arg(0)->Arg(1)->Arg(2)->ArgNames({"fig12_a2|fig13_Am|fig14_delta"})->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_Study)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgNames({"fig12_a2|fig13_Am|fig14_delta"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 BENCHMARK(BM_AllThree)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -145,8 +145,8 @@ void BM_Video(benchmark::State& state) {
   static const std::vector<AnimationSample> clip(walk().begin(), walk().begin() + 2 * kFps);
   const Setting& s = kSettings[state.range(1)];
   VideoOptions opt;
-  opt.out = (std::filesystem::temp_directory_path() / ("kneewalk_bench_walk_" + std::to_string(getpid()) + ".mp4"))
-                .string();
+  opt.out =
+      (std::filesystem::temp_directory_path() / ("kneewalk_bench_walk_" + std::to_string(getpid()) + ".mp4")).string();
   opt.width = kWidth;
   opt.height = kHeight;
   opt.fps = kFps;
@@ -168,7 +168,14 @@ void BM_Video(benchmark::State& state) {
   state.SetLabel(name_of(state));
 }
 
-BENCHMARK(BM_Render)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Args({1, 7})->Args({1, 8})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Render)
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 7})
+    ->Args({1, 8})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // The before/after rows first, so a short run (--benchmark_filter='BM_Video/./[01]/') has them.
 BENCHMARK(BM_Video)
     ->Args({0, 0})

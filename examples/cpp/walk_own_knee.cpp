@@ -50,11 +50,16 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i + 1 < argc; i += 2) {
       const std::string flag = argv[i], value = argv[i + 1];
-      if (flag == "--Am") own.Am = std::stod(value);
-      else if (flag == "--Tset") own.Tset = std::stod(value);
-      else if (flag == "--delta") own.delta = std::stod(value);
-      else if (flag == "--bezier") bezier = parse_list(value);
-      else throw std::invalid_argument("unknown option " + flag);
+      if (flag == "--Am")
+        own.Am = std::stod(value);
+      else if (flag == "--Tset")
+        own.Tset = std::stod(value);
+      else if (flag == "--delta")
+        own.delta = std::stod(value);
+      else if (flag == "--bezier")
+        bezier = parse_list(value);
+      else
+        throw std::invalid_argument("unknown option " + flag);
     }
     if (argc % 2 == 0) throw std::invalid_argument("every option takes a value");
 

@@ -113,7 +113,8 @@ void bind_bifurcation(py::module_& m) {
         c.am_to = checked("am_to", am_to, {});
         c.am_step = checked("am_step", am_step, ValueDomain::positive());
         if (!(c.am_to >= c.am_from))
-          throw std::invalid_argument("am_to = " + format_number(am_to) + " is below am_from = " + format_number(am_from));
+          throw std::invalid_argument("am_to = " + format_number(am_to) +
+                                      " is below am_from = " + format_number(am_from));
         c.k_from = checked("k_from", k_from, {});
         c.k_to = checked("k_to", k_to, {});
         c.k_samples = static_cast<int>(checked_count("k_samples", k_samples, ValueDomain::count(1, 1e6)));
@@ -134,9 +135,9 @@ void bind_bifurcation(py::module_& m) {
         out.tables["dfc_region"] = dataset_to_dict(table);
         return out;
       },
-      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",
-      py::kw_only(), py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0,
-      py::arg("dfc_state") = "th1", py::arg("max_change") = analysis::dfc::Control{}.max_change,
+      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored", py::kw_only(),
+      py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
+      py::arg("max_change") = analysis::dfc::Control{}.max_change,
       py::arg("am_from") = study::dfc::RegionConfig{}.am_from, py::arg("am_to") = study::dfc::RegionConfig{}.am_to,
       py::arg("am_step") = study::dfc::RegionConfig{}.am_step, py::arg("k_from") = study::dfc::RegionConfig{}.k_from,
       py::arg("k_to") = study::dfc::RegionConfig{}.k_to, py::arg("k_samples") = study::dfc::RegionConfig{}.k_samples,
@@ -178,8 +179,8 @@ void bind_bifurcation(py::module_& m) {
         out.tables["dfc_compare"] = dataset_to_dict(table);
         return out;
       },
-      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",
-      py::kw_only(), py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
+      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored", py::kw_only(),
+      py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
       py::arg("max_change") = analysis::dfc::Control{}.max_change, py::arg("steps") = study::dfc::CompareConfig{}.steps,
       py::arg("kick") = study::dfc::CompareConfig{}.kick,
       (std::string("The walker under delayed feedback control against the uncontrolled one, both from the\n"
@@ -204,7 +205,8 @@ void bind_bifurcation(py::module_& m) {
         c.setup.basin.max_steps = static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
         c.setup.basin.capture_tol = checked("capture_tol", capture_tol, {.lo = 0.0, .hi = 1.0, .lo_open = true});
         c.setup.basin.cycle_tol = checked("cycle_tol", cycle_tol, ValueDomain::between(0.0, 1.0));
-        c.setup.basin.max_period = static_cast<int>(checked_count("max_period", max_period, ValueDomain::count(1, 1024)));
+        c.setup.basin.max_period =
+            static_cast<int>(checked_count("max_period", max_period, ValueDomain::count(1, 1024)));
         c.control = control_of(dfc_gain, dfc_state, max_change);
         c.am_beyond = checked("am_beyond", am_beyond, {});
         c.res = static_cast<int>(checked_count("res", res, ValueDomain::count(2, kMaxBasinRes)));
@@ -220,13 +222,14 @@ void bind_bifurcation(py::module_& m) {
         const nlohmann::json& sum = meta["summary"];
         std::string headline = std::to_string(c.res) + "x" + std::to_string(c.res) + " slice (b), basin share";
         for (const char* panel : {"uncontrolled", "controlled", "beyond"})
-          headline += std::string(" ") + panel + " " + format_number(100.0 * sum[panel]["basin_share"].get<double>()) + " %";
+          headline +=
+              std::string(" ") + panel + " " + format_number(100.0 * sum[panel]["basin_share"].get<double>()) + " %";
         StudyResult out{"dfc_basin", headline, py::none(), json_to_python(meta)};
         out.tables["dfc_basin"] = dataset_to_dict(table);
         return out;
       },
-      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored",
-      py::kw_only(), py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
+      py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ignored", py::kw_only(),
+      py::arg("slope") = 0.0, py::arg("dfc_gain") = 2.0, py::arg("dfc_state") = "th1",
       py::arg("max_change") = analysis::dfc::Control{}.max_change,
       py::arg("am_beyond") = study::dfc::BasinConfig{}.am_beyond, py::arg("res") = study::basin::kDefaultSliceRes,
       py::arg("max_steps") = analysis::BasinOptions{}.max_steps,

@@ -105,18 +105,16 @@ void bind_other_models(py::module_& m);
 namespace pybind11::detail {
 
 // sim::Outcome and analysis::BasinClass <-> members of the Python IntEnums of the same values.
-#define KNEEWALK_INT_ENUM_CASTER(E, NAME, ENUM)                                             \
-  template <>                                                                               \
-  struct type_caster<E> {                                                                   \
-    PYBIND11_TYPE_CASTER(E, const_name(NAME));                                              \
-    bool load(handle src, bool) {                                                           \
-      if (!isinstance(src, ENUM())) return false;                                           \
-      value = static_cast<E>(src.attr("value").cast<int>());                                \
-      return true;                                                                          \
-    }                                                                                       \
-    static handle cast(E e, return_value_policy, handle) {                                  \
-      return ENUM()(static_cast<int>(e)).release();                                         \
-    }                                                                                       \
+#define KNEEWALK_INT_ENUM_CASTER(E, NAME, ENUM)                                                            \
+  template <>                                                                                              \
+  struct type_caster<E> {                                                                                  \
+    PYBIND11_TYPE_CASTER(E, const_name(NAME));                                                             \
+    bool load(handle src, bool) {                                                                          \
+      if (!isinstance(src, ENUM())) return false;                                                          \
+      value = static_cast<E>(src.attr("value").cast<int>());                                               \
+      return true;                                                                                         \
+    }                                                                                                      \
+    static handle cast(E e, return_value_policy, handle) { return ENUM()(static_cast<int>(e)).release(); } \
   };
 KNEEWALK_INT_ENUM_CASTER(kneewalk::sim::Outcome, "Outcome", kneewalk::python::outcome_enum)
 KNEEWALK_INT_ENUM_CASTER(kneewalk::analysis::BasinClass, "BasinClass", kneewalk::python::basin_class_enum)

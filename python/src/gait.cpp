@@ -18,9 +18,9 @@ namespace {
 using Model = sim::WalkerInputs;
 
 // The keyword arguments every kneed-biped function takes, with their documentation.
-#define MODEL_ARGS                                                                                        \
+#define MODEL_ARGS                                                                                      \
   py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step", \
-      py::arg("slope") = 0.0
+  py::arg("slope") = 0.0
 constexpr const char* kModelArgsDoc =
     "params: BipedParams or a dict of its keywords (default Table I); reference: ReferenceParams or a\n"
     "dict (default Am = 1.2, Tset = 0.8, delta = 0.2); scuffing: 'ends-step' (a swing foot below the\n"
@@ -82,9 +82,9 @@ void bind_gait(py::module_& m) {
       .def_readonly("step_period", &GaitDescriptors::step_period, "T [s]")
       .def_readonly("step_length", &GaitDescriptors::step_length, "hip advance per step, rolling included [m]")
       .def_readonly("speed", &GaitDescriptors::speed, "V = step length / T [m/s]")
-      .def_readonly("specific_resistance", &GaitDescriptors::specific_resistance, "specific resistance (the paper's mu, eq. (14))")
-      .def_readonly("clearance", &GaitDescriptors::clearance,
-                    "swing-foot height when it passes the stance foot [m]")
+      .def_readonly("specific_resistance", &GaitDescriptors::specific_resistance,
+                    "specific resistance (the paper's mu, eq. (14))")
+      .def_readonly("clearance", &GaitDescriptors::clearance, "swing-foot height when it passes the stance foot [m]")
       .def_readonly("min_clearance", &GaitDescriptors::min_clearance, "lowest mid-swing dip of the swing foot [m]")
       .def_readonly("knee_work", &GaitDescriptors::knee_work, "integral of |u_K (dtheta2 - dtheta3)| dt [J]")
       .def_readonly("impact_loss", &GaitDescriptors::impact_loss, "kinetic energy lost at heel strike [J]")
@@ -100,19 +100,23 @@ void bind_gait(py::module_& m) {
           },
           "{name: value} of every descriptor.")
       .def("__repr__", [](const GaitDescriptors& d) {
-        return "GaitDescriptors(step_period=" + format_number(d.step_period) + ", step_length=" +
-               format_number(d.step_length) + ", speed=" + format_number(d.speed) +
+        return "GaitDescriptors(step_period=" + format_number(d.step_period) +
+               ", step_length=" + format_number(d.step_length) + ", speed=" + format_number(d.speed) +
                ", specific_resistance=" + format_number(d.specific_resistance) + ", ...)";
       });
 
   py::class_<Step>(m, "StepResult", "One step of the hybrid simulator from a post-impact state.")
-      .def_property_readonly("outcome", [](const Step& s) { return s.step.outcome; }, "Outcome of the step")
-      .def_property_readonly("duration", [](const Step& s) { return s.step.duration; },
-                             "step period T for a walked step; the time of failure otherwise [s]")
-      .def_property_readonly("start", [](const Step& s) { return state6(s.step.start); },
-                             "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after the previous heel strike")
-      .def_property_readonly("before_impact", [](const Step& s) { return state6(s.step.before_impact); },
-                             "the state just before this step's heel strike (or at the failure)")
+      .def_property_readonly(
+          "outcome", [](const Step& s) { return s.step.outcome; }, "Outcome of the step")
+      .def_property_readonly(
+          "duration", [](const Step& s) { return s.step.duration; },
+          "step period T for a walked step; the time of failure otherwise [s]")
+      .def_property_readonly(
+          "start", [](const Step& s) { return state6(s.step.start); },
+          "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after the previous heel strike")
+      .def_property_readonly(
+          "before_impact", [](const Step& s) { return state6(s.step.before_impact); },
+          "the state just before this step's heel strike (or at the failure)")
       .def_property_readonly(
           "next",
           [](const Step& s) -> std::optional<Vec3> {
@@ -120,27 +124,30 @@ void bind_gait(py::module_& m) {
             return sim::to_section(s.step.next);
           },
           "post-impact section state (theta1, dtheta1, dtheta2) after the step; None unless walked")
-      .def_property_readonly("knee_lock_loss", [](const Step& s) { return s.step.knee_lock_loss; },
-                             "kinetic energy lost at the knee lock [J]")
-      .def_property_readonly("descriptors", [](const Step& s) { return s.descriptors; }, "GaitDescriptors")
+      .def_property_readonly(
+          "knee_lock_loss", [](const Step& s) { return s.step.knee_lock_loss; },
+          "kinetic energy lost at the knee lock [J]")
+      .def_property_readonly(
+          "descriptors", [](const Step& s) { return s.descriptors; }, "GaitDescriptors")
       .def("__repr__", [](const Step& s) {
         return "StepResult(outcome=" + std::string(sim::to_string(s.step.outcome)) +
                ", duration=" + format_number(s.step.duration) + ")";
       });
 
-  py::class_<Gait>(m, "GaitFixedPoint",
-                   "The period-1 gait on the post-impact section (theta1, dtheta1, dtheta2).")
-      .def_property_readonly("section", [](const Gait& r) -> Vec3 { return r.gait.fp.x; },
-                             "the fixed point (theta1, dtheta1, dtheta2)")
-      .def_property_readonly("state", [](const Gait& r) { return state6(sim::from_section(r.gait.fp.x)); },
-                             "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after heel strike")
+  py::class_<Gait>(m, "GaitFixedPoint", "The period-1 gait on the post-impact section (theta1, dtheta1, dtheta2).")
+      .def_property_readonly(
+          "section", [](const Gait& r) -> Vec3 { return r.gait.fp.x; }, "the fixed point (theta1, dtheta1, dtheta2)")
+      .def_property_readonly(
+          "state", [](const Gait& r) { return state6(sim::from_section(r.gait.fp.x)); },
+          "[theta1 theta2 theta3 dtheta1 dtheta2 dtheta3] just after heel strike")
       .def_property_readonly(
           "multipliers",
           [](const Gait& r) { return to_numpy(std::vector<std::complex<double>>(r.gait.fp.multipliers)); },
           "Floquet multipliers (complex), largest modulus first")
-      .def_property_readonly("jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.gait.fp.jacobian; },
-                             "Jacobian of the Poincare map at the fixed point: the sensitivities of the next "
-                             "post-impact state to this one (exact: variational equations with saltation)")
+      .def_property_readonly(
+          "jacobian", [](const Gait& r) -> Eigen::Matrix3d { return r.gait.fp.jacobian; },
+          "Jacobian of the Poincare map at the fixed point: the sensitivities of the next "
+          "post-impact state to this one (exact: variational equations with saltation)")
       .def_property_readonly(
           "sensitivities",
           [](const Gait& r) -> py::object {
@@ -149,8 +156,10 @@ void bind_gait(py::module_& m) {
             py::dict d;
             d["parameters"] = py::make_tuple("Am", "Tset", "delta");
             d["fixed_point"] = Eigen::Matrix3d(sv.fixed_point);
-            for (auto [name, rowv] : {std::pair{"step_period", &sv.step_period}, {"step_length", &sv.step_length},
-                                      {"speed", &sv.speed}, {"specific_resistance", &sv.specific_resistance},
+            for (auto [name, rowv] : {std::pair{"step_period", &sv.step_period},
+                                      {"step_length", &sv.step_length},
+                                      {"speed", &sv.speed},
+                                      {"specific_resistance", &sv.specific_resistance},
                                       {"clearance", &sv.clearance}})
               d[name] = Eigen::Vector3d(rowv->transpose());
             return d;
@@ -158,13 +167,17 @@ void bind_gait(py::module_& m) {
           "With fixed_point(sensitivities=True): a dict of derivatives in parameters (Am, Tset, delta):\n"
           "fixed_point (3x3, rows theta1, dtheta1, dtheta2) and step_period, step_length, speed,\n"
           "specific_resistance, clearance (3 each); None otherwise")
-      .def_property_readonly("spectral_radius", [](const Gait& r) { return r.gait.fp.spectral_radius(); },
-                             "largest |multiplier|")
-      .def_property_readonly("stable", [](const Gait& r) { return r.gait.fp.stable(); }, "spectral radius below 1")
-      .def_property_readonly("iterations", [](const Gait& r) { return r.gait.fp.iterations; }, "Newton iterations")
-      .def_property_readonly("residual", [](const Gait& r) { return r.gait.fp.residual; }, "|P(x) - x|")
-      .def_property_readonly("descriptors", [](const Gait& r) { return r.descriptors; },
-                             "GaitDescriptors of the step from the fixed point")
+      .def_property_readonly(
+          "spectral_radius", [](const Gait& r) { return r.gait.fp.spectral_radius(); }, "largest |multiplier|")
+      .def_property_readonly(
+          "stable", [](const Gait& r) { return r.gait.fp.stable(); }, "spectral radius below 1")
+      .def_property_readonly(
+          "iterations", [](const Gait& r) { return r.gait.fp.iterations; }, "Newton iterations")
+      .def_property_readonly(
+          "residual", [](const Gait& r) { return r.gait.fp.residual; }, "|P(x) - x|")
+      .def_property_readonly(
+          "descriptors", [](const Gait& r) { return r.descriptors; },
+          "GaitDescriptors of the step from the fixed point")
       .def_property_readonly(
           "controlled_multipliers",
           [](const Gait& r) -> py::object {
@@ -183,8 +196,9 @@ void bind_gait(py::module_& m) {
                ", step_period=" + format_number(r.descriptors.step_period) + ")";
       });
 
-  m.def("paper_fixed_point", [] { return analysis::paper_fixed_point(); },
-        "The printed fixed point of Section 6.3 on the section (theta1, dtheta1, dtheta2).");
+  m.def(
+      "paper_fixed_point", [] { return analysis::paper_fixed_point(); },
+      "The printed fixed point of Section 6.3 on the section (theta1, dtheta1, dtheta2).");
 
   m.def(
       "fixed_point",
@@ -207,11 +221,12 @@ void bind_gait(py::module_& m) {
       },
       MODEL_ARGS, py::kw_only(), py::arg("guess") = py::none(), py::arg("settle") = study::gait::Config{}.settle,
       py::arg("sensitivities") = false, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1",
-      (std::string("The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
-                   "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`; with\n"
-                   "sensitivities=True also the derivatives in (Am, Tset, delta) of the fixed point and of T,\n"
-                   "step length, speed, specific resistance and clearance (exact, by the implicit-function theorem), as\n"
-                   "`kneewalk fixed-point --sensitivities`.\n\n") +
+      (std::string(
+           "The period-1 gait by Newton's method from `guess` (default paper_fixed_point()); when\n"
+           "Newton fails there, after walking `settle` steps. As `kneewalk fixed-point`; with\n"
+           "sensitivities=True also the derivatives in (Am, Tset, delta) of the fixed point and of T,\n"
+           "step length, speed, specific resistance and clearance (exact, by the implicit-function theorem), as\n"
+           "`kneewalk fixed-point --sensitivities`.\n\n") +
        kModelArgsDoc + "\n" + kDfcArgsDoc +
        "\n\nReturns GaitFixedPoint (to_dict() is `fixed-point --json`); raises WalkError when there is no gait.")
           .c_str());
@@ -226,8 +241,8 @@ void bind_gait(py::module_& m) {
         return describe_step(mdl.params, analysis::poincare_map(w, x).step);
       },
       py::arg("x"), MODEL_ARGS,
-      (std::string("One step from the post-impact section state x = (theta1, dtheta1, dtheta2).\n\n") +
-       kModelArgsDoc + "\n\nReturns StepResult; its `next` is the map's value (None unless walked).")
+      (std::string("One step from the post-impact section state x = (theta1, dtheta1, dtheta2).\n\n") + kModelArgsDoc +
+       "\n\nReturns StepResult; its `next` is the map's value (None unless walked).")
           .c_str());
 
   m.def(
@@ -267,7 +282,8 @@ void bind_gait(py::module_& m) {
       },
       py::arg("steps") = study::trajectory::Config{}.steps, py::arg("rate") = study::trajectory::Config{}.rate,
       py::arg("init") = py::none(), MODEL_ARGS, py::kw_only(), py::arg("terrain_sigma") = 0.0,
-      py::arg("seed") = study::trajectory::Config{}.seed, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1",
+      py::arg("seed") = study::trajectory::Config{}.seed, py::arg("dfc_gain") = py::none(),
+      py::arg("dfc_state") = "th1",
       (std::string("A trajectory sampled every 1/rate s at exact times on the dense output, as\n"
                    "`kneewalk simulate --steps N --rate HZ --init th1,dth1,dth2` (init default: the paper's\n"
                    "fixed point). On rough ground (terrain_sigma > 0, as --terrain-sigma) step k lands\n"

@@ -93,14 +93,17 @@ py::handle basin_class_enum() { return basin_class_type(); }
 py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 SweptGrid swept_grid(double start, double stop, double step, const std::vector<double>& radii) {
-  const SweptGrid g{checked("start", start, {}), checked("stop", stop, {}), checked("step", step, ValueDomain::positive())};
+  const SweptGrid g{checked("start", start, {}), checked("stop", stop, {}),
+                    checked("step", step, ValueDomain::positive())};
   if (!(g.to >= g.from))
     throw std::invalid_argument("stop = " + format_number(stop) + " is below start = " + format_number(start));
   if (radii.empty()) throw std::invalid_argument("radii: expected at least one foot radius");
   return g;
 }
 
-unsigned threads_of(int threads) { return analysis::thread_count(checked_count("threads", threads, ValueDomain::count(0, 1024))); }
+unsigned threads_of(int threads) {
+  return analysis::thread_count(checked_count("threads", threads, ValueDomain::count(0, 1024)));
+}
 
 sim::WalkerInputs walker_inputs(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
                                 const std::string& scuffing, double slope) {
@@ -139,10 +142,12 @@ void bind_result(py::module_& m) {
       "{'tables': {name: {column: array}}, 'meta': sidecar}. Keys of the JSON object (else of the\n"
       "sidecar) read as attributes (r.radius); r['name'] is a column of the first table, else a key.")
       .def_readonly("study", &StudyResult::study, "the CLI command or figure stage this is the result of")
-      .def_property_readonly("meta", [](const StudyResult& r) { return deep_copy(r.meta); },
-                             "the sidecar the CLI writes beside the datasets (None without datasets)")
-      .def_property_readonly("tables", [](const StudyResult& r) { return py::dict(r.tables); },
-                             "{name: {column: array}}: the datasets' columns, as the CLI's CSV (empty without)")
+      .def_property_readonly(
+          "meta", [](const StudyResult& r) { return deep_copy(r.meta); },
+          "the sidecar the CLI writes beside the datasets (None without datasets)")
+      .def_property_readonly(
+          "tables", [](const StudyResult& r) { return py::dict(r.tables); },
+          "{name: {column: array}}: the datasets' columns, as the CLI's CSV (empty without)")
       .def(
           "to_dict",
           [](const StudyResult& r) -> py::object {
@@ -259,19 +264,19 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
       "INTEGRATION_STALLED: the integrator reached its work bound first (e.g. a non-finite state).",
       outcome_members());
   using analysis::BasinClass;
-  basin_class_type() = make_enum<BasinClass>(
-      m, "BasinClass",
-      "What became of an initial condition in the basin study (analysis::BasinClass): BASIN\n"
-      "converged to the fixed point; the failures of Outcome; OTHER_GAIT another periodic gait;\n"
-      "NOT_CONVERGED walked max_steps steps without settling. str() gives the dataset's label.",
-      {{"BASIN", BasinClass::Basin},
-       {"FELL", BasinClass::Fell},
-       {"STEPPED_BACK", BasinClass::SteppedBack},
-       {"SETTLING_TIME_VIOLATED", BasinClass::SettlingTimeViolated},
-       {"SCUFFED", BasinClass::Scuffed},
-       {"NO_HEEL_STRIKE", BasinClass::NoHeelStrike},
-       {"OTHER_GAIT", BasinClass::OtherGait},
-       {"NOT_CONVERGED", BasinClass::NotConverged}});
+  basin_class_type() =
+      make_enum<BasinClass>(m, "BasinClass",
+                            "What became of an initial condition in the basin study (analysis::BasinClass): BASIN\n"
+                            "converged to the fixed point; the failures of Outcome; OTHER_GAIT another periodic gait;\n"
+                            "NOT_CONVERGED walked max_steps steps without settling. str() gives the dataset's label.",
+                            {{"BASIN", BasinClass::Basin},
+                             {"FELL", BasinClass::Fell},
+                             {"STEPPED_BACK", BasinClass::SteppedBack},
+                             {"SETTLING_TIME_VIOLATED", BasinClass::SettlingTimeViolated},
+                             {"SCUFFED", BasinClass::Scuffed},
+                             {"NO_HEEL_STRIKE", BasinClass::NoHeelStrike},
+                             {"OTHER_GAIT", BasinClass::OtherGait},
+                             {"NOT_CONVERGED", BasinClass::NotConverged}});
 
   static py::exception<WalkFailure> walk_error(m, "WalkError", PyExc_RuntimeError);
   walk_error.doc() =

@@ -50,11 +50,12 @@ void bind_optimize(py::module_& m) {
         }
         // The least-mu feasible optimum: SLSQP's, else COBYLA's (as the figure stages take it).
         const study::optimize::Best& b = res->slsqp.run >= 0 ? res->slsqp : res->cobyla;
-        const analysis::GaitPoint* best = b.run >= 0 ? &*res->runs[static_cast<std::size_t>(b.run)].optimum.best : nullptr;
+        const analysis::GaitPoint* best =
+            b.run >= 0 ? &*res->runs[static_cast<std::size_t>(b.run)].optimum.best : nullptr;
         const double mu0 = res->paper.descriptors.specific_resistance;
         std::string headline = family + ", " + std::to_string(c.starts) + " starts: ";
-        headline += best ? "specific resistance " + format_number(best->descriptors.specific_resistance) + " (paper's " +
-                               format_number(mu0) + ") by " + (&b == &res->slsqp ? "SLSQP" : "COBYLA")
+        headline += best ? "specific resistance " + format_number(best->descriptors.specific_resistance) +
+                               " (paper's " + format_number(mu0) + ") by " + (&b == &res->slsqp ? "SLSQP" : "COBYLA")
                          : "no feasible optimum (paper's specific resistance " + format_number(mu0) + ")";
         StudyResult out{"optimize", headline, json_to_python(study::optimize::sidecar(*res))};
         out.extras["reference"] = best ? py::cast(best->ref) : py::none();

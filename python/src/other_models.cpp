@@ -30,8 +30,8 @@ study::telescopic::Setup setup_of(const std::optional<TelescopicParams>& p,
   if (r) s.ref = *r;
   // The one condition between the two objects, as figures::telescopic_setup checks it.
   if (!(s.ref.Am < s.params.b1))
-    throw ParameterError("invalid parameter Am = " + format_number(s.ref.Am) + ": must stay below b1 = " +
-                         format_number(s.params.b1) + " (the mass would pass the hip)");
+    throw ParameterError("invalid parameter Am = " + format_number(s.ref.Am) +
+                         ": must stay below b1 = " + format_number(s.params.b1) + " (the mass would pass the hip)");
   return s;
 }
 
@@ -39,33 +39,40 @@ study::telescopic::Setup setup_of(const std::optional<TelescopicParams>& p,
 // the array of one struct member, strided by the struct's size.
 template <class S>
 py::array_t<double> column(const py::capsule& owner, const std::vector<S>& samples, const double* first) {
-  return py::array_t<double>({static_cast<py::ssize_t>(samples.size())}, {static_cast<py::ssize_t>(sizeof(S))},
-                             first, owner);
+  return py::array_t<double>({static_cast<py::ssize_t>(samples.size())}, {static_cast<py::ssize_t>(sizeof(S))}, first,
+                             owner);
 }
 
 }  // namespace
 
 void bind_other_models(py::module_& m) {
   py::class_<TelescopicGait>(m, "TelescopicGait", "The telescopic biped's period-1 gait (Fig. 4).")
-      .def_property_readonly("section", [](const TelescopicGait& g) -> Vec3 { return g.fp.x; },
-                             "the fixed point on the post-impact section (theta1, dtheta1, dtheta2)")
+      .def_property_readonly(
+          "section", [](const TelescopicGait& g) -> Vec3 { return g.fp.x; },
+          "the fixed point on the post-impact section (theta1, dtheta1, dtheta2)")
       .def_property_readonly(
           "multipliers",
           [](const TelescopicGait& g) { return to_numpy(std::vector<std::complex<double>>(g.fp.multipliers)); },
           "Floquet multipliers (complex), largest modulus first")
-      .def_property_readonly("jacobian", [](const TelescopicGait& g) -> Eigen::Matrix3d { return g.fp.jacobian; },
-                             "Jacobian of the step map at the fixed point")
-      .def_property_readonly("stable", [](const TelescopicGait& g) { return g.fp.stable(); }, "spectral radius below 1")
-      .def_property_readonly("residual", [](const TelescopicGait& g) { return g.fp.residual; }, "|P(x) - x|")
-      .def_property_readonly("step_period", [](const TelescopicGait& g) { return g.step.duration; }, "T [s]")
-      .def_property_readonly("step_length", [](const TelescopicGait& g) { return g.step.step_length; },
-                             "hip advance per step [m]")
-      .def_property_readonly("speed", [](const TelescopicGait& g) { return g.step.step_length / g.step.duration; },
-                             "[m/s]")
-      .def_property_readonly("pumping_work", [](const TelescopicGait& g) { return g.step.pumping_work; },
-                             "integral of u db2/dt over the step [J]")
-      .def_property_readonly("impact_loss", [](const TelescopicGait& g) { return g.step.impact_loss; },
-                             "kinetic energy lost at heel strike [J]")
+      .def_property_readonly(
+          "jacobian", [](const TelescopicGait& g) -> Eigen::Matrix3d { return g.fp.jacobian; },
+          "Jacobian of the step map at the fixed point")
+      .def_property_readonly(
+          "stable", [](const TelescopicGait& g) { return g.fp.stable(); }, "spectral radius below 1")
+      .def_property_readonly(
+          "residual", [](const TelescopicGait& g) { return g.fp.residual; }, "|P(x) - x|")
+      .def_property_readonly(
+          "step_period", [](const TelescopicGait& g) { return g.step.duration; }, "T [s]")
+      .def_property_readonly(
+          "step_length", [](const TelescopicGait& g) { return g.step.step_length; }, "hip advance per step [m]")
+      .def_property_readonly(
+          "speed", [](const TelescopicGait& g) { return g.step.step_length / g.step.duration; }, "[m/s]")
+      .def_property_readonly(
+          "pumping_work", [](const TelescopicGait& g) { return g.step.pumping_work; },
+          "integral of u db2/dt over the step [J]")
+      .def_property_readonly(
+          "impact_loss", [](const TelescopicGait& g) { return g.step.impact_loss; },
+          "kinetic energy lost at heel strike [J]")
       .def("__repr__", [](const TelescopicGait& g) {
         return "TelescopicGait(section=[" + format_number(g.fp.x[0]) + ", " + format_number(g.fp.x[1]) + ", " +
                format_number(g.fp.x[2]) + "], step_period=" + format_number(g.step.duration) + ")";
@@ -95,14 +102,16 @@ void bind_other_models(py::module_& m) {
           py::gil_scoped_release unlocked;
           const sim::TelescopicWalker w = study::telescopic::walker(s);
           g.fp = analysis::find_telescopic_gait(w, guess);
-          if (g.fp.converged) g.step = w.step(sim::telescopic_from_section(g.fp.x));
-          else failure = w.step(sim::telescopic_from_section(g.fp.iterations > 1 ? g.fp.x : guess)).outcome;
+          if (g.fp.converged)
+            g.step = w.step(sim::telescopic_from_section(g.fp.x));
+          else
+            failure = w.step(sim::telescopic_from_section(g.fp.iterations > 1 ? g.fp.x : guess)).outcome;
         }
         if (!g.fp.converged)
-          throw WalkFailure("no telescopic gait near the guess: " +
-                                std::string(failure == sim::Outcome::Walked ? "Newton did not converge"
-                                                                            : sim::to_string(failure)),
-                            failure);
+          throw WalkFailure(
+              "no telescopic gait near the guess: " +
+                  std::string(failure == sim::Outcome::Walked ? "Newton did not converge" : sim::to_string(failure)),
+              failure);
         return g;
       },
       py::arg("guess"), py::arg("params") = py::none(), py::arg("reference") = py::none(),
@@ -170,7 +179,8 @@ void bind_other_models(py::module_& m) {
         checked("theta0", theta0, ValueDomain::between(-std::numbers::pi, std::numbers::pi));
         checked("t_end", t_end, {.lo = 0.0, .hi = 1e4, .lo_open = true});
         checked("dt", dt, {.lo = 0.0, .hi = t_end, .lo_open = true});
-        if (t_end / dt > 1e7) throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");
+        if (t_end / dt > 1e7)
+          throw std::invalid_argument("t_end / dt = " + format_number(t_end / dt) + " samples, over 1e7");
         study::pendulum::Config c;
         c.theta0 = theta0;
         c.t_end = t_end;
@@ -200,8 +210,7 @@ void bind_other_models(py::module_& m) {
         return out;
       },
       py::arg("theta0") = study::pendulum::Config{}.theta0, py::arg("t_end") = study::pendulum::Config{}.t_end,
-      py::arg("dt") = study::pendulum::Config{}.dt, py::arg("params") = py::none(),
-      py::arg("reference") = py::none(),
+      py::arg("dt") = study::pendulum::Config{}.dt, py::arg("params") = py::none(), py::arg("reference") = py::none(),
       "Section 4's double pendulum (the swing leg on a fixed pivot) from rest at theta2 = theta3 = theta0,\n"
       "knee bent by eq. (3) until Tset, then locked; sampled every dt up to t_end. Defaults are Fig. 6's\n"
       "(reference Am = 1.2, Tset = 1.0, delta = 0). Returns {column: array} (t, theta2, theta3, dtheta2,\n"

@@ -24,7 +24,8 @@ bool assign_extra(P&, const std::string&, const py::handle&) {
 // table: (t, angle), two sequences of equal length, or an (n, 2) array of rows; None removes it.
 std::shared_ptr<const KneeTable> table_of(const py::handle& value) {
   if (value.is_none()) return nullptr;
-  const char* what = "ReferenceParams: parameter table must be (t, angle), two sequences of numbers, or an (n, 2) array";
+  const char* what =
+      "ReferenceParams: parameter table must be (t, angle), two sequences of numbers, or an (n, 2) array";
   std::vector<double> t, f;
   try {
     const py::array_t<double, py::array::forcecast> a = py::array_t<double, py::array::forcecast>::ensure(value);
@@ -115,15 +116,15 @@ std::string field_list(std::span<const Field<P>> fields) {
   std::ostringstream s;
   const P defaults;
   for (const auto& f : fields) {
-    s << "    " << f.name << " = " << format_number(defaults.*f.member) << ": " << f.help << "; "
-      << f.range.describe() << "\n";
+    s << "    " << f.name << " = " << format_number(defaults.*f.member) << ": " << f.help << "; " << f.range.describe()
+      << "\n";
   }
   return s.str();
 }
 
 template <class P>
 py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& what, std::span<const Field<P>> fields,
-                         const std::string& more = "") {
+                          const std::string& more = "") {
   const std::string doc = what + "\n\nKeyword construction; unnamed parameters keep their defaults:\n" +
                           field_list(fields) + more +
                           "\nInvalid values raise ValueError naming the parameter. Immutable: use replace().";
@@ -149,8 +150,9 @@ py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& wh
       "A copy with the named parameters changed (validated).");
   c.def(
       "to_dict", [fields](const P& p) { return to_dict(p, fields); },
-      std::is_same_v<P, ReferenceParams> ? "{name: value} of every parameter, in the field table's order; 'shape' and 'table' ((t, angle)) too when set."
-                                         : "{name: value} of every parameter, in the field table's order.");
+      std::is_same_v<P, ReferenceParams>
+          ? "{name: value} of every parameter, in the field table's order; 'shape' and 'table' ((t, angle)) too when set."
+          : "{name: value} of every parameter, in the field table's order.");
   c.def("__repr__", [fields, cls](const P& p) {
     std::string s = std::string(cls) + "(";
     for (const auto& f : fields)
@@ -171,7 +173,8 @@ py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& wh
     }
     return py::tuple(v);
   };
-  c.def("__eq__", [values](const P& a, const P& b) { return values(a).equal(values(b)); }, py::is_operator());
+  c.def(
+      "__eq__", [values](const P& a, const P& b) { return values(a).equal(values(b)); }, py::is_operator());
   c.def("__hash__", [values](const P& p) { return py::hash(values(p)); });
   c.def(py::pickle([fields](const P& p) { return to_dict(p, fields); },
                    [fields, cls](const py::dict& d) {
@@ -186,9 +189,9 @@ py::class_<P> bind_fields(py::module_& m, const char* cls, const std::string& wh
 
 void bind_params(py::module_& m) {
   bind_fields<BipedParams>(m, "BipedParams",
-                    "Physical parameters of the kneed biped (Table I). The stance leg is one rigid body whose\n"
-                    "m1, r1, I are derived from the swing leg's segments.",
-                    biped_fields(), "\nl defaults to a2 + a3 when a segment is named without it.")
+                           "Physical parameters of the kneed biped (Table I). The stance leg is one rigid body whose\n"
+                           "m1, r1, I are derived from the swing leg's segments.",
+                           biped_fields(), "\nl defaults to a2 + a3 when a segment is named without it.")
       .def_property_readonly("m1", &BipedParams::m1, "stance leg mass m2 + m3 [kg] (derived)")
       .def_property_readonly("r1", &BipedParams::r1, "stance leg centre of mass from the sole end [m] (derived)")
       .def_property_readonly("I", &BipedParams::I, "stance leg inertia about its centre of mass [kg m^2] (derived)")
@@ -200,18 +203,18 @@ void bind_params(py::module_& m) {
             q.validate();
             return q;
           },
-          py::arg("a2"),
-           "The Section 6.1 family: thigh length a2 with a2 + a3 = l, r2 = a2/2, r3 = a3/2.");
-  bind_fields<ReferenceParams>(m, "ReferenceParams",
-                        "The knee flexion reference of eq. (4): bending from delta to Tset, amplitude Am.",
-                        reference_fields(),
-                        "    shape = []: Bezier ordinates [rad] of the flexion on [0, Tset] instead of eq. (4)\n"
-                        "      (Am unused, delta 0 unless given); at most 12, each in [-pi, pi]\n"
-                        "    table = None: an own sampled flexion, (t, angle) or an (n, 2) array [s, rad], through a\n"
-                        "      periodic cubic spline: t from 0 to Tset (Tset its last time unless given), angle 0 at\n"
-                        "      both ends; Am unused, delta 0 unless given. A bad sample raises ValueError naming it\n")
-      .def_property_readonly("shape", [](const ReferenceParams& r) { return r.shape; },
-                             "Bezier ordinates of the flexion [rad]; empty: eq. (4)")
+          py::arg("a2"), "The Section 6.1 family: thigh length a2 with a2 + a3 = l, r2 = a2/2, r3 = a3/2.");
+  bind_fields<ReferenceParams>(
+      m, "ReferenceParams", "The knee flexion reference of eq. (4): bending from delta to Tset, amplitude Am.",
+      reference_fields(),
+      "    shape = []: Bezier ordinates [rad] of the flexion on [0, Tset] instead of eq. (4)\n"
+      "      (Am unused, delta 0 unless given); at most 12, each in [-pi, pi]\n"
+      "    table = None: an own sampled flexion, (t, angle) or an (n, 2) array [s, rad], through a\n"
+      "      periodic cubic spline: t from 0 to Tset (Tset its last time unless given), angle 0 at\n"
+      "      both ends; Am unused, delta 0 unless given. A bad sample raises ValueError naming it\n")
+      .def_property_readonly(
+          "shape", [](const ReferenceParams& r) { return r.shape; },
+          "Bezier ordinates of the flexion [rad]; empty: eq. (4)")
       .def_property_readonly(
           "table",
           [](const ReferenceParams& r) -> py::object {
@@ -220,12 +223,13 @@ void bind_params(py::module_& m) {
             return py::make_tuple(to_numpy(std::move(t)), to_numpy(std::move(f)));
           },
           "the sampled flexion (t, angle) as NumPy arrays; None: eq. (4) or a Bezier flexion");
-  bind_fields<TelescopicParams>(m, "TelescopicParams",
-                         "The telescopic-leg biped of Fig. 3 (point masses, point feet). The paper does not print\n"
-                         "its parameters: paper/telescopic.toml holds the assumed ones (see telescopic_spec()).",
-                         telescopic_fields());
+  bind_fields<TelescopicParams>(
+      m, "TelescopicParams",
+      "The telescopic-leg biped of Fig. 3 (point masses, point feet). The paper does not print\n"
+      "its parameters: paper/telescopic.toml holds the assumed ones (see telescopic_spec()).",
+      telescopic_fields());
   bind_fields<TelescopicReference>(m, "TelescopicReference", "The swing-leg mass reference of eq. (2).",
-                            telescopic_reference_fields());
+                                   telescopic_reference_fields());
 }
 
 }  // namespace kneewalk::python

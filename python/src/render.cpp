@@ -30,8 +30,9 @@ namespace {
 #ifdef KNEEWALK_PY_RENDER
 constexpr bool kRenderers = true;
 
-std::vector<std::string> figure(const std::string& id, const std::string& out_dir, const std::optional<std::string>& spec_path,
-                                bool ci, const std::optional<std::string>& data_dir, const std::optional<double>& dpi,
+std::vector<std::string> figure(const std::string& id, const std::string& out_dir,
+                                const std::optional<std::string>& spec_path, bool ci,
+                                const std::optional<std::string>& data_dir, const std::optional<double>& dpi,
                                 int threads) {
   const int n = static_cast<int>(threads_of(threads));
   if (dpi) checked("dpi", *dpi, {.lo = 0.0, .hi = 2400.0, .lo_open = true});
@@ -76,7 +77,8 @@ void video(const std::string& path, const std::string& subject, const std::optio
     const std::string what = std::string("size: ") + name + " " + std::to_string(v);
     if (v <= 0) throw std::invalid_argument(what + " must be positive");
     if (v % 2 != 0) throw std::invalid_argument(what + " must be even (yuv420p halves chroma)");
-    if (v > video::kMaxVideoSize) throw std::invalid_argument(what + " exceeds " + std::to_string(video::kMaxVideoSize));
+    if (v > video::kMaxVideoSize)
+      throw std::invalid_argument(what + " exceeds " + std::to_string(video::kMaxVideoSize));
   }
   checked("fps", fps, {.lo = 0.0, .hi = video::kMaxVideoFps, .lo_open = true});
   if (seconds) checked("seconds", *seconds, {.lo = 0.0, .hi = 1e5, .lo_open = true});
@@ -92,10 +94,12 @@ void video(const std::string& path, const std::string& subject, const std::optio
   if (telescopic && view == "3d")
     throw std::invalid_argument("view: 3d draws kneed legs only (no masses); the telescopic biped has view '2d'");
   if (telescopic && (p || r || slope != 0.0))
-    throw std::invalid_argument("params, reference and slope are the kneed biped's; the telescopic biped takes its "
-                                "parameters from spec");
-  animation::AnimationConfig cfg = animation::defaults(
-      pendulum ? animation::Subject::Pendulum : telescopic ? animation::Subject::Telescopic : animation::Subject::Gait);
+    throw std::invalid_argument(
+        "params, reference and slope are the kneed biped's; the telescopic biped takes its "
+        "parameters from spec");
+  animation::AnimationConfig cfg = animation::defaults(pendulum     ? animation::Subject::Pendulum
+                                                       : telescopic ? animation::Subject::Telescopic
+                                                                    : animation::Subject::Gait);
   const ReferenceParams subject_ref = cfg.model.ref;
   cfg.model = walker_inputs(p, r, scuffing, slope);
   if (pendulum && !r) {  // its own reference unless one was given
@@ -107,8 +111,8 @@ void video(const std::string& path, const std::string& subject, const std::optio
   if (seconds) cfg.seconds = *seconds;
   cfg.init = init;
   if (telescopic)  // the project's fig04 unless told another, from any directory
-    cfg.telescopic = figures::telescopic_config(
-        figures::Spec::load(spec ? *spec : cli::project_file(animation::kTelescopicSpec)));
+    cfg.telescopic =
+        figures::telescopic_config(figures::Spec::load(spec ? *spec : cli::project_file(animation::kTelescopicSpec)));
   cfg.control = dfc_arg(dfc_gain, dfc_state);
   if (cfg.steps > 0)
     animation::check_steps(cfg);
@@ -140,9 +144,9 @@ std::vector<std::string> figure(const std::string&, const std::string&, const st
 }
 void video(const std::string&, const std::string&, const std::optional<BipedParams>&,
            const std::optional<ReferenceParams>&, const std::string&, double, int, const std::optional<double>&, double,
-           const std::pair<int, int>&, const std::string&, const std::optional<Vec3>&, const std::optional<std::string>&,
-           const std::optional<std::string>&, const std::optional<std::string>&, const std::optional<double>&,
-           const std::string&) {
+           const std::pair<int, int>&, const std::string&, const std::optional<Vec3>&,
+           const std::optional<std::string>&, const std::optional<std::string>&, const std::optional<std::string>&,
+           const std::optional<double>&, const std::string&) {
   no_renderers("video");
 }
 #endif

@@ -28,7 +28,8 @@ struct Sweep {
 // As the CLI's basin_setup (app/cli/basin_options.cpp): the model, its scuffing, the rules, the control.
 analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
                                  const std::string& scuffing, double slope, int max_steps, double capture_tol,
-                                 double cycle_tol, const std::optional<double>& dfc_gain, const std::string& dfc_state) {
+                                 double cycle_tol, const std::optional<double>& dfc_gain,
+                                 const std::string& dfc_state) {
   const sim::WalkerInputs in = walker_inputs(p, r, scuffing, slope);
   analysis::BasinSetup s;
   s.params = in.params;
@@ -43,11 +44,11 @@ analysis::BasinSetup basin_setup(const std::optional<BipedParams>& p, const std:
 
 // scuffing defaults to 'ends-step' as the CLI's --scuffing does everywhere, so that the same
 // call gives the same numbers as `kneewalk basin`; Fig. 15 itself has scuffing='ignored'.
-#define BASIN_ARGS                                                                                         \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step",   \
-  py::arg("max_steps") = analysis::BasinOptions{}.max_steps,                                              \
-  py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,                                          \
-  py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol, py::arg("threads") = 0, py::kw_only(),       \
+#define BASIN_ARGS                                                                                      \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step", \
+  py::arg("max_steps") = analysis::BasinOptions{}.max_steps,                                            \
+  py::arg("capture_tol") = analysis::BasinOptions{}.capture_tol,                                        \
+  py::arg("cycle_tol") = analysis::BasinOptions{}.cycle_tol, py::arg("threads") = 0, py::kw_only(),     \
   py::arg("slope") = 0.0, py::arg("dfc_gain") = py::none(), py::arg("dfc_state") = "th1"
 constexpr const char* kBasinArgsDoc =
     "params, reference: the model, objects or dicts (default Table I and the Section 6.3 reference);\n"
@@ -65,12 +66,14 @@ void bind_studies(py::module_& m) {
       .def_readonly("table", &Sweep::table,
                     "{column: array}, the CSV's columns (R, the parameter, branch, period, T, V, mu, ...,\n"
                     "outcome, fp_T, ..., mult_max_abs); one row per branch point of every value")
-      .def_readonly("summary", &Sweep::summary,
-                    "per radius: convergence range, least specific resistance, period doublings (the sidecar's summary)")
+      .def_readonly(
+          "summary", &Sweep::summary,
+          "per radius: convergence range, least specific resistance, period doublings (the sidecar's summary)")
       .def_readonly("grid", &Sweep::grid, "the swept values")
       .def_readonly("meta", &Sweep::meta, "the sidecar `kneewalk sweep -o` writes beside the CSV (summary included)")
-      .def("__getitem__", [](const Sweep& s, const std::string& c) -> py::object { return s.table[py::str(c)]; },
-           "A column of the table.")
+      .def(
+          "__getitem__", [](const Sweep& s, const std::string& c) -> py::object { return s.table[py::str(c)]; },
+          "A column of the table.")
       .def(
           "to_dict",
           [](const Sweep& s) {
@@ -100,7 +103,8 @@ void bind_studies(py::module_& m) {
         spec.ref = in.ref;
         spec.continuation.scuffing = in.scuffing;
         spec.continuation.control = dfc_arg(dfc_gain, dfc_state);
-        spec.continuation.max_steps = static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
+        spec.continuation.max_steps =
+            static_cast<int>(checked_count("max_steps", max_steps, ValueDomain::count(1, 1e6)));
         spec.continuation.fixed_points = fixed_points;
         spec.threads = static_cast<int>(threads_of(threads));
         study::sweep::Result res;
@@ -214,8 +218,9 @@ void bind_studies(py::module_& m) {
          double slope, int directions, double march, double max_radius, double tolerance, double capture_tol,
          const std::optional<std::string>& slices, int threads) {
         // As `kneewalk basin-ball`: the basin's default rules but --capture-tol, no control.
-        const analysis::BasinSetup s = basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps,
-                                                   capture_tol, analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
+        const analysis::BasinSetup s =
+            basin_setup(p, r, scuffing, slope, analysis::BasinOptions{}.max_steps, capture_tol,
+                        analysis::BasinOptions{}.cycle_tol, std::nullopt, "th1");
         study::basin_ball::Config c{s, {}, std::nullopt, static_cast<int>(threads_of(threads))};
         c.ball.directions = static_cast<int>(checked_count("directions", directions, ValueDomain::count(1, 1e6)));
         c.ball.march = checked("march", march, {.lo = 0.0, .hi = 1.0, .lo_open = true});

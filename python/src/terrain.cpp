@@ -15,9 +15,9 @@ namespace kneewalk::python {
 
 namespace {
 
-#define TERRAIN_MODEL_ARGS                                                                              \
-  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step", \
-      py::kw_only(), py::arg("slope") = 0.0
+#define TERRAIN_MODEL_ARGS                                                                                             \
+  py::arg("params") = py::none(), py::arg("reference") = py::none(), py::arg("scuffing") = "ends-step", py::kw_only(), \
+  py::arg("slope") = 0.0
 constexpr const char* kTerrainModelDoc =
     "params, reference: objects or dicts (default Table I and the Section 5.2 reference); scuffing:\n"
     "'ends-step' (the CLI's default) or 'ignored' (Sections 6.2-6.3, the figure stages' choice);\n"
@@ -47,8 +47,9 @@ void bind_terrain(py::module_& m) {
           // The object `kneewalk gsn --json` prints.
           j = study::gsn::sidecar(study::gsn::run(c));
         }
-        return StudyResult{"gsn", "gsn_h=" + number(j, "gsn_h") + " per m, gsn_v=" + number(j, "gsn_v") + " per m/s" +
-                                      (j.contains("variance_check") ? ", with the variance check" : ""),
+        return StudyResult{"gsn",
+                           "gsn_h=" + number(j, "gsn_h") + " per m, gsn_v=" + number(j, "gsn_v") + " per m/s" +
+                               (j.contains("variance_check") ? ", with the variance check" : ""),
                            json_to_python(j)};
       },
       TERRAIN_MODEL_ARGS, py::arg("check_sigma") = 0.0, py::arg("check_walks") = 50, py::arg("check_steps") = 2000,

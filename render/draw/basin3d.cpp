@@ -32,8 +32,13 @@ void basin3d_render(const Spec& spec, const std::string& data_dir, const std::st
     plot::Axes& ax = fig.add_panel(p[0], p[1]);
     ax.image(r.membership(), r.cell_x(), r.cell_y());
     const std::vector<double> x{r.plot_coord(fp, 0)}, y{r.plot_coord(fp, 1)};
-    ax.scatter(x, y, {.color = plot::palette::white, .width = 1.0, .line = plot::LineStyle::None,
-                      .marker = plot::Marker::Circle, .marker_size = 5.0, .marker_filled = false});
+    ax.scatter(x, y,
+               {.color = plot::palette::white,
+                .width = 1.0,
+                .line = plot::LineStyle::None,
+                .marker = plot::Marker::Circle,
+                .marker_size = 5.0,
+                .marker_filled = false});
     ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
     ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label()).set_caption("plane " + r.caption(fp));
   }
@@ -44,7 +49,8 @@ void basin3d_render(const Spec& spec, const std::string& data_dir, const std::st
   for (int i = 0; i < n0; ++i) {
     const BasinRaster r(d, grid, 0, i);
     for (int iy = 0; iy < r.y_axis.n; ++iy)
-      for (int ix = 0; ix < r.x_axis.n; ++ix) members[static_cast<std::size_t>(ix + r.x_axis.n * iy)] += r.at(ix, iy) == 0;
+      for (int ix = 0; ix < r.x_axis.n; ++ix)
+        members[static_cast<std::size_t>(ix + r.x_axis.n * iy)] += r.at(ix, iy) == 0;
   }
   plot::Raster proj{first.x_axis.n, first.y_axis.n, 3, {}, false};
   for (int m : members) {

@@ -9,11 +9,11 @@ namespace kneewalk::figures {
 
 namespace {
 const std::array<const char*, kBasinClassCountR> kNames = {
-    "basin", "fell", "stepped-back", "settling-time-violated", "scuffed", "no-heel-strike", "other-gait",
-    "not-converged"};
+    "basin",   "fell",           "stepped-back", "settling-time-violated",
+    "scuffed", "no-heel-strike", "other-gait",   "not-converged"};
 const std::array<const char*, kBasinClassCountR> kLabels = {
-    "basin", "fell", "stepped back", "<i>T</i> &lt; <i>T</i><sub>set</sub>", "scuffed", "no heel strike",
-    "other gait", "not converged"};
+    "basin",   "fell",           "stepped back", "<i>T</i> &lt; <i>T</i><sub>set</sub>",
+    "scuffed", "no heel strike", "other gait",   "not converged"};
 int coord_of(const std::string& name) {
   if (name == "theta1") return 0;
   if (name == "dtheta1") return 1;
@@ -34,8 +34,8 @@ int basin_class_index(const std::string& name) {
 
 plot::Color class_color(int k) {
   namespace p = plot::palette;
-  static const std::array<plot::Color, kBasinClassCountR> c = {
-      p::black, p::vermillion, p::sky_blue, p::orange, p::purple, p::grey, p::green, p::blue};
+  static const std::array<plot::Color, kBasinClassCountR> c = {p::black,  p::vermillion, p::sky_blue, p::orange,
+                                                               p::purple, p::grey,       p::green,    p::blue};
   return c.at(static_cast<std::size_t>(k));
 }
 
@@ -56,12 +56,14 @@ std::string PlotAxis::label() const {
 }
 
 BasinRaster::BasinRaster(const io::Dataset& d, const nlohmann::json& grid) {
-  if (grid.at("axes").size() != 2) throw std::runtime_error("basin data: grid " + grid.at("name").get<std::string>() + " is not a slice");
+  if (grid.at("axes").size() != 2)
+    throw std::runtime_error("basin data: grid " + grid.at("name").get<std::string>() + " is not a slice");
   load(d, grid, -1, 0);
 }
 
 BasinRaster::BasinRaster(const io::Dataset& d, const nlohmann::json& grid, int fixed, int at) {
-  if (grid.at("axes").size() != 3) throw std::runtime_error("basin data: grid " + grid.at("name").get<std::string>() + " is not a volume");
+  if (grid.at("axes").size() != 3)
+    throw std::runtime_error("basin data: grid " + grid.at("name").get<std::string>() + " is not a volume");
   load(d, grid, fixed, at);
 }
 
@@ -91,7 +93,8 @@ void BasinRaster::load(const io::Dataset& d, const nlohmann::json& grid, int fix
   for (std::size_t r = 0; r < d.rows(); ++r) {
     if (grids[r] != name || (fixed >= 0 && static_cast<int>(iff[r]) != at)) continue;
     const int ix = static_cast<int>(i0[r]), iy = static_cast<int>(i1[r]);
-    if (ix < 0 || ix >= x_axis.n || iy < 0 || iy >= y_axis.n) throw std::runtime_error("basin data: index out of the grid");
+    if (ix < 0 || ix >= x_axis.n || iy < 0 || iy >= y_axis.n)
+      throw std::runtime_error("basin data: index out of the grid");
     cls_[static_cast<std::size_t>(ix + x_axis.n * iy)] = basin_class_index(classes[r]);
   }
   for (int c : cls_)

@@ -40,10 +40,10 @@ class BasinRaster {
   PlotAxis x_axis, y_axis;
   plot::Raster membership() const;  // black basin on white
   plot::Raster classes() const;     // coloured by class
-  Interval cell_x() const;       // extent of the cells (nodes ± half a cell), plot units
+  Interval cell_x() const;          // extent of the cells (nodes ± half a cell), plot units
   Interval cell_y() const;
   double plot_coord(const nlohmann::json& section_point, int which) const;  // which: 0 x, 1 y
-  std::string caption(const nlohmann::json& fixed_point) const;  // e.g. "θ1 = −0.2548 rad"
+  std::string caption(const nlohmann::json& fixed_point) const;             // e.g. "θ1 = −0.2548 rad"
   std::size_t count(int k) const;
   int at(int ix, int iy) const { return cls_[static_cast<std::size_t>(ix + x_axis.n * iy)]; }
 

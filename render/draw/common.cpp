@@ -7,8 +7,8 @@
 namespace kneewalk::figures {
 
 plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::json& sidecar) {
-  const std::vector<double> size = spec.has("plot.size_mm") ? spec.numbers("plot.size_mm")
-                                                            : std::vector<double>{170, 120};
+  const std::vector<double> size =
+      spec.has("plot.size_mm") ? spec.numbers("plot.size_mm") : std::vector<double>{170, 120};
   if (size.size() != 2) throw std::runtime_error(spec.path() + ": plot.size_mm must hold two numbers");
   plot::Figure fig(plot::PhysicalSize::mm(size[0], size[1]), rows, cols);
   fig.set_dpi(spec.number("plot.dpi", 300));
@@ -16,7 +16,8 @@ plot::Figure make_figure(const Spec& spec, int rows, int cols, const nlohmann::j
   nlohmann::json params = sidecar;
   params.erase("provenance");
   fig.set_metadata(plot::meta::parameters, params.dump());
-  if (sidecar.contains("provenance")) fig.set_metadata(plot::meta::commit, sidecar["provenance"].value("commit", "unknown"));
+  if (sidecar.contains("provenance"))
+    fig.set_metadata(plot::meta::commit, sidecar["provenance"].value("commit", "unknown"));
   return fig;
 }
 

@@ -44,11 +44,14 @@ void dfc_region_render(const Spec& spec, const std::string& data_dir, const std:
   ax.set_xlim(am.front() - da, am.back() + da).set_ylim(K.front() - dk, K.back() + dk);
   ax.axhline(0.0, {.color = plot::palette::black, .width = 0.5, .line = plot::LineStyle::Dotted});
   const double gain = side.at("gain").get<double>();
-  ax.axhline(gain, {.color = plot::palette::vermillion, .width = 0.8, .line = plot::LineStyle::Dashed,
-                    .label = "followed gain"});
+  ax.axhline(
+      gain,
+      {.color = plot::palette::vermillion, .width = 0.8, .line = plot::LineStyle::Dashed, .label = "followed gain"});
   if (side.at("stable_uncontrolled").is_object())
     ax.axvline(side.at("stable_uncontrolled").at("to").get<double>() + da,
-               {.color = plot::palette::black, .width = 0.8, .line = plot::LineStyle::DashDot,
+               {.color = plot::palette::black,
+                .width = 0.8,
+                .line = plot::LineStyle::DashDot,
                 .label = "end of the stable range without control"});
   ax.set_xlabel("Amplitude <i>A</i><sub>m</sub> [rad]");
   const std::string state = side.at("state").get<std::string>();
@@ -64,10 +67,16 @@ void dfc_compare_render(const Spec& spec, const std::string& data_dir, const std
   const nlohmann::json side = io::read_sidecar(path);
   const auto k = d.numbers("k");
   plot::Figure fig = make_figure(spec, 1, 3, side);
-  const plot::SeriesStyle unc{.color = plot::palette::vermillion, .line = plot::LineStyle::None,
-                              .marker = plot::Marker::Circle, .marker_size = 1.6, .label = "uncontrolled"};
-  const plot::SeriesStyle ctl{.color = plot::palette::blue, .line = plot::LineStyle::None,
-                              .marker = plot::Marker::Square, .marker_size = 1.6, .label = "controlled"};
+  const plot::SeriesStyle unc{.color = plot::palette::vermillion,
+                              .line = plot::LineStyle::None,
+                              .marker = plot::Marker::Circle,
+                              .marker_size = 1.6,
+                              .label = "uncontrolled"};
+  const plot::SeriesStyle ctl{.color = plot::palette::blue,
+                              .line = plot::LineStyle::None,
+                              .marker = plot::Marker::Square,
+                              .marker_size = 1.6,
+                              .label = "controlled"};
   plot::Axes& a = fig.add_panel(0, 0);
   a.scatter(k, d.numbers("dth1_uncontrolled"), unc);
   a.scatter(k, d.numbers("dth1_controlled"), ctl);

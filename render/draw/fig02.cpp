@@ -62,7 +62,9 @@ void fig02_render(const Spec& spec, const std::string& data_dir, const std::stri
   a.plot(x, z, line);
   const double pivot[] = {0.0};
   a.scatter(pivot, pivot, {.color = plot::palette::black, .marker = plot::Marker::Triangle, .marker_size = 5.0});
-  auto at = [&](const char* p) { return std::pair{get(p, "length") * std::sin(get(p, "theta")), -get(p, "length") * std::cos(get(p, "theta"))}; };
+  auto at = [&](const char* p) {
+    return std::pair{get(p, "length") * std::sin(get(p, "theta")), -get(p, "length") * std::cos(get(p, "theta"))};
+  };
   const auto [xa, za] = at("A");
   const auto [xb, zb] = at("B");
   const auto [xc, zc] = at("C");

@@ -25,7 +25,8 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
   auto panel = [&](int r, int c) -> plot::Axes& {
     plot::Axes& ax = fig.add_panel(r, c);
     ax.set_xlim(t.front(), t.back()).set_xlabel("Time [s]");
-    for (double ts : strikes) ax.axvline(ts, {.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::Dotted});
+    for (double ts : strikes)
+      ax.axvline(ts, {.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::Dotted});
     return ax;
   };
 
@@ -34,8 +35,9 @@ void fig04_render(const Spec& spec, const std::string& data_dir, const std::stri
   plot_by_step(a, t, th1, step, black(plot::LineStyle::Solid, "θ<sub>1</sub>"));
   plot_by_step(a, t, th2, step, black(plot::LineStyle::Dashed, "θ<sub>2</sub>"));
   // Room below the curves for the legend.
-  const auto [lo, hi] = std::minmax({*std::min_element(th1.begin(), th1.end()), *std::min_element(th2.begin(), th2.end()),
-                                     *std::max_element(th1.begin(), th1.end()), *std::max_element(th2.begin(), th2.end())});
+  const auto [lo, hi] =
+      std::minmax({*std::min_element(th1.begin(), th1.end()), *std::min_element(th2.begin(), th2.end()),
+                   *std::max_element(th1.begin(), th1.end()), *std::max_element(th2.begin(), th2.end())});
   a.set_ylim(lo - 0.5 * (hi - lo), hi + 0.05 * (hi - lo));
   a.set_ylabel("Angle [rad]").legend();
 

@@ -15,7 +15,8 @@ void double_pendulum_render(const Spec& spec, const std::string& data_dir, const
   const auto t = d.numbers("t");
   const bool distance = spec.id() == "fig08";
   ax.plot(t, d.numbers(distance ? "pivot_to_com" : "energy"), {.color = plot::palette::black, .width = 1.0});
-  ax.axvline(side.at("reference").at("Tset").get<double>(), {.color = plot::palette::grey, .width = 0.6, .line = plot::LineStyle::Dotted});
+  ax.axvline(side.at("reference").at("Tset").get<double>(),
+             {.color = plot::palette::grey, .width = 0.6, .line = plot::LineStyle::Dotted});
   ax.set_xlabel("Time [s]").set_ylabel(distance ? "Pivot – centre of mass [m]" : "Total mechanical energy [J]");
   ax.set_xlim(t.front(), t.back());
   save_all(fig, out_base);

@@ -16,7 +16,8 @@ void fig09_render(const Spec& spec, const std::string& data_dir, const std::stri
   const auto deltas = side.at("curves").at("delta").get<std::vector<double>>(),
              tsets = side.at("curves").at("Tset").get<std::vector<double>>();
   const auto styles = spec.texts("plot.line_styles");
-  if (styles.size() != deltas.size()) throw std::runtime_error(spec.path() + ": plot.line_styles needs one style per curve");
+  if (styles.size() != deltas.size())
+    throw std::runtime_error(spec.path() + ": plot.line_styles needs one style per curve");
   ax.plot(t, d.numbers("optimal"),
           {.color = plot::palette::grey, .width = 1.0, .line = plot::LineStyle::DashDot, .label = "optimal (Fig. 2)"});
   for (std::size_t k = 0; k < deltas.size(); ++k) {

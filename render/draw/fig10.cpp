@@ -54,7 +54,8 @@ void fig10_render(const Spec& spec, const std::string& data_dir, const std::stri
     ax.set_ylabel(s.label);
     if (std::string(s.column) == "clearance") ax.axhline(0.0, black(plot::LineStyle::Dotted));
     if (std::string(s.column) == "knee_angle")
-      ax.set_title("Knee angle: flexion θ<sub>3</sub> − θ<sub>2</sub> ≥ 0 (printed as θ<sub>2</sub> − θ<sub>3</sub> in the paper)");
+      ax.set_title(
+          "Knee angle: flexion θ<sub>3</sub> − θ<sub>2</sub> ≥ 0 (printed as θ<sub>2</sub> − θ<sub>3</sub> in the paper)");
   }
   save_all(fig, out_base);
 }
@@ -66,11 +67,16 @@ void fig11_render(const Spec& spec, const std::string& data_dir, const std::stri
   if (poses.empty()) throw std::runtime_error(path + ": no postures");
   // Soles a little shorter than Fig. 1's (±0.35 rad about the shank's line): R = 0.5 m feet are
   // as wide as a step, and whole ones would make each posture twice as wide.
-  const plot::StickStyle base{.line_width = 0.7, .show_masses = false, .mass_size = 2.2, .sole_only = true,
-                              .sole_half_span = 0.35, .hip_path = true};
+  const plot::StickStyle base{.line_width = 0.7,
+                              .show_masses = false,
+                              .mass_size = 2.2,
+                              .sole_only = true,
+                              .sole_half_span = 0.35,
+                              .hip_path = true};
   // Postures side by side at one spacing, in time order, wrapped onto plot.stick_rows rows: none
   // overprints the next and each keeps its place in time. plot.stick_shift sets the spacing.
-  const double dx = spec.has("plot.stick_shift") ? spec.number("plot.stick_shift") : plot::spacing_apart(poses, 0.05, base);
+  const double dx =
+      spec.has("plot.stick_shift") ? spec.number("plot.stick_shift") : plot::spacing_apart(poses, 0.05, base);
   const std::size_t n_rows = std::min<std::size_t>(spec.integer("plot.stick_rows", 2), poses.size());
   const std::size_t per_row = (poses.size() + n_rows - 1) / n_rows;
   double width = 0.0, height = 0.0;

@@ -20,8 +20,13 @@ void slice_panel(plot::Axes& ax, const BasinRaster& r, const nlohmann::json& fp,
   ax.image(img, r.cell_x(), r.cell_y());
   // The fixed point in this slice's coordinates.
   const std::vector<double> x{r.plot_coord(fp, 0)}, y{r.plot_coord(fp, 1)};
-  ax.scatter(x, y, {.color = plot::palette::white, .width = 1.0, .line = plot::LineStyle::None,
-                    .marker = plot::Marker::Circle, .marker_size = 5.0, .marker_filled = false});
+  ax.scatter(x, y,
+             {.color = plot::palette::white,
+              .width = 1.0,
+              .line = plot::LineStyle::None,
+              .marker = plot::Marker::Circle,
+              .marker_size = 5.0,
+              .marker_filled = false});
   ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
   ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label());
   auto ticks = [](const PlotAxis& a) {
@@ -55,13 +60,22 @@ void draw(const Spec& spec, const io::Dataset& d, const nlohmann::json& side, co
     for (std::size_t k = 0; k < seen.size(); ++k) {
       if (!seen[k]) continue;
       const std::vector<double> px{5, 6, 6}, py{5, 5, 6};  // outside the limits: a legend swatch only
-      leg.polygon(px, py, {.color = class_color(static_cast<int>(k)), .opacity = 1.0,
-                           .edge = plot::palette::grey, .edge_width = 0.3, .label = class_label(static_cast<int>(k))});
+      leg.polygon(px, py,
+                  {.color = class_color(static_cast<int>(k)),
+                   .opacity = 1.0,
+                   .edge = plot::palette::grey,
+                   .edge_width = 0.3,
+                   .label = class_label(static_cast<int>(k))});
     }
     const std::vector<double> fx{5}, fy{5};
-    leg.scatter(fx, fy, {.color = plot::palette::black, .width = 1.0, .line = plot::LineStyle::None,
-                         .marker = plot::Marker::Circle, .marker_size = 5.0, .marker_filled = false,
-                         .label = "fixed point"});
+    leg.scatter(fx, fy,
+                {.color = plot::palette::black,
+                 .width = 1.0,
+                 .line = plot::LineStyle::None,
+                 .marker = plot::Marker::Circle,
+                 .marker_size = 5.0,
+                 .marker_filled = false,
+                 .label = "fixed point"});
     leg.legend(plot::LegendLoc::UpperLeft);
   }
   save_all(fig, out_base);

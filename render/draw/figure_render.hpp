@@ -31,16 +31,16 @@ plot::LineStyle line_style(const Spec& spec, const std::string& name);
 void plot_by_step(plot::Axes& ax, const std::vector<double>& t, const std::vector<double>& y,
                   const std::vector<double>& step, plot::SeriesStyle style);
 
-void schematic_render(const Spec&, const std::string&, const std::string&);  // figs. 1, 3, 5, 16
+void schematic_render(const Spec&, const std::string&, const std::string&);        // figs. 1, 3, 5, 16
 void double_pendulum_render(const Spec&, const std::string&, const std::string&);  // figs. 6–8
-void fig02_render(const Spec&, const std::string&, const std::string&);  // optimal pumping cycle
-void fig04_render(const Spec&, const std::string&, const std::string&);  // telescopic gait
+void fig02_render(const Spec&, const std::string&, const std::string&);            // optimal pumping cycle
+void fig04_render(const Spec&, const std::string&, const std::string&);            // telescopic gait
 void fig09_render(const Spec&, const std::string&, const std::string&);
-void fig15_render(const Spec&, const std::string&, const std::string&);  // + fig15_classes
+void fig15_render(const Spec&, const std::string&, const std::string&);     // + fig15_classes
 void optimize_render(const Spec&, const std::string&, const std::string&);  // optimisation (paper/extra)
-void gsn_render(const Spec&, const std::string&, const std::string&);   // rough ground
-void mfpt_render(const Spec&, const std::string&, const std::string&);  // rough ground
-void basin3d_render(const Spec&, const std::string&, const std::string&);  // make basin3d
+void gsn_render(const Spec&, const std::string&, const std::string&);       // rough ground
+void mfpt_render(const Spec&, const std::string&, const std::string&);      // rough ground
+void basin3d_render(const Spec&, const std::string&, const std::string&);   // make basin3d
 // Beyond the paper: bifurcations and delayed feedback control.
 void orbit_render(const Spec&, const std::string&, const std::string&);  // orbit_am, orbit_delta
 void dfc_region_render(const Spec&, const std::string&, const std::string&);
@@ -49,6 +49,8 @@ void dfc_basin_render(const Spec&, const std::string&, const std::string&);
 void fig10_render(const Spec&, const std::string&, const std::string&);
 void fig11_render(const Spec&, const std::string&, const std::string&);
 void speed_radius_render(const Spec&, const std::string&, const std::string&);  // beyond the paper
-void fig12_render(const Spec&, const std::string&, const std::string&), fig13_render(const Spec&, const std::string&, const std::string&), fig14_render(const Spec&, const std::string&, const std::string&);
+void fig12_render(const Spec&, const std::string&, const std::string&),
+    fig13_render(const Spec&, const std::string&, const std::string&),
+    fig14_render(const Spec&, const std::string&, const std::string&);
 
 }  // namespace kneewalk::figures

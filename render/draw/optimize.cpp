@@ -23,8 +23,9 @@ void optimize_render(const Spec& spec, const std::string& data_dir, const std::s
          {.color = plot::palette::grey, .width = 1.0, .line = plot::LineStyle::DashDot, .label = "optimal (Fig. 9)"});
   a.plot(t, prof.numbers("nominal"), black(plot::LineStyle::Dashed, "eq. (4), paper"));
   a.plot(t, prof.numbers("eq4"), black(plot::LineStyle::Solid, "eq. (4), least μ"));
-  a.plot(t, prof.numbers("spline"),
-         {.color = plot::palette::vermillion, .width = 1.1, .line = plot::LineStyle::Solid, .label = "Bézier, least μ"});
+  a.plot(
+      t, prof.numbers("spline"),
+      {.color = plot::palette::vermillion, .width = 1.1, .line = plot::LineStyle::Solid, .label = "Bézier, least μ"});
   a.set_xlim(t.front(), t.back()).set_xlabel("Time [s]").set_ylabel("Flexion θ<sub>3</sub> − θ<sub>2</sub> [rad]");
   a.legend();
 
@@ -34,11 +35,17 @@ void optimize_render(const Spec& spec, const std::string& data_dir, const std::s
   for (std::size_t i = 0; i < speed.size(); ++i)
     if (feasible[i] == 1.0) fv.push_back(speed[i]), fm.push_back(mu[i]);
   b.plot(fv, fm,
-         {.color = plot::palette::black, .width = 0.9, .marker = plot::Marker::Circle, .label = "least μ at V̄ ≥ V<sub>min</sub>"});
+         {.color = plot::palette::black,
+          .width = 0.9,
+          .marker = plot::Marker::Circle,
+          .label = "least μ at V̄ ≥ V<sub>min</sub>"});
   const std::vector<double> vx{pareto_side.at("optimum_speed").get<double>()},
       vy{pareto_side.at("optimum_mu").get<double>()};
-  b.scatter(vx, vy, {.color = plot::palette::vermillion, .marker = plot::Marker::Diamond, .marker_size = 6.0,
-                     .label = "least μ, no speed limit"});
+  b.scatter(vx, vy,
+            {.color = plot::palette::vermillion,
+             .marker = plot::Marker::Diamond,
+             .marker_size = 6.0,
+             .label = "least μ, no speed limit"});
   b.set_xlabel("Walking speed V̄ [m/s]").set_ylabel("Specific resistance μ").legend();
 
   const auto tg = gait.numbers("t"), step = gait.numbers("step");

@@ -30,8 +30,11 @@ void plot_branch(plot::Axes& ax, const std::vector<double>& x, const std::vector
     // Runs share their end point, so that the line is unbroken across a change of stability.
     const std::size_t end = std::min(j + 2, x.size());
     std::vector<double> xs(x.begin() + i, x.begin() + end), ys(y.begin() + i, y.begin() + end);
-    ax.plot(xs, ys, {.color = color, .width = 1.0, .line = stable[i] ? plot::LineStyle::Solid : plot::LineStyle::Dashed,
-                     .label = !labelled && stable[i] ? label : std::string()});
+    ax.plot(xs, ys,
+            {.color = color,
+             .width = 1.0,
+             .line = stable[i] ? plot::LineStyle::Solid : plot::LineStyle::Dashed,
+             .label = !labelled && stable[i] ? label : std::string()});
     labelled = labelled || stable[i];
     i = j + 1;
   }
@@ -57,8 +60,12 @@ void orbit_render(const Spec& spec, const std::string& data_dir, const std::stri
     std::vector<double> xs, ys;
     for (std::size_t i = 0; i < d.rows(); ++i)
       if (std::abs(R[i] - radii[k]) < 1e-9 && std::isfinite(y[i])) xs.push_back(x[i]), ys.push_back(y[i]);
-    ax.scatter(xs, ys, {.color = plot::palette::grey, .line = plot::LineStyle::None, .marker = plot::Marker::Circle,
-                        .marker_size = 1.2, .label = k == 0 ? "walk" : ""});
+    ax.scatter(xs, ys,
+               {.color = plot::palette::grey,
+                .line = plot::LineStyle::None,
+                .marker = plot::Marker::Circle,
+                .marker_size = 1.2,
+                .label = k == 0 ? "walk" : ""});
     // Branch lines: one per (period, point of the orbit).
     std::map<std::pair<int, int>, std::tuple<std::vector<double>, std::vector<double>, std::vector<bool>>> lines;
     for (std::size_t i = 0; i < br.rows(); ++i) {
@@ -75,7 +82,8 @@ void orbit_render(const Spec& spec, const std::string& data_dir, const std::stri
     }
     const nlohmann::json& info = side.at("per_radius").at(k);
     for (const auto& f : info.at("flips"))
-      ax.axvline(f.at("value").get<double>(), {.color = plot::palette::black, .width = 0.5, .line = plot::LineStyle::Dotted});
+      ax.axvline(f.at("value").get<double>(),
+                 {.color = plot::palette::black, .width = 0.5, .line = plot::LineStyle::Dotted});
     ax.set_xlim(side.at("from").get<double>(), side.at("to").get<double>());
     char title[48];
     std::snprintf(title, sizeof title, "<i>R</i> = %.2f m", radii[k]);
@@ -86,14 +94,19 @@ void orbit_render(const Spec& spec, const std::string& data_dir, const std::stri
     for (const char* side_name : {"lower", "upper"}) {
       if (!info.contains(side_name) || info.at(side_name).at("first_failing").is_null()) continue;
       const nlohmann::json& e = info.at(side_name);
-      ax.axvline(e.at("first_failing").get<double>(), {.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::DashDot});
+      ax.axvline(e.at("first_failing").get<double>(),
+                 {.color = plot::palette::grey, .width = 0.5, .line = plot::LineStyle::DashDot});
       // The lower end's outcome at the bottom right of its line, the upper end's at the top left
       // of its line: the two never meet.
       const bool lower = std::string(side_name) == "lower";
-      const double y_at = ys.empty() ? 0.0 : lower ? *std::min_element(ys.begin(), ys.end()) : *std::max_element(ys.begin(), ys.end());
+      const double y_at = ys.empty() ? 0.0
+                          : lower    ? *std::min_element(ys.begin(), ys.end())
+                                     : *std::max_element(ys.begin(), ys.end());
       ax.text(e.at("first_failing").get<double>(), y_at, e.at("why").get<std::string>(),
-              {.size = 5.5, .color = plot::palette::grey,
-               .anchor = lower ? plot::Anchor::BottomLeft : plot::Anchor::TopRight, .offset = {lower ? 2.0 : -2.0, 0.0}});
+              {.size = 5.5,
+               .color = plot::palette::grey,
+               .anchor = lower ? plot::Anchor::BottomLeft : plot::Anchor::TopRight,
+               .offset = {lower ? 2.0 : -2.0, 0.0}});
     }
     if (k == 0) ax.legend(legend_loc(spec));
   }

@@ -32,7 +32,7 @@ struct Placement {
 // A compass place as a text anchor, held a gap clear of the anchor point.
 Placement placement(const std::string& place) {
   static const std::pair<const char*, plot::Anchor> entries[] = {
-      {"e", plot::Anchor::Left},        {"ne", plot::Anchor::BottomLeft}, {"n", plot::Anchor::Bottom},
+      {"e", plot::Anchor::Left},         {"ne", plot::Anchor::BottomLeft}, {"n", plot::Anchor::Bottom},
       {"nw", plot::Anchor::BottomRight}, {"w", plot::Anchor::Right},       {"sw", plot::Anchor::TopRight},
       {"s", plot::Anchor::Top},          {"se", plot::Anchor::TopLeft},
   };
@@ -79,8 +79,8 @@ struct Pen {
   }
 };
 
-void stroke(const Pen& pen, const plot::Transform& t, const std::vector<Vec2>& pts, plot::LineStyle style,
-            double width, const plot::Color& color = plot::palette::black) {
+void stroke(const Pen& pen, const plot::Transform& t, const std::vector<Vec2>& pts, plot::LineStyle style, double width,
+            const plot::Color& color = plot::palette::black) {
   std::vector<plot::Point> at;
   for (const Vec2& v : pts) at.push_back(t(v.x, v.z));
   pen.record(at);
@@ -296,7 +296,8 @@ void schematic_render(const Spec& spec, const std::string& data_dir, const std::
       const auto at = e.rfind('@');
       const std::string place = at == std::string::npos ? "" : e.substr(at + 1);
       if (at == std::string::npos || (place != "c" && placement(place).anchor == plot::Anchor::Center))
-        throw std::runtime_error(spec.path() + ": plot.label_places: '" + e + "' is not label@place (e, ne, n, nw, w, sw, s, se, c)");
+        throw std::runtime_error(spec.path() + ": plot.label_places: '" + e +
+                                 "' is not label@place (e, ne, n, nw, w, sw, s, se, c)");
       pins[e.substr(0, at)] = place;
     }
   for (int p = 0; p < panels; ++p) {

@@ -13,8 +13,8 @@ void speed_radius_render(const Spec& spec, const std::string& data_dir, const st
   const nlohmann::json side = io::read_sidecar(path);
   const auto R = d.numbers("R");
   plot::Figure fig = make_figure(spec, 1, 2, side);
-  const plot::SeriesStyle style{.color = plot::palette::blue, .width = 0.8, .marker = plot::Marker::Circle,
-                                .marker_size = 1.4};
+  const plot::SeriesStyle style{
+      .color = plot::palette::blue, .width = 0.8, .marker = plot::Marker::Circle, .marker_size = 1.4};
   plot::Axes& speed = fig.add_panel(0, 0);
   speed.plot(R, d.numbers("speed"), style);
   speed.axvline(side.at("model").at("R").get<double>(),

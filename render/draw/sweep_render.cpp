@@ -52,8 +52,12 @@ void sweep_render(const Spec& spec, const std::string& data_dir, const std::stri
         char label[48];
         std::snprintf(label, sizeof label, "<i>R</i> = %.2f m", radii[k]);
         ax.scatter(xs, vs,
-                   {.color = plot::palette::black, .width = 0.6, .line = plot::LineStyle::None,
-                    .marker = markers[k % 3], .marker_size = 3.2, .marker_filled = false,
+                   {.color = plot::palette::black,
+                    .width = 0.6,
+                    .line = plot::LineStyle::None,
+                    .marker = markers[k % 3],
+                    .marker_size = 3.2,
+                    .marker_filled = false,
                     .label = p == legend_panel ? std::string(label) : std::string()});
       }
       ax.set_xlabel(axis_label(xname)).set_ylabel(axis_label(ys[p]));

@@ -40,8 +40,12 @@ void gsn_render(const Spec& spec, const std::string& data_dir, const std::string
           x.push_back(value[r]);
           y.push_back(gsn[r]);
         }
-      ax.plot(x, y, {.color = kRadiusColor[k], .width = 1.0, .marker = plot::Marker::Circle, .marker_size = 3.0,
-                     .label = p == 0 ? radius_label(radii[k]) : ""});
+      ax.plot(x, y,
+              {.color = kRadiusColor[k],
+               .width = 1.0,
+               .marker = plot::Marker::Circle,
+               .marker_size = 3.0,
+               .label = p == 0 ? radius_label(radii[k]) : ""});
     }
     ax.set_xlabel(xlabels[p]);
     if (p == 0) {
@@ -83,13 +87,22 @@ void mfpt_render(const Spec& spec, const std::string& data_dir, const std::strin
         yq.push_back(std::log10(qsd[r]));
       }
     }
-    ax.scatter(x, y, {.color = kRadiusColor[k], .marker = plot::Marker::Circle, .marker_size = 4.0,
-                      .label = radius_label(radii[k])});
+    ax.scatter(x, y,
+               {.color = kRadiusColor[k],
+                .marker = plot::Marker::Circle,
+                .marker_size = 4.0,
+                .label = radius_label(radii[k])});
     // The chain's two lines are named once: their colour is the radius's.
-    ax.plot(xm, ym, {.color = kRadiusColor[k], .width = 1.0, .line = plot::LineStyle::Dashed,
-                     .label = k == 0 ? "chain, from the gait" : ""});
-    ax.plot(xq, yq, {.color = kRadiusColor[k], .width = 0.8, .line = plot::LineStyle::Dotted,
-                     .label = k == 0 ? "chain, 1/(1 − λ<sub>2</sub>)" : ""});
+    ax.plot(xm, ym,
+            {.color = kRadiusColor[k],
+             .width = 1.0,
+             .line = plot::LineStyle::Dashed,
+             .label = k == 0 ? "chain, from the gait" : ""});
+    ax.plot(xq, yq,
+            {.color = kRadiusColor[k],
+             .width = 0.8,
+             .line = plot::LineStyle::Dotted,
+             .label = k == 0 ? "chain, 1/(1 − λ<sub>2</sub>)" : ""});
   }
   ax.set_xlabel("Terrain σ [mm]").set_ylabel("log<sub>10</sub> MFPT [steps]");
   ax.legend(legend_loc(spec));
@@ -117,8 +130,12 @@ void mfpt_render(const Spec& spec, const std::string& data_dir, const std::strin
     }
     char label[96];
     std::snprintf(label, sizeof label, "%s, μ = %.4f", titles[k], mu);
-    bx.plot(x, y, {.color = kRadiusColor[2 * k], .width = 1.0, .marker = plot::Marker::Circle, .marker_size = 3.0,
-                   .label = label});
+    bx.plot(x, y,
+            {.color = kRadiusColor[2 * k],
+             .width = 1.0,
+             .marker = plot::Marker::Circle,
+             .marker_size = 3.0,
+             .label = label});
   }
   bx.set_xlabel("Terrain σ [mm]").set_ylabel("log<sub>10</sub> MFPT [steps]");
   bx.legend(legend_loc(spec));

@@ -65,7 +65,8 @@ Axes& Axes::set_ylim(double lo, double hi) {
   return *this;
 }
 Axes& Axes::set_margin(double fraction) {
-  if (!(fraction >= 0.0 && fraction < 1.0)) throw std::invalid_argument("kneewalk::plot: set_margin needs 0 <= fraction < 1");
+  if (!(fraction >= 0.0 && fraction < 1.0))
+    throw std::invalid_argument("kneewalk::plot: set_margin needs 0 <= fraction < 1");
   margin_ = fraction;
   return *this;
 }
@@ -154,10 +155,10 @@ Axes::Scale Axes::resolve(const Rect& area, const detail::TextRenderer& text, co
     const Anchor a = aspect_anchor_;
     const int keep_x = (a == Anchor::TopLeft || a == Anchor::Left || a == Anchor::BottomLeft)      ? -1
                        : (a == Anchor::TopRight || a == Anchor::Right || a == Anchor::BottomRight) ? 1
-                                                                                                    : 0;
+                                                                                                   : 0;
     const int keep_y = (a == Anchor::BottomLeft || a == Anchor::Bottom || a == Anchor::BottomRight) ? -1
                        : (a == Anchor::TopLeft || a == Anchor::Top || a == Anchor::TopRight)        ? 1
-                                                                                                     : 0;
+                                                                                                    : 0;
     xr = grow(xr, area.w / s, keep_x);
     yr = grow(yr, area.h / s, keep_y);
   }
@@ -221,8 +222,10 @@ Axes::Arranged Axes::arrange(const Scale& sc, const detail::TextRenderer& text, 
     std::vector<Segment> segs;
     a->lines(t, segs);
     for (const Segment& s : segs) {
-      if (!a->clipped()) out.lines.push_back(s);
-      else if (const auto c = clip(s, area)) out.lines.push_back(*c);
+      if (!a->clipped())
+        out.lines.push_back(s);
+      else if (const auto c = clip(s, area))
+        out.lines.push_back(*c);
     }
     std::vector<Point> pts;
     std::vector<double> radius;

@@ -42,11 +42,11 @@ struct DataBox {
 
 // What one panel drew, in figure points: the plot's own geometry, for tests of placement.
 struct PanelGeometry {
-  Rect plot;                    // the plotting area
-  std::optional<Rect> legend;   // the legend box, when there is one
-  std::vector<Point> samples;   // every data sample of its series inside the plotting area
-  std::vector<Segment> lines;   // every drawn line piece (series, reference lines, custom obstacles)
-  std::vector<Rect> labels;     // the box of every text and annotation label
+  Rect plot;                            // the plotting area
+  std::optional<Rect> legend;           // the legend box, when there is one
+  std::vector<Point> samples;           // every data sample of its series inside the plotting area
+  std::vector<Segment> lines;           // every drawn line piece (series, reference lines, custom obstacles)
+  std::vector<Rect> labels;             // the box of every text and annotation label
   std::vector<std::string> label_text;  // their markup, in the same order
 };
 
@@ -100,8 +100,7 @@ class Axes {
   void image(const Raster& raster, Interval x, Interval y);
   void text(double x, double y, std::string markup, TextStyle style = {});
   // Text at `text_at` with an arrow from its box to `target` (data coordinates).
-  void annotate(std::string markup, Point text_at, Point target, TextStyle style = {},
-                ArrowStyle arrow = {});
+  void annotate(std::string markup, Point text_at, Point target, TextStyle style = {}, ArrowStyle arrow = {});
   // `extent`, when given, takes part in autoscaling. `lines`, when given, says what the drawing
   // strokes, which legends and avoiding labels keep clear of.
   void custom(DrawFn draw, std::optional<DataBox> extent = {}, LinesFn lines = {});

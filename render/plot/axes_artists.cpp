@@ -92,7 +92,8 @@ class Series final : public Artist {
   void lines(const Transform& t, std::vector<Segment>& out) const override {
     if (s_.line != LineStyle::None)
       for (std::size_t i = 1; i < x_.size(); ++i)
-        if (std::isfinite(x_[i - 1] + y_[i - 1] + x_[i] + y_[i])) out.push_back({t(x_[i - 1], y_[i - 1]), t(x_[i], y_[i])});
+        if (std::isfinite(x_[i - 1] + y_[i - 1] + x_[i] + y_[i]))
+          out.push_back({t(x_[i - 1], y_[i - 1]), t(x_[i], y_[i])});
     // A marker is a small box of lines a label must not sit on.
     if (s_.marker == Marker::None) return;
     const double h = s_.marker_size / 2;
@@ -145,7 +146,8 @@ class RefLine final : public Artist {
 
 class Fill final : public Artist {
  public:
-  Fill(std::vector<double> x, std::vector<double> y, FillStyle s) : x_(std::move(x)), y_(std::move(y)), s_(std::move(s)) {}
+  Fill(std::vector<double> x, std::vector<double> y, FillStyle s)
+      : x_(std::move(x)), y_(std::move(y)), s_(std::move(s)) {}
   std::optional<Interval> extent(bool x_axis) const override { return finite_range(x_axis ? x_ : y_); }
   std::optional<LegendEntry> legend() const override {
     if (s_.label.empty()) return std::nullopt;

@@ -32,7 +32,7 @@ struct DrawContext {
 
 // A label an artist asks to place: its point [pt] and how it may move.
 struct LabelRequest {
-  Point at;  // the anchor point, offset applied
+  Point at;     // the anchor point, offset applied
   Point point;  // the point itself, before any offset
   std::string markup;
   TextStyle style;
@@ -68,13 +68,12 @@ void paint_fill(cairo_t* cr, const FillStyle& s);
 // Ticks for one axis over range `r`, `length` points long: the manual ones inside the range,
 // or else the densest nice set whose labels do not collide. `labels` gets their text.
 std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Interval r, double length,
-                               bool horizontal, const TextRenderer& text, const TextFont& font,
-                               TickLabels& labels);
+                               bool horizontal, const TextRenderer& text, const TextFont& font, TickLabels& labels);
 
 // The box of every artist's label, in the order added (none for an artist without one); those
 // that avoid keep clear of `lines`, of the earlier labels and of the plotting area's edge.
-std::vector<std::optional<Rect>> place_labels(const std::vector<std::unique_ptr<Artist>>& artists,
-                                              const Transform& t, const std::vector<Segment>& lines,
-                                              const TextRenderer& text, const Theme& theme);
+std::vector<std::optional<Rect>> place_labels(const std::vector<std::unique_ptr<Artist>>& artists, const Transform& t,
+                                              const std::vector<Segment>& lines, const TextRenderer& text,
+                                              const Theme& theme);
 
 }  // namespace kneewalk::plot::detail

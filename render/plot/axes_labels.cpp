@@ -33,14 +33,13 @@ std::vector<Anchor> ring_from(Anchor preferred) {
   return out;
 }
 
-
 }  // namespace
 
 namespace detail {
 
-std::vector<std::optional<Rect>> place_labels(const std::vector<std::unique_ptr<Artist>>& artists,
-                                              const Transform& t, const std::vector<Segment>& lines,
-                                              const TextRenderer& text, const Theme& theme) {
+std::vector<std::optional<Rect>> place_labels(const std::vector<std::unique_ptr<Artist>>& artists, const Transform& t,
+                                              const std::vector<Segment>& lines, const TextRenderer& text,
+                                              const Theme& theme) {
   const Rect& area = t.area();
   std::vector<std::optional<Rect>> placed(artists.size());
   constexpr double kClear = 0.5;  // [pt] kept between a label and a line

@@ -52,7 +52,8 @@ void Axes::place_legend(const Scale& sc, const detail::TextRenderer& text, const
   };
   auto badness = [&](const Rect& box) {
     int bad = 0;
-    for (std::size_t k = 0; k < out.samples.size(); ++k) bad += inside(out.samples[k], inflated(box, out.sample_radius[k] + 1.0));
+    for (std::size_t k = 0; k < out.samples.size(); ++k)
+      bad += inside(out.samples[k], inflated(box, out.sample_radius[k] + 1.0));
     for (const Segment& s : out.lines) bad += crosses(s, box);
     for (const Rect& l : labels) bad += l.overlaps(box);
     return bad;

@@ -16,8 +16,7 @@ namespace kneewalk::plot {
 namespace detail {
 
 std::vector<double> pick_ticks(const std::optional<std::vector<double>>& manual, Interval r, double length,
-                               bool horizontal, const TextRenderer& text, const TextFont& font,
-                               TickLabels& labels) {
+                               bool horizontal, const TextRenderer& text, const TextFont& font, TickLabels& labels) {
   std::vector<double> ticks;
   if (manual) {
     const double tol = 1e-9 * r.span();
@@ -133,8 +132,7 @@ void Axes::draw_axes(cairo_t* cr, const Scale& sc, const detail::TextRenderer& t
     for (std::size_t i = 0; i < sc.xticks.size(); ++i)
       text.draw(sc.xlabels[i], tick_font, {t.to_x(sc.xticks[i]), a.bottom() + gap}, Anchor::Top, theme.frame_color);
     const double below = a.bottom() + gap + max_size(sc.xlabels, text, tick_font).h + theme.pad;
-    if (!x_.label.empty())
-      text.draw(x_.label, label_font, {a.x + a.w / 2, below}, Anchor::Top, theme.frame_color);
+    if (!x_.label.empty()) text.draw(x_.label, label_font, {a.x + a.w / 2, below}, Anchor::Top, theme.frame_color);
     // On the axis label's line, at the right end, as journals place it.
     if (!sc.xmultiplier.empty())
       text.draw(sc.xmultiplier, tick_font, {a.right(), below}, Anchor::TopRight, theme.frame_color);
@@ -150,8 +148,8 @@ void Axes::draw_axes(cairo_t* cr, const Scale& sc, const detail::TextRenderer& t
     if (!y_.label.empty()) {
       const double w = max_size(sc.ylabels, text, tick_font).w;
       // Rotated a quarter turn: the text's bottom edge faces the axis.
-      text.draw(y_.label, label_font, {a.x - gap - w - theme.pad, a.y + a.h / 2}, Anchor::Bottom,
-                theme.frame_color, std::numbers::pi / 2);
+      text.draw(y_.label, label_font, {a.x - gap - w - theme.pad, a.y + a.h / 2}, Anchor::Bottom, theme.frame_color,
+                std::numbers::pi / 2);
     }
     if (!sc.ymultiplier.empty())
       text.draw(sc.ymultiplier, tick_font, {a.x, a.y - theme.pad}, Anchor::BottomLeft, theme.frame_color);

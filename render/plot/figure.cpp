@@ -34,7 +34,8 @@ std::vector<double> checked_ratios(std::vector<double> r, int n, const char* wha
 }
 
 // Offsets and lengths of n tracks sharing `length` by `ratios`, `gap` apart.
-std::vector<std::pair<double, double>> tracks(double start, double length, double gap, const std::vector<double>& ratios) {
+std::vector<std::pair<double, double>> tracks(double start, double length, double gap,
+                                              const std::vector<double>& ratios) {
   const double total = std::accumulate(ratios.begin(), ratios.end(), 0.0);
   const double usable = length - gap * (static_cast<double>(ratios.size()) - 1);
   std::vector<std::pair<double, double>> out;
@@ -59,13 +60,17 @@ Format format_for(const std::filesystem::path& path) {
   if (ext == ".png") return Format::Png;
   if (ext == ".pdf") return Format::Pdf;
   if (ext == ".svg") return Format::Svg;
-  throw std::invalid_argument("kneewalk::plot: cannot save '" + path.string() + "': " +
-                              (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") +
+  throw std::invalid_argument("kneewalk::plot: cannot save '" + path.string() +
+                              "': " + (ext.empty() ? std::string("no extension") : "unknown extension '" + ext + "'") +
                               " (use .png, .pdf or .svg)");
 }
 
 Figure::Figure(PhysicalSize size, int rows, int cols)
-    : size_(size), rows_(rows), cols_(cols), width_ratios_(std::max(cols, 1), 1.0), height_ratios_(std::max(rows, 1), 1.0) {
+    : size_(size),
+      rows_(rows),
+      cols_(cols),
+      width_ratios_(std::max(cols, 1), 1.0),
+      height_ratios_(std::max(rows, 1), 1.0) {
   if (!(std::isfinite(size.width_pt) && size.width_pt > 0 && std::isfinite(size.height_pt) && size.height_pt > 0))
     throw std::invalid_argument("kneewalk::plot: figure size must be positive");
   if (rows < 1 || cols < 1) throw std::invalid_argument("kneewalk::plot: figure grid needs rows, cols >= 1");
@@ -80,8 +85,8 @@ Figure& Figure::operator=(Figure&&) noexcept = default;
 
 Axes& Figure::add_panel(int row, int col, int row_span, int col_span) {
   if (row < 0 || col < 0 || row_span < 1 || col_span < 1 || row + row_span > rows_ || col + col_span > cols_)
-    throw std::out_of_range("kneewalk::plot: panel outside the " + std::to_string(rows_) + "x" +
-                            std::to_string(cols_) + " grid");
+    throw std::out_of_range("kneewalk::plot: panel outside the " + std::to_string(rows_) + "x" + std::to_string(cols_) +
+                            " grid");
   for (const Panel& p : panels_) {
     const bool rows_meet = row < p.row + p.row_span && p.row < row + row_span;
     const bool cols_meet = col < p.col + p.col_span && p.col < col + col_span;
@@ -134,7 +139,8 @@ Figure& Figure::set_date(std::string iso8601) {
 
 std::string Figure::panel_label(std::size_t index) const {
   std::string letters;
-  for (std::size_t n = index + 1; n > 0; n = (n - 1) / 26) letters.insert(letters.begin(), static_cast<char>('a' + (n - 1) % 26));
+  for (std::size_t n = index + 1; n > 0; n = (n - 1) / 26)
+    letters.insert(letters.begin(), static_cast<char>('a' + (n - 1) % 26));
   return "(" + letters + ")";
 }
 
@@ -160,8 +166,7 @@ std::vector<Figure::Plan> Figure::plan(const detail::TextRenderer& text) const {
   // Room the figure itself needs in each cell: the corner label or the caption.
   std::vector<double> label_top(n, 0.0), caption_bottom(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (labels_ == PanelLabels::Corner)
-      label_top[i] = text.measure(panel_label(i), label_font).h + theme_.pad;
+    if (labels_ == PanelLabels::Corner) label_top[i] = text.measure(panel_label(i), label_font).h + theme_.pad;
     if (labels_ == PanelLabels::Caption) {
       const detail::TextFont f{theme_.font_family, theme_.font_size, false, cell[i].w};
       caption_bottom[i] = text.measure("<b>" + panel_label(i) + "</b> " + panels_[i].axes->caption_, f).h + theme_.pad;
@@ -197,7 +202,8 @@ std::vector<Figure::Plan> Figure::plan(const detail::TextRenderer& text) const {
     bool settled = true;
     for (std::size_t i = 0; i < n; ++i) {
       const Rect& c = cell[i];
-      const Rect area{c.x + in[i].left, c.y + in[i].top, c.w - in[i].left - in[i].right, c.h - in[i].top - in[i].bottom};
+      const Rect area{c.x + in[i].left, c.y + in[i].top, c.w - in[i].left - in[i].right,
+                      c.h - in[i].top - in[i].bottom};
       if (area.w <= 1.0 || area.h <= 1.0)
         throw std::runtime_error("kneewalk::plot: panel " + panel_label(i) +
                                  " has no room left for its plotting area; enlarge the figure");
@@ -220,7 +226,8 @@ std::vector<PanelLayout> Figure::layout() const {
   const detail::TextRenderer text(cr.get());
   std::vector<PanelLayout> out;
   for (Plan& p : plan(text))
-    out.push_back({p.cell, p.scale.transform.area(), p.scale.transform, std::move(p.scale.xticks), std::move(p.scale.yticks)});
+    out.push_back(
+        {p.cell, p.scale.transform.area(), p.scale.transform, std::move(p.scale.xticks), std::move(p.scale.yticks)});
   return out;
 }
 

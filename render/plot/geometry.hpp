@@ -23,12 +23,8 @@ struct Rect {
 
   double right() const { return x + w; }
   double bottom() const { return y + h; }
-  bool contains(const Rect& o) const {
-    return o.x >= x && o.y >= y && o.right() <= right() && o.bottom() <= bottom();
-  }
-  bool overlaps(const Rect& o) const {
-    return o.x < right() && x < o.right() && o.y < bottom() && y < o.bottom();
-  }
+  bool contains(const Rect& o) const { return o.x >= x && o.y >= y && o.right() <= right() && o.bottom() <= bottom(); }
+  bool overlaps(const Rect& o) const { return o.x < right() && x < o.right() && o.y < bottom() && y < o.bottom(); }
 };
 
 // A straight piece of a drawn line [pt].
@@ -50,8 +46,10 @@ inline std::optional<std::pair<double, double>> clip_interval(const Segment& s, 
       continue;
     }
     const double t = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (interior ? t0 >= t1 : t0 > t1) return std::nullopt;
   }
   return std::pair{t0, t1};
@@ -60,10 +58,11 @@ inline std::optional<std::pair<double, double>> clip_interval(const Segment& s, 
 // Whether the segment passes through the rectangle's interior.
 inline bool crosses(const Segment& s, const Rect& r) { return clip_interval(s, r, true).has_value(); }
 
-inline bool inside(const Point& p, const Rect& r) { return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom(); }
+inline bool inside(const Point& p, const Rect& r) {
+  return p.x > r.x && p.x < r.right() && p.y > r.y && p.y < r.bottom();
+}
 
 inline Rect inflated(const Rect& r, double by) { return {r.x - by, r.y - by, r.w + 2 * by, r.h + 2 * by}; }
-
 
 // Where a text's bounding box is pinned to its position.
 enum class Anchor { TopLeft, Top, TopRight, Left, Center, Right, BottomLeft, Bottom, BottomRight };

@@ -34,13 +34,12 @@ SurfacePtr load_argb(const std::string& path) {
 
 std::uint32_t* row(cairo_surface_t* s, int y) {
   return reinterpret_cast<std::uint32_t*>(cairo_image_surface_get_data(s) +
-                                                static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s));
+                                          static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(s));
 }
 
 }  // namespace
 
-ImageDiff compare_png(const std::string& a, const std::string& b, int channel_threshold,
-                      const std::string& diff_out) {
+ImageDiff compare_png(const std::string& a, const std::string& b, int channel_threshold, const std::string& diff_out) {
   const SurfacePtr sa = load_argb(a);
   const SurfacePtr sb = load_argb(b);
   ImageDiff d;
@@ -64,7 +63,8 @@ ImageDiff compare_png(const std::string& a, const std::string& b, int channel_th
     for (int x = 0; x < d.width; ++x) {
       int worst = 0;
       for (int shift = 0; shift < 32; shift += 8) {
-        const int delta = std::abs(static_cast<int>((ra[x] >> shift) & 0xff) - static_cast<int>((rb[x] >> shift) & 0xff));
+        const int delta =
+            std::abs(static_cast<int>((ra[x] >> shift) & 0xff) - static_cast<int>((rb[x] >> shift) & 0xff));
         sum += delta;
         if (delta > worst) worst = delta;
       }

@@ -37,8 +37,7 @@ std::string encode_png(cairo_surface_t* surface) {
   std::string png;
   const cairo_status_t status = cairo_surface_write_to_png_stream(surface, append_to_string, &png);
   if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(std::string("kneewalk::plot: PNG encoding failed: ") +
-                             cairo_status_to_string(status));
+    throw std::runtime_error(std::string("kneewalk::plot: PNG encoding failed: ") + cairo_status_to_string(status));
   return png;
 }
 

@@ -45,7 +45,8 @@ std::vector<Vec2> sole_outline(const LegPose& leg, double half_span, int segment
   std::vector<Vec2> out;
   for (int i = 0; i <= segments; ++i) {
     const double a = down - half_span + 2 * half_span * i / segments;
-    out.push_back({leg.foot_centre.x + leg.foot_radius * std::sin(a), leg.foot_centre.z + leg.foot_radius * std::cos(a)});
+    out.push_back(
+        {leg.foot_centre.x + leg.foot_radius * std::sin(a), leg.foot_centre.z + leg.foot_radius * std::cos(a)});
   }
   return out;
 }
@@ -113,7 +114,8 @@ void draw_sticks(Axes& ax, std::span<const WalkerPose> poses, const StickStyle& 
   auto lines = [placed, style](const Transform& t) {
     std::vector<Segment> out;
     auto add = [&](const std::vector<Vec2>& pts) {
-      for (std::size_t i = 1; i < pts.size(); ++i) out.push_back({t(pts[i - 1].x, pts[i - 1].z), t(pts[i].x, pts[i].z)});
+      for (std::size_t i = 1; i < pts.size(); ++i)
+        out.push_back({t(pts[i - 1].x, pts[i - 1].z), t(pts[i].x, pts[i].z)});
     };
     if (style.show_ground) out.push_back({{t.area().x, t.to_y(0.0)}, {t.area().right(), t.to_y(0.0)}});
     std::vector<Vec2> hips;
@@ -157,7 +159,8 @@ void draw_sticks(Axes& ax, std::span<const WalkerPose> poses, const StickStyle& 
             }
           }
           if (style.hip_path)
-            detail::draw_marker(cr, Marker::Circle, t(pose.legs[0].hip.x, pose.legs[0].hip.z), style.mass_size, style.color, true);
+            detail::draw_marker(cr, Marker::Circle, t(pose.legs[0].hip.x, pose.legs[0].hip.z), style.mass_size,
+                                style.color, true);
           if (!style.show_masses) continue;
           for (const PointMass& m : pose.masses)
             detail::draw_marker(cr, Marker::Circle, t(m.pos.x, m.pos.z), style.mass_size, style.color, true);

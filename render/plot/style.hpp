@@ -51,20 +51,20 @@ enum class Marker { None, Circle, Square, Diamond, Triangle };
 // Lines, marker series and reference lines.
 struct SeriesStyle {
   std::optional<Color> color{};  // unset: the axes' next palette::cycle colour
-  double width = 1.0;          // line width [pt]
+  double width = 1.0;            // line width [pt]
   LineStyle line = LineStyle::Solid;
   Marker marker = Marker::None;
-  double marker_size = 4.0;    // marker extent [pt]
-  bool marker_filled = true;   // false: outline only
-  std::string label{};         // legend entry (Pango markup); empty: not in the legend
+  double marker_size = 4.0;   // marker extent [pt]
+  bool marker_filled = true;  // false: outline only
+  std::string label{};        // legend entry (Pango markup); empty: not in the legend
 };
 
 // Filled regions (fill_between, polygons).
 struct FillStyle {
   std::optional<Color> color{};  // unset: the axes' next palette::cycle colour
-  double opacity = 0.3;        // multiplies the colour's alpha
-  std::optional<Color> edge{};  // outline colour; unset: no outline
-  double edge_width = 0.5;     // [pt]
+  double opacity = 0.3;          // multiplies the colour's alpha
+  std::optional<Color> edge{};   // outline colour; unset: no outline
+  double edge_width = 0.5;       // [pt]
   std::string label{};
 };
 
@@ -95,17 +95,17 @@ struct Theme {
   std::string font_family = "DejaVu Sans";  // the only family the private font set holds
   double font_size = 8.0;                   // axis labels, titles, legends, annotations
   double tick_font_size = 7.0;
-  double panel_label_size = 9.0;            // "(a)", bold
+  double panel_label_size = 9.0;  // "(a)", bold
   double frame_width = 0.6;
   double tick_length = 3.0;
   double tick_width = 0.6;
   double grid_width = 0.4;
   Color grid_color = Color::hex(0xdddddd);
   Color frame_color = palette::black;
-  double pad = 2.5;      // between ticks, tick labels, axis labels [pt]
-  double margin = 4.0;   // around the whole figure [pt]
-  double hspace = 8.0;   // between panel cells, horizontally [pt]
-  double vspace = 8.0;   // between panel cells, vertically [pt]
+  double pad = 2.5;     // between ticks, tick labels, axis labels [pt]
+  double margin = 4.0;  // around the whole figure [pt]
+  double hspace = 8.0;  // between panel cells, horizontally [pt]
+  double vspace = 8.0;  // between panel cells, vertically [pt]
 };
 
 }  // namespace kneewalk::plot

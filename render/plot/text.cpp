@@ -35,8 +35,8 @@ FcConfig* dejavu_config() {
     }
     if (!found) {
       if (c) FcConfigDestroy(c);
-      throw std::runtime_error(std::string("kneewalk::plot: no \"DejaVu Sans\" font in ") +
-                               KNEEWALK_PLOT_FONT_DIR + " (install fonts-dejavu-core)");
+      throw std::runtime_error(std::string("kneewalk::plot: no \"DejaVu Sans\" font in ") + KNEEWALK_PLOT_FONT_DIR +
+                               " (install fonts-dejavu-core)");
     }
     return c;
   }();
@@ -140,12 +140,11 @@ TextSize TextRenderer::measure(const std::string& markup, const TextFont& font) 
   PangoRectangle logical;
   pango_layout_get_extents(l, nullptr, &logical);
   g_object_unref(l);
-  return {static_cast<double>(logical.width) / PANGO_SCALE,
-          static_cast<double>(logical.height) / PANGO_SCALE};
+  return {static_cast<double>(logical.width) / PANGO_SCALE, static_cast<double>(logical.height) / PANGO_SCALE};
 }
 
-void TextRenderer::draw(const std::string& markup, const TextFont& font, Point at, Anchor anchor,
-                        const Color& color, double angle) const {
+void TextRenderer::draw(const std::string& markup, const TextFont& font, Point at, Anchor anchor, const Color& color,
+                        double angle) const {
   PangoLayout* l = layout(markup, font);
   PangoRectangle logical;
   pango_layout_get_extents(l, nullptr, &logical);
@@ -169,15 +168,27 @@ Point anchor_offset(Anchor a, TextSize s) {
   double fx = 0.5;
   double fy = 0.5;
   switch (a) {
-    case Anchor::TopLeft: fx = 0.0; fy = 0.0; break;
+    case Anchor::TopLeft:
+      fx = 0.0;
+      fy = 0.0;
+      break;
     case Anchor::Top: fy = 0.0; break;
-    case Anchor::TopRight: fx = 1.0; fy = 0.0; break;
+    case Anchor::TopRight:
+      fx = 1.0;
+      fy = 0.0;
+      break;
     case Anchor::Left: fx = 0.0; break;
     case Anchor::Center: break;
     case Anchor::Right: fx = 1.0; break;
-    case Anchor::BottomLeft: fx = 0.0; fy = 1.0; break;
+    case Anchor::BottomLeft:
+      fx = 0.0;
+      fy = 1.0;
+      break;
     case Anchor::Bottom: fy = 1.0; break;
-    case Anchor::BottomRight: fx = 1.0; fy = 1.0; break;
+    case Anchor::BottomRight:
+      fx = 1.0;
+      fy = 1.0;
+      break;
   }
   return {-fx * s.w, -fy * s.h};
 }

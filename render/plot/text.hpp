@@ -47,8 +47,8 @@ class TextRenderer {
   TextSize measure(const std::string& markup, const TextFont& font) const;
   // Draws with the text's bounding box pinned at `at` by `anchor`, after
   // rotating by `angle` radians (counter-clockwise on the page) about `at`.
-  void draw(const std::string& markup, const TextFont& font, Point at, Anchor anchor,
-            const Color& color, double angle = 0.0) const;
+  void draw(const std::string& markup, const TextFont& font, Point at, Anchor anchor, const Color& color,
+            double angle = 0.0) const;
 
  private:
   PangoLayout* layout(const std::string& markup, const TextFont& font) const;

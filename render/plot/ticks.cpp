@@ -19,9 +19,8 @@ double multiple(long long i, int m, int k) {
 int decimals_needed(const std::vector<double>& values, double scale) {
   for (int d = 0; d < 12; ++d) {
     const double q = std::pow(10.0, d);
-    const bool exact = std::all_of(values.begin(), values.end(), [&](double v) {
-      return std::abs(std::round(v * q) / q - v) <= 1e-9 * scale;
-    });
+    const bool exact = std::all_of(values.begin(), values.end(),
+                                   [&](double v) { return std::abs(std::round(v * q) / q - v) <= 1e-9 * scale; });
     if (exact) return d;
   }
   return 12;

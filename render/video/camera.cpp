@@ -22,10 +22,8 @@ Mat4 look_at(const Vec3& eye, const Vec3& centre, const Vec3& up) {
   const Vec3 s = unit_vector(f.cross(up));
   const Vec3 u = s.cross(f);
   Mat4 m;
-  m << s.x(), s.y(), s.z(), -s.dot(eye),
-       u.x(), u.y(), u.z(), -u.dot(eye),
-      -f.x(), -f.y(), -f.z(), f.dot(eye),
-       0, 0, 0, 1;
+  m << s.x(), s.y(), s.z(), -s.dot(eye), u.x(), u.y(), u.z(), -u.dot(eye), -f.x(), -f.y(), -f.z(), f.dot(eye), 0, 0, 0,
+      1;
   return m;
 }
 
@@ -49,14 +47,12 @@ Mat4 flatten_onto_ground(const Vec3& toward_light) {
 }
 
 Vec3 orbit_eye(const Vec3& target, double distance, double yaw, double pitch) {
-  return target + distance * Vec3(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch),
-                                  std::sin(pitch));
+  return target + distance * Vec3(std::sin(yaw) * std::cos(pitch), -std::cos(yaw) * std::cos(pitch), std::sin(pitch));
 }
 
 double horizon_ndc(double pitch, double fovy) { return std::tan(pitch) / std::tan(0.5 * fovy); }
 
-std::optional<Eigen::Vector2d> project_to_pixel(const Mat4& view_projection, const Vec3& p,
-                                                int width, int height) {
+std::optional<Eigen::Vector2d> project_to_pixel(const Mat4& view_projection, const Vec3& p, int width, int height) {
   const Eigen::Vector4d clip = view_projection * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
   const double w = clip.w();
   if (!(w > 1e-9)) return std::nullopt;

@@ -45,7 +45,6 @@ double horizon_ndc(double pitch, double fovy);
 
 // The pixel (x right, y down, pixel edges at whole numbers) where `p` lands in a width x height
 // frame through `view_projection`; none when `p` is not in front of the camera.
-std::optional<Eigen::Vector2d> project_to_pixel(const Mat4& view_projection, const Vec3& p,
-                                                int width, int height);
+std::optional<Eigen::Vector2d> project_to_pixel(const Mat4& view_projection, const Vec3& p, int width, int height);
 
 }  // namespace kneewalk::video

@@ -30,18 +30,14 @@ namespace {
 
 constexpr const char* kWho = "VideoEncoder";
 
-[[noreturn]] void bad(const std::string& msg) {
-  throw std::invalid_argument(std::string(kWho) + ": " + msg);
-}
+[[noreturn]] void bad(const std::string& msg) { throw std::invalid_argument(std::string(kWho) + ": " + msg); }
 
 void validate(const std::string& path, int width, int height, double fps, const EncoderOptions& o) {
   auto check_size = [](const char* name, int v) {
     if (v <= 0) bad(std::string(name) + " " + std::to_string(v) + " must be positive");
-    if (v % 2 != 0)
-      bad(std::string(name) + " " + std::to_string(v) + " must be even (yuv420p halves chroma)");
+    if (v % 2 != 0) bad(std::string(name) + " " + std::to_string(v) + " must be even (yuv420p halves chroma)");
     if (v > kMaxVideoSize)
-      bad(std::string(name) + " " + std::to_string(v) + " exceeds the maximum " +
-          std::to_string(kMaxVideoSize));
+      bad(std::string(name) + " " + std::to_string(v) + " exceeds the maximum " + std::to_string(kMaxVideoSize));
   };
   check_size("width", width);
   check_size("height", height);
@@ -57,10 +53,8 @@ void validate(const std::string& path, int width, int height, double fps, const 
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) bad("output path '" + path + "' is a directory");
-  const fs::path dir =
-      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    bad("'" + dir.string() + "' is not a directory");
+  const fs::path dir = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) bad("'" + dir.string() + "' is not a directory");
   if (!fs::is_directory(dir, ec)) bad("directory '" + dir.string() + "' does not exist");
   if (access(dir.c_str(), W_OK) != 0)
     bad("directory '" + dir.string() + "' is not writable (" + std::strerror(errno) + ")");
@@ -82,9 +76,7 @@ struct VideoEncoder::Impl {
   int64_t next_pts = 0;
   enum class State { Open, Finished, Failed } state = State::Open;
 
-  ~Impl() {
-    release();
-  }
+  ~Impl() { release(); }
 
   void release() {
     sws_freeContext(sws);
@@ -124,16 +116,13 @@ struct VideoEncoder::Impl {
 
   void require_open(const char* call) const {
     if (state == State::Finished)
-      throw std::logic_error(std::string(kWho) + ": " + call + " after finish() for '" + path +
-                             "'");
+      throw std::logic_error(std::string(kWho) + ": " + call + " after finish() for '" + path + "'");
     if (state == State::Failed)
-      throw std::logic_error(std::string(kWho) + ": " + call + " after an earlier error for '" +
-                             path + "'");
+      throw std::logic_error(std::string(kWho) + ": " + call + " after an earlier error for '" + path + "'");
   }
 };
 
-VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps,
-                           const EncoderOptions& options)
+VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps, const EncoderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   validate(path, width, height, fps, options);
   detail::quiet_libav();
@@ -145,8 +134,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   m.tmp = m.file->path();
 
   // The temp name does not end in .mp4, so name the muxer explicitly.
-  m.ok(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.tmp.c_str()),
-       "allocating the muxer");
+  m.ok(avformat_alloc_output_context2(&m.fmt, nullptr, "mp4", m.tmp.c_str()), "allocating the muxer");
   m.fmt->flags |= AVFMT_FLAG_BITEXACT;  // no encoder version or creation time in the metadata
 
   const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
@@ -214,8 +202,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
     // BITEXACT: the same pixels give the same YUV on every CPU, whatever SIMD it has.
     m.sws = sws_getContext(width, height, in, width, height, AV_PIX_FMT_YUV420P,
                            SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
-    if (!m.sws)
-      throw std::runtime_error(std::string(kWho) + ": cannot create the RGB->YUV converter");
+    if (!m.sws) throw std::runtime_error(std::string(kWho) + ": cannot create the RGB->YUV converter");
     const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
     sws_setColorspaceDetails(m.sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
   }
@@ -226,12 +213,10 @@ VideoEncoder::~VideoEncoder() = default;
 void VideoEncoder::push_frame(const std::uint8_t* pixels, std::ptrdiff_t stride) {
   Impl& m = *impl_;
   m.require_open("push_frame");
-  if (!pixels)
-    throw std::invalid_argument(std::string(kWho) + ": push_frame got a null pixel pointer");
+  if (!pixels) throw std::invalid_argument(std::string(kWho) + ": push_frame got a null pixel pointer");
   if (stride < std::ptrdiff_t(4) * m.width || stride > std::numeric_limits<int>::max())
     throw std::invalid_argument(std::string(kWho) + ": stride " + std::to_string(stride) +
-                                " is not in [4 * width = " + std::to_string(4 * m.width) +
-                                ", 2^31)");
+                                " is not in [4 * width = " + std::to_string(4 * m.width) + ", 2^31)");
   try {
     // The encoder may still reference the previous frame's buffers.
     m.ok(av_frame_make_writable(m.frame), "making the frame writable");
@@ -256,8 +241,7 @@ void VideoEncoder::finish() {
   Impl& m = *impl_;
   m.require_open("finish");
   try {
-    if (m.next_pts == 0)
-      throw std::logic_error(std::string(kWho) + ": finish() with no frames for '" + m.path + "'");
+    if (m.next_pts == 0) throw std::logic_error(std::string(kWho) + ": finish() with no frames for '" + m.path + "'");
     m.ok(avcodec_send_frame(m.enc, nullptr), "flushing the encoder");
     m.drain();
     m.ok(av_write_trailer(m.fmt), "writing the MP4 index");

@@ -37,8 +37,7 @@ class VideoEncoder {
  public:
   // Throws std::invalid_argument naming the bad parameter (size, fps, options, path) or
   // std::runtime_error when libav cannot set the encoder up.
-  VideoEncoder(const std::string& path, int width, int height, double fps,
-               const EncoderOptions& options = {});
+  VideoEncoder(const std::string& path, int width, int height, double fps, const EncoderOptions& options = {});
   ~VideoEncoder();  // unfinished: discards the temporary file
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;

@@ -26,9 +26,7 @@ constexpr Rgb kSwing{0.86, 0.44, 0.11}, kSwingFoot{0.97, 0.74, 0.50};
 constexpr Rgb kMass{0.17, 0.18, 0.21};
 constexpr Rgb kEnergyTrace{0.15, 0.55, 0.33}, kTorqueTrace{0.52, 0.24, 0.62};
 
-void set(cairo_t* cr, Rgb c, double alpha = 1.0) {
-  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
-}
+void set(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
 double actuated(const AnimationSample& s) { return s.actuated; }
 double energy_j(const AnimationSample& s) { return s.energy; }
@@ -56,9 +54,8 @@ struct Renderer2D::Cairo {
     surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
     cr = cairo_create(surface);
     if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error(std::string("Renderer2D: cannot create a ") + std::to_string(w) +
-                               "x" + std::to_string(h) +
-                               " Cairo surface: " + cairo_status_to_string(cairo_status(cr)));
+      throw std::runtime_error(std::string("Renderer2D: cannot create a ") + std::to_string(w) + "x" +
+                               std::to_string(h) + " Cairo surface: " + cairo_status_to_string(cairo_status(cr)));
     // The figures' font set-up (only the pinned DejaVu fonts, fixed font options), so the text
     // looks the same whatever the machine's fontconfig says. Sizes are absolute pixels, and
     // glyphs keep Pango's default of whole-pixel positions: a video has one resolution.
@@ -93,8 +90,7 @@ struct Renderer2D::Cairo {
   }
 };
 
-Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int height,
-                       TraceLabels labels)
+Renderer2D::Renderer2D(std::vector<AnimationSample> samples, int width, int height, TraceLabels labels)
     : samples_(std::move(samples)), labels_(std::move(labels)), width_(width), height_(height) {
   check_frame_sequence("Renderer2D", samples_.size(), width, height);
   camera_x_ = follow_camera(samples_);
@@ -202,8 +198,7 @@ void Renderer2D::draw_walker(std::size_t index) const {
       // (sin a, cos a) points from the foot centre to the knee; the arc bulges the other way,
       // which on screen (y down) is the direction (-sin a, cos a).
       const auto c = px(leg.foot_centre);
-      const double toward_ground =
-          std::atan2(std::cos(leg.shank_angle), -std::sin(leg.shank_angle));
+      const double toward_ground = std::atan2(std::cos(leg.shank_angle), -std::sin(leg.shank_angle));
       cairo_new_path(cr);
       cairo_arc(cr, c[0], c[1], leg.foot_radius * metre_, toward_ground - 0.5 * std::numbers::pi,
                 toward_ground + 0.5 * std::numbers::pi);
@@ -242,8 +237,7 @@ void Renderer2D::draw_walker(std::size_t index) const {
   }
 }
 
-void Renderer2D::draw_trace(std::size_t index, double x, double y, double w, double h,
-                            const Trace& trace) const {
+void Renderer2D::draw_trace(std::size_t index, double x, double y, double w, double h, const Trace& trace) const {
   cairo_t* cr = cairo_->cr;
   const double u = unit_;
   const AnimationSample& now = samples_[index];
@@ -342,8 +336,7 @@ void Renderer2D::draw_panel(std::size_t index) const {
     cairo_rectangle(cr, lx, cy + 2.0 * u, 22.0 * u, 12.0 * u);
     set(cr, role == 0 ? kSupport : kSwing);
     cairo_fill(cr);
-    cairo_->text(role == 0 ? "support leg" : "swing leg", lx + 28.0 * u, cy, 14.0 * u, false,
-                 Align::Left, kInk);
+    cairo_->text(role == 0 ? "support leg" : "swing leg", lx + 28.0 * u, cy, 14.0 * u, false, Align::Left, kInk);
     lx += 150.0 * u;
   }
   cy += 28.0 * u;
@@ -356,8 +349,7 @@ void Renderer2D::draw_panel(std::size_t index) const {
       {"energy", energy_j, energy_, "%.2f J", kEnergyTrace},
       {labels_.effort.c_str(), effort, effort_, labels_.effort_format.c_str(), kTorqueTrace},
   };
-  for (int i = 0; i < 3; ++i)
-    draw_trace(index, left, cy + i * block, inner, block - gap, traces[i]);
+  for (int i = 0; i < 3; ++i) draw_trace(index, left, cy + i * block, inner, block - gap, traces[i]);
   const double ay = cy + 3 * block - gap + 2.0 * u;
   char span[32];
   std::snprintf(span, sizeof span, "\u2212%g s", kTraceWindowS);

@@ -38,8 +38,7 @@ class Renderer2D final : public FrameRenderer {
   void draw_ground(std::size_t index) const;
   void draw_walker(std::size_t index) const;
   void draw_panel(std::size_t index) const;
-  void draw_trace(std::size_t index, double x, double y, double w, double h,
-                  const Trace& trace) const;
+  void draw_trace(std::size_t index, double x, double y, double w, double h, const Trace& trace) const;
 
   std::vector<AnimationSample> samples_;
   TraceLabels labels_;

@@ -49,16 +49,15 @@ class Mesh {
   }
 
   void vertex(const Vec3& p, const Vec3& n, Rgba c) {
-    data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x()), float(n.y()), float(n.z()),
-                               float(p.x()), float(p.y()), float(p.z())});
+    data_.insert(data_.end(), {c.r, c.g, c.b, c.a, float(n.x()), float(n.y()), float(n.z()), float(p.x()), float(p.y()),
+                               float(p.z())});
   }
-  void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& na,
-            const Vec3& nb, const Vec3& nc, const Vec3& nd, Rgba col) {
+  void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& na, const Vec3& nb, const Vec3& nc,
+            const Vec3& nd, Rgba col) {
     vertex(a, na, col), vertex(b, nb, col), vertex(c, nc, col);
     vertex(a, na, col), vertex(c, nc, col), vertex(d, nd, col);
   }
-  void flat_quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& n,
-                 Rgba col) {
+  void flat_quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const Vec3& n, Rgba col) {
     quad(a, b, c, d, n, n, n, n, col);
   }
 
@@ -83,8 +82,7 @@ class Mesh {
       const auto [p1, c1] = rings[i + 1];
       for (int j = 0; j < kSlices; ++j) {
         const double f0 = 2 * std::numbers::pi * j / kSlices, f1 = 2 * std::numbers::pi * (j + 1) / kSlices;
-        const Vec3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0),
-                   n11 = normal(p1, f1);
+        const Vec3 n00 = normal(p0, f0), n01 = normal(p0, f1), n10 = normal(p1, f0), n11 = normal(p1, f1);
         quad(c0 + r * n00, c0 + r * n01, c1 + r * n11, c1 + r * n10, n00, n01, n11, n10, col);
       }
     }
@@ -155,8 +153,7 @@ void upload_mipmapped(GLenum format, std::vector<std::uint8_t> level, int size) 
     for (int y = 0; y < half; ++y)
       for (int x = 0; x < half; ++x) {
         const std::uint8_t* p = &level[std::size_t(2 * y) * size + 2 * x];
-        next[std::size_t(y) * half + x] =
-            std::uint8_t((p[0] + p[1] + p[size] + p[size + 1] + 2) / 4);
+        next[std::size_t(y) * half + x] = std::uint8_t((p[0] + p[1] + p[size] + p[size + 1] + 2) / 4);
       }
     level = std::move(next);
     size = half;
@@ -179,8 +176,7 @@ std::vector<std::uint8_t> ground_tile() {
   std::vector<std::uint8_t> tile(std::size_t(kGroundTexels) * kGroundTexels);
   for (int y = 0; y < kGroundTexels; ++y)
     for (int x = 0; x < kGroundTexels; ++x)
-      tile[std::size_t(y) * kGroundTexels + x] =
-          std::uint8_t(std::lround(255 * (1.0 - std::max(line[x], line[y]))));
+      tile[std::size_t(y) * kGroundTexels + x] = std::uint8_t(std::lround(255 * (1.0 - std::max(line[x], line[y]))));
   return tile;
 }
 
@@ -188,8 +184,7 @@ std::vector<std::uint8_t> ground_tile() {
 void blur(std::vector<std::uint8_t>& img, int n, int radius) {
   std::vector<std::uint8_t> tmp(img.size());
   const int span = 2 * radius + 1;
-  auto pass = [&](const std::uint8_t* in, std::uint8_t* out, std::ptrdiff_t step,
-                  std::ptrdiff_t line) {
+  auto pass = [&](const std::uint8_t* in, std::uint8_t* out, std::ptrdiff_t step, std::ptrdiff_t line) {
     for (int l = 0; l < n; ++l) {
       const std::uint8_t* src = in + l * line;
       std::uint8_t* dst = out + l * line;
@@ -212,8 +207,7 @@ void blur(std::vector<std::uint8_t>& img, int n, int radius) {
 // Averages S x S blocks of the supersampled RGBA image; S is a template argument so the
 // division compiles to a multiply. Alpha is forced opaque (blending leaves it below 1).
 template <int S>
-void box_filter(const std::uint8_t* in, int in_w, std::uint8_t* out, std::ptrdiff_t stride, int w,
-                int h) {
+void box_filter(const std::uint8_t* in, int in_w, std::uint8_t* out, std::ptrdiff_t stride, int w, int h) {
   constexpr unsigned kArea = S * S;
   for (int y = 0; y < h; ++y) {
     std::uint8_t* o = out + std::ptrdiff_t(y) * stride;
@@ -257,8 +251,7 @@ void composite(const std::uint8_t* in, PixelBox box, std::uint8_t* out, std::ptr
           for (int c = 0; c < 4; ++c) sum[c] += p[c];
       }
       if (sum[3] == 0) continue;  // nothing of the layer here
-      for (int c = 0; c < 3; ++c)
-        o[c] = std::uint8_t((255 * sum[c] + (kFull - sum[3]) * o[c] + kFull / 2) / kFull);
+      for (int c = 0; c < 3; ++c) o[c] = std::uint8_t((255 * sum[c] + (kFull - sum[3]) * o[c] + kFull / 2) / kFull);
     }
   }
 }
@@ -281,8 +274,7 @@ void build_walker(Mesh& m, const WalkerPose& pose) {
     m.capsule(at(leg.hip), at(leg.knee), 0.035, link);
     m.capsule(at(leg.knee), at(leg.foot_centre), 0.03, link);
     if (leg.foot_radius > 0.0)
-      m.foot(at(leg.foot_centre), leg.foot_radius, leg.shank_angle, 0.05,
-             role == 0 ? kSupportFoot : kSwingFoot);
+      m.foot(at(leg.foot_centre), leg.foot_radius, leg.shank_angle, 0.05, role == 0 ? kSupportFoot : kSwingFoot);
   }
   const Vec2 hip = pose.legs[0].hip;
   m.box({hip.x, 0.0, hip.z}, {0.07, Renderer3D::kLegOffset + 0.05, 0.05}, kHip);
@@ -379,8 +371,8 @@ void end_decals() {
 // The corners of a footprint, on that foot's side.
 std::array<Vec3, 4> footprint_corners(const Footprint& f) {
   const double y = Renderer3D::leg_y(0, f.step);
-  return {Vec3{f.x - 0.09, y - 0.035, 0}, Vec3{f.x + 0.09, y - 0.035, 0},
-          Vec3{f.x + 0.09, y + 0.035, 0}, Vec3{f.x - 0.09, y + 0.035, 0}};
+  return {Vec3{f.x - 0.09, y - 0.035, 0}, Vec3{f.x + 0.09, y - 0.035, 0}, Vec3{f.x + 0.09, y + 0.035, 0},
+          Vec3{f.x - 0.09, y + 0.035, 0}};
 }
 
 void draw_shadow_decal(GLuint shadow_texture, double shadow_x, double shadow_y) {
@@ -507,14 +499,12 @@ struct Renderer3D::Gl {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (status != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("Renderer3D: OSMesa cannot render a " + std::to_string(width) + "x" +
-                               std::to_string(height) + " layer (framebuffer status " +
-                               std::to_string(status) + ")");
+                               std::to_string(height) + " layer (framebuffer status " + std::to_string(status) + ")");
   }
 
   void make_current() {
     if (!OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, w, h))
-      throw std::runtime_error("Renderer3D: OSMesa cannot render at " + std::to_string(w) + "x" +
-                               std::to_string(h));
+      throw std::runtime_error("Renderer3D: OSMesa cannot render at " + std::to_string(w) + "x" + std::to_string(h));
     OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 at the top, like the video frame
   }
 
@@ -541,8 +531,7 @@ struct Renderer3D::Gl {
     glDisable(GL_BLEND);
     glDisable(GL_TEXTURE_2D);
     glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(
-        ortho(cx - kShadowHalf, cx + kShadowHalf, cy - kShadowHalf, cy + kShadowHalf).data());
+    glLoadMatrixd(ortho(cx - kShadowHalf, cx + kShadowHalf, cy - kShadowHalf, cy + kShadowHalf).data());
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixd(flatten_onto_ground(kKeyLight).data());
     glInterleavedArrays(GL_C4F_N3F_V3F, 0, walker.data());
@@ -557,23 +546,16 @@ struct Renderer3D::Gl {
     blur(shadow, kShadowTexels, kShadowBlur);
     glBindTexture(GL_TEXTURE_2D, shadow_tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, kShadowTexels, kShadowTexels, 0, GL_ALPHA,
-                 GL_UNSIGNED_BYTE, shadow.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, kShadowTexels, kShadowTexels, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+                 shadow.data());
     glBindTexture(GL_TEXTURE_2D, 0);
   }
 };
 
-double Renderer3D::leg_y(int role, int step) {
-  return ((step + role) & 1) ? kLegOffset : -kLegOffset;
-}
+double Renderer3D::leg_y(int role, int step) { return ((step + role) & 1) ? kLegOffset : -kLegOffset; }
 
-Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample,
-                       Supersampling mode)
-    : samples_(std::move(samples)),
-      width_(width),
-      height_(height),
-      supersample_(supersample),
-      mode_(mode) {
+Renderer3D::Renderer3D(std::vector<AnimationSample> samples, int width, int height, int supersample, Supersampling mode)
+    : samples_(std::move(samples)), width_(width), height_(height), supersample_(supersample), mode_(mode) {
   check_frame_sequence("Renderer3D", samples_.size(), width, height);
   if (supersample < 1 || supersample > 4 || std::max(width, height) * supersample > 8192)
     throw std::invalid_argument("Renderer3D: supersample " + std::to_string(supersample) +
@@ -643,18 +625,10 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   glFinish();
 
   switch (scene_samples) {
-    case 1:
-      box_filter<1>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
-      break;
-    case 2:
-      box_filter<2>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
-      break;
-    case 3:
-      box_filter<3>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
-      break;
-    default:
-      box_filter<4>(g.pixels.data(), g.w, out_rgba, stride, width_, height_);
-      break;
+    case 1: box_filter<1>(g.pixels.data(), g.w, out_rgba, stride, width_, height_); break;
+    case 2: box_filter<2>(g.pixels.data(), g.w, out_rgba, stride, width_, height_); break;
+    case 3: box_filter<3>(g.pixels.data(), g.w, out_rgba, stride, width_, height_); break;
+    default: box_filter<4>(g.pixels.data(), g.w, out_rgba, stride, width_, height_); break;
   }
   if (!edges) return;
 
@@ -691,15 +665,9 @@ void Renderer3D::render(std::size_t index, std::uint8_t* out_rgba, std::ptrdiff_
   glReadPixels(S * box.x0, vh - S * box.y1, bw, bh, GL_RGBA, GL_UNSIGNED_BYTE, g.layer.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   switch (S) {
-    case 2:
-      composite<2>(g.layer.data(), box, out_rgba, stride);
-      break;
-    case 3:
-      composite<3>(g.layer.data(), box, out_rgba, stride);
-      break;
-    default:
-      composite<4>(g.layer.data(), box, out_rgba, stride);
-      break;
+    case 2: composite<2>(g.layer.data(), box, out_rgba, stride); break;
+    case 3: composite<3>(g.layer.data(), box, out_rgba, stride); break;
+    default: composite<4>(g.layer.data(), box, out_rgba, stride); break;
   }
 }
 

@@ -22,7 +22,7 @@ void check_frame_sequence(const char* who, std::size_t samples, int width, int h
 
 // What every render() checks before it draws: an index within the sequence (std::out_of_range
 // otherwise) and a buffer with room for `width` pixels a row (std::invalid_argument otherwise).
-void check_render_target(const char* who, std::size_t index, std::size_t samples,
-                         const std::uint8_t* out_rgba, std::ptrdiff_t stride, int width);
+void check_render_target(const char* who, std::size_t index, std::size_t samples, const std::uint8_t* out_rgba,
+                         std::ptrdiff_t stride, int width);
 
 }  // namespace kneewalk::video

@@ -18,8 +18,7 @@ inline std::string av_error(int code) {
 // Throws "<who>: <what> failed for '<path>': <libav reason>" when ret is a libav error.
 inline int check(int ret, const char* who, const char* what, const std::string& path) {
   if (ret < 0)
-    throw std::runtime_error(std::string(who) + ": " + what + " failed for '" + path +
-                             "': " + av_error(ret));
+    throw std::runtime_error(std::string(who) + ": " + what + " failed for '" + path + "': " + av_error(ret));
   return ret;
 }
 

@@ -26,8 +26,7 @@ class Reader {
     ok(avformat_open_input(&fmt_, path.c_str(), nullptr, nullptr), "opening");
     ok(avformat_find_stream_info(fmt_, nullptr), "reading stream info");
     const AVCodec* codec = nullptr;
-    index_ = ok(av_find_best_stream(fmt_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0),
-                "finding a video stream");
+    index_ = ok(av_find_best_stream(fmt_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0), "finding a video stream");
     dec_ = avcodec_alloc_context3(codec);
     pkt_ = av_packet_alloc();
     frame_ = av_frame_alloc();
@@ -96,14 +95,12 @@ RgbImage to_rgb(const AVFrame& f) {
   // FULL_CHR_H_INT: without it the accurate-rounding path darkens every colour by ~2 levels.
   SwsContext* sws =
       sws_getContext(f.width, f.height, src_fmt, f.width, f.height, AV_PIX_FMT_RGB24,
-                     SWS_BILINEAR | SWS_FULL_CHR_H_INT | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr,
-                     nullptr, nullptr);
+                     SWS_BILINEAR | SWS_FULL_CHR_H_INT | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
   if (!sws) throw std::runtime_error(std::string(kWho) + ": cannot convert frames to RGB");
   // Undo the matrix and range the frame was tagged with (BT.601 when untagged).
   const int cs = f.colorspace == AVCOL_SPC_BT709 ? SWS_CS_ITU709 : SWS_CS_DEFAULT;
   const int* table = sws_getCoefficients(cs);
-  sws_setColorspaceDetails(sws, table, f.color_range == AVCOL_RANGE_JPEG, table, 1, 0, 1 << 16,
-                           1 << 16);
+  sws_setColorspaceDetails(sws, table, f.color_range == AVCOL_RANGE_JPEG, table, 1, 0, 1 << 16, 1 << 16);
   RgbImage img;
   img.width = f.width;
   img.height = f.height;
@@ -140,8 +137,7 @@ VideoInfo probe(const std::string& path) {
 
 RgbImage decode_frame_rgb(const std::string& path, int index) {
   if (index < 0)
-    throw std::invalid_argument(std::string(kWho) + ": frame index " + std::to_string(index) +
-                                " is negative");
+    throw std::invalid_argument(std::string(kWho) + ": frame index " + std::to_string(index) + " is negative");
   Reader r(path);
   RgbImage img;
   int n = 0;
@@ -151,14 +147,13 @@ RgbImage decode_frame_rgb(const std::string& path, int index) {
     return false;
   });
   if (n <= index)
-    throw std::out_of_range(std::string(kWho) + ": frame " + std::to_string(index) + " of '" +
-                            path + "' requested but it has only " + std::to_string(n) + " frames");
+    throw std::out_of_range(std::string(kWho) + ": frame " + std::to_string(index) + " of '" + path +
+                            "' requested but it has only " + std::to_string(n) + " frames");
   return img;
 }
 
 void write_png(const std::string& path, const RgbImage& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != std::size_t(3) * image.width * image.height)
+  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != std::size_t(3) * image.width * image.height)
     throw std::invalid_argument("write_png: image for '" + path + "' is empty or inconsistent");
   cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height);
   cairo_surface_flush(s);
@@ -174,8 +169,7 @@ void write_png(const std::string& path, const RgbImage& image) {
   const cairo_status_t st = cairo_surface_write_to_png(s, path.c_str());
   cairo_surface_destroy(s);
   if (st != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("write_png: cannot write '" + path +
-                             "': " + cairo_status_to_string(st));
+    throw std::runtime_error("write_png: cannot write '" + path + "': " + cairo_status_to_string(st));
 }
 
 }  // namespace kneewalk::video

@@ -8,8 +8,7 @@ namespace kneewalk::video {
 
 std::vector<double> follow_camera(const std::vector<AnimationSample>& samples, double sigma_s) {
   if (!(sigma_s > 0.0))
-    throw std::invalid_argument("follow_camera: sigma_s " + std::to_string(sigma_s) +
-                                " must be positive");
+    throw std::invalid_argument("follow_camera: sigma_s " + std::to_string(sigma_s) + " must be positive");
   const std::size_t n = samples.size();
   std::vector<double> out(n);
   const double reach = 3.0 * sigma_s;  // weights beyond 3 sigma are negligible
@@ -40,8 +39,7 @@ std::vector<Footprint> footprints(const std::vector<AnimationSample>& samples) {
   std::vector<Footprint> out;
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const WalkerPose& p = samples[k].pose;
-    if (k == 0 || p.step != samples[k - 1].pose.step)
-      out.push_back({p.legs[0].foot_centre.x, p.step, k});
+    if (k == 0 || p.step != samples[k - 1].pose.step) out.push_back({p.legs[0].foot_centre.x, p.step, k});
   }
   return out;
 }

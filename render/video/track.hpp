@@ -12,8 +12,7 @@ namespace kneewalk::video {
 // Gaussian-weighted local linear fit over time (width sigma_s seconds): it does not lag behind
 // a walker at steady speed, it is exact at the ends of the sequence for uniform motion, and its
 // weights depend on time only, so the camera path is the same at any frame rate up to sampling.
-std::vector<double> follow_camera(const std::vector<AnimationSample>& samples,
-                                  double sigma_s = 0.6);
+std::vector<double> follow_camera(const std::vector<AnimationSample>& samples, double sigma_s = 0.6);
 
 // Where a support foot touched the ground: the contact point (below the foot centre) at the
 // first sample of each step.

@@ -129,16 +129,15 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const double expected = t0 + double(k) / opt.fps;
     if (!(std::abs(samples[k].pose.t - expected) <= 0.25 / opt.fps))
-      throw std::invalid_argument("render_walk_video: sample " + std::to_string(k) + " is at t = " +
-                                  std::to_string(samples[k].pose.t) + " s but frame " +
+      throw std::invalid_argument("render_walk_video: sample " + std::to_string(k) +
+                                  " is at t = " + std::to_string(samples[k].pose.t) + " s but frame " +
                                   std::to_string(k) + " is at " + std::to_string(expected) +
                                   " s; resample the motion at " + std::to_string(opt.fps) + " fps");
   }
 
   std::unique_ptr<FrameRenderer> renderer;
   if (opt.view == VideoOptions::ThreeD)
-    renderer = std::make_unique<Renderer3D>(samples, opt.width, opt.height, opt.supersample,
-                                            opt.supersampling);
+    renderer = std::make_unique<Renderer3D>(samples, opt.width, opt.height, opt.supersample, opt.supersampling);
   else
     renderer = std::make_unique<Renderer2D>(samples, opt.width, opt.height, opt.traces);
 
@@ -201,8 +200,7 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
 void render_animation(const io::Dataset& table, const nlohmann::json& sidecar, VideoOptions opt) {
   if (!sidecar.is_object() || !sidecar.contains("fps") || !sidecar["fps"].is_number())
     throw std::runtime_error("animation sidecar: fps is missing or not a number");
-  if (!sidecar.contains("traces"))
-    throw std::runtime_error("animation sidecar: traces is missing");
+  if (!sidecar.contains("traces")) throw std::runtime_error("animation sidecar: traces is missing");
   opt.fps = sidecar["fps"].get<double>();
   opt.traces = io::trace_labels(sidecar["traces"]);
   render_walk_video(io::read_animation(table), opt);

@@ -24,11 +24,11 @@ struct VideoOptions {
   int width = 1280, height = 720;
   double fps = 60;
   enum View { TwoD, ThreeD } view = TwoD;
-  TraceLabels traces;                                 // what the 2-D panel's traces show
-  EncoderOptions encoder;                             // its pixel order is chosen by the driver
-  int supersample = 2;                                // 3-D anti-aliasing factor (1 = off)
+  TraceLabels traces;                                  // what the 2-D panel's traces show
+  EncoderOptions encoder;                              // its pixel order is chosen by the driver
+  int supersample = 2;                                 // 3-D anti-aliasing factor (1 = off)
   Supersampling supersampling = Supersampling::Edges;  // which 3-D layers it applies to
-  std::function<void(int done, int total)> progress;  // called after each frame, if set
+  std::function<void(int done, int total)> progress;   // called after each frame, if set
   // Encode on a second thread while the next frames render (a few frames in flight). The
   // encoder sees the same frames in the same order, so the bytes are the same either way.
   bool overlap = true;

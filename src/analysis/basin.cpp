@@ -17,8 +17,8 @@ namespace kneewalk::analysis {
 
 namespace {
 constexpr std::array<std::string_view, kBasinClassCount> kClassNames = {
-    "basin", "fell", "stepped-back", "settling-time-violated", "scuffed", "no-heel-strike", "other-gait",
-    "not-converged"};
+    "basin",   "fell",           "stepped-back", "settling-time-violated",
+    "scuffed", "no-heel-strike", "other-gait",   "not-converged"};
 }  // namespace
 
 std::string_view to_string(BasinClass c) { return kClassNames[static_cast<int>(c)]; }
@@ -48,9 +48,7 @@ RelativeMetric::RelativeMetric(const Vec3& x_star) : center(x_star) {
   for (int k = 0; k < 3; ++k) scale[k] = std::abs(x_star[k]) > 1e-12 ? std::abs(x_star[k]) : 1.0;
 }
 
-double RelativeMetric::distance(const Vec3& a, const Vec3& b) const {
-  return ((a - b).cwiseQuotient(scale)).norm();
-}
+double RelativeMetric::distance(const Vec3& a, const Vec3& b) const { return ((a - b).cwiseQuotient(scale)).norm(); }
 
 Vec3 RelativeMetric::along(const Vec3& u, double r) const { return center + r * u.cwiseProduct(scale); }
 
@@ -78,13 +76,19 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
   struct Walk {
     int n = 0;
     Vec3 x, x_prev;
-    double bound = 0.0;           // |x − the walked iterate|_rel (0 while walking)
-    double z_bound = 0.0;         // the same in the tail's own norm
-    std::vector<Vec3> history;    // ring buffer of the last K + 1 iterates
-    std::vector<double> bounds;   // and of their bounds
-    std::vector<int> confirm;     // consecutive cycle hits per period
-  } w{0, x0, x0, 0.0, 0.0, std::vector<Vec3>(static_cast<std::size_t>(K) + 1),
-      std::vector<double>(static_cast<std::size_t>(K) + 1, 0.0), std::vector<int>(static_cast<std::size_t>(K) + 1, 0)};
+    double bound = 0.0;          // |x − the walked iterate|_rel (0 while walking)
+    double z_bound = 0.0;        // the same in the tail's own norm
+    std::vector<Vec3> history;   // ring buffer of the last K + 1 iterates
+    std::vector<double> bounds;  // and of their bounds
+    std::vector<int> confirm;    // consecutive cycle hits per period
+  } w{0,
+      x0,
+      x0,
+      0.0,
+      0.0,
+      std::vector<Vec3>(static_cast<std::size_t>(K) + 1),
+      std::vector<double>(static_cast<std::size_t>(K) + 1, 0.0),
+      std::vector<int>(static_cast<std::size_t>(K) + 1, 0)};
   std::optional<Walk> handover;  // set while the tail is predicted
   bool may_predict = tail_.has_value();
   const auto walk_from_handover = [&] {
@@ -96,7 +100,8 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
   for (;; ++w.n) {
     // The tests on x_n. A predicted iterate decides one only with its bound's margin; else
     // `undecided`, and the walk resumes from the handover.
-    const double d = control_ ? std::max(metric_.from_center(w.x), metric_.from_center(w.x_prev)) : metric_.from_center(w.x);
+    const double d =
+        control_ ? std::max(metric_.from_center(w.x), metric_.from_center(w.x_prev)) : metric_.from_center(w.x);
     if (d + w.bound <= opt_.capture_tol) return {BasinClass::Basin, w.n, 1};
     bool undecided = handover && !(d - w.bound > opt_.capture_tol);
     w.history[slot(w.n)] = w.x;
@@ -143,7 +148,8 @@ BasinPoint BasinClassifier::classify(const Vec3& x0) const {
       }
       walk_from_handover();  // the prediction would leave the region the model was measured in
     }
-    const MapStep m = control_ ? dfc::controlled_step(walker_, *control_, w.x, w.x_prev).map : poincare_map(walker_, w.x);
+    const MapStep m =
+        control_ ? dfc::controlled_step(walker_, *control_, w.x, w.x_prev).map : poincare_map(walker_, w.x);
     if (!m.next) return {basin_class_of(m.step.outcome), w.n + 1, 0};
     w.x_prev = w.x;
     w.x = *m.next;
@@ -169,9 +175,9 @@ BasinModel make_basin_model(const BasinSetup& s) {
   if (!lin) throw std::runtime_error("basin: no period-1 gait near the printed fixed point for these parameters");
   std::vector<std::complex<double>> mu = dfc::controlled_multipliers(*lin, *s.control);
   if (!(std::abs(mu[0]) < 1.0))
-    throw std::runtime_error("basin: the controlled period-1 gait is unstable for gain " + format_number(s.control->gain) +
-                             " on " + std::string(dfc::to_string(s.control->state)) + " (spectral radius " +
-                             format_number(std::abs(mu[0])) + ")");
+    throw std::runtime_error("basin: the controlled period-1 gait is unstable for gain " +
+                             format_number(s.control->gain) + " on " + std::string(dfc::to_string(s.control->state)) +
+                             " (spectral radius " + format_number(std::abs(mu[0])) + ")");
   return {g, BasinClassifier(w, g.fp.x, s.basin, s.control), std::move(mu)};
 }
 
@@ -284,13 +290,13 @@ void check_ball_options(const BallOptions& opt) {
     throw std::invalid_argument("basin-ball: march, tolerance and max_radius must be positive, max_radius > march");
   if (const double marches = std::ceil(opt.max_radius / opt.march); marches > kMaxBallMarches)
     throw ParameterError("basin-ball: --max-radius " + format_number(opt.max_radius) + " / --march " +
-                                format_number(opt.march) + " = " + format_number(marches) +
-                                " marches per direction, over the limit of " + format_number(kMaxBallMarches) +
-                                "; give a larger --march");
+                         format_number(opt.march) + " = " + format_number(marches) +
+                         " marches per direction, over the limit of " + format_number(kMaxBallMarches) +
+                         "; give a larger --march");
   if (const double finest = kMinBallTolerance * opt.max_radius; opt.tolerance < finest)
     throw ParameterError("basin-ball: --tolerance " + format_number(opt.tolerance) +
-                                " is finer than a double resolves at --max-radius " + format_number(opt.max_radius) +
-                                "; give at least " + format_number(finest));
+                         " is finer than a double resolves at --max-radius " + format_number(opt.max_radius) +
+                         "; give at least " + format_number(finest));
 }
 
 BallResult basin_ball(const BasinClassifier& c, const BallOptions& opt, unsigned threads, const ProgressFn& progress) {

@@ -16,8 +16,8 @@ namespace {
 // of 11 s⁴, 1e-2 one of 13 s⁴).
 constexpr double kJacobianStep = 1e-3;
 constexpr double kSecondStep = 3e-3;
-constexpr double kSafety = 2.0;         // on the measured remainder and noise
-constexpr double kNoiseFloor = 1e-9;    // the integrator's relative tolerance is 1e-10
+constexpr double kSafety = 2.0;       // on the measured remainder and noise
+constexpr double kNoiseFloor = 1e-9;  // the integrator's relative tolerance is 1e-10
 
 // Points on the unit cube's surface (the z max-norm sphere): its corners, where a form of the
 // state peaks in the max-norm, and 26 Fibonacci directions pushed out to the faces.
@@ -60,8 +60,7 @@ std::optional<BasinTail> BasinTail::fit(const sim::Walker& w, const Vec3& center
       const auto pp = jacobian(a + b), mm = jacobian(-a - b);
       const auto pm = j == k ? at : jacobian(a - b), mp = j == k ? at : jacobian(b - a);
       if (!pp || !pm || !mp || !mm) return std::nullopt;
-      t.t_[j][k] = t.t_[k][j] =
-          (pp->second - pm->second - mp->second + mm->second) / (4.0 * kSecondStep * kSecondStep);
+      t.t_[j][k] = t.t_[k][j] = (pp->second - pm->second - mp->second + mm->second) / (4.0 * kSecondStep * kSecondStep);
     }
 
   const Eigen::EigenSolver<Mat3> es(t.a_);
@@ -154,8 +153,8 @@ std::optional<BasinTail::Iterate> BasinTail::next(const Iterate& it) const {
   // kq eps (2 s + eps); the cubic one T[δ, e_w, e_w] + T[e, δ, e_w] + T[e, e, δ] over 6, at most
   // kc eps ((s + eps)² + (s + eps) s + s²).
   const double w = s + eps;
-  const double grown = lambda_ * eps + kq_ * (2.0 * s + eps) * eps + kc_ * eps * (w * w + w * s + s * s) +
-                       k4_ * std::pow(w, 4) + eta_;
+  const double grown =
+      lambda_ * eps + kq_ * (2.0 * s + eps) * eps + kc_ * eps * (w * w + w * s + s * s) + k4_ * std::pow(w, 4) + eta_;
   return Iterate{center_ + model(e).cwiseProduct(scale_), grown};
 }
 

@@ -34,8 +34,7 @@ class BasinTail {
   // the remainder sampled there does not yet shrink like s⁴ with the radius s (the map is not
   // smooth enough so far out). nullopt where it cannot be built: multipliers not real and
   // distinct inside the unit circle, a sample step that is not walked, or no such radius.
-  static std::optional<BasinTail> fit(const sim::Walker& w, const Vec3& center, const Vec3& scale,
-                                      double entry);
+  static std::optional<BasinTail> fit(const sim::Walker& w, const Vec3& center, const Vec3& scale, double entry);
 
   // Whether a walk at x may hand over to the model.
   bool contains(const Vec3& x) const;
@@ -56,17 +55,17 @@ class BasinTail {
   Vec3 model(const Vec3& e) const;  // the Taylor model in relative coordinates
 
   Vec3 center_, scale_;
-  Vec3 c0_;                  // P(x*) − x*, relative (the walk's own fixed point is not x*'s to the bit)
-  Mat3 a_;                   // ∂P in relative coordinates
-  Mat3 h_[3];                // ∂A/∂e_j: the model's quadratic term is ½ Σ_j e_j h_j e
-  Mat3 t_[3][3];             // ∂²A/∂e_j∂e_k: its cubic term is ⅙ Σ_jk e_j e_k t_jk e
+  Vec3 c0_;       // P(x*) − x*, relative (the walk's own fixed point is not x*'s to the bit)
+  Mat3 a_;        // ∂P in relative coordinates
+  Mat3 h_[3];     // ∂A/∂e_j: the model's quadratic term is ½ Σ_j e_j h_j e
+  Mat3 t_[3][3];  // ∂²A/∂e_j∂e_k: its cubic term is ⅙ Σ_jk e_j e_k t_jk e
   Mat3 v_, v_inv_;
-  double lambda_ = 1.0;      // spectral radius of A: its z max-norm
-  double kq_ = 0.0;          // |½ H[a, b]| ≤ kq |a| |b| in the z max-norm
-  double kc_ = 0.0;          // |⅙ T[a, b, c]| ≤ kc |a| |b| |c|
+  double lambda_ = 1.0;  // spectral radius of A: its z max-norm
+  double kq_ = 0.0;      // |½ H[a, b]| ≤ kq |a| |b| in the z max-norm
+  double kc_ = 0.0;      // |⅙ T[a, b, c]| ≤ kc |a| |b| |c|
   double k4_ = 0.0;
-  double eta_ = 0.0;         // the walk's own noise per step, z max-norm
-  double z_to_metric_ = 0.0; // relative metric ≤ z_to_metric · z max-norm
+  double eta_ = 0.0;          // the walk's own noise per step, z max-norm
+  double z_to_metric_ = 0.0;  // relative metric ≤ z_to_metric · z max-norm
   double entry_ = 0.0;
 };
 

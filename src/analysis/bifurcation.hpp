@@ -53,7 +53,7 @@ int orbit_period(const std::vector<Vec3>& points, double tol, int max_period);
 // and the multipliers of DP^n. nullopt when Newton or a step fails (then `failure` says which).
 struct PeriodicOrbit {
   int period = 1;
-  std::vector<Vec3> points;  // x, P(x), ..., P^{n−1}(x)
+  std::vector<Vec3> points;                            // x, P(x), ..., P^{n−1}(x)
   Eigen::Matrix3d jacobian = Eigen::Matrix3d::Zero();  // DP^n at points[0]
   std::vector<std::complex<double>> multipliers;
   double residual = 0.0;
@@ -67,8 +67,8 @@ struct BranchValue {
   PeriodicOrbit orbit;
 };
 struct Flip {
-  double value = 0.0;   // where the multiplier of DP^period crosses −1
-  int period = 1;       // the orbit that flips (period 2·period is born)
+  double value = 0.0;  // where the multiplier of DP^period crosses −1
+  int period = 1;      // the orbit that flips (period 2·period is born)
   Vec3 point = Vec3::Zero();
 };
 struct Branch {
@@ -83,7 +83,7 @@ struct Branch {
   double below_value = 0.0;
 };
 struct BranchOptions {
-  int max_period = 16;   // the deepest level followed
+  int max_period = 16;     // the deepest level followed
   double flip_tol = 1e-7;  // bisection width of a flip in the parameter
   int settle_steps = 300;  // walk beyond a flip before Newton on the doubled period
 };

@@ -57,8 +57,8 @@ ControlledStep controlled_step(const sim::Walker& w, const Control& c, const Vec
   return out;
 }
 
-sim::StepResult ControlledStepper::step(const sim::JointState& start, double x_foot, double t0,
-                                        sim::Sampler* sampler, sim::Ground ground) {
+sim::StepResult ControlledStepper::step(const sim::JointState& start, double x_foot, double t0, sim::Sampler* sampler,
+                                        sim::Ground ground) {
   const Vec3 s = sim::to_section(start);
   amplitude_ = controlled_amplitude(w_.reference().Am, c_, s, prev_.value_or(s));
   prev_ = s;
@@ -106,12 +106,9 @@ std::vector<std::complex<double>> controlled_multipliers(const Linearisation& l,
   return multipliers_of<6>(augmented_jacobian(l.Ps, l.PA, c));
 }
 
-double controlled_radius(const Linearisation& l, const Control& c) {
-  return std::abs(controlled_multipliers(l, c)[0]);
-}
+double controlled_radius(const Linearisation& l, const Control& c) { return std::abs(controlled_multipliers(l, c)[0]); }
 
-std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
-                                            int samples) {
+std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi, int samples) {
   auto rho = [&](double K) { return controlled_radius(l, Control{.gain = K, .state = state}); };
   // The boundary between two scanned gains, by bisection on ρ − 1.
   auto edge = [&](double stable, double unstable) {

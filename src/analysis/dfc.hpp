@@ -29,9 +29,9 @@ std::string_view to_string(Feedback f);               // "th1", "dth1", "dth2"
 std::optional<Feedback> parse_feedback(std::string_view name);
 
 struct Control {
-  double gain = 0.0;                  // K [rad of A_m per unit of x]
+  double gain = 0.0;  // K [rad of A_m per unit of x]
   Feedback state = Feedback::Th1;
-  double max_change = 0.3;            // |A_m,k − A_m| ≤ this [rad]
+  double max_change = 0.3;  // |A_m,k − A_m| ≤ this [rad]
   int index() const { return static_cast<int>(state); }
 };
 // The control as a sidecar records it: {"gain", "state", "max_change"}.
@@ -90,8 +90,7 @@ double controlled_radius(const Linearisation& l, const Control& c);
 
 // The gains in [k_lo, k_hi] that stabilise the orbit (spectral radius < 1): a scan of `samples`
 // gains, each interval's ends refined by bisection to 1e-10 in K.
-std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi,
-                                            int samples);
+std::vector<Interval> stabilising_gains(const Linearisation& l, Feedback state, double k_lo, double k_hi, int samples);
 
 // A controlled walk from (s0, s0) of up to `steps` steps (stops at the first failure); its
 // section states after every heel strike (the first is s0) and the amplitudes applied.

@@ -13,9 +13,9 @@ namespace kneewalk::analysis {
 
 struct NewtonOptions {
   int max_iterations = 20;
-  double tolerance = 1e-11;    // on |P(x) − x|
-  double fd_step = 4e-4;       // maps without a Jacobian: Richardson-extrapolated central differences (jacobian())
-  double max_update = 0.2;     // damping: largest Newton step norm
+  double tolerance = 1e-11;  // on |P(x) − x|
+  double fd_step = 4e-4;     // maps without a Jacobian: Richardson-extrapolated central differences (jacobian())
+  double max_update = 0.2;   // damping: largest Newton step norm
 };
 
 template <int N>
@@ -36,8 +36,7 @@ struct FixedPoint {
 // the O(h²) truncation cancels, so h can be large enough that the integrator's noise in P
 // (~1e-11 at tight tolerance) contributes only ~1e-11/h. nullopt if P fails at any probe.
 template <int N, class Map>
-std::optional<Eigen::Matrix<double, N, N>> jacobian(Map&& P, const Eigen::Matrix<double, N, 1>& x,
-                                                    double rel_step) {
+std::optional<Eigen::Matrix<double, N, N>> jacobian(Map&& P, const Eigen::Matrix<double, N, 1>& x, double rel_step) {
   Eigen::Matrix<double, N, N> J;
   for (int j = 0; j < N; ++j) {
     const double h = rel_step * std::max(1.0, std::abs(x[j]));

@@ -12,8 +12,7 @@ MapStep poincare_map(const sim::Walker& w, const Vec3& section_state) {
   return m;
 }
 
-MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state,
-                                             bool parameters) {
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state, bool parameters) {
   MapSensitivity m;
   m.map.step = w.step_with_sensitivity(section_state, parameters, m.d);
   if (m.map.step.outcome == sim::Outcome::Walked) m.map.next = sim::to_section(m.map.step.next);
@@ -88,8 +87,7 @@ std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const 
   return out;
 }
 
-GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,
-                                    const NewtonOptions& opt) {
+GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps, const NewtonOptions& opt) {
   Vec3 x = start;
   for (int i = 0; i < steps; ++i) {
     const MapStep m = poincare_map(w, x);

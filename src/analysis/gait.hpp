@@ -22,8 +22,7 @@ struct MapSensitivity {
   MapStep map;
   sim::StepSensitivity d;
 };
-MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state,
-                                             bool parameters);
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state, bool parameters);
 
 // The printed fixed point of Section 6.3 (A_m = 1.2, T_set = 0.8, δ = 0.2, Table I).
 inline Vec3 paper_fixed_point() { return {-0.2548, 1.0992, 0.9299}; }
@@ -43,7 +42,7 @@ GaitDescriptors describe(const BipedParams& p, const sim::StepResult& s);
 
 struct GaitFixedPoint {
   FixedPoint<3> fp;
-  sim::StepResult step;  // the step from the fixed point (when converged)
+  sim::StepResult step;                         // the step from the fixed point (when converged)
   sim::Outcome failure = sim::Outcome::Walked;  // what stopped the search, if it failed
 };
 // Integration tolerance of the maps inside Newton: tight, so that the fixed point is good to
@@ -77,8 +76,7 @@ std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const 
 nlohmann::json gait_json(const GaitFixedPoint& g, const GaitDescriptors& d, const GaitSensitivities* sens = nullptr);
 
 // Settles a gait by walking from `start` up to `steps` steps, then polishes it with Newton.
-GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps,
-                                    const NewtonOptions& opt = {});
+GaitFixedPoint settle_and_find_gait(const sim::Walker& w, const Vec3& start, int steps, const NewtonOptions& opt = {});
 
 // The one recipe every front end uses to find a gait: Newton from `guess`, and when it does not
 // converge there, Newton again after walking `settle` steps from the guess.

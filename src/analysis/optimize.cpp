@@ -109,8 +109,8 @@ class Evaluator {
     double f = kNoGaitObjective;
     std::array<double, kConstraints> c{};
     bool has_gradient = false;
-    std::vector<double> df;                // n
-    std::vector<double> dc;                // kConstraints × n, row-major
+    std::vector<double> df;  // n
+    std::vector<double> dc;  // kConstraints × n, row-major
   };
 
   const Value& at(const double* x, bool gradient) {

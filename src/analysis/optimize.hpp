@@ -47,9 +47,9 @@ constexpr const char* to_string(Family f) { return f == Family::Eq4 ? "eq4" : "s
 struct Problem {
   sim::WalkerInputs model;  // the robot, the start reference (Bezier: ref.shape set), scuffing
   Family family = Family::Eq4;
-  std::array<bool, 3> free{true, true, true};  // Eq4: A_m, T_set, δ
+  std::array<bool, 3> free{true, true, true};                        // Eq4: A_m, T_set, δ
   std::array<double, 3> lower{0.6, 0.5, 0.0}, upper{1.6, 1.2, 0.5};  // A_m, T_set, δ
-  double shape_lower = 0.0, shape_upper = 2.5;  // Bézier ordinates [rad]: the knee only flexes
+  double shape_lower = 0.0, shape_upper = 2.5;                       // Bézier ordinates [rad]: the knee only flexes
   GaitLimits limits;
 };
 
@@ -57,16 +57,16 @@ enum class Solver { Slsqp, Cobyla };
 constexpr const char* to_string(Solver s) { return s == Solver::Slsqp ? "SLSQP" : "COBYLA"; }
 
 struct OptimizeOptions {
-  double xtol_rel = 1e-6;    // both solvers stop when a step changes every parameter less
+  double xtol_rel = 1e-6;  // both solvers stop when a step changes every parameter less
   int max_evaluations = 400;
-  double fd_step = 1e-5;     // forward-difference step of the multiplier and torque gradients
-  double cobyla_step = 0.02; // COBYLA's initial trust radius, each parameter
+  double fd_step = 1e-5;      // forward-difference step of the multiplier and torque gradients
+  double cobyla_step = 0.02;  // COBYLA's initial trust radius, each parameter
 };
 
 // Constraint values c ≤ 0 at a gait, in this order (units: 1, s, relative, relative, relative, s);
 // the bending time is eq. (4)'s (−1 for a Bézier reference).
-constexpr std::array<const char*, 6> kConstraintNames{
-    "multiplier", "settling_margin", "clearance", "torque", "min_speed", "bending_time"};
+constexpr std::array<const char*, 6> kConstraintNames{"multiplier", "settling_margin", "clearance",
+                                                      "torque",     "min_speed",       "bending_time"};
 std::array<double, 6> constraint_values(const GaitPoint& g, const GaitLimits& lim);
 
 struct Optimum {
@@ -93,16 +93,15 @@ std::vector<double> fit_shape(const ReferenceParams& ref, int m, int samples = 2
 // independently of Newton, and measures every limit on every step; the multiplier is estimated
 // from the decay of a 1e-4 perturbation over the second half of a second walk.
 struct Verification {
-  int steps = 0;                  // walked
+  int steps = 0;                     // walked
   double min_settling_margin = 0.0;  // min over steps of T − T_set [s]
-  double min_clearance = 0.0;     // min mid-swing clearance [m]
-  double max_torque = 0.0;        // max driven-phase peak |u_K| [N m]
-  double min_speed = 0.0;         // min step speed [m/s]
-  double drift = 0.0;             // max |x_k − x*| over the steps
+  double min_clearance = 0.0;        // min mid-swing clearance [m]
+  double max_torque = 0.0;           // max driven-phase peak |u_K| [N m]
+  double min_speed = 0.0;            // min step speed [m/s]
+  double drift = 0.0;                // max |x_k − x*| over the steps
   double multiplier_estimate = 0.0;
-  bool holds = false;             // every limit held on every step
+  bool holds = false;  // every limit held on every step
 };
-Verification verify_gait(const sim::WalkerInputs& model, const GaitPoint& g, const GaitLimits& lim,
-                         int steps = 100);
+Verification verify_gait(const sim::WalkerInputs& model, const GaitPoint& g, const GaitLimits& lim, int steps = 100);
 
 }  // namespace kneewalk::analysis

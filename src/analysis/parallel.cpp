@@ -15,8 +15,8 @@ std::optional<unsigned> env_threads() {
   unsigned n = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
   if (ec != std::errc{} || end != text.data() + text.size() || n < 1 || n > kMaxThreads)
-    throw std::invalid_argument("KNEEWALK_THREADS=" + std::string(text) + ": expected a whole number of threads from 1 to " +
-                                std::to_string(kMaxThreads));
+    throw std::invalid_argument("KNEEWALK_THREADS=" + std::string(text) +
+                                ": expected a whole number of threads from 1 to " + std::to_string(kMaxThreads));
   return n;
 }
 

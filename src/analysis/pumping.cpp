@@ -58,9 +58,9 @@ PumpingCycle optimal_pumping_cycle(const PumpingParams& p, double dt, const sim:
     };
     // Any swing below the top ends within a few periods; the bound only guards against a bug.
     const double t_limit = t0 + 100.0 * std::sqrt(length / p.g);
-    const auto end = sim::integrate_segment(flow, y0, t0, t_limit,
-                                            [&](double, const State& y) { return std::array{witness(y)}; },
-                                            std::array{dir}, on_event, observer, tol);
+    const auto end = sim::integrate_segment(
+        flow, y0, t0, t_limit, [&](double, const State& y) { return std::array{witness(y)}; }, std::array{dir},
+        on_event, observer, tol);
     if (end.event != 0) throw std::runtime_error("pumping: the arc did not reach its end event");
     return end;
   };
@@ -69,14 +69,16 @@ PumpingCycle optimal_pumping_cycle(const PumpingParams& p, double dt, const sim:
   const State a{-p.theta0, 0.0};
   out.points[0] = point(0.0, a, p.l_long);
   out.path.push_back(out.points[0]);
-  const auto b = arc(a, 0.0, p.l_long, [](const State& y) { return y[0]; }, sim::Crossing::Up);
+  const auto b = arc(
+      a, 0.0, p.l_long, [](const State& y) { return y[0]; }, sim::Crossing::Up);
   out.points[1] = point(b.t, b.y, p.l_long);
   // Instantaneous shortening at B: m l² θ̇ is kept (the pull is radial, no torque about the pivot).
   const State c{b.y[0], b.y[1] * ratio * ratio};
   out.points[2] = point(b.t, c, p.l_short);
   out.path.push_back(out.points[1]);
   out.path.push_back(out.points[2]);
-  const auto d = arc(c, b.t, p.l_short, [](const State& y) { return y[1]; }, sim::Crossing::Down);
+  const auto d = arc(
+      c, b.t, p.l_short, [](const State& y) { return y[1]; }, sim::Crossing::Down);
   out.points[3] = point(d.t, d.y, p.l_short);
   out.points[4] = point(d.t, d.y, p.l_long);
   out.path.push_back(out.points[3]);
@@ -92,9 +94,9 @@ double pumping_gain(const PumpingParams& p, double shorten_offset, double length
     auto on_event = [](int, double, const State&) { return true; };
     auto observer = [](double, double, auto&) {};
     const double t_limit = t0 + 100.0 * std::sqrt(length / p.g);
-    const auto end = sim::integrate_segment(flow, y0, t0, t_limit,
-                                            [&](double t, const State& y) { return std::array{witness(t, y)}; },
-                                            std::array{sim::Crossing::Up}, on_event, observer, tol);
+    const auto end = sim::integrate_segment(
+        flow, y0, t0, t_limit, [&](double t, const State& y) { return std::array{witness(t, y)}; },
+        std::array{sim::Crossing::Up}, on_event, observer, tol);
     if (end.event != 0) throw std::runtime_error("pumping: the arc did not reach its switch");
     return end;
   };

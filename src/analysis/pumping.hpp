@@ -15,11 +15,11 @@
 namespace kneewalk::analysis {
 
 struct PumpingParams {
-  double l_long = 0.0;   // [m]
-  double l_short = 0.0;  // [m], below l_long
-  double theta0 = 0.0;   // release amplitude [rad]
-  double mass = 1.0;     // [kg]
-  double g = 9.81;       // [m/s^2]
+  double l_long = 0.0;    // [m]
+  double l_short = 0.0;   // [m], below l_long
+  double theta0 = 0.0;    // release amplitude [rad]
+  double mass = 1.0;      // [kg]
+  double g = 9.81;        // [m/s^2]
   void validate() const;  // throws ParameterError, also when the pumped swing would go over the top
 };
 

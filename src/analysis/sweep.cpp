@@ -133,9 +133,8 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
       });
       if (!known) v.branches.push_back({x, describe(b, o)});
     }
-    std::sort(v.branches.begin(), v.branches.end(), [](const BranchPoint& a, const BranchPoint& c) {
-      return a.gait.step_period < c.gait.step_period;
-    });
+    std::sort(v.branches.begin(), v.branches.end(),
+              [](const BranchPoint& a, const BranchPoint& c) { return a.gait.step_period < c.gait.step_period; });
   };
   for (int n = 0; n < opt.max_steps && !v.settled; ++n) {
     // Under control, step n's amplitude from x_n and x_{n−1} (x_{−1} = x_0).
@@ -199,8 +198,7 @@ std::optional<double> crossing_minus_one(double a, const std::vector<std::comple
   return a + (b - a) * fa / (fa - fb);
 }
 
-RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t s,
-                        const std::vector<SweepValue>& vals) {
+RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t s, const std::vector<SweepValue>& vals) {
   RadiusSummary out;
   out.R = R;
   if (grid.empty() || !vals[s].convergent()) return out;
@@ -214,10 +212,14 @@ RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t s
   const std::size_t lo_walk = lo, hi_walk = hi;
   while (!vals[lo].convergent()) ++lo;
   while (!vals[hi].convergent()) --hi;
-  if (lo_walk > 0) out.lower = {true, grid[lo], grid[lo_walk - 1], vals[lo_walk - 1].status()};
-  else out.lower = {false, grid[lo], grid[lo], "grid end"};
-  if (hi_walk + 1 < grid.size()) out.upper = {true, grid[hi], grid[hi_walk + 1], vals[hi_walk + 1].status()};
-  else out.upper = {false, grid[hi], grid[hi], "grid end"};
+  if (lo_walk > 0)
+    out.lower = {true, grid[lo], grid[lo_walk - 1], vals[lo_walk - 1].status()};
+  else
+    out.lower = {false, grid[lo], grid[lo], "grid end"};
+  if (hi_walk + 1 < grid.size())
+    out.upper = {true, grid[hi], grid[hi_walk + 1], vals[hi_walk + 1].status()};
+  else
+    out.upper = {false, grid[hi], grid[hi], "grid end"};
 
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = lo; i <= hi; ++i) {
@@ -295,9 +297,8 @@ SweepResult run_sweep(const SweepSpec& spec, const ProgressFn& progress) {
     if (s > 0) segs.push_back({r, false});
   }
   // Longest segments first: with few threads they would otherwise finish last.
-  std::stable_sort(segs.begin(), segs.end(), [&](const Segment& a, const Segment& b) {
-    return (a.up ? n - s : s) > (b.up ? n - s : s);
-  });
+  std::stable_sort(segs.begin(), segs.end(),
+                   [&](const Segment& a, const Segment& b) { return (a.up ? n - s : s) > (b.up ? n - s : s); });
   std::vector<std::optional<Vec3>> up_fp(nr);  // fixed point at the start value, for the down segment
   parallel_for(segs.size(), threads, [&](std::size_t k) {
     const Segment seg = segs[k];

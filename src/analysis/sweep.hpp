@@ -39,13 +39,13 @@ std::vector<double> sweep_grid(double from, double to, double step);
 
 struct ContinuationOptions {
   sim::Scuffing scuffing = sim::Scuffing::EndsStep;  // Fig. 12: ends a step; Figs. 13–14: ignored
-  int max_steps = 3000;            // per value: steps walked before giving up on settling
-  int max_period = 8;              // longest periodic orbit recognised
-  double settle_tolerance = 1e-8;  // |x_n − x_{n−p}|∞ over a whole period on the section
-  double settle_to_fixed_point = 1e-6;  // or |x_n − x*|∞ to a stable period-1 fixed point x*
-  double branch_separation = 1e-5; // orbit points closer than this (∞-norm) are one branch
-  bool fixed_points = true;        // also the period-1 fixed point and its multipliers
-  int max_failures = 3;            // a segment stops after this many non-convergent values in a row
+  int max_steps = 3000;                              // per value: steps walked before giving up on settling
+  int max_period = 8;                                // longest periodic orbit recognised
+  double settle_tolerance = 1e-8;                    // |x_n − x_{n−p}|∞ over a whole period on the section
+  double settle_to_fixed_point = 1e-6;               // or |x_n − x*|∞ to a stable period-1 fixed point x*
+  double branch_separation = 1e-5;                   // orbit points closer than this (∞-norm) are one branch
+  bool fixed_points = true;                          // also the period-1 fixed point and its multipliers
+  int max_failures = 3;                              // a segment stops after this many non-convergent values in a row
   // Delayed feedback control of A_m (analysis/dfc.hpp) on every walk, each started with
   // x_{−1} = x_0; the multipliers are then the controlled map's (six, largest first).
   std::optional<dfc::Control> control;
@@ -64,7 +64,7 @@ struct SweepValue {
   // settled = false with outcome Walked; otherwise the outcome of the step that failed.
   sim::Outcome outcome = sim::Outcome::Walked;
   bool settled = false;
-  int steps = 0;                      // steps walked
+  int steps = 0;  // steps walked
   // One per distinct step of the settled orbit, sorted by T (for an unsettled walk: its last
   // max_period steps).
   std::vector<BranchPoint> branches;
@@ -75,8 +75,8 @@ struct SweepValue {
   Vec3 fp_state = Vec3::Zero();
   GaitDescriptors fp_gait;
   std::vector<std::complex<double>> multipliers;  // largest |·| first
-  Vec3 end_state = Vec3::Zero();  // section state where the walk stopped
-  bool computed = false;          // false: the segment had stopped before this value
+  Vec3 end_state = Vec3::Zero();                  // section state where the walk stopped
+  bool computed = false;                          // false: the segment had stopped before this value
   bool convergent() const { return computed && outcome == sim::Outcome::Walked && settled; }
   // "walked" (settled), "unsettled" (walked max_steps without settling), "not-computed", or
   // the failing outcome ("settling-time-violated", "fell", "scuffed", ...).
@@ -90,8 +90,7 @@ SweepValue sweep_value(const BipedParams& b, const ReferenceParams& r, const Vec
                        const std::optional<Vec3>& fp_guess, const ContinuationOptions& opt);
 
 // A settled starting state for a model: walks from the paper's fixed point and settles.
-std::optional<Vec3> initial_state(const BipedParams& b, const ReferenceParams& r,
-                                  const ContinuationOptions& opt);
+std::optional<Vec3> initial_state(const BipedParams& b, const ReferenceParams& r, const ContinuationOptions& opt);
 
 // The foot radii of Section 6's studies (Figs. 12–14), the default of every study run per
 // radius. An array, so that it is initialised before any static Config that copies it.
@@ -104,22 +103,22 @@ struct SweepSpec {
   BipedParams base;  // R replaced per radius; the swept parameter replaced per value
   ReferenceParams ref;
   ContinuationOptions continuation;
-  int threads = 0;   // 0: KNEEWALK_THREADS or all cores
+  int threads = 0;  // 0: KNEEWALK_THREADS or all cores
 };
 
 // Summary of one radius.
 struct RangeEnd {
-  bool found = false;     // false: the whole grid converged on this side
-  double last = 0.0;      // last convergent value
-  double first_bad = 0.0; // first value beyond it that did not converge
-  std::string why;        // its outcome ("settling-time-violated", "scuffed", "unsettled", ...)
+  bool found = false;      // false: the whole grid converged on this side
+  double last = 0.0;       // last convergent value
+  double first_bad = 0.0;  // first value beyond it that did not converge
+  std::string why;         // its outcome ("settling-time-violated", "scuffed", "unsettled", ...)
 };
 struct RadiusSummary {
   double R = 0.0;
-  bool any = false;           // some value converged
+  bool any = false;  // some value converged
   // The run of walking values around the start; last = its extreme convergent value.
   RangeEnd lower, upper;
-  double optimum = 0.0;       // value of least orbit-mean μ in the range
+  double optimum = 0.0;  // value of least orbit-mean μ in the range
   double optimum_mu = 0.0;
   // Where a real multiplier of the period-1 fixed point crosses −1 (interpolated linearly
   // between grid values), in increasing order: period doublings and their reversals.
@@ -144,7 +143,7 @@ RadiusSummary summarize(double R, const std::vector<double>& grid, std::size_t s
 
 // Value between a and b (a < b or a > b) where the multiplier crosses −1, by linear
 // interpolation of the most negative real multiplier; nullopt when not bracketed.
-std::optional<double> crossing_minus_one(double a, const std::vector<std::complex<double>>& ma,
-                                         double b, const std::vector<std::complex<double>>& mb);
+std::optional<double> crossing_minus_one(double a, const std::vector<std::complex<double>>& ma, double b,
+                                         const std::vector<std::complex<double>>& mb);
 
 }  // namespace kneewalk::analysis

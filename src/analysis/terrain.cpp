@@ -17,9 +17,7 @@ sim::JointState joint_from_post_impact(const Vec4& x) { return {{x[0], x[1], x[1
 
 Vec4 section_to_post_impact(const Vec3& s) { return {s[0], -s[0], s[1], s[2]}; }
 
-Indicators indicators(const sim::StepResult& s) {
-  return {s.duration, s.hip_advance, s.hip_advance / s.duration};
-}
+Indicators indicators(const sim::StepResult& s) { return {s.duration, s.hip_advance, s.hip_advance / s.duration}; }
 
 TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double behind) {
   TerrainStep out;
@@ -30,16 +28,13 @@ TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double be
 
 namespace {
 
-
 // Where the swing foot stands at a post-impact state: the ground behind the stance foot.
-double ground_behind(const sim::Walker& w, const Vec4& x) {
-  return clearance(w.model(), joint_from_post_impact(x).th);
-}
+double ground_behind(const sim::Walker& w, const Vec4& x) { return clearance(w.model(), joint_from_post_impact(x).th); }
 
 }  // namespace
 
 std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& walker, const Vec3& fixed_point,
-                                                           double eps) {
+                                                          double eps) {
   const sim::Walker w = newton_walker(walker);  // differences must resolve 1e-6 perturbations
   TerrainLinearisation lin;
   lin.x_star = section_to_post_impact(fixed_point);
@@ -182,8 +177,8 @@ Indicators sample_variance(const std::vector<Indicators>& y) {
   return var / double(y.size() - 1);
 }
 
-FirstPassage first_passage(const sim::Walker& w, const Vec4& x0, std::uint64_t seed, std::uint64_t walk,
-                           double sigma, int cap) {
+FirstPassage first_passage(const sim::Walker& w, const Vec4& x0, std::uint64_t seed, std::uint64_t walk, double sigma,
+                           int cap) {
   TerrainSource src(seed, walk, sigma);
   FirstPassage fp;
   Vec4 x = x0;
@@ -229,12 +224,12 @@ namespace {
 // Standard normal CDF and quantile (Acklam's rational approximation polished by one Newton step).
 double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 double normal_quantile(double p) {
-  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
-                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,  -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
   static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
                              6.680131188771972e+01, -1.328068155288572e+01};
   static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
-                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
   static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
                              3.754408661907416e+00};
   double x;
@@ -302,8 +297,8 @@ MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, 
   // Mesh axes: the principal axes of the stationary covariance σ² X, scaled to unit deviation.
   // Eigen orders the eigenvalues ascending: the leading axes are the last columns.
   const Eigen::SelfAdjointEigenSolver<Mat4> eig(stationary_state_covariance(lin, 0));
-  const Mat4 to_x =
-      sigma * eig.eigenvectors().rowwise().reverse() * eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const Mat4 to_x = sigma * eig.eigenvectors().rowwise().reverse() *
+                    eig.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt().asDiagonal();
   const Mat4 to_u = to_x.inverse();
   const int n = opt.res, dims = std::clamp(opt.dims, 1, 4);
   const double spacing = 2.0 * opt.span / (n - 1);

@@ -57,7 +57,7 @@ struct TerrainLinearisation {
 };
 // nullopt when a perturbed step fails (the gait is at the edge of walking).
 std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& w, const Vec3& fixed_point,
-                                                           double eps = 1e-6);
+                                                          double eps = 1e-6);
 
 // The H2 gain of each channel to each indicator: the stationary standard deviation of the
 // indicator per unit standard deviation of white noise in that channel alone, sqrt(Y_ii) with
@@ -91,15 +91,15 @@ struct FirstPassage {
   int steps = 0;
   bool fell = false;
 };
-FirstPassage first_passage(const sim::Walker& w, const Vec4& x0, std::uint64_t seed, std::uint64_t walk,
-                           double sigma, int cap);
+FirstPassage first_passage(const sim::Walker& w, const Vec4& x0, std::uint64_t seed, std::uint64_t walk, double sigma,
+                           int cap);
 
 // The MFPT from walks that start at the gait: the failure rate's maximum-likelihood estimate
 // with censoring, MFPT = (steps walked in all) / falls, and its 95 % interval from the Poisson
 // count of falls (normal approximation, falls ≥ 10; with no fall only a lower bound).
 struct MfptEstimate {
   std::size_t walks = 0, falls = 0, capped = 0;
-  double steps = 0.0;  // steps walked in all
+  double steps = 0.0;                     // steps walked in all
   double mfpt = 0.0, lo = 0.0, hi = 0.0;  // hi = +inf with fewer than 10 falls
 };
 MfptEstimate estimate_mfpt(const std::vector<FirstPassage>& walks);
@@ -129,9 +129,8 @@ struct MarkovResult {
   double lambda2 = 0.0;
   double mfpt = 0.0;            // 1/(1 − λ2): from the quasi-stationary distribution
   double mfpt_from_gait = 0.0;  // expected attempted steps to failure from the gait (the mesh's centre), (I − Q) t = 1
-  double fall_share = 0.0;  // share of the mesh's transitions (weighted) that fail
+  double fall_share = 0.0;      // share of the mesh's transitions (weighted) that fail
 };
-MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, double sigma,
-                         const MarkovOptions& opt);
+MarkovResult markov_mfpt(const sim::Walker& w, const TerrainLinearisation& lin, double sigma, const MarkovOptions& opt);
 
 }  // namespace kneewalk::analysis

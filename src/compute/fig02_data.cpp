@@ -37,7 +37,8 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const char* names[] = {"A", "B", "C", "D", "E"};
   for (int i = 0; i < 5; ++i) {
     const analysis::PendulumPoint& q = cycle.points[i];
-    points[names[i]] = {{"t", q.t}, {"theta", q.theta}, {"dtheta", q.dtheta}, {"length", q.length}, {"energy", q.energy}};
+    points[names[i]] = {
+        {"t", q.t}, {"theta", q.theta}, {"dtheta", q.dtheta}, {"length", q.length}, {"energy", q.energy}};
   }
   const auto& [A, B, C, D, E] = cycle.points;
   const double theta_d_closed = analysis::pumped_amplitude(p.l_long, p.l_short, p.theta0);
@@ -48,7 +49,8 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const double optimal_gain = analysis::pumping_gain(p, 0.0, 0.0, tol);
   nlohmann::json shifted = nlohmann::json::array();
   bool maximal = true;
-  const std::vector<double> offsets = spec.has("switching.offsets") ? spec.numbers("switching.offsets") : std::vector<double>{};
+  const std::vector<double> offsets =
+      spec.has("switching.offsets") ? spec.numbers("switching.offsets") : std::vector<double>{};
   for (double fs : offsets)
     for (double fl : offsets) {
       const bool optimal = fs == 0.0 && fl == 0.0;
@@ -56,24 +58,26 @@ void fig02_data(const Spec& spec, const std::string& dir, const DataOptions&) {
       maximal = maximal && (optimal || gain < optimal_gain);
       shifted.push_back({{"shorten_offset", fs * t_ab}, {"lengthen_offset", fl * t_ab}, {"energy_gain", gain}});
     }
-  const nlohmann::json meta{{"figure", spec.id()},
-                            {"model", study::to_json(bp)},
-                            {"flexion", flexion},
-                            {"mass", p.mass},
-                            {"l_long", p.l_long},
-                            {"l_short", p.l_short},
-                            {"theta_A", A.theta},
-                            {"theta_D", D.theta},
-                            {"theta_D_closed_form", theta_d_closed},
-                            {"amplitude_error", std::abs(D.theta - theta_d_closed)},
-                            {"amplitude_gain", D.theta - std::abs(A.theta)},
-                            {"points", points},
-                            {"energy_rise_BC", C.energy - B.energy},
-                            {"energy_change_DE", E.energy - D.energy},
-                            {"energy_gain", E.energy - A.energy},
-                            {"switching", {{"optimal_gain", optimal_gain}, {"shifted", shifted}, {"optimal_is_largest", !offsets.empty() && maximal}}},
-                            // Along each arc the energy is conserved: the integrator's drift.
-                            {"arc_energy_drift", std::max(std::abs(B.energy - A.energy), std::abs(D.energy - C.energy))}};
+  const nlohmann::json meta{
+      {"figure", spec.id()},
+      {"model", study::to_json(bp)},
+      {"flexion", flexion},
+      {"mass", p.mass},
+      {"l_long", p.l_long},
+      {"l_short", p.l_short},
+      {"theta_A", A.theta},
+      {"theta_D", D.theta},
+      {"theta_D_closed_form", theta_d_closed},
+      {"amplitude_error", std::abs(D.theta - theta_d_closed)},
+      {"amplitude_gain", D.theta - std::abs(A.theta)},
+      {"points", points},
+      {"energy_rise_BC", C.energy - B.energy},
+      {"energy_change_DE", E.energy - D.energy},
+      {"energy_gain", E.energy - A.energy},
+      {"switching",
+       {{"optimal_gain", optimal_gain}, {"shifted", shifted}, {"optimal_is_largest", !offsets.empty() && maximal}}},
+      // Along each arc the energy is conserved: the integrator's drift.
+      {"arc_energy_drift", std::max(std::abs(B.energy - A.energy), std::abs(D.energy - C.energy))}};
   io::write_dataset(dataset_path(dir, spec.id()), d, meta);
 }
 

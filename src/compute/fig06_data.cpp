@@ -23,8 +23,10 @@ double half_cycle_time(const BipedParams& p, const sim::PendulumRun& run) {
   bool falling = false;
   for (std::size_t i = 1; i < run.samples.size(); ++i) {
     const double d = phi(run.samples[i]) - phi(run.samples[i - 1]);
-    if (d < 0.0) falling = true;
-    else if (falling) return run.samples[i - 1].t;
+    if (d < 0.0)
+      falling = true;
+    else if (falling)
+      return run.samples[i - 1].t;
   }
   return INFINITY;
 }
@@ -32,8 +34,10 @@ double half_cycle_time(const BipedParams& p, const sim::PendulumRun& run) {
 
 void double_pendulum_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const KneedBiped model(spec.biped());
-  const study::pendulum::Config c{.params = model.params(), .ref = spec.reference(),
-                                  .theta0 = spec.number("simulation.theta0"), .t_end = spec.number("simulation.t_end"),
+  const study::pendulum::Config c{.params = model.params(),
+                                  .ref = spec.reference(),
+                                  .theta0 = spec.number("simulation.theta0"),
+                                  .t_end = spec.number("simulation.t_end"),
                                   .dt = spec.number("simulation.dt")};
   const ReferenceParams& ref = c.ref;
   const double t_end = c.t_end;

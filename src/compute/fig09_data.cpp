@@ -44,7 +44,8 @@ void fig09_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const int n = spec.integer("plot.samples", 1401);
   const double half = swing_half_period(p);
   const std::vector<double> deltas = spec.numbers("curves.delta"), tsets = spec.numbers("curves.Tset");
-  if (deltas.size() != tsets.size()) throw std::runtime_error(spec.path() + ": curves.delta and curves.Tset differ in length");
+  if (deltas.size() != tsets.size())
+    throw std::runtime_error(spec.path() + ": curves.delta and curves.Tset differ in length");
 
   std::vector<std::string> cols{"t", "optimal"};
   for (std::size_t k = 0; k < deltas.size(); ++k) cols.push_back("ref" + std::to_string(k));
@@ -78,23 +79,27 @@ void fig09_data(const Spec& spec, const std::string& dir, const DataOptions&) {
                                {"l2", per_curve.back().l2},
                                {"l1", per_curve.back().l1}});
   }
-  nlohmann::json meta{{"figure", spec.id()},
-                      {"model", study::to_json(p)},
-                      {"Am", Am},
-                      {"curves", {{"delta", deltas}, {"Tset", tsets}}},
-                      {"optimal_switch_times", {half / 2, half}},
-                      {"distance", {{"Tset", scan_tset}, {"delta_step", scan_step}, {"cells", cells}}},
-                      {"closest_delta_l2", at_l2},
-                      {"closest_delta_l1", at_l1},
-                      {"closest_delta_by_reading", {at_l2, at_l1}},
-                      {"closest_delta", nlohmann::json::array({{{"reading", "L2: sqrt(∫(f − f_opt)² dt)"}, {"delta", at_l2}, {"distance", best_l2}},
-                                                               {{"reading", "L1: ∫|f − f_opt| dt"}, {"delta", at_l1}, {"distance", best_l1}}})},
-                      {"curve_distances", curves_distance}};
+  nlohmann::json meta{
+      {"figure", spec.id()},
+      {"model", study::to_json(p)},
+      {"Am", Am},
+      {"curves", {{"delta", deltas}, {"Tset", tsets}}},
+      {"optimal_switch_times", {half / 2, half}},
+      {"distance", {{"Tset", scan_tset}, {"delta_step", scan_step}, {"cells", cells}}},
+      {"closest_delta_l2", at_l2},
+      {"closest_delta_l1", at_l1},
+      {"closest_delta_by_reading", {at_l2, at_l1}},
+      {"closest_delta",
+       nlohmann::json::array({{{"reading", "L2: sqrt(∫(f − f_opt)² dt)"}, {"delta", at_l2}, {"distance", best_l2}},
+                              {{"reading", "L1: ∫|f − f_opt| dt"}, {"delta", at_l1}, {"distance", best_l1}}})},
+      {"curve_distances", curves_distance}};
   // Section 5.1, on the spec's curves in the printed order dashed (δ = 0, T_set = 0.8), solid
   // (0.2, 0.8), dotted (0, 1.2): among eq. (3)'s references the dotted one is closest, and the
   // delay brings the solid one closer than the dashed one (under both distances).
   if (per_curve.size() >= 3) {
-    auto closer = [&](std::size_t a, std::size_t b) { return per_curve[a].l2 < per_curve[b].l2 && per_curve[a].l1 < per_curve[b].l1; };
+    auto closer = [&](std::size_t a, std::size_t b) {
+      return per_curve[a].l2 < per_curve[b].l2 && per_curve[a].l1 < per_curve[b].l1;
+    };
     meta["dotted_closer_than_dashed"] = closer(2, 0);
     meta["solid_closer_than_dashed"] = closer(1, 0);
   }

@@ -24,15 +24,20 @@ struct Reading {
   double (*norm)(const Vec3& y, const Vec3& dx, const Vec3& x);  // y: relative, dx: absolute deviation
 };
 const Reading readings[] = {
-      {"component-wise relative, Euclidean norm (ours): sqrt(Σ(Δx_i/x*_i)²)", [](const Vec3& y, const Vec3&, const Vec3&) { return y.norm(); }},
-      {"component-wise relative, max-norm: max|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().maxCoeff(); }},
-      {"component-wise relative, 1-norm: Σ|Δx_i/x*_i|", [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().sum(); }},
-      {"‖Δx‖/‖x*‖ on the 3-D section (θ1, θ̇1, θ̇2)", [](const Vec3&, const Vec3& dx, const Vec3& x) { return dx.norm() / x.norm(); }},
-      {"‖Δq‖/‖q*‖ in the 6-D state (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3)", [](const Vec3&, const Vec3& dx, const Vec3& x) {
-         // The 6-D state just after a heel strike: θ2 = θ3 = −θ1, θ̇3 = θ̇2.
-         auto n6 = [](const Vec3& v) { return std::sqrt(3 * v[0] * v[0] + v[1] * v[1] + 2 * v[2] * v[2]); };
-         return n6(dx) / n6(x);
-       }},
+    {"component-wise relative, Euclidean norm (ours): sqrt(Σ(Δx_i/x*_i)²)",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.norm(); }},
+    {"component-wise relative, max-norm: max|Δx_i/x*_i|",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().maxCoeff(); }},
+    {"component-wise relative, 1-norm: Σ|Δx_i/x*_i|",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().sum(); }},
+    {"‖Δx‖/‖x*‖ on the 3-D section (θ1, θ̇1, θ̇2)",
+     [](const Vec3&, const Vec3& dx, const Vec3& x) { return dx.norm() / x.norm(); }},
+    {"‖Δq‖/‖q*‖ in the 6-D state (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3)",
+     [](const Vec3&, const Vec3& dx, const Vec3& x) {
+       // The 6-D state just after a heel strike: θ2 = θ3 = −θ1, θ̇3 = θ̇2.
+       auto n6 = [](const Vec3& v) { return std::sqrt(3 * v[0] * v[0] + v[1] * v[1] + 2 * v[2] * v[2]); };
+       return n6(dx) / n6(x);
+     }},
 };
 constexpr std::size_t kReadings = std::size(readings);
 
@@ -76,15 +81,14 @@ void fig15_data(const Spec& spec, const std::string& dir, const DataOptions& opt
     const study::basin::Summary sum = study::basin::summarize(d, g.name);
     nlohmann::json shares = nlohmann::json::object();
     for (int k = 0; k < analysis::kBasinClassCount; ++k)
-      if (sum.counts[k]) shares[std::string(analysis::to_string(static_cast<analysis::BasinClass>(k)))] = sum.share(static_cast<analysis::BasinClass>(k));
+      if (sum.counts[k])
+        shares[std::string(analysis::to_string(static_cast<analysis::BasinClass>(k)))] =
+            sum.share(static_cast<analysis::BasinClass>(k));
     const double nearest = study::basin::slice_ball_radius(d, m.classifier.metric(), g.name);
     const double cell = study::basin::cell_diagonal(g, m.classifier.metric());
-    meta["summary"][g.name] = {{"points", sum.points},
-                               {"shares", shares},
-                               {"mean_steps", sum.mean_steps},
-                               {"nearest_non_member", nearest},
-                               {"cell_diagonal", cell},
-                               {"contains_fixed_point", nearest > cell}};
+    meta["summary"][g.name] = {{"points", sum.points},         {"shares", shares},
+                               {"mean_steps", sum.mean_steps}, {"nearest_non_member", nearest},
+                               {"cell_diagonal", cell},        {"contains_fixed_point", nearest > cell}};
   }
   // The paper's 5.38 % ball, by bisection along evenly spread directions (spec: ball.directions).
   analysis::BallOptions bo;

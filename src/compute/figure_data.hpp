@@ -13,7 +13,7 @@
 namespace kneewalk::figures {
 
 struct DataOptions {
-  int threads = 0;     // 0: KNEEWALK_THREADS or all cores
+  int threads = 0;           // 0: KNEEWALK_THREADS or all cores
   study::Progress progress;  // the studies' phases; empty: nobody listens (figure-data -q)
 };
 
@@ -30,16 +30,16 @@ void fig09_data(const Spec&, const std::string&, const DataOptions&);
 // the full period) and lengthens it at the extreme (T/2), both instantaneously.
 double swing_half_period(const BipedParams& p);
 void optimize_data(const Spec&, const std::string&, const DataOptions&);  // optimisation (paper/extra)
-void fig15_data(const Spec&, const std::string&, const DataOptions&);  // basin of attraction
-void basin3d_data(const Spec&, const std::string&, const DataOptions&);  // make basin3d
+void fig15_data(const Spec&, const std::string&, const DataOptions&);     // basin of attraction
+void basin3d_data(const Spec&, const std::string&, const DataOptions&);   // make basin3d
 // Beyond the paper: orbit diagrams with the Newton cascade (orbit_am, orbit_delta), the
 // delayed-feedback stability region and the controlled-versus-uncontrolled walk.
 void orbit_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_region_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_compare_data(const Spec&, const std::string&, const DataOptions&);
 void dfc_basin_data(const Spec&, const std::string&, const DataOptions&);  // the controlled basin, slice (b)
-void gsn_data(const Spec&, const std::string&, const DataOptions&);   // rough ground
-void mfpt_data(const Spec&, const std::string&, const DataOptions&);  // rough ground
+void gsn_data(const Spec&, const std::string&, const DataOptions&);        // rough ground
+void mfpt_data(const Spec&, const std::string&, const DataOptions&);       // rough ground
 void fig10_data(const Spec&, const std::string&, const DataOptions&);
 void fig11_data(const Spec&, const std::string&, const DataOptions&);
 void speed_radius_data(const Spec&, const std::string&, const DataOptions&);  // beyond the paper
@@ -48,6 +48,8 @@ void fig01_data(const Spec&, const std::string&, const DataOptions&);  // kneed 
 void fig03_data(const Spec&, const std::string&, const DataOptions&);  // telescopic-leg biped
 void fig05_data(const Spec&, const std::string&, const DataOptions&);  // double pendulum, one-link model
 void fig16_data(const Spec&, const std::string&, const DataOptions&);  // geometry at heel strike
-void fig12_data(const Spec&, const std::string&, const DataOptions&), fig13_data(const Spec&, const std::string&, const DataOptions&), fig14_data(const Spec&, const std::string&, const DataOptions&);
+void fig12_data(const Spec&, const std::string&, const DataOptions&),
+    fig13_data(const Spec&, const std::string&, const DataOptions&),
+    fig14_data(const Spec&, const std::string&, const DataOptions&);
 
 }  // namespace kneewalk::figures

@@ -75,17 +75,20 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
                       io::number(knee_reference(b->ref, t).f)});
   }
   const double mu0 = eq4.paper.descriptors.specific_resistance;
-  nlohmann::json meta{{"figure", spec.id()},
-                      {"model", study::to_json(c.model.params)},
-                      {"eq4", study::optimize::sidecar(eq4)},
-                      {"spline", study::optimize::sidecar(bezier)},
-                      {"table", {table_row("paper (eq. 4: A_m 1.2, T_set 0.8, δ 0.2)", eq4.paper, mu0),
-                                 table_row("best eq. (4)", *e, mu0), table_row("best Bézier (spline)", *b, mu0)}},
-                      {"improvement_percent", {{"eq4", 100.0 * (mu0 - e->descriptors.specific_resistance) / mu0},
-                                               {"spline", 100.0 * (mu0 - b->descriptors.specific_resistance) / mu0}}},
-                      {"limits_hold", chosen(eq4).verification.holds && chosen(bezier).verification.holds},
-                      {"spline_at_or_below_eq4", b->descriptors.specific_resistance <= e->descriptors.specific_resistance},
-                      {"seconds", eq4.seconds + bezier.seconds}};
+  nlohmann::json meta{
+      {"figure", spec.id()},
+      {"model", study::to_json(c.model.params)},
+      {"eq4", study::optimize::sidecar(eq4)},
+      {"spline", study::optimize::sidecar(bezier)},
+      {"table",
+       {table_row("paper (eq. 4: A_m 1.2, T_set 0.8, δ 0.2)", eq4.paper, mu0), table_row("best eq. (4)", *e, mu0),
+        table_row("best Bézier (spline)", *b, mu0)}},
+      {"improvement_percent",
+       {{"eq4", 100.0 * (mu0 - e->descriptors.specific_resistance) / mu0},
+        {"spline", 100.0 * (mu0 - b->descriptors.specific_resistance) / mu0}}},
+      {"limits_hold", chosen(eq4).verification.holds && chosen(bezier).verification.holds},
+      {"spline_at_or_below_eq4", b->descriptors.specific_resistance <= e->descriptors.specific_resistance},
+      {"seconds", eq4.seconds + bezier.seconds}};
   io::write_dataset(dataset_path(dir, spec.id()), profiles, meta);
 
   // The better optimum walked from its fixed point, sampled on the dense output (Fig. 10's columns).
@@ -99,7 +102,8 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
     std::vector<std::string> row{io::number(s.t), std::to_string(s.step), std::to_string(s.phase)};
     for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.th[i]));
     for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.dth[i]));
-    for (double v : {s.energy, s.torque, s.clearance, hip_to_swing_com(w.model(), s.state.th), s.state.th[2] - s.state.th[1]})
+    for (double v :
+         {s.energy, s.torque, s.clearance, hip_to_swing_com(w.model(), s.state.th), s.state.th[2] - s.state.th[1]})
       row.push_back(io::number(v));
     gait.add_row(std::move(row));
   };
@@ -110,7 +114,9 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
                     {{"figure", spec.id()}, {"reference", study::optimize::to_json(best, c.limits)}, {"steps", steps}});
 
   io::write_dataset(dataset_path(dir, spec.id(), "_pareto"), study::optimize::to_pareto_dataset(eq4),
-                    {{"figure", spec.id()}, {"family", "eq4"}, {"optimum_speed", e->descriptors.speed},
+                    {{"figure", spec.id()},
+                     {"family", "eq4"},
+                     {"optimum_speed", e->descriptors.speed},
                      {"optimum_mu", e->descriptors.specific_resistance}});
 }
 

@@ -22,7 +22,8 @@ void orbit_data(const Spec& spec, const std::string& dir, const DataOptions& opt
   c.radii = spec.numbers("bifurcation.radii");
   c.base = spec.biped();
   c.ref = spec.reference();
-  c.scuffing = spec.text("bifurcation.scuffing", "ignored") == "ignored" ? sim::Scuffing::Ignored : sim::Scuffing::EndsStep;
+  c.scuffing =
+      spec.text("bifurcation.scuffing", "ignored") == "ignored" ? sim::Scuffing::Ignored : sim::Scuffing::EndsStep;
   c.orbit.transient = spec.integer("bifurcation.transient", c.orbit.transient);
   c.orbit.record = spec.integer("bifurcation.record", c.orbit.record);
   c.branches.max_period = spec.integer("bifurcation.max_period", c.branches.max_period);

@@ -35,8 +35,8 @@ void write(const Spec& spec, const std::string& dir, const Schematic& s, nlohman
 }
 
 // The masses' labels in the order of KneedBiped::mass_points (m1, mH, m2, m3).
-const char* const kMassLabels[4] = {"<i>m</i><sub>1</sub>, <i>I</i>", "<i>m</i><sub>H</sub>",
-                                    "<i>m</i><sub>2</sub>", "<i>m</i><sub>3</sub>"};
+const char* const kMassLabels[4] = {"<i>m</i><sub>1</sub>, <i>I</i>", "<i>m</i><sub>H</sub>", "<i>m</i><sub>2</sub>",
+                                    "<i>m</i><sub>3</sub>"};
 
 }  // namespace
 
@@ -98,7 +98,8 @@ void fig03_data(const Spec& spec, const std::string& dir, const DataOptions&) {
 
   Schematic s;
   s.panel(0, "");
-  const double x_lo = std::min(k.stance_foot.x, k.swing_foot.x) - 0.25, x_hi = std::max(k.stance_foot.x, k.swing_foot.x) + 0.25;
+  const double x_lo = std::min(k.stance_foot.x, k.swing_foot.x) - 0.25,
+               x_hi = std::max(k.stance_foot.x, k.swing_foot.x) + 0.25;
   s.add(Mark::Ground, {x_lo, 0.0}, {x_hi, 0.0});
   s.add(Mark::Link, k.stance_foot, k.hip).add(Mark::Link, k.hip, k.swing_foot);
   // The telescopic part: the mass slides along the swing leg, carrying the leg below it.
@@ -142,7 +143,8 @@ void fig05_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.add(Mark::Ceiling, {-half_width, 0.0}, {half_width, 0.0});
   s.add(Mark::Link, pivot, knee).add(Mark::Link, knee, end);
   s.add(Mark::Joint, pivot).add(Mark::Joint, knee);
-  s.add(Mark::Mass, m2, {}, p.m2, "<i>m</i><sub>2</sub>", "e").add(Mark::Mass, m3, {}, p.m3, "<i>m</i><sub>3</sub>", "w");
+  s.add(Mark::Mass, m2, {}, p.m2, "<i>m</i><sub>2</sub>", "e")
+      .add(Mark::Mass, m3, {}, p.m3, "<i>m</i><sub>3</sub>", "w");
   s.add(Mark::Virtual, pivot, com).add(Mark::Centre, com, {}, 0.0, "G", "w");
   s.angle_from_vertical(pivot, th[1], 0.2, "θ<sub>2</sub>", false);
   s.angle_from_vertical(knee, th[2], 0.14, "θ<sub>3</sub>", false);
@@ -153,7 +155,8 @@ void fig05_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   s.panel(1, "Equivalent one-link model");
   s.add(Mark::Ceiling, {-half_width, 0.0}, {half_width, 0.0});
   s.add(Mark::Link, pivot, com).add(Mark::Joint, pivot);
-  s.add(Mark::Slider, along(pivot, phi + std::numbers::pi, 0.45 * length), along(pivot, phi + std::numbers::pi, 0.75 * length));
+  s.add(Mark::Slider, along(pivot, phi + std::numbers::pi, 0.45 * length),
+        along(pivot, phi + std::numbers::pi, 0.75 * length));
   s.add(Mark::Mass, com, {}, m, "<i>m</i><sub>2</sub> + <i>m</i><sub>3</sub>", "e");
   s.angle_from_vertical(pivot, phi, 0.2, "φ", false);
   s.dimension(pivot, com, 0.06, "<i>r</i>(<i>t</i>)");
@@ -194,7 +197,8 @@ void fig16_data(const Spec& spec, const std::string& dir, const DataOptions&) {
   const double x_lo = std::min(legs[0].centre.x, legs[1].centre.x) - 1.3 * p.R;
   const double x_hi = std::max(legs[0].centre.x, legs[1].centre.x) + 1.3 * p.R;
   s.add(Mark::Ground, {x_lo, 0.0}, {x_hi, 0.0});
-  const char* centre_label[2] = {"(<i>x</i><sub>1</sub>, <i>z</i><sub>1</sub>)", "(<i>x</i><sub>2</sub>, <i>z</i><sub>2</sub>)"};
+  const char* centre_label[2] = {"(<i>x</i><sub>1</sub>, <i>z</i><sub>1</sub>)",
+                                 "(<i>x</i><sub>2</sub>, <i>z</i><sub>2</sub>)"};
   for (int i = 0; i < 2; ++i) {
     const Leg& l = legs[i];
     const std::string n = std::to_string(i + 1);

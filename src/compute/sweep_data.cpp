@@ -101,7 +101,10 @@ std::string short_number(double x) {
 }
 
 std::string until_text(const nlohmann::json& m) {
-  return m["holds"].get<bool>() ? "holds" : "holds up to " + (m["holds_until"].is_null() ? std::string("–") : short_number(m["holds_until"].get<double>()));
+  return m["holds"].get<bool>()
+             ? "holds"
+             : "holds up to " +
+                   (m["holds_until"].is_null() ? std::string("–") : short_number(m["holds_until"].get<double>()));
 }
 
 nlohmann::json trends(const Spec& spec, const study::sweep::Result& r) {
@@ -178,8 +181,9 @@ nlohmann::json readings(const Spec& spec, const study::sweep::Config& base, cons
         auto end = [&](const char* side) {
           if (!x.value("any_convergent", false)) return std::string("no gait");
           const auto& e = x[side];
-          return e["range_end"].is_null() ? "grid end (" + short_number(e["last_convergent"].get<double>()) + ")"
-                                          : short_number(e["range_end"].get<double>()) + " (then " + e["why"].get<std::string>() + ")";
+          return e["range_end"].is_null()
+                     ? "grid end (" + short_number(e["last_convergent"].get<double>()) + ")"
+                     : short_number(e["range_end"].get<double>()) + " (then " + e["why"].get<std::string>() + ")";
         };
         const bool any = x.value("any_convergent", false);
         rows.push_back({{"stance", stance == "derived" ? "derived from the segments" : "kept at Table I"},
@@ -187,7 +191,8 @@ nlohmann::json readings(const Spec& spec, const study::sweep::Config& base, cons
                         {"R", x["R"]},
                         {"lower", end("lower")},
                         {"upper", end("upper")},
-                        {"period_doubling", any && !x["period_doublings"].empty() ? x["period_doublings"][0] : nlohmann::json(nullptr)}});
+                        {"period_doubling",
+                         any && !x["period_doublings"].empty() ? x["period_doublings"][0] : nlohmann::json(nullptr)}});
       }
     }
   return rows;

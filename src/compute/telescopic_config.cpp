@@ -25,13 +25,15 @@ study::telescopic::Setup telescopic_setup(const Spec& spec) {
   auto get = [&](const std::string& key, const kneewalk::ValueDomain& range) {
     known.push_back(key);
     const auto v = t.at_path(key).value<double>();
-    if (!v || !t.at_path(key).is_number()) throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");
+    if (!v || !t.at_path(key).is_number())
+      throw std::runtime_error(s.path + ": key '" + key + "' missing or not a number");
     if (!range.contains(*v))
       throw std::runtime_error(s.path + ": key '" + key + "': " + format_number(*v) + " must be " + range.describe());
     return *v;
   };
   for (const auto& f : telescopic_fields()) s.params.*f.member = get(std::string("model.") + f.name, f.range);
-  for (const auto& f : telescopic_reference_fields()) s.ref.*f.member = get(std::string("reference.") + f.name, f.range);
+  for (const auto& f : telescopic_reference_fields())
+    s.ref.*f.member = get(std::string("reference.") + f.name, f.range);
   for (const auto& [table, node] : t) {
     if (!node.is_table()) throw std::runtime_error(s.path + ": unknown key '" + std::string(table.str()) + "'");
     for (const auto& [key, value] : *node.as_table()) {
@@ -48,7 +50,8 @@ study::telescopic::Setup telescopic_setup(const Spec& spec) {
   }
   if (!(s.ref.Am < s.params.b1))
     throw std::runtime_error(s.path + ": key 'reference.Am': " + format_number(s.ref.Am) +
-                             " must stay below model.b1 = " + format_number(s.params.b1) + " (the mass would pass the hip)");
+                             " must stay below model.b1 = " + format_number(s.params.b1) +
+                             " (the mass would pass the hip)");
   return s;
 }
 

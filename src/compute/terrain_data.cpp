@@ -99,7 +99,11 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
       trade.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),
                      rows.cell(r, 1), rows.cell(r, 2), rows.cell(r, 3), rows.cell(r, 4), rows.cell(r, 5),
                      rows.cell(r, 6), rows.cell(r, 7)});
-    tmeta.push_back({{"gait", g.name}, {"Am", g.ref.Am}, {"Tset", g.ref.Tset}, {"delta", g.ref.delta}, {"mu", g.mu},
+    tmeta.push_back({{"gait", g.name},
+                     {"Am", g.ref.Am},
+                     {"Tset", g.ref.Tset},
+                     {"delta", g.ref.delta},
+                     {"mu", g.mu},
                      {"summary", study::mfpt::summary(ts)}});
   }
   nlohmann::json trade_meta = study::mfpt::sidecar(s);
@@ -108,7 +112,9 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   trade_meta["R"] = oc.model.params.R;
   trade_meta["sigmas"] = spec.numbers("mfpt.tradeoff_sigmas");
   trade_meta["gaits"] = tmeta;
-  trade_meta["optimiser"] = {{"starts", oc.starts}, {"family", "eq4"}, {"scuffing", "ends-step"},
+  trade_meta["optimiser"] = {{"starts", oc.starts},
+                             {"family", "eq4"},
+                             {"scuffing", "ends-step"},
                              {"limits", "analysis::GaitLimits defaults (as paper/extra/optimize.toml)"}};
   meta["tradeoff"] = tmeta;
   // Whether the least-μ gait's MFPT lies below the nominal one's at every σ (the upper end of
@@ -117,7 +123,8 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   const auto& nominal_rows = tmeta[0]["summary"]["rows"];
   const auto& optimal_rows = tmeta[1]["summary"]["rows"];
   for (std::size_t r = 0; r < nominal_rows.size(); ++r)
-    sooner = sooner && !optimal_rows[r]["hi"].is_null() && optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
+    sooner = sooner && !optimal_rows[r]["hi"].is_null() &&
+             optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
   meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
   io::write_dataset(dataset_path(dir, spec.id(), "_tradeoff"), trade, trade_meta);
   io::write_dataset(dataset_path(dir, spec.id()), study::mfpt::to_dataset(s), meta);

@@ -15,8 +15,8 @@ struct Vec2 {
 
 struct LegPose {
   Vec2 hip;
-  Vec2 knee;           // for a rigid or telescopic leg: a point on the leg
-  Vec2 foot_centre;    // centre of the semicircular foot (the sole end when foot_radius == 0)
+  Vec2 knee;         // for a rigid or telescopic leg: a point on the leg
+  Vec2 foot_centre;  // centre of the semicircular foot (the sole end when foot_radius == 0)
   double foot_radius = 0.0;
   double shank_angle = 0.0;  // from vertical, top toward +x; orients the semicircle (flat side up)
   bool support = false;
@@ -28,8 +28,8 @@ struct PointMass {
 };
 
 struct WalkerPose {
-  double t = 0.0;  // time since the start of the simulation [s]
-  int step = 0;    // index of the current step
+  double t = 0.0;               // time since the start of the simulation [s]
+  int step = 0;                 // index of the current step
   std::array<LegPose, 2> legs;  // [0] support leg, [1] swing leg
   std::vector<PointMass> masses;
 };

@@ -163,8 +163,8 @@ TempFile::TempFile(std::string target) : target_(std::move(target)) {
   install_handlers();
   while (fd_ < 0) {
     std::string name(1, '.');  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + std::string
-    for (const std::string& part : {fs::path(target_).filename().string(), std::to_string(::getpid()),
-                                    std::to_string(counter++)}) {
+    for (const std::string& part :
+         {fs::path(target_).filename().string(), std::to_string(::getpid()), std::to_string(counter++)}) {
       name += part;
       name += '.';
     }

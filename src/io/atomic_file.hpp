@@ -49,7 +49,7 @@ class TempFile {
 class FileSet {
  public:
   void add(const std::string& target, std::string_view bytes);  // writes the temporary now
-  void add(TempFile&& written);  // a temporary already written (streamed) joins the set
+  void add(TempFile&& written);                                 // a temporary already written (streamed) joins the set
   void commit();
 
  private:

@@ -45,8 +45,7 @@ std::vector<double> Dataset::numbers(const std::string& column) const {
     char* end = nullptr;
     const double v = std::strtod(s.c_str(), &end);
     if (s.empty() || *end != '\0')
-      throw std::runtime_error("column '" + column + "' row " + std::to_string(r + 1) +
-                               ": not a number: '" + s + "'");
+      throw std::runtime_error("column '" + column + "' row " + std::to_string(r + 1) + ": not a number: '" + s + "'");
     out.push_back(v);
   }
   return out;
@@ -85,9 +84,12 @@ std::optional<std::vector<std::string>> split_csv(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char ch = line[i];
     if (quoted) {
-      if (ch != '"') cells.back() += ch;
-      else if (i + 1 < line.size() && line[i + 1] == '"') cells.back() += '"', ++i;
-      else quoted = false;
+      if (ch != '"')
+        cells.back() += ch;
+      else if (i + 1 < line.size() && line[i + 1] == '"')
+        cells.back() += '"', ++i;
+      else
+        quoted = false;
     } else if (ch == '"') {
       quoted = true;
     } else if (ch == ',') {

@@ -10,7 +10,6 @@
 
 #include "io/atomic_file.hpp"
 
-
 namespace kneewalk::io {
 
 class Dataset {

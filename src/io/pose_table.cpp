@@ -32,7 +32,8 @@ std::vector<std::string> pose_columns() {
 std::vector<std::string> pose_cells(const WalkerPose& p) {
   std::vector<std::string> c{number(p.t), std::to_string(p.step)};
   for (const LegPose& l : p.legs)
-    for (double v : {l.hip.x, l.hip.z, l.knee.x, l.knee.z, l.foot_centre.x, l.foot_centre.z, l.foot_radius, l.shank_angle})
+    for (double v :
+         {l.hip.x, l.hip.z, l.knee.x, l.knee.z, l.foot_centre.x, l.foot_centre.z, l.foot_radius, l.shank_angle})
       c.push_back(number(v));
   return c;
 }
@@ -53,7 +54,8 @@ std::vector<WalkerPose> read_poses(const Dataset& d) {
     out[r].step = static_cast<int>(step[r]);
   }
   for (std::size_t k = 0, n = mass_count(d); k < n; ++k) {
-    const auto x = d.numbers(mass_column(k, "x")), z = d.numbers(mass_column(k, "z")), m = d.numbers(mass_column(k, "m"));
+    const auto x = d.numbers(mass_column(k, "x")), z = d.numbers(mass_column(k, "z")),
+               m = d.numbers(mass_column(k, "m"));
     for (std::size_t r = 0; r < d.rows(); ++r) out[r].masses.push_back({{x[r], z[r]}, m[r]});
   }
   return out;
@@ -93,7 +95,9 @@ std::vector<AnimationSample> read_animation(const Dataset& d) {
 }
 
 nlohmann::json to_json(const TraceLabels& l) {
-  return {{"actuated", l.actuated}, {"actuated_format", l.actuated_format}, {"effort", l.effort},
+  return {{"actuated", l.actuated},
+          {"actuated_format", l.actuated_format},
+          {"effort", l.effort},
           {"effort_format", l.effort_format}};
 }
 

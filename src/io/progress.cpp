@@ -37,8 +37,10 @@ void Progress::draw(std::size_t done) {
   std::string bar(filled, '=');
   bar.resize(kWidth, ' ');
   char eta[32] = "--";
-  if (done > 0 && done < total_) std::snprintf(eta, sizeof eta, "%.0fs", elapsed * (1.0 - frac) / frac);
-  else if (done >= total_) std::snprintf(eta, sizeof eta, "done in %.1fs", elapsed);
+  if (done > 0 && done < total_)
+    std::snprintf(eta, sizeof eta, "%.0fs", elapsed * (1.0 - frac) / frac);
+  else if (done >= total_)
+    std::snprintf(eta, sizeof eta, "done in %.1fs", elapsed);
   std::fprintf(stderr, "\r%s [%s] %zu/%zu  ETA %s   ", label_.c_str(), bar.c_str(), done, total_, eta);
   std::fflush(stderr);
 }

@@ -11,10 +11,12 @@ namespace kneewalk::io {
 class Progress {
  public:
   Progress(std::string label, std::size_t total);
-  ~Progress();  // finishes the line
+  ~Progress();                      // finishes the line
   void advance(std::size_t n = 1);  // thread-safe
   // advance() as the callback an analysis reports to (analysis/progress.hpp); the bar outlives it.
-  std::function<void()> callback() { return [this] { advance(); }; }
+  std::function<void()> callback() {
+    return [this] { advance(); };
+  }
   bool enabled() const { return enabled_; }
 
  private:

@@ -48,7 +48,8 @@ std::int64_t checked_count(const std::string& name, double value, const ValueDom
 constexpr double kMaxMass = 1e6, kMaxLength = 1e3;
 
 std::span<const Field<BipedParams>> biped_fields() {
-  const ValueDomain mass{.lo = 0.0, .hi = kMaxMass, .lo_open = true}, length{.lo = 0.0, .hi = kMaxLength, .lo_open = true};
+  const ValueDomain mass{.lo = 0.0, .hi = kMaxMass, .lo_open = true},
+      length{.lo = 0.0, .hi = kMaxLength, .lo_open = true};
   const ValueDomain offset = ValueDomain::between(0.0, kMaxLength);
   static const Field<BipedParams> fields[] = {
       {"m2", &BipedParams::m2, "thigh mass [kg]", mass},
@@ -67,7 +68,10 @@ std::span<const Field<BipedParams>> biped_fields() {
 
 std::span<const Field<ReferenceParams>> reference_fields() {
   static const Field<ReferenceParams> fields[] = {
-      {"Am", &ReferenceParams::Am, "knee flexion amplitude A_m [rad]", {.lo = 0.0, .hi = std::numbers::pi, .hi_open = true}},
+      {"Am",
+       &ReferenceParams::Am,
+       "knee flexion amplitude A_m [rad]",
+       {.lo = 0.0, .hi = std::numbers::pi, .hi_open = true}},
       {"Tset", &ReferenceParams::Tset, "settling time T_set [s]", {.lo = 0.0, .hi = 1e3, .lo_open = true}},
       {"delta", &ReferenceParams::delta, "bending delay δ [s], below T_set", ValueDomain::between(0.0, 1e3)},
   };
@@ -75,7 +79,8 @@ std::span<const Field<ReferenceParams>> reference_fields() {
 }
 
 std::span<const Field<TelescopicParams>> telescopic_fields() {
-  const ValueDomain mass{.lo = 0.0, .hi = kMaxMass, .lo_open = true}, length{.lo = 0.0, .hi = kMaxLength, .lo_open = true};
+  const ValueDomain mass{.lo = 0.0, .hi = kMaxMass, .lo_open = true},
+      length{.lo = 0.0, .hi = kMaxLength, .lo_open = true};
   static const Field<TelescopicParams> fields[] = {
       {"m", &TelescopicParams::m, "leg mass, one point per leg [kg]", mass},
       {"mH", &TelescopicParams::mH, "hip mass [kg]", ValueDomain::between(0.0, kMaxMass)},
@@ -88,7 +93,8 @@ std::span<const Field<TelescopicParams>> telescopic_fields() {
 
 std::span<const Field<TelescopicReference>> telescopic_reference_fields() {
   static const Field<TelescopicReference> fields[] = {
-      {"Am", &TelescopicReference::Am, "pumping amplitude of eq. (2) [m], below b1", ValueDomain::between(0.0, kMaxLength)},
+      {"Am", &TelescopicReference::Am, "pumping amplitude of eq. (2) [m], below b1",
+       ValueDomain::between(0.0, kMaxLength)},
       {"Tset", &TelescopicReference::Tset, "settling time T_set [s]", {.lo = 0.0, .hi = 1e3, .lo_open = true}},
   };
   return fields;

@@ -19,9 +19,7 @@ Vec2 mass_position(const LegMass& lm, const Vec8& q, int leg) {
 
 }  // namespace
 
-Mat8 extended_mass_matrix(const KneedBiped& model, const Vec8& q) {
-  return extended_mass_matrix_t(model, q);
-}
+Mat8 extended_mass_matrix(const KneedBiped& model, const Vec8& q) { return extended_mass_matrix_t(model, q); }
 
 Mat68 impact_jacobian(const KneedBiped& model, const Vec8& q) { return impact_jacobian_t(model, q); }
 

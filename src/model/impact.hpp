@@ -28,9 +28,7 @@ struct LegMass {
   double m, c1, c2;
 };
 inline std::array<LegMass, 3> leg_masses(const BipedParams& p) {
-  return {{{p.m3, p.a3 - p.r3 - p.R, 0.0},
-           {p.m2, p.a3 - p.R, p.a2 - p.r2},
-           {p.mH / 2.0, p.a3 - p.R, p.a2}}};
+  return {{{p.m3, p.a3 - p.r3 - p.R, 0.0}, {p.m2, p.a3 - p.R, p.a2 - p.r2}, {p.mH / 2.0, p.a3 - p.R, p.a2}}};
 }
 
 // Jacobian of one mass of leg `leg` (0 or 1) with respect to the 8 extended coordinates.
@@ -120,9 +118,9 @@ Vec8T<S> inelastic_impact_t(const KneedBiped& model, const Vec8T<S>& q, const Ve
   const Mat68T<S> J = impact_jacobian_t(model, q);
   const Eigen::LDLT<Mat8T<S>> Mf(M);
   const Eigen::Matrix<S, 8, 6> MinvJt = Mf.solve(J.transpose());
-  const Eigen::Matrix<S, 6, 6> X = J * MinvJt;  // eq. (27)
+  const Eigen::Matrix<S, 6, 6> X = J * MinvJt;                   // eq. (27)
   const Eigen::Matrix<S, 6, 1> lambda = X.ldlt().solve(J * dq);  // eq. (26)
-  return dq - MinvJt * lambda;  // eq. (28)
+  return dq - MinvJt * lambda;                                   // eq. (28)
 }
 
 // Extended inertia matrix M̄(q) (eq. 21) and constraint Jacobian J_I(q) (eqs. 22–25).

@@ -16,7 +16,9 @@ namespace {
   throw ParameterError("invalid knee table: " + where + ": " + what);
 }
 
-std::string sample(std::size_t i, double t) { return "sample " + std::to_string(i) + " (t = " + format_number(t) + ")"; }
+std::string sample(std::size_t i, double t) {
+  return "sample " + std::to_string(i) + " (t = " + format_number(t) + ")";
+}
 
 // Solves the cyclic tridiagonal system lower[i] x[i-1] + diag[i] x[i] + upper[i] x[i+1] = r[i],
 // indices mod n (n ≥ 3), by the Thomas algorithm and a Sherman–Morrison correction for the two
@@ -64,9 +66,10 @@ KneeTable::KneeTable(std::vector<double> t, std::vector<double> angle) : t_(std:
     if (!std::isfinite(t_[i]) || !std::isfinite(f_[i])) reject(sample(i, t_[i]), "not a finite number");
     if (i == 0 && t_[0] != 0.0) reject(sample(0, t_[0]), "the table starts at t = 0 (the heel strike)");
     if (i > 0 && !(t_[i] > t_[i - 1]))
-      reject(sample(i, t_[i]), "times must increase (sample " + std::to_string(i - 1) + " is at t = " +
-                                   format_number(t_[i - 1]) + ")");
-    if (!(std::abs(f_[i]) < std::numbers::pi)) reject(sample(i, t_[i]), "flexion " + format_number(f_[i]) + " rad is outside (-pi, pi)");
+      reject(sample(i, t_[i]),
+             "times must increase (sample " + std::to_string(i - 1) + " is at t = " + format_number(t_[i - 1]) + ")");
+    if (!(std::abs(f_[i]) < std::numbers::pi))
+      reject(sample(i, t_[i]), "flexion " + format_number(f_[i]) + " rad is outside (-pi, pi)");
   }
   if (f_.front() != 0.0) reject(sample(0, 0.0), "the knee starts the step locked: the angle must be 0");
   if (f_.back() != 0.0) reject(sample(count - 1, t_.back()), "the knee locks at T_set: the angle must be 0");

@@ -31,10 +31,8 @@ inline Vec2 jacobian_column(const BipedParams& p, const MassPoint& mp, const Tri
 KneedBiped::KneedBiped(const BipedParams& p) : p_(p) {
   p_.validate();
   const double L = p.l - p.R;
-  masses_ = {{{p.m1(), {p.r1() - p.R, 0.0, 0.0}},
-              {p.mH, {L, 0.0, 0.0}},
-              {p.m2, {L, -p.r2, 0.0}},
-              {p.m3, {L, -p.a2, -p.r3}}}};
+  masses_ = {
+      {{p.m1(), {p.r1() - p.R, 0.0, 0.0}}, {p.mH, {L, 0.0, 0.0}}, {p.m2, {L, -p.r2, 0.0}}, {p.m3, {L, -p.a2, -p.r3}}}};
   I_ = p.I();
   sums_ = {};
   for (const MassPoint& mp : masses_) {
@@ -54,8 +52,7 @@ Dynamics dynamics(const KneedBiped& model, const Vec3& th, const Vec3& dth) {
   const double a[3] = {th[0], th[1], th[2]}, da[3] = {dth[0], dth[1], dth[2]};
   const DynamicsT<double> t = dynamics_t(model, a, da);
   Dynamics d;
-  d.M << t.M[0][0], t.M[0][1], t.M[0][2], t.M[1][0], t.M[1][1], t.M[1][2], t.M[2][0], t.M[2][1],
-      t.M[2][2];
+  d.M << t.M[0][0], t.M[0][1], t.M[0][2], t.M[1][0], t.M[1][1], t.M[1][2], t.M[2][0], t.M[2][1], t.M[2][2];
   d.h << t.h[0], t.h[1], t.h[2];
   d.g << t.g[0], t.g[1], t.g[2];
   return d;
@@ -142,8 +139,8 @@ double potential_energy(const KneedBiped& model, const Vec3& th) {
   return V;
 }
 
-ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
-                                     double dth2, const KneeReference& f) {
+ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1, double dth2,
+                                     const KneeReference& f) {
   return constrained_motion_t(model, th1, th2, dth1, dth2, f);
 }
 

@@ -100,8 +100,7 @@ KneeReferenceT<S> table_reference_t(const KneeTable& table, const S& Tset, const
 // ref.shape is set or the sampled one when ref.table is (A_m and δ then unused). The parameters
 // come apart so that a caller can seed their derivatives.
 template <class S>
-KneeReferenceT<S> knee_reference_t(const ReferenceParams& ref, const S& Am, const S& Tset, const S& delta,
-                                   const S& t) {
+KneeReferenceT<S> knee_reference_t(const ReferenceParams& ref, const S& Am, const S& Tset, const S& delta, const S& t) {
   if (ref.table) return table_reference_t(*ref.table, Tset, t);
   if (!ref.shape.empty()) return bezier_reference_t(ref.shape, Tset, t);
   return knee_reference_t(Am, Tset, delta, t);
@@ -251,8 +250,7 @@ using AngleTrig = AngleTrigT<double>;
 // False, and `out` untouched, where some |d| exceeds kSmallAngle or is not a number.
 inline bool trig_near(const double from[3], const AngleTrig& at_from, const double th[3], AngleTrig& out) {
   const double d[3] = {th[0] - from[0], th[1] - from[1], th[2] - from[2]};
-  if (!(std::abs(d[0]) <= kSmallAngle && std::abs(d[1]) <= kSmallAngle && std::abs(d[2]) <= kSmallAngle))
-    return false;
+  if (!(std::abs(d[0]) <= kSmallAngle && std::abs(d[1]) <= kSmallAngle && std::abs(d[2]) <= kSmallAngle)) return false;
   const SinCosm1 legs = sin_cosm1_small(Double2{d[0], d[1]}), shank = sin_cosm1_small(Double2{d[2], d[2]});
   const double sd[3] = {legs.s[0], legs.s[1], shank.s[0]}, cm1[3] = {legs.cm1[0], legs.cm1[1], shank.cm1[0]};
   for (int j = 0; j < 3; ++j) {
@@ -312,14 +310,14 @@ Mat3 coriolis_matrix(const KneedBiped& model, const Vec3& th, const Vec3& dth);
 
 // Where everything is. x_foot is the stance-foot centre's x when θ1 = 0 (it rolls: x = x_foot + R θ1).
 struct Kinematics {
-  Vec2 stance_foot;   // centre of the stance foot
-  Vec2 stance_com;    // m1
+  Vec2 stance_foot;  // centre of the stance foot
+  Vec2 stance_com;   // m1
   Vec2 stance_knee;
-  Vec2 hip;           // mH
-  Vec2 thigh_mass;    // m2
-  Vec2 knee;          // swing knee
-  Vec2 shank_mass;    // m3
-  Vec2 swing_foot;    // centre of the swing foot
+  Vec2 hip;         // mH
+  Vec2 thigh_mass;  // m2
+  Vec2 knee;        // swing knee
+  Vec2 shank_mass;  // m3
+  Vec2 swing_foot;  // centre of the swing foot
 };
 Kinematics kinematics(const KneedBiped& model, const Vec3& th, double x_foot = 0.0);
 
@@ -340,8 +338,7 @@ template <class S>
 S clearance_rate_t(const KneedBiped& model, const S th[3], const S dth[3]) {
   using std::sin;
   const BipedParams& p = model.params();
-  return -(p.l - p.R) * sin(th[0]) * dth[0] + p.a2 * sin(th[1]) * dth[1] +
-         (p.a3 - p.R) * sin(th[2]) * dth[2];
+  return -(p.l - p.R) * sin(th[0]) * dth[0] + p.a2 * sin(th[1]) * dth[1] + (p.a3 - p.R) * sin(th[2]) * dth[2];
 }
 double clearance_rate(const KneedBiped& model, const Vec3& th, const Vec3& dth);
 inline double clearance_rate(const KneedBiped& model, const AngleTrig& tr, const double dth[3]) {
@@ -396,18 +393,17 @@ ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const AngleT
   out.ddth1 = (A22 * b1 - A12 * b2) / det;
   out.ddth2 = (A11 * b2 - A12 * b1) / det;
   // Third row of eq. (1) with S = [0 −1 1]^T: the torque that enforces the flexion.
-  out.u = d.M[2][0] * out.ddth1 + d.M[2][1] * out.ddth2 + d.M[2][2] * (out.ddth2 + f.ddf) + d.h[2] +
-          d.g[2];
+  out.u = d.M[2][0] * out.ddth1 + d.M[2][1] * out.ddth2 + d.M[2][2] * (out.ddth2 + f.ddf) + d.h[2] + d.g[2];
   return out;
 }
 template <class S>
-ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1, const S& th2,
-                                           const S& dth1, const S& dth2, const KneeReferenceT<S>& f) {
+ConstrainedMotionT<S> constrained_motion_t(const KneedBiped& model, const S& th1, const S& th2, const S& dth1,
+                                           const S& dth2, const KneeReferenceT<S>& f) {
   const S th[3] = {th1, th2, th2 + f.f};
   return constrained_motion_t(model, AngleTrigT<S>(th), dth1, dth2, f);
 }
-ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1,
-                                     double dth2, const KneeReference& f);
+ConstrainedMotion constrained_motion(const KneedBiped& model, double th1, double th2, double dth1, double dth2,
+                                     const KneeReference& f);
 
 // Full joint state from the reduced one: θ3 = θ2 + f, θ̇3 = θ̇2 + ḟ.
 inline Vec3 full_angles(double th1, double th2, double f) { return {th1, th2, th2 + f}; }

@@ -52,7 +52,8 @@ void ReferenceParams::validate() const {
   if (shape.empty()) return;
   require(delta == 0.0, "delta", delta, "must be 0 with a Bezier flexion (it starts at t = 0)");
   require(shape.size() <= 12, "shape", static_cast<double>(shape.size()), "must hold at most 12 ordinates");
-  for (double c : shape) require(std::isfinite(c) && std::abs(c) <= std::numbers::pi, "shape", c, "must hold ordinates in [-pi, pi]");
+  for (double c : shape)
+    require(std::isfinite(c) && std::abs(c) <= std::numbers::pi, "shape", c, "must hold ordinates in [-pi, pi]");
 }
 
 BipedParams with_thigh_length(BipedParams p, double a2) {

@@ -54,9 +54,9 @@ struct BipedParams {
 
 // Reference trajectory of the knee flexion, eq. (4): bending starts at delta, ends at T_set.
 struct ReferenceParams {
-  double Am = 1.2;    // amplitude [rad]
-  double Tset = 0.8;  // settling time [s]
-  double delta = 0.2; // bending delay [s]; 0 gives eq. (3)
+  double Am = 1.2;     // amplitude [rad]
+  double Tset = 0.8;   // settling time [s]
+  double delta = 0.2;  // bending delay [s]; 0 gives eq. (3)
   // Empty: eq. (4). Otherwise the knee follows the Bézier flexion of these ordinates [rad] on
   // [0, T_set] instead (bezier_reference_t); Am is then unused and δ must be 0.
   std::vector<double> shape{};

@@ -16,7 +16,8 @@ Vec2 to2(const Vec2d& v) { return {v.x(), v.y()}; }
 
 void TelescopicParams::validate() const {
   for (const auto& f : telescopic_fields()) checked(f.name, this->*f.member, f.range);
-  if (!(b1 < l)) throw ParameterError("invalid parameter b1 = " + format_number(b1) + ": must lie below the hip, in (0, l)");
+  if (!(b1 < l))
+    throw ParameterError("invalid parameter b1 = " + format_number(b1) + ": must lie below the hip, in (0, l)");
 }
 
 void TelescopicReference::validate() const {
@@ -27,12 +28,10 @@ LegReference leg_reference(const TelescopicParams& p, const TelescopicReference&
   if (t >= ref.Tset || t < 0) return {p.b1, 0.0, 0.0};
   const double w = std::numbers::pi / ref.Tset, s = std::sin(w * t), c = std::cos(w * t);
   // d/dt sin³ = 3 w s² c; d²/dt² sin³ = 3 w² (2 s c² − s³).
-  return {p.b1 - ref.Am * s * s * s, -ref.Am * 3 * w * s * s * c,
-          -ref.Am * 3 * w * w * (2 * s * c * c - s * s * s)};
+  return {p.b1 - ref.Am * s * s * s, -ref.Am * 3 * w * s * s * c, -ref.Am * 3 * w * w * (2 * s * c * c - s * s * s)};
 }
 
-TelescopicKinematics telescopic_kinematics(const TelescopicParams& p, const Vec2d& th, double b2,
-                                           double x_foot) {
+TelescopicKinematics telescopic_kinematics(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot) {
   const Vec2d f{x_foot, 0.0};
   const Vec2d hip = f + p.l * e(th[0]);
   return {to2(f), to2(f + (p.l - p.b1) * e(th[0])), to2(hip), to2(hip - b2 * e(th[1])),
@@ -67,16 +66,15 @@ std::array<MassTerms, 3> mass_terms(const TelescopicParams& p, const Vec2d& th, 
 }
 }  // namespace
 
-std::array<Vec2, 3> mass_velocities(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                    double b2, double db2) {
+std::array<Vec2, 3> mass_velocities(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, double b2,
+                                    double db2) {
   const auto t = mass_terms(p, th, dth, {b2, db2, 0.0});
   std::array<Vec2, 3> v;
   for (int i = 0; i < 3; ++i) v[i] = to2(t[i].J * dth + t[i].v_b);
   return v;
 }
 
-double telescopic_kinetic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                 const LegReference& b) {
+double telescopic_kinetic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, const LegReference& b) {
   double K = 0.0;
   for (const MassTerms& t : mass_terms(p, th, dth, b)) K += 0.5 * t.m * (t.J * dth + t.v_b).squaredNorm();
   return K;
@@ -162,8 +160,8 @@ double telescopic_extended_kinetic_energy(const TelescopicParams& p, const Vec4d
   return 0.5 * dq.dot(telescopic_extended_mass_matrix(p, q) * dq);
 }
 
-TelescopicHeelStrike telescopic_heel_strike(const TelescopicParams& p, const Vec2d& th,
-                                            const Vec2d& dth, double x_foot) {
+TelescopicHeelStrike telescopic_heel_strike(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
+                                            double x_foot) {
   TelescopicHeelStrike hs;
   const Vec2d hip = Vec2d{x_foot, 0.0} + p.l * e(th[0]);
   const Vec2d vhip = p.l * de(th[0]) * dth[0];
@@ -180,8 +178,7 @@ TelescopicHeelStrike telescopic_heel_strike(const TelescopicParams& p, const Vec
   return hs;
 }
 
-WalkerPose telescopic_pose(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot,
-                           double t, int step) {
+WalkerPose telescopic_pose(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot, double t, int step) {
   const TelescopicKinematics k = telescopic_kinematics(p, th, b2, x_foot);
   WalkerPose w;
   w.t = t;

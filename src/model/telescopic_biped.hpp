@@ -18,11 +18,11 @@ namespace kneewalk {
 // The defaults are a generic robot for the model's unit tests; the gait of Figs. 3-4 uses the
 // assumed parameters of paper/telescopic.toml (b1 = 0.5 m there), read by figures::telescopic_setup.
 struct TelescopicParams {
-  double m = 5.0;    // leg mass (one point mass per leg) [kg]
-  double mH = 5.5;   // hip mass [kg]
-  double l = 1.0;    // leg length when straightened [m]
-  double b1 = 0.6;   // hip to leg mass when straightened [m]
-  double g = 9.81;   // [m/s^2]
+  double m = 5.0;   // leg mass (one point mass per leg) [kg]
+  double mH = 5.5;  // hip mass [kg]
+  double l = 1.0;   // leg length when straightened [m]
+  double b1 = 0.6;  // hip to leg mass when straightened [m]
+  double g = 9.81;  // [m/s^2]
   double total_mass() const { return 2.0 * m + mH; }
   void validate() const;  // throws ParameterError
 };
@@ -45,18 +45,15 @@ using Mat2d = Eigen::Matrix2d;
 struct TelescopicKinematics {
   Vec2 stance_foot, stance_mass, hip, swing_mass, swing_foot;
 };
-TelescopicKinematics telescopic_kinematics(const TelescopicParams& p, const Vec2d& th, double b2,
-                                           double x_foot = 0.0);
+TelescopicKinematics telescopic_kinematics(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot = 0.0);
 
 // Velocities of the three masses (mH, stance m, swing m) for joint rates dth and ḃ2.
-std::array<Vec2, 3> mass_velocities(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                    double b2, double db2);
+std::array<Vec2, 3> mass_velocities(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, double b2,
+                                    double db2);
 
-double telescopic_kinetic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                 const LegReference& b);
+double telescopic_kinetic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, const LegReference& b);
 double telescopic_potential_energy(const TelescopicParams& p, const Vec2d& th, double b2);
-inline double telescopic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                const LegReference& b) {
+inline double telescopic_energy(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, const LegReference& b) {
   return telescopic_kinetic_energy(p, th, dth, b) + telescopic_potential_energy(p, th, b.b);
 }
 
@@ -68,8 +65,7 @@ struct TelescopicMotion {
   Vec2d ddth;
   double u = 0.0;
 };
-TelescopicMotion telescopic_motion(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
-                                   const LegReference& b);
+TelescopicMotion telescopic_motion(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth, const LegReference& b);
 
 // Height of the swing foot above the ground and its lead ahead of the stance foot.
 double telescopic_clearance(const TelescopicParams& p, const Vec2d& th, double b2);
@@ -88,14 +84,13 @@ double telescopic_angular_momentum(const TelescopicParams& p, const Vec4d& q, co
 double telescopic_extended_kinetic_energy(const TelescopicParams& p, const Vec4d& q, const Vec4d& dq);
 
 struct TelescopicHeelStrike {
-  Vec2d th, dth;     // after the strike, legs exchanged
-  double x_foot = 0; // new stance foot
+  Vec2d th, dth;      // after the strike, legs exchanged
+  double x_foot = 0;  // new stance foot
   Vec4d q, dq_minus, dq_plus;
 };
-TelescopicHeelStrike telescopic_heel_strike(const TelescopicParams& p, const Vec2d& th,
-                                            const Vec2d& dth, double x_foot = 0.0);
+TelescopicHeelStrike telescopic_heel_strike(const TelescopicParams& p, const Vec2d& th, const Vec2d& dth,
+                                            double x_foot = 0.0);
 
-WalkerPose telescopic_pose(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot,
-                           double t, int step);
+WalkerPose telescopic_pose(const TelescopicParams& p, const Vec2d& th, double b2, double x_foot, double t, int step);
 
 }  // namespace kneewalk

@@ -66,8 +66,7 @@ inline SinCos2 sincos2(double a, double b) {
   const Double2 xr = std::bit_cast<Double2>(std::bit_cast<Int2>(x) & in_range);
 
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
-  constexpr double kPio2Hi = 0x1.921fb54400000p+0, kPio2Mid = 0x1.0b4611a600000p-34,
-                   kPio2Lo = 0x1.3198a2e037073p-69;
+  constexpr double kPio2Hi = 0x1.921fb54400000p+0, kPio2Mid = 0x1.0b4611a600000p-34, kPio2Lo = 0x1.3198a2e037073p-69;
   // Rounds x·2/π to the nearest integer: adding 1.5·2^52 leaves it in the low mantissa bits.
   constexpr double kShift = 0x1.8p52;
   const Double2 shifted = xr * splat(kTwoOverPi) + splat(kShift);
@@ -84,10 +83,10 @@ inline SinCos2 sincos2(double a, double b) {
   // Estrin's scheme: pairs, then pairs of pairs, a third of Horner's latency.
   using detail::kTaylor;
   using detail::taylor_pair;
-  const Double2 sin_tail = (taylor_pair<3>(z) + z2 * taylor_pair<7>(z)) +
-                           z4 * (taylor_pair<11>(z) + z2 * taylor_pair<15>(z));
-  const Double2 cos_tail = (taylor_pair<4>(z) + z2 * taylor_pair<8>(z)) +
-                           z4 * (taylor_pair<12>(z) + z2 * splat(kTaylor<16>));
+  const Double2 sin_tail =
+      (taylor_pair<3>(z) + z2 * taylor_pair<7>(z)) + z4 * (taylor_pair<11>(z) + z2 * taylor_pair<15>(z));
+  const Double2 cos_tail =
+      (taylor_pair<4>(z) + z2 * taylor_pair<8>(z)) + z4 * (taylor_pair<12>(z) + z2 * splat(kTaylor<16>));
   // To first order in r_lo: sin(r + r_lo) = sin r + r_lo cos r, cos(r + r_lo) = cos r − r_lo sin r.
   const Double2 half_z = splat(0.5) * z;
   const Double2 sin_r = r + (r * z * sin_tail + r_lo * (splat(1.0) - half_z));
@@ -130,8 +129,10 @@ inline SinCosm1 sin_cosm1_small(Double2 d) {
   using detail::taylor_pair;
   const Double2 z = d * d, z2 = z * z, z4 = z2 * z2;
   // sin d = d + d z (s3 + s5 z + … + s15 z^6), cos d − 1 = z (c2 + c4 z + … + c16 z^7).
-  const Double2 sin_tail = (taylor_pair<3>(z) + z2 * taylor_pair<7>(z)) + z4 * (taylor_pair<11>(z) + z2 * splat(kTaylor<15>));
-  const Double2 cos_tail = (taylor_pair<2>(z) + z2 * taylor_pair<6>(z)) + z4 * (taylor_pair<10>(z) + z2 * taylor_pair<14>(z));
+  const Double2 sin_tail =
+      (taylor_pair<3>(z) + z2 * taylor_pair<7>(z)) + z4 * (taylor_pair<11>(z) + z2 * splat(kTaylor<15>));
+  const Double2 cos_tail =
+      (taylor_pair<2>(z) + z2 * taylor_pair<6>(z)) + z4 * (taylor_pair<10>(z) + z2 * taylor_pair<14>(z));
   return {d + d * z * sin_tail, z * cos_tail};
 }
 

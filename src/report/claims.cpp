@@ -47,15 +47,18 @@ std::vector<Placeholder> placeholders(const std::string& text) {
   static const std::regex form(R"(^(?:([A-Za-z0-9_]+):)?(/[^\s{}|:]*)(?:\|dist (-?\d+(?:\.\d+)?))?(?::\.(\d))?$)");
   std::vector<Placeholder> out;
   for (std::size_t at = 0; at < text.size(); ++at) {
-    if (text[at] == '}') throw std::invalid_argument("a '}' that closes no placeholder at character " + std::to_string(at));
+    if (text[at] == '}')
+      throw std::invalid_argument("a '}' that closes no placeholder at character " + std::to_string(at));
     if (text[at] != '{') continue;
     const std::size_t close = text.find_first_of("{}", at + 1);
     if (close == std::string::npos || text[close] != '}')
-      throw std::invalid_argument("unclosed placeholder '" + text.substr(at, close == std::string::npos ? close : close - at) + "'");
+      throw std::invalid_argument("unclosed placeholder '" +
+                                  text.substr(at, close == std::string::npos ? close : close - at) + "'");
     const std::string body = text.substr(at + 1, close - at - 1);
     std::smatch m;
     if (!std::regex_match(body, m, form))
-      throw std::invalid_argument("malformed placeholder '{" + body + "}' (expected {[dataset:]/pointer[|dist X][:.N]})");
+      throw std::invalid_argument("malformed placeholder '{" + body +
+                                  "}' (expected {[dataset:]/pointer[|dist X][:.N]})");
     Placeholder p{at, close - at + 1, m[1].str(), m[2].str(), std::nullopt, -1};
     if (m[3].matched) p.distance_from = std::stod(m[3].str());
     if (m[4].matched) p.decimals = std::stoi(m[4].str());
@@ -99,7 +102,8 @@ Claim parse_claim(const toml::table& c, const std::string& path) {
               "tolerance", "value", "expected"},
              path + ": claim " + c["id"].value<std::string>().value_or("?"));
   if (c.contains("tolerance") && !(c["tolerance"].is_number() && std::isfinite(*c["tolerance"].value<double>())))
-    throw std::runtime_error(path + ": claim " + c["id"].value<std::string>().value_or("?") + ": tolerance must be a finite number");
+    throw std::runtime_error(path + ": claim " + c["id"].value<std::string>().value_or("?") +
+                             ": tolerance must be a finite number");
   auto str = [&](const char* key, bool required) {
     const auto v = c[key].value<std::string>();
     if (!v && required) throw std::runtime_error(path + ": claim " + cl.id + ": missing '" + key + "'");
@@ -120,9 +124,11 @@ Claim parse_claim(const toml::table& c, const std::string& path) {
   }
   cl.tolerance_basis = str("tolerance_basis", false);
   const std::string kind = str("kind", false);
-  if (kind == "consistency") cl.kind = ClaimKind::Consistency;
+  if (kind == "consistency")
+    cl.kind = ClaimKind::Consistency;
   else if (!kind.empty() && kind != "reproduction")
-    throw std::runtime_error(path + ": claim " + cl.id + ": kind must be reproduction or consistency, not '" + kind + "'");
+    throw std::runtime_error(path + ": claim " + cl.id + ": kind must be reproduction or consistency, not '" + kind +
+                             "'");
   cl.tolerance = c["tolerance"].value<double>().value_or(0.0);
   if (const toml::array* v = c["value"].as_array()) {
     for (const auto& x : *v) {
@@ -141,7 +147,8 @@ Claim parse_claim(const toml::table& c, const std::string& path) {
   if (numeric && cl.value.empty()) throw std::runtime_error(path + ": claim " + cl.id + ": needs 'value'");
   // A tolerance must say where it comes from (grid step, printed digits, a named ambiguity).
   if (cl.check.starts_with("close") && (!(cl.tolerance > 0.0) || cl.tolerance_basis.empty()))
-    throw std::runtime_error(path + ": claim " + cl.id + ": a close check needs a positive tolerance and its tolerance_basis");
+    throw std::runtime_error(path + ": claim " + cl.id +
+                             ": a close check needs a positive tolerance and its tolerance_basis");
   if (cl.expected != Verdict::Reproduced && cl.explanation.empty())
     throw std::runtime_error(path + ": claim " + cl.id + ": an expected '" + expected + "' needs an explanation");
   return cl;
@@ -173,7 +180,8 @@ ClaimsFile load_claims_file(const std::string& path) {
   }
   for (std::size_t i = 0; i < out.claims.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (out.claims[i].id == out.claims[j].id) throw std::runtime_error(path + ": claim id " + out.claims[i].id + " repeated");
+      if (out.claims[i].id == out.claims[j].id)
+        throw std::runtime_error(path + ": claim id " + out.claims[i].id + " repeated");
   if (const toml::array* tabs = t["tables"].as_array())
     for (const auto& node : *tabs) {
       const toml::table* x = node.as_table();
@@ -190,7 +198,8 @@ ClaimsFile load_claims_file(const std::string& path) {
       rt.headers = strings(*x, "headers");
       if (rt.id.empty() || rt.dataset.empty() || rt.field.empty() || rt.columns.empty() ||
           rt.headers.size() != rt.columns.size())
-        throw std::runtime_error(path + ": table '" + rt.id + "' needs id, dataset, field and as many headers as columns");
+        throw std::runtime_error(path + ": table '" + rt.id +
+                                 "' needs id, dataset, field and as many headers as columns");
       out.tables.push_back(std::move(rt));
     }
   return out;
@@ -244,7 +253,8 @@ ClaimResult judge(const Claim& c, const nlohmann::json& ours) {
 namespace {
 
 // The text with each placeholder replaced by its value, in order.
-std::string filled(const std::string& text, const std::vector<Placeholder>& ps, const std::vector<std::string>& values) {
+std::string filled(const std::string& text, const std::vector<Placeholder>& ps,
+                   const std::vector<std::string>& values) {
   std::string out;
   std::size_t at = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {

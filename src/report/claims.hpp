@@ -22,7 +22,7 @@ struct Claim {
   ClaimKind kind = ClaimKind::Reproduction;
   std::vector<double> value;  // printed value (close) or bound (less, greater)
   double tolerance = 0.0;
-  std::string tolerance_basis;  // why the tolerance is what it is (required for close)
+  std::string tolerance_basis;             // why the tolerance is what it is (required for close)
   Verdict expected = Verdict::Reproduced;  // CI fails when a claim does worse than this
 };
 

@@ -103,7 +103,8 @@ struct LandmarkBegin {
 };
 struct LandmarkEnd {};
 
-using Block = std::variant<Heading, Paragraph, List, Table, Contents, Thumbs, Figure, Videos, LandmarkBegin, LandmarkEnd>;
+using Block =
+    std::variant<Heading, Paragraph, List, Table, Contents, Thumbs, Figure, Videos, LandmarkBegin, LandmarkEnd>;
 
 struct Document {
   std::string title;

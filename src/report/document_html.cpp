@@ -37,55 +37,55 @@ std::string markup_html(const std::string& s) {
 // The page's style, and its test hooks: the page needs no script to work.
 const char* const kHead =
     "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       "<title>kneewalk — reproduction report</title>\n<style>\n"
-       "body{font-family:'DejaVu Sans',sans-serif;max-width:60rem;margin:0 auto;padding:1rem;line-height:1.45;color:#222}\n"
-       "img{max-width:100%;height:auto;border:1px solid #ddd;background:#fff}\n"
-       "figure{margin:1.5rem 0}figcaption{font-size:.9rem;color:#444}\n"
-       ".origin{font-size:.8rem;margin:.3rem 0 0}code{font-size:.85rem;overflow-wrap:anywhere}\n"
-       // Numbers and tolerances (whose bases name JSON pointers) break anywhere, so no table is
-       // wider than the page for want of a break; headers, ids (at their hyphens) and the prose
-       // columns (where, claim, printed) only between words. The verdict comes first and stays put (sticky) while a
-       // table too wide for a phone scrolls inside its container: it is in view at any width.
-       ".table-wrap{overflow-x:auto}table{border-collapse:collapse;font-size:.85rem;width:100%}\n"
-       "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left;overflow-wrap:anywhere}\n"
-       "th{overflow-wrap:normal}.claims-wrap td:nth-child(n+2):nth-child(-n+5){overflow-wrap:break-word}\n"
-       "th.verdict,td.verdict{position:sticky;left:0;z-index:1;background:#fff;min-width:6.5rem;overflow-wrap:normal}\n"
-       "@media (max-width:44rem){.claims-wrap table{min-width:46rem}}\n"
-       ".reproduced :is(.verdict,.category),.badge.reproduced{background:#d8f5d8}\n"
-       ".differs-explained :is(.verdict,.category),.badge.differs-explained{background:#fff2c2}\n"
-       ".not-reproduced :is(.verdict,.category),.badge.not-reproduced{background:#f8d0d0}\n"
-       ".not-computed :is(.verdict,.category),.badge.not-computed{background:#eee}\n"
+    "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+    "<title>kneewalk — reproduction report</title>\n<style>\n"
+    "body{font-family:'DejaVu Sans',sans-serif;max-width:60rem;margin:0 auto;padding:1rem;line-height:1.45;color:#222}\n"
+    "img{max-width:100%;height:auto;border:1px solid #ddd;background:#fff}\n"
+    "figure{margin:1.5rem 0}figcaption{font-size:.9rem;color:#444}\n"
+    ".origin{font-size:.8rem;margin:.3rem 0 0}code{font-size:.85rem;overflow-wrap:anywhere}\n"
+    // Numbers and tolerances (whose bases name JSON pointers) break anywhere, so no table is
+    // wider than the page for want of a break; headers, ids (at their hyphens) and the prose
+    // columns (where, claim, printed) only between words. The verdict comes first and stays put (sticky) while a
+    // table too wide for a phone scrolls inside its container: it is in view at any width.
+    ".table-wrap{overflow-x:auto}table{border-collapse:collapse;font-size:.85rem;width:100%}\n"
+    "th,td{border:1px solid #ccc;padding:.3rem .4rem;vertical-align:top;text-align:left;overflow-wrap:anywhere}\n"
+    "th{overflow-wrap:normal}.claims-wrap td:nth-child(n+2):nth-child(-n+5){overflow-wrap:break-word}\n"
+    "th.verdict,td.verdict{position:sticky;left:0;z-index:1;background:#fff;min-width:6.5rem;overflow-wrap:normal}\n"
+    "@media (max-width:44rem){.claims-wrap table{min-width:46rem}}\n"
+    ".reproduced :is(.verdict,.category),.badge.reproduced{background:#d8f5d8}\n"
+    ".differs-explained :is(.verdict,.category),.badge.differs-explained{background:#fff2c2}\n"
+    ".not-reproduced :is(.verdict,.category),.badge.not-reproduced{background:#f8d0d0}\n"
+    ".not-computed :is(.verdict,.category),.badge.not-computed{background:#eee}\n"
 
-       "h1{font-size:1.6rem;line-height:1.25}@media (max-width:44rem){h1{font-size:1.25rem}}\n"
-       ".contents{display:flex;flex-wrap:wrap;gap:.1rem 1.4rem;list-style:none;padding:0;font-size:.9rem;margin:.3rem 0 1rem}\n"
-       ".contents .readings{flex-basis:100%;font-size:.8rem}\n"
-       ".categories td{overflow-wrap:normal}\n"
-       ".thumbs{display:grid;grid-template-columns:repeat(auto-fill,minmax(8rem,1fr));gap:.6rem;margin:1rem 0}\n"
-       ".thumbs a{display:block;text-decoration:none;color:#222;font-size:.75rem;text-align:center}\n"
-       ".thumbs img{width:100%;height:5rem;object-fit:contain}\n"
-       ".badge{display:block;margin-top:.2rem;padding:.1rem .2rem;border-radius:.2rem;font-size:.7rem}\n"
-       ".badge.none{background:#f4f4f4;color:#666}\n"
-       // Two videos side by side where the page is wide enough, one above the other on a phone.
-       ".videos{display:grid;grid-template-columns:repeat(auto-fill,minmax(22rem,1fr));gap:0 1rem}\n"
-       ".videos figure{margin:.5rem 0}video{width:100%;height:auto;background:#000}\n"
-       ".video-missing{padding:1rem;background:#f4f4f4}\n</style>\n"
-       // Test hooks only; the page needs no script to work. Each image's decoded width; the layout
-       // the browser test checks (page height, where the verdict columns, the totals and the first
-       // video are); and, only when the test asks (#play-videos), each video loaded and played.
-       "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth;\n"
-       "const d=document.body.dataset,v=[...document.querySelectorAll('th.verdict')].map(e=>e.getBoundingClientRect()),"
-       "top=s=>{const e=document.querySelector(s);return e?Math.round(e.getBoundingClientRect().top+scrollY):-1};\n"
-       "d.viewport=innerWidth;d.height=document.documentElement.scrollHeight;"
-       "d.verdictLeft=Math.round(Math.min(...v.map(r=>r.left)));d.verdictRight=Math.round(Math.max(...v.map(r=>r.right)));"
-       "d.verdictColumns=v.length;d.totalsTop=top('.totals');d.firstVideoTop=top('.video-entry');"
-       "d.overflow=document.documentElement.scrollWidth>innerWidth?1:0});\n"
-       "addEventListener('DOMContentLoaded',()=>{if(location.hash!=='#play-videos')return;"
-       "for(const v of document.querySelectorAll('video')){"
-       "v.addEventListener('loadeddata',()=>{v.dataset.loaded=v.videoWidth;v.play().catch(e=>v.dataset.error=e.name)});"
-       "v.addEventListener('timeupdate',()=>{if(v.currentTime>0)v.dataset.played=1});"
-       "v.addEventListener('error',()=>v.dataset.error='load');v.load()}})</script>\n"
-       "</head><body>\n";
+    "h1{font-size:1.6rem;line-height:1.25}@media (max-width:44rem){h1{font-size:1.25rem}}\n"
+    ".contents{display:flex;flex-wrap:wrap;gap:.1rem 1.4rem;list-style:none;padding:0;font-size:.9rem;margin:.3rem 0 1rem}\n"
+    ".contents .readings{flex-basis:100%;font-size:.8rem}\n"
+    ".categories td{overflow-wrap:normal}\n"
+    ".thumbs{display:grid;grid-template-columns:repeat(auto-fill,minmax(8rem,1fr));gap:.6rem;margin:1rem 0}\n"
+    ".thumbs a{display:block;text-decoration:none;color:#222;font-size:.75rem;text-align:center}\n"
+    ".thumbs img{width:100%;height:5rem;object-fit:contain}\n"
+    ".badge{display:block;margin-top:.2rem;padding:.1rem .2rem;border-radius:.2rem;font-size:.7rem}\n"
+    ".badge.none{background:#f4f4f4;color:#666}\n"
+    // Two videos side by side where the page is wide enough, one above the other on a phone.
+    ".videos{display:grid;grid-template-columns:repeat(auto-fill,minmax(22rem,1fr));gap:0 1rem}\n"
+    ".videos figure{margin:.5rem 0}video{width:100%;height:auto;background:#000}\n"
+    ".video-missing{padding:1rem;background:#f4f4f4}\n</style>\n"
+    // Test hooks only; the page needs no script to work. Each image's decoded width; the layout
+    // the browser test checks (page height, where the verdict columns, the totals and the first
+    // video are); and, only when the test asks (#play-videos), each video loaded and played.
+    "<script>addEventListener('load',()=>{for(const i of document.images)i.dataset.loaded=i.naturalWidth;\n"
+    "const d=document.body.dataset,v=[...document.querySelectorAll('th.verdict')].map(e=>e.getBoundingClientRect()),"
+    "top=s=>{const e=document.querySelector(s);return e?Math.round(e.getBoundingClientRect().top+scrollY):-1};\n"
+    "d.viewport=innerWidth;d.height=document.documentElement.scrollHeight;"
+    "d.verdictLeft=Math.round(Math.min(...v.map(r=>r.left)));d.verdictRight=Math.round(Math.max(...v.map(r=>r.right)));"
+    "d.verdictColumns=v.length;d.totalsTop=top('.totals');d.firstVideoTop=top('.video-entry');"
+    "d.overflow=document.documentElement.scrollWidth>innerWidth?1:0});\n"
+    "addEventListener('DOMContentLoaded',()=>{if(location.hash!=='#play-videos')return;"
+    "for(const v of document.querySelectorAll('video')){"
+    "v.addEventListener('loadeddata',()=>{v.dataset.loaded=v.videoWidth;v.play().catch(e=>v.dataset.error=e.name)});"
+    "v.addEventListener('timeupdate',()=>{if(v.currentTime>0)v.dataset.played=1});"
+    "v.addEventListener('error',()=>v.dataset.error='load');v.load()}})</script>\n"
+    "</head><body>\n";
 
 std::string html(const Inline& in) {
   std::string o;
@@ -103,8 +103,8 @@ std::string html(const Inline& in) {
         if (r.href.empty())
           o += "<code>" + escape(r.text) + "</code>";
         else
-          o += "<a" + (r.css.empty() ? std::string() : " class=\"" + escape(r.css) + "\"") + " href=\"" + escape(r.href) +
-               "\">" + escape(r.text) + "</a>";
+          o += "<a" + (r.css.empty() ? std::string() : " class=\"" + escape(r.css) + "\"") + " href=\"" +
+               escape(r.href) + "\">" + escape(r.text) + "</a>";
         break;
     }
   }
@@ -168,9 +168,9 @@ struct HtmlWriter {
     else
       h << "<p><b>missing</b></p>";
     h << "<figcaption><b>" << id << ". " << escape(f.title) << ".</b> " << markup_html(f.caption)
-      << (f.ci ? " <i>(computed at CI resolution)</i>" : "") << " <a href=\"" << id << ".pdf\">PDF</a> · <a href=\"" << id
-      << ".svg\">SVG</a> · <a href=\"data/" << id << ".csv\">data</a> · <span class=\"badge-text\">" << escape(f.badge)
-      << "</span>\n<p class=\"origin\">" << html(f.origin) << "</p></figcaption></figure>\n";
+      << (f.ci ? " <i>(computed at CI resolution)</i>" : "") << " <a href=\"" << id << ".pdf\">PDF</a> · <a href=\""
+      << id << ".svg\">SVG</a> · <a href=\"data/" << id << ".csv\">data</a> · <span class=\"badge-text\">"
+      << escape(f.badge) << "</span>\n<p class=\"origin\">" << html(f.origin) << "</p></figcaption></figure>\n";
   }
   void operator()(const Videos& x) const {
     h << "<div class=\"videos\">\n";

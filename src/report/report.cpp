@@ -30,7 +30,8 @@ int ReportSummary::count(Verdict v, ClaimKind k) const {
 }
 
 int ReportSummary::total(ClaimKind k) const {
-  return static_cast<int>(std::count_if(results.begin(), results.end(), [k](const auto& r) { return r.claim.kind == k; }));
+  return static_cast<int>(
+      std::count_if(results.begin(), results.end(), [k](const auto& r) { return r.claim.kind == k; }));
 }
 
 std::string ReportSummary::totals() const {
@@ -38,14 +39,17 @@ std::string ReportSummary::totals() const {
   std::ostringstream os;
   os << count(Verdict::Reproduced) << " reproduced, " << count(Verdict::DiffersExplained) << " differ (explained), "
      << count(Verdict::NotReproduced) << " not reproduced, " << count(Verdict::NotComputed) << " not computed, of "
-     << total(ClaimKind::Reproduction) << " claims; consistency checks (not counted as reproductions): "
-     << count(Verdict::Reproduced, c) << " hold, " << total(c) - count(Verdict::Reproduced, c) - count(Verdict::NotComputed, c)
-     << " fail, " << count(Verdict::NotComputed, c) << " not computed, of " << total(c);
+     << total(ClaimKind::Reproduction)
+     << " claims; consistency checks (not counted as reproductions): " << count(Verdict::Reproduced, c) << " hold, "
+     << total(c) - count(Verdict::Reproduced, c) - count(Verdict::NotComputed, c) << " fail, "
+     << count(Verdict::NotComputed, c) << " not computed, of " << total(c);
   return os.str();
 }
 
 std::string ReportSummary::extras_totals() const {
-  const auto n = [&](Verdict v) { return std::count_if(extras.begin(), extras.end(), [v](const auto& r) { return r.verdict == v; }); };
+  const auto n = [&](Verdict v) {
+    return std::count_if(extras.begin(), extras.end(), [v](const auto& r) { return r.verdict == v; });
+  };
   const auto computed = static_cast<long>(extras.size()) - n(Verdict::NotComputed);
   std::ostringstream os;
   os << "beyond the paper: " << n(Verdict::Reproduced) << " hold, " << computed - n(Verdict::Reproduced) << " fail, "
@@ -63,7 +67,8 @@ std::vector<std::string> ReportSummary::problems() const {
       p.push_back("claim " + r.claim.id + " is not reproduced and has no explanation");
   }
   // Extras are judged once built: a result whose study has not run is only "not computed".
-  const bool extras_built = std::any_of(extras.begin(), extras.end(), [](const auto& r) { return r.verdict != Verdict::NotComputed; });
+  const bool extras_built =
+      std::any_of(extras.begin(), extras.end(), [](const auto& r) { return r.verdict != Verdict::NotComputed; });
   for (const auto& f : missing_extras) p.push_back("extra figure missing: " + f);
   for (const auto& r : extras) {
     if (r.verdict == Verdict::NotComputed && !extras_built) continue;
@@ -102,8 +107,13 @@ std::vector<FigureEntry> load_figures(const std::string& specs_dir, const Report
   for (const auto& e : fs::directory_iterator(specs_dir))
     if (e.path().extension() == ".toml") {
       const Spec s = Spec::load(e.path().string());
-      FigureEntry f{s.id(), s.text("title"), s.text("caption"), s.text("assumed"), s.text("alt", s.text("title")),
-                    s.text("target", "extras"), e.path()};
+      FigureEntry f{s.id(),
+                    s.text("title"),
+                    s.text("caption"),
+                    s.text("assumed"),
+                    s.text("alt", s.text("title")),
+                    s.text("target", "extras"),
+                    e.path()};
       f.present = fs::exists(fs::path(in.out_dir) / (f.id + ".png"));
       const nlohmann::json data = read_timing(fs::path(in.data_dir) / (f.id + ".timing.json"));
       f.data_s = data.value("data_s", -1.0);
@@ -219,7 +229,8 @@ const VideoEntry kVideos[] = {
     {"gait_3d", "The steady gait in 3-D"},
     {"pendulum_2d", "Section 4's double pendulum pumped by its knee"},
     {"telescopic_2d", "The telescopic-leg biped of Section 3 (Fig. 4)"},
-    {"dfc_uncontrolled", "Beyond the flip (A_m = 1.35 rad, scuffing ignored) without control: the walker settles on period 2"},
+    {"dfc_uncontrolled",
+     "Beyond the flip (A_m = 1.35 rad, scuffing ignored) without control: the walker settles on period 2"},
     {"dfc_controlled", "The same walker with delayed feedback control of θ1 (K = 2): the period-1 gait"},
 };
 
@@ -271,7 +282,8 @@ std::string difference_text(const ClaimResult& r) { return human_numbers(r.diffe
 
 // A consistency check, like a result beyond the paper, either holds or fails; its verdict names say so.
 std::string verdict_text(const ClaimResult& r, bool extra = false) {
-  if (r.verdict == Verdict::NotComputed || (!extra && r.claim.kind == ClaimKind::Reproduction)) return to_string(r.verdict);
+  if (r.verdict == Verdict::NotComputed || (!extra && r.claim.kind == ClaimKind::Reproduction))
+    return to_string(r.verdict);
   return r.verdict == Verdict::Reproduced ? "holds" : "fails";
 }
 
@@ -303,7 +315,8 @@ std::vector<Category> categories(const ReportSummary& s) {
   const int claims = s.total(ClaimKind::Reproduction);
   const auto of = [](int n, int total) { return std::to_string(n) + " of " + std::to_string(total); };
   const auto extras = [&](Verdict v) {
-    return static_cast<int>(std::count_if(s.extras.begin(), s.extras.end(), [v](const auto& r) { return r.verdict == v; }));
+    return static_cast<int>(
+        std::count_if(s.extras.begin(), s.extras.end(), [v](const auto& r) { return r.verdict == v; }));
   };
   const int extras_n = static_cast<int>(s.extras.size());
   std::vector<Category> out{
@@ -333,11 +346,12 @@ std::vector<Category> categories(const ReportSummary& s) {
 std::string summary_text(const ReportSummary& s) {
   const ClaimKind c = ClaimKind::Consistency;
   std::ostringstream os;
-  os << "Of the paper's " << s.total(ClaimKind::Reproduction) << " checkable statements, " << s.count(Verdict::Reproduced)
-     << " are reproduced from source and " << s.count(Verdict::DiffersExplained)
+  os << "Of the paper's " << s.total(ClaimKind::Reproduction) << " checkable statements, "
+     << s.count(Verdict::Reproduced) << " are reproduced from source and " << s.count(Verdict::DiffersExplained)
      << " differ from the print for a reason each one states";
   if (s.count(Verdict::NotReproduced)) os << "; " << s.count(Verdict::NotReproduced) << " differ without one";
-  if (s.count(Verdict::NotComputed)) os << "; " << s.count(Verdict::NotComputed) << " are not computed yet (make figures)";
+  if (s.count(Verdict::NotComputed))
+    os << "; " << s.count(Verdict::NotComputed) << " are not computed yet (make figures)";
   os << ". " << s.count(Verdict::Reproduced, c) << " of " << s.total(c)
      << " consistency checks hold; they are not counted as reproductions. ";
   const auto extras = [&](Verdict v) {
@@ -364,8 +378,10 @@ std::string FigureBadge::text() const {
   if (counts.empty()) return "no claims";
   // The labels are singular ("1 differs (explained)"); more than one takes the plural verb.
   static const std::map<std::string, std::string> plural{{"differs (explained)", "differ (explained)"},
-                                                         {"check holds", "checks hold"}, {"check fails", "checks fail"},
-                                                         {"holds", "hold"}, {"fails", "fail"}};
+                                                         {"check holds", "checks hold"},
+                                                         {"check fails", "checks fail"},
+                                                         {"holds", "hold"},
+                                                         {"fails", "fail"}};
   std::string t;
   for (const auto& [label, k] : counts) {
     const auto p = plural.find(label);
@@ -447,32 +463,37 @@ ReportSummary write_report(const ReportInputs& in) {
   const std::size_t readings_at = contents.size();  // the readings' tables, one entry of their own
   std::vector<Section> readings;
   for (const TableView& t : tables) readings.push_back({"table-" + t.id, t.title});
-  for (const Section& s : std::initializer_list<Section>{{"figures", "Figures"},
-                                                         {"beyond", "Beyond the paper"},
-                                                         {"videos", "Videos"},
-                                                         {"misprints", "Misprints and how we read them"},
-                                                         {"assumptions", "Parameters assumed where the paper is silent"},
-                                                         {"provenance", "Provenance"}})
+  for (const Section& s :
+       std::initializer_list<Section>{{"figures", "Figures"},
+                                      {"beyond", "Beyond the paper"},
+                                      {"videos", "Videos"},
+                                      {"misprints", "Misprints and how we read them"},
+                                      {"assumptions", "Parameters assumed where the paper is silent"},
+                                      {"provenance", "Provenance"}})
     contents.push_back(s);
   // ---- The document, written as the page and as its Markdown twin ----
   namespace d = report_doc;
   d::Document doc{"Biped gait generation based on parametric excitation by knee-joint actuation — reproduction", {}};
   auto add = [&](d::Block b) { doc.blocks.push_back(std::move(b)); };
   auto para = [&](d::Inline content, std::string css = "") { add(d::Paragraph{std::move(content), std::move(css)}); };
-  auto heading = [&](int level, std::string id, std::string title) { add(d::Heading{level, std::move(id), std::move(title)}); };
+  auto heading = [&](int level, std::string id, std::string title) {
+    add(d::Heading{level, std::move(id), std::move(title)});
+  };
   auto cells = [](std::initializer_list<std::string> texts) {
     std::vector<d::Cell> out;
     for (const std::string& t : texts) out.push_back({{d::text(t)}, ""});
     return out;
   };
   para({d::text("Harata, Asano, Luo, Taji, Uno ("), d::italic("Robotica"),
-        d::text("). Every figure and number below was recomputed from source by "), d::code("make figures"), d::text(".")});
+        d::text("). Every figure and number below was recomputed from source by "), d::code("make figures"),
+        d::text(".")});
   // The first screen: the verdict in numbers and in words, the contents, every figure at a glance.
   add(d::LandmarkBegin{"verdict", "Verdict"});
   {
     d::Table t{cells({"category", "claims", "what it means"}), {}, "categories", "table-wrap"};
     for (const Category& c : cats)
-      t.rows.push_back({{{{d::bold(c.name)}, "category"}, {{d::text(c.count)}, ""}, {{d::text(c.meaning)}, ""}}, c.css, ""});
+      t.rows.push_back(
+          {{{{d::bold(c.name)}, "category"}, {{d::text(c.count)}, ""}, {{d::text(c.meaning)}, ""}}, c.css, ""});
     add(std::move(t));
   }
   para({d::text(summary)}, "summary");
@@ -503,7 +524,9 @@ ReportSummary write_report(const ReportInputs& in) {
   auto claims_table = [&](const std::vector<const ClaimResult*>& rows, bool with_id, bool extra = false) {
     d::Table t{cells({"verdict", "id", "where", extra ? "result" : "claim", extra ? "expected" : "printed", "ours",
                       "difference", "tolerance"}),
-               {}, "", "table-wrap claims-wrap"};
+               {},
+               "",
+               "table-wrap claims-wrap"};
     t.header[0].css = "verdict";
     for (const ClaimResult* r : rows) {
       d::Inline verdict{d::text(verdict_text(*r, extra))};
@@ -524,13 +547,14 @@ ReportSummary write_report(const ReportInputs& in) {
     d::List l;
     for (const ClaimResult* r : short_of)
       l.items.push_back({d::link(r->claim.id, "#claim-" + r->claim.id),
-                         d::text(" (" + r->claim.where + ", " + to_string(r->verdict) + "): printed " + r->claim.printed +
-                                 ", ours " + ours_text(*r) + ". " + r->explanation)});
+                         d::text(" (" + r->claim.where + ", " + to_string(r->verdict) + "): printed " +
+                                 r->claim.printed + ", ours " + ours_text(*r) + ". " + r->explanation)});
     add(std::move(l));
   }
   heading(2, "consistency", "Consistency checks");
-  para({d::text("These hold by construction (a value computed from the printed one, an identity of the model); they "
-                "show the machinery is sound and are not counted as reproductions.")});
+  para(
+      {d::text("These hold by construction (a value computed from the printed one, an identity of the model); they "
+               "show the machinery is sound and are not counted as reproductions.")});
   claims_table(of_kind(ClaimKind::Consistency), true);
   auto reading_tables = [&](const std::vector<TableView>& views, int level) {
     for (const TableView& v : views) {
@@ -581,14 +605,14 @@ ReportSummary write_report(const ReportInputs& in) {
   figures_of(figs);
   // Beyond the paper: our own studies, apart from the paper's claims.
   heading(2, "beyond", "Beyond the paper");
-  para({d::text("Studies the paper does not make, computed from the specs in "), d::code("paper/extra/"), d::text(" by "),
-        d::code("make extras"),
+  para({d::text("Studies the paper does not make, computed from the specs in "), d::code("paper/extra/"),
+        d::text(" by "), d::code("make extras"),
         d::text(" through the same pipeline. Their results are our own statements checked against our own "
                 "computations: they are not claims of the paper and are not counted with them.")});
   para({d::text(sum.extras_totals())}, "extras-totals");
   if (!extras_built)
-    para({d::text("Not built yet: "), d::code("make extras"), d::text(" computes them, then "), d::code("kneewalk report"),
-          d::text(" shows them here.")},
+    para({d::text("Not built yet: "), d::code("make extras"), d::text(" computes them, then "),
+          d::code("kneewalk report"), d::text(" shows them here.")},
          "extras-missing");
   heading(3, "beyond-results", "Results");
   claims_table(extra_rows, true, true);
@@ -619,8 +643,8 @@ ReportSummary write_report(const ReportInputs& in) {
   }
   heading(2, "provenance", "Provenance");
   add(d::List{{{d::text("commit " + prov["commit"].get<std::string>())},
-               {d::text(prov["compiler"].get<std::string>() + ", Eigen " + prov["eigen"].get<std::string>() + ", Boost " +
-                        prov["boost"].get<std::string>())},
+               {d::text(prov["compiler"].get<std::string>() + ", Eigen " + prov["eigen"].get<std::string>() +
+                        ", Boost " + prov["boost"].get<std::string>())},
                {d::text(std::string("machine: ") + un.sysname + " " + un.release + " " + un.machine)}}});
   {
     d::Table t{cells({"figure", "compute", "render"}), {}, "", "table-wrap"};

@@ -26,7 +26,7 @@ struct ReportInputs {
 struct ReportSummary {
   std::vector<ClaimResult> results;
   std::vector<std::string> missing_figures;  // specs whose PNG is absent
-  std::vector<ClaimResult> extras;  // results beyond the paper (never among the paper's totals)
+  std::vector<ClaimResult> extras;           // results beyond the paper (never among the paper's totals)
   // Extras `make extras` builds whose PNG is absent, listed once any of them is built: a study
   // that stopped writing is then caught, while `make figures` alone needs none.
   std::vector<std::string> missing_extras;

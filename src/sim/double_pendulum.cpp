@@ -33,12 +33,18 @@ void PendulumSystem::at_break(double t, State& y, Record& run) const {
 
 PendulumSample PendulumSystem::sample(double t, const State& y) const {
   const KneeReference f = knee_reference(ref_, t);
-  return {t, y[0], y[0] + f.f, y[1], y[1] + f.df, pendulum_energy(model_, y[0], y[1], f),
-          pendulum_motion(model_, y[0], y[1], f).u, pendulum_pivot_to_com(model_, y[0], f)};
+  return {t,
+          y[0],
+          y[0] + f.f,
+          y[1],
+          y[1] + f.df,
+          pendulum_energy(model_, y[0], y[1], f),
+          pendulum_motion(model_, y[0], y[1], f).u,
+          pendulum_pivot_to_com(model_, y[0], f)};
 }
 
-PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferenceParams& ref, double theta0,
-                                     double t_end, double dt, const Tolerances& tol) {
+PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferenceParams& ref, double theta0, double t_end,
+                                     double dt, const Tolerances& tol) {
   using State = PendulumSystem::State;
   const PendulumSystem h(model, ref, t_end, tol);
   PendulumRun run;

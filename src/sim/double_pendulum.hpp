@@ -16,8 +16,8 @@ struct PendulumSample {
 struct PendulumRun {
   std::vector<PendulumSample> samples;
   double energy_start = 0.0;
-  double energy_at_lock = 0.0;   // just before the knee lock
-  double knee_lock_loss = 0.0;   // kinetic energy lost at the lock
+  double energy_at_lock = 0.0;  // just before the knee lock
+  double knee_lock_loss = 0.0;  // kinetic energy lost at the lock
   double energy_end = 0.0;
 };
 
@@ -54,7 +54,7 @@ class PendulumSystem {
 };
 
 // Starts at rest with θ2 = θ3 = theta0 (t = 0 as in Section 4); samples every dt up to t_end.
-PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferenceParams& ref, double theta0,
-                                     double t_end, double dt, const Tolerances& tol = {});
+PendulumRun simulate_double_pendulum(const KneedBiped& model, const ReferenceParams& ref, double theta0, double t_end,
+                                     double dt, const Tolerances& tol = {});
 
 }  // namespace kneewalk::sim

@@ -57,11 +57,9 @@ double witness_component(const Witness& witness, std::size_t i, double t, const 
 // in direction dirs[i] is reported to on_event(i, t, y), which returns true to stop the segment
 // there. observer(t_from, t_to, interp) sees every accepted piece of trajectory up to the stop,
 // with interp(t, y_out) evaluating the dense output on it.
-template <class State, class Stepper, class System, std::size_t NW, class Witness, class OnEvent,
-          class Observer>
-SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const State& y0, double t0,
-                                         double t1, Witness&& witness,
-                                         const std::array<Crossing, NW>& dirs, OnEvent&& on_event,
+template <class State, class Stepper, class System, std::size_t NW, class Witness, class OnEvent, class Observer>
+SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const State& y0, double t0, double t1,
+                                         Witness&& witness, const std::array<Crossing, NW>& dirs, OnEvent&& on_event,
                                          Observer&& observer, const Tolerances& tol) {
   namespace odeint = boost::numeric::odeint;
   stepper.initialize(y0, t0, std::min(tol.initial_dt, t1 - t0));
@@ -93,14 +91,13 @@ SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const S
     double t_from = t_old, t_seen = t_old;
     std::array<double, NW> w_from = w_old;
     // The earliest crossing between (ta, wa) and (tb, wb), witness `skip` aside: (index, time).
-    auto earliest = [&](double ta, const std::array<double, NW>& wa, double tb,
-                        const std::array<double, NW>& wb, int skip) {
+    auto earliest = [&](double ta, const std::array<double, NW>& wa, double tb, const std::array<double, NW>& wb,
+                        int skip) {
       int first = -1;
       double t_hit = tb;
       for (std::size_t i = 0; i < NW; ++i) {
         if (static_cast<int>(i) == skip) continue;
-        const bool crossed = dirs[i] == Crossing::Down ? (wa[i] > 0.0 && wb[i] <= 0.0)
-                                                       : (wa[i] < 0.0 && wb[i] >= 0.0);
+        const bool crossed = dirs[i] == Crossing::Down ? (wa[i] > 0.0 && wb[i] <= 0.0) : (wa[i] < 0.0 && wb[i] >= 0.0);
         if (!crossed) continue;
         auto gi = [&](double t) {
           State s;
@@ -139,8 +136,7 @@ SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const S
       State y_from;
       interp(t_from, y_from);
       w_from = witness(t_from, y_from);
-      w_from[first] = dirs[first] == Crossing::Down ? std::min(w_from[first], 0.0)
-                                                     : std::max(w_from[first], 0.0);
+      w_from[first] = dirs[first] == Crossing::Down ? std::min(w_from[first], 0.0) : std::max(w_from[first], 0.0);
     }
     observer(t_seen, t_new, interp);
     t_old = t_new;
@@ -151,16 +147,15 @@ SegmentEnd<State> integrate_segment_with(Stepper& stepper, System&& sys, const S
 }
 
 template <class State, class System, std::size_t NW, class Witness, class OnEvent, class Observer>
-SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, double t1,
-                                    Witness&& witness, const std::array<Crossing, NW>& dirs,
-                                    OnEvent&& on_event, Observer&& observer, const Tolerances& tol) {
+SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, double t1, Witness&& witness,
+                                    const std::array<Crossing, NW>& dirs, OnEvent&& on_event, Observer&& observer,
+                                    const Tolerances& tol) {
   namespace odeint = boost::numeric::odeint;
   if (tol.method == Method::Dop853) {
     Dop853DenseOutput<State, detail::AnchorOf<System>> stepper(tol.abs, tol.rel, tol.max_dt);
     return integrate_segment_with(stepper, sys, y0, t0, t1, witness, dirs, on_event, observer, tol);
   }
-  auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt,
-                                           odeint::runge_kutta_dopri5<State>());
+  auto stepper = odeint::make_dense_output(tol.abs, tol.rel, tol.max_dt, odeint::runge_kutta_dopri5<State>());
   return integrate_segment_with(stepper, sys, y0, t0, t1, witness, dirs, on_event, observer, tol);
 }
 
@@ -169,12 +164,11 @@ SegmentEnd<State> integrate_segment(System&& sys, const State& y0, double t0, do
 // terminal event or stall (as integrate_segment). at_break(t, y) sees the state at each break reached
 // without one and may reset it there (an interior impact such as the knee lock). Event -1: the
 // last break was reached.
-template <class State, class Flow, class Breaks, std::size_t NW, class Witness, class OnEvent,
-          class Observer, class AtBreak>
-SegmentEnd<State> integrate_piecewise(Flow&& flow, const State& y0, const Breaks& breaks,
-                                      Witness&& witness, const std::array<Crossing, NW>& dirs,
-                                      OnEvent&& on_event, Observer&& observer, AtBreak&& at_break,
-                                      const Tolerances& tol) {
+template <class State, class Flow, class Breaks, std::size_t NW, class Witness, class OnEvent, class Observer,
+          class AtBreak>
+SegmentEnd<State> integrate_piecewise(Flow&& flow, const State& y0, const Breaks& breaks, Witness&& witness,
+                                      const std::array<Crossing, NW>& dirs, OnEvent&& on_event, Observer&& observer,
+                                      AtBreak&& at_break, const Tolerances& tol) {
   SegmentEnd<State> end{-1, 0.0, y0};
   for (const double t_end : breaks) {
     if (t_end <= end.t) continue;

@@ -67,8 +67,8 @@ constexpr std::optional<Scuffing> scuffing_from_string(std::string_view text) {
 
 struct SimOptions {
   Scuffing scuffing = Scuffing::EndsStep;
-  double max_step_time = 4.0;   // [s]
-  bool measure_work = true;     // integrate the actuator's work; Newton's inner maps skip it
+  double max_step_time = 4.0;  // [s]
+  bool measure_work = true;    // integrate the actuator's work; Newton's inner maps skip it
   Tolerances tol;
 };
 
@@ -123,33 +123,31 @@ constexpr std::array<Crossing, N> directions(const std::array<WitnessSpec, N>& s
 }
 
 template <class H>
-concept HybridSystem =
-    requires(const H& h, const typename H::State& y, typename H::State& y_out, double t, int which,
-             typename H::Record& rec) {
-      { H::witness_specs.size() } -> std::convertible_to<std::size_t>;
-      h.flow(y, y_out, t);
-      { h.witnesses(t, y) } -> std::same_as<std::array<double, H::witness_specs.size()>>;
-      { h.on_event(which, t, y, rec) } -> std::same_as<bool>;
-      { h.breaks() };  // ascending phase ends, the last one the time limit
-      h.at_break(t, y_out, rec);
-      { h.tolerances() } -> std::convertible_to<const Tolerances&>;
-    };
+concept HybridSystem = requires(const H& h, const typename H::State& y, typename H::State& y_out, double t, int which,
+                                typename H::Record& rec) {
+  { H::witness_specs.size() } -> std::convertible_to<std::size_t>;
+  h.flow(y, y_out, t);
+  { h.witnesses(t, y) } -> std::same_as<std::array<double, H::witness_specs.size()>>;
+  { h.on_event(which, t, y, rec) } -> std::same_as<bool>;
+  {h.breaks()};  // ascending phase ends, the last one the time limit
+  h.at_break(t, y_out, rec);
+  { h.tolerances() } -> std::convertible_to<const Tolerances&>;
+};
 
 // A hybrid system whose run is one walking step. Record holds the step result being built
 // (`step`, of type Step) and whatever the events need besides.
 template <class W>
-concept WalkingSystem =
-    HybridSystem<W> &&
+concept WalkingSystem = HybridSystem<W> &&
     requires(const W& w, const typename W::Start& start, typename W::Record& rec, double t, double x_foot,
              const typename W::State& y, const SegmentEnd<typename W::State>& end) {
-      { w.open(start) } -> std::same_as<typename W::Record>;  // the record at the step's start
-      { w.refuse(start, rec) } -> std::same_as<bool>;        // a start that cannot step (outcome set)
-      { w.initial_state(start) } -> std::same_as<typename W::State>;
-      { w.sample(t, y, x_foot) } -> std::same_as<typename W::Sample>;
-      w.close(start, x_foot, end, rec);  // the end of the continuous motion, whatever the outcome
-      w.land(x_foot, end, rec);          // the heel-strike reset of a walked step
-      { rec.step.outcome } -> std::convertible_to<Outcome>;
-    };
+  { w.open(start) } -> std::same_as<typename W::Record>;  // the record at the step's start
+  { w.refuse(start, rec) } -> std::same_as<bool>;         // a start that cannot step (outcome set)
+  { w.initial_state(start) } -> std::same_as<typename W::State>;
+  { w.sample(t, y, x_foot) } -> std::same_as<typename W::Sample>;
+  w.close(start, x_foot, end, rec);  // the end of the continuous motion, whatever the outcome
+  w.land(x_foot, end, rec);          // the heel-strike reset of a walked step
+  { rec.step.outcome } -> std::convertible_to<Outcome>;
+};
 
 template <class Step>
 struct BasicWalk {
@@ -185,9 +183,8 @@ auto walk_steps_with(const State& start, int n, BasicSampler<SampleT>* sampler, 
 // The same walk of w's own steps.
 template <class Walker, class State, class SampleT>
 auto walk_steps(const Walker& w, const State& start, int n, BasicSampler<SampleT>* sampler) {
-  return walk_steps_with(start, n, sampler, [&](int, const State& s, double x_foot, double t) {
-    return w.step(s, x_foot, t, sampler);
-  });
+  return walk_steps_with(start, n, sampler,
+                         [&](int, const State& s, double x_foot, double t) { return w.step(s, x_foot, t, sampler); });
 }
 
 }  // namespace kneewalk::sim

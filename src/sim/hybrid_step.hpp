@@ -14,11 +14,11 @@ template <class H>
 struct WitnessSet {
   const H& h;
   auto operator()(double t, const typename H::State& y) const { return h.witnesses(t, y); }
-  double one(std::size_t i, double t, const typename H::State& y) const
-    requires requires(const H& s, const typename H::State& x) { s.witness(std::size_t{0}, 0.0, x); }
-  {
-    return h.witness(i, t, y);
+  double one(std::size_t i, double t, const typename H::State& y) const requires
+      requires(const H& s, const typename H::State& x) {
+    s.witness(std::size_t{0}, 0.0, x);
   }
+  { return h.witness(i, t, y); }
 };
 
 // The flow of h as the steppers call it. Where h splits its right-hand side (a time-only part,
@@ -29,7 +29,7 @@ struct FlowOf {
   void operator()(const typename H::State& y, typename H::State& dy, double t) const { h.flow(y, dy, t); }
 };
 template <class H>
-  requires requires(const H& s, const double* t, typename H::TimePart* out) { s.time_parts(t, out, std::size_t{1}); }
+requires requires(const H& s, const double* t, typename H::TimePart* out) { s.time_parts(t, out, std::size_t{1}); }
 struct FlowOf<H> {
   using State = typename H::State;
   using TimePart = typename H::TimePart;
@@ -49,14 +49,13 @@ struct FlowOf<H> {
 // stopping at the first terminal event or stall. observer(ta, tb, interp) sees the dense output
 // of every accepted piece (sampling).
 template <HybridSystem H, class Observer>
-SegmentEnd<typename H::State> integrate_hybrid(const H& h, const typename H::State& y0,
-                                               typename H::Record& rec, Observer&& observer) {
+SegmentEnd<typename H::State> integrate_hybrid(const H& h, const typename H::State& y0, typename H::Record& rec,
+                                               Observer&& observer) {
   using State = typename H::State;
-  return integrate_piecewise(FlowOf<H>{h}, y0, h.breaks(),
-                             WitnessSet<H>{h},
-                             directions(H::witness_specs),
-                             [&](int which, double t, const State& y) { return h.on_event(which, t, y, rec); },
-                             observer, [&](double t, State& y) { h.at_break(t, y, rec); }, h.tolerances());
+  return integrate_piecewise(
+      FlowOf<H>{h}, y0, h.breaks(), WitnessSet<H>{h}, directions(H::witness_specs),
+      [&](int which, double t, const State& y) { return h.on_event(which, t, y, rec); }, observer,
+      [&](double t, State& y) { h.at_break(t, y, rec); }, h.tolerances());
 }
 
 // One step of any walker from `start`, its stance foot at x_foot, t0 the global time of its start

@@ -13,9 +13,9 @@ struct Tolerances {
   Method method = Method::Dop853;
   double abs = 1e-10;  // walking and recording; Newton's maps tighten these
   double rel = 1e-10;
-  double max_dt = 0.02;        // keeps double crossings of a witness within one step unlikely
+  double max_dt = 0.02;  // keeps double crossings of a witness within one step unlikely
   double initial_dt = 1e-3;
-  double event_time = 1e-13;   // root-finding tolerance on the event time [s]
+  double event_time = 1e-13;  // root-finding tolerance on the event time [s]
   // Bounded work: a segment that needs more accepted steps than this, or whose step size cannot
   // be found (the steppers give up after 500 rejections in a row), or whose state stops being
   // finite, ends as stalled instead of running on. A walking step takes about 50 at 1e-10.

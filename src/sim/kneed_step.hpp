@@ -11,9 +11,8 @@ StepResult kneed_step(const KneedSystem<K>& system, const JointState& start, dou
                       Sampler* sampler);
 
 extern template StepResult kneed_step(const KneedSystem<0>&, const JointState&, double, double, Sampler*);
-extern template StepResult kneed_step(const KneedSystem<kSectionColumns>&, const JointState&, double, double,
-                                      Sampler*);
-extern template StepResult kneed_step(const KneedSystem<kSectionColumns + kParamColumns>&, const JointState&,
-                                      double, double, Sampler*);
+extern template StepResult kneed_step(const KneedSystem<kSectionColumns>&, const JointState&, double, double, Sampler*);
+extern template StepResult kneed_step(const KneedSystem<kSectionColumns + kParamColumns>&, const JointState&, double,
+                                      double, Sampler*);
 
 }  // namespace kneewalk::sim

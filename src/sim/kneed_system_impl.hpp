@@ -23,7 +23,7 @@ enum Row : int { kTheta1, kTheta2, kDtheta1, kDtheta2, kWork, kRows };
 // Φ's columns by name: the section state (θ1, θ̇1, θ̇2), then (A_m, T_set, δ) when K = 6.
 enum Column : int { kOnTheta1, kOnDtheta1, kOnDtheta2, kOnAm, kOnTset, kOnDelta };
 template <int K>
-using StateK = std::array<double, kRows * (1 + K)>;
+using StateK = std::array<double, kRows*(1 + K)>;
 using State = StateK<0>;
 
 template <int K>
@@ -150,9 +150,7 @@ void KneedSystem<K>::flow(const State& y, State& dy, double t) const {
 }
 
 template <int K>
-void KneedSystem<K>::time_parts(const double* t, TimePart* out, std::size_t n) const
-  requires(K == 0)
-{
+void KneedSystem<K>::time_parts(const double* t, TimePart* out, std::size_t n) const requires(K == 0) {
   std::size_t i = 0;
   for (; i + 1 < n; i += 2) {
     const auto both = knee_reference_pair(ref_, t[i], t[i + 1]);
@@ -164,8 +162,7 @@ void KneedSystem<K>::time_parts(const double* t, TimePart* out, std::size_t n) c
 
 template <int K>
 void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, const Anchor& from) const
-  requires(K == 0)
-{
+    requires(K == 0) {
   const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f};
   AngleTrig tr;
   if (!trig_near(from.th, from.tr, th, tr)) tr = AngleTrig(th);
@@ -174,8 +171,7 @@ void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, 
 
 template <int K>
 void KneedSystem<K>::anchor_flow(const State& y, State& dy, double, const TimePart& f, Anchor& at) const
-  requires(K == 0)
-{
+    requires(K == 0) {
   at = {{y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, {}};
   at.tr = AngleTrig(at.th);
   Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, at.tr);
@@ -203,10 +199,15 @@ template <int K>
 std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
   // One sine and cosine per angle for all six (each witness alone is the same expression).
   const KneeReference f = knee_reference(ref_, t);
-  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, dth[3] = {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df};
+  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f},
+               dth[3] = {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df};
   const AngleTrig tr(th);
-  return {touchdown(tr), swing_foot_lead(model_, tr), y[kDtheta1], std::numbers::pi / 2 - std::abs(y[kTheta1]),
-          clearance_rate(model_, tr, dth), constrained_motion_t(model_, tr, y[kDtheta1], y[kDtheta2], f).ddth1};
+  return {touchdown(tr),
+          swing_foot_lead(model_, tr),
+          y[kDtheta1],
+          std::numbers::pi / 2 - std::abs(y[kTheta1]),
+          clearance_rate(model_, tr, dth),
+          constrained_motion_t(model_, tr, y[kDtheta1], y[kDtheta2], f).ddth1};
 }
 
 template <int K>
@@ -276,14 +277,9 @@ bool KneedSystem<K>::on_event(int which, double t, const State& y, Record& rec) 
       }
       return false;
     }
-    case kSlowest:
-      return false;
-    case kTurnBack:
-      r.outcome = Outcome::SteppedBack;
-      return true;
-    default:
-      r.outcome = Outcome::Fell;
-      return true;
+    case kSlowest: return false;
+    case kTurnBack: r.outcome = Outcome::SteppedBack; return true;
+    default: r.outcome = Outcome::Fell; return true;
   }
 }
 
@@ -324,7 +320,8 @@ void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
       locked[kDtheta1] = after[0];
       locked[kDtheta2] = after[1];
       plain.with_reference(locked, rate_after, KneeReference{});
-      for (int r = 0; r < kRows; ++r) kneed_detail::phi<K>(y, r, kneed_detail::kOnTset) += rate_before[r] - rate_after[r];
+      for (int r = 0; r < kRows; ++r)
+        kneed_detail::phi<K>(y, r, kneed_detail::kOnTset) += rate_before[r] - rate_after[r];
     }
   }
   y[kDtheta1] = after[0];
@@ -394,8 +391,7 @@ Sample KneedSystem<K>::sample(double t, const State& s, double x_foot) const {
 }
 
 template <int K>
-void KneedSystem<K>::close(const JointState& start, double x_foot, const SegmentEnd<State>& end,
-                           Record& rec) const {
+void KneedSystem<K>::close(const JointState& start, double x_foot, const SegmentEnd<State>& end, Record& rec) const {
   StepResult& r = rec.step;
   r.knee_work = end.y[kWork];
   r.before_impact = joint_state(end.t, end.y);
@@ -421,8 +417,7 @@ void KneedSystem<K>::land(double x_foot, const SegmentEnd<State>& end, Record& r
     const EventSensitivity<K> e(Flow<K>{model_, ref_, opt_.measure_work}, y, t);
     const Grad w = clearance_t(model_, e.th);
     const Eigen::Matrix<double, 1, K> dtau = e.event_time(w);
-    const Eigen::Matrix<double, 4, K> before =
-        e.phi.template topRows<4>() + e.rate.template head<4>() * dtau;
+    const Eigen::Matrix<double, 4, K> before = e.phi.template topRows<4>() + e.rate.template head<4>() * dtau;
     const std::array<Grad, 4> post = reduced_heel_strike(model_, e.x, e.f);
     Eigen::Matrix4d Dx;
     Eigen::Vector4d Dt;

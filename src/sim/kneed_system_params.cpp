@@ -4,6 +4,7 @@
 namespace kneewalk::sim {
 
 template class KneedSystem<kSectionColumns + kParamColumns>;
-template StepResult kneed_step(const KneedSystem<kSectionColumns + kParamColumns>&, const JointState&, double, double, Sampler*);
+template StepResult kneed_step(const KneedSystem<kSectionColumns + kParamColumns>&, const JointState&, double, double,
+                               Sampler*);
 
 }  // namespace kneewalk::sim

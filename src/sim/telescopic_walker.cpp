@@ -10,8 +10,7 @@
 
 namespace kneewalk::sim {
 
-TelescopicWalker::TelescopicWalker(const TelescopicParams& p, const TelescopicReference& ref,
-                                   const SimOptions& opt)
+TelescopicWalker::TelescopicWalker(const TelescopicParams& p, const TelescopicReference& ref, const SimOptions& opt)
     : p_(p), ref_(ref), opt_(opt) {
   p_.validate();
   ref_.validate();
@@ -39,7 +38,8 @@ double TelescopicSystem::clearance_rate(double t, const State& y) const {
 
 std::array<double, TelescopicSystem::witness_specs.size()> TelescopicSystem::witnesses(double t, const State& y) const {
   const double b2 = leg_reference(p_, ref_, t).b;
-  return {telescopic_clearance(p_, {y[0], y[1]}, b2), y[2], std::numbers::pi / 2 - std::abs(y[0]), clearance_rate(t, y)};
+  return {telescopic_clearance(p_, {y[0], y[1]}, b2), y[2], std::numbers::pi / 2 - std::abs(y[0]),
+          clearance_rate(t, y)};
 }
 
 bool TelescopicSystem::on_event(int which, double t, const State& y, Record& rec) const {
@@ -52,15 +52,9 @@ bool TelescopicSystem::on_event(int which, double t, const State& y, Record& rec
       if (end) r.outcome = *end;
       return end.has_value();
     }
-    case kDip:
-      r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2));
-      return false;
-    case kTurnBack:
-      r.outcome = Outcome::SteppedBack;
-      return true;
-    default:
-      r.outcome = Outcome::Fell;
-      return true;
+    case kDip: r.min_clearance = std::min(r.min_clearance, telescopic_clearance(p_, {y[0], y[1]}, b2)); return false;
+    case kTurnBack: r.outcome = Outcome::SteppedBack; return true;
+    default: r.outcome = Outcome::Fell; return true;
   }
 }
 

@@ -21,11 +21,11 @@ struct TelescopicSample {
   double t = 0.0;  // global time [s]
   int step = 0;
   TelescopicState state;
-  LegReference b;         // b2 and its rates
-  double x_foot = 0.0;    // stance foot
-  double force = 0.0;     // actuator force u along the swing leg [N]
-  double energy = 0.0;    // total mechanical energy [J]
-  double clearance = 0.0; // swing-foot height [m]
+  LegReference b;          // b2 and its rates
+  double x_foot = 0.0;     // stance foot
+  double force = 0.0;      // actuator force u along the swing leg [N]
+  double energy = 0.0;     // total mechanical energy [J]
+  double clearance = 0.0;  // swing-foot height [m]
 };
 
 using TelescopicSampler = BasicSampler<TelescopicSample>;
@@ -40,8 +40,8 @@ struct TelescopicStep {
   double shortening_work = 0.0;  // ∫ u ḃ2 dt while ḃ2 < 0 [J]
   double energy_start = 0.0;     // total energy just after the previous strike [J]
   double energy_before_impact = 0.0;
-  double impact_loss = 0.0;      // kinetic energy lost at this step's strike [J]
-  double min_clearance = 0.0;    // lowest swing-foot height between lift-off and touchdown [m]
+  double impact_loss = 0.0;    // kinetic energy lost at this step's strike [J]
+  double min_clearance = 0.0;  // lowest swing-foot height between lift-off and touchdown [m]
 };
 
 // The telescopic walker's step as a hybrid system (sim/hybrid.hpp). State (θ1, θ2, θ̇1, θ̇2,

@@ -25,8 +25,7 @@ WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sample
   return walk_steps(w, start, n, sampler);
 }
 
-WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights,
-                        Sampler* sampler) {
+WalkResult walk_terrain(const Walker& w, const JointState& start, std::span<const double> heights, Sampler* sampler) {
   return walk_steps_with(start, static_cast<int>(heights.size()), sampler,
                          [&](int i, const JointState& s, double x_foot, double t) {
                            return w.step(s, x_foot, t, sampler, terrain_ground(heights, i));
@@ -38,9 +37,7 @@ Ground terrain_ground(std::span<const double> heights, int i) {
   return {behind, heights[static_cast<std::size_t>(i)]};
 }
 
-JointState from_section(const Vec3& s) {
-  return {{s[0], -s[0], -s[0]}, {s[1], s[2], s[2]}};
-}
+JointState from_section(const Vec3& s) { return {{s[0], -s[0], -s[0]}, {s[1], s[2], s[2]}}; }
 
 Vec3 to_section(const JointState& j) { return {j.th[0], j.dth[0], j.dth[1]}; }
 

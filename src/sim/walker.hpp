@@ -23,9 +23,9 @@ struct JointState {
 
 // A sample of the continuous motion, taken at exact times on the dense output.
 struct Sample {
-  double t = 0.0;       // global time [s]
+  double t = 0.0;  // global time [s]
   int step = 0;
-  int phase = 1;        // 1: before T_set (knee tracking f), 2: knee locked
+  int phase = 1;  // 1: before T_set (knee tracking f), 2: knee locked
   JointState state;
   double x_foot = 0.0;  // stance-foot rolling reference (its centre is at x_foot + R θ1)
   double torque = 0.0;  // u_K
@@ -47,18 +47,18 @@ struct Ground {
 
 struct StepResult {
   Outcome outcome = Outcome::NoHeelStrike;
-  double duration = 0.0;        // step period T for a walked step; time of failure otherwise
-  JointState start;             // just after the previous heel strike
-  JointState before_impact;     // just before this step's heel strike (or at failure)
-  JointState next;              // just after this step's heel strike (walked steps)
+  double duration = 0.0;     // step period T for a walked step; time of failure otherwise
+  JointState start;          // just after the previous heel strike
+  JointState before_impact;  // just before this step's heel strike (or at failure)
+  JointState next;           // just after this step's heel strike (walked steps)
   double x_foot_next = 0.0;
-  double hip_advance = 0.0;     // step length: hip's horizontal advance over the step [m]
-  double knee_work = 0.0;       // ∫ |u_K (θ̇2 − θ̇3)| dt over the step [J]
+  double hip_advance = 0.0;                  // step length: hip's horizontal advance over the step [m]
+  double knee_work = 0.0;                    // ∫ |u_K (θ̇2 − θ̇3)| dt over the step [J]
   std::optional<double> midswing_clearance;  // clearance when the swing foot passes the stance foot
-  double min_clearance = 0.0;   // lowest local minimum of the swing-foot clearance (mid-swing dip)
-  bool scuffed = false;         // the swing foot went below the ground somewhere mid-swing
-  double knee_lock_loss = 0.0;  // kinetic energy lost at the knee lock [J]
-  double impact_loss = 0.0;     // kinetic energy lost at the heel strike [J]
+  double min_clearance = 0.0;                // lowest local minimum of the swing-foot clearance (mid-swing dip)
+  bool scuffed = false;                      // the swing foot went below the ground somewhere mid-swing
+  double knee_lock_loss = 0.0;               // kinetic energy lost at the knee lock [J]
+  double impact_loss = 0.0;                  // kinetic energy lost at the heel strike [J]
 };
 
 // The walker's inputs as a user states them (command line, Python): the robot, the reference and
@@ -84,7 +84,7 @@ template <int K = 0>
 class KneedSystem {
  public:
   static constexpr int kRows = 5;
-  using State = std::array<double, kRows * (1 + K)>;
+  using State = std::array<double, kRows*(1 + K)>;
   using Start = JointState;
   using Sample = sim::Sample;
   struct Record {
@@ -121,10 +121,8 @@ class KneedSystem {
     AngleTrig tr;
   };
   void time_parts(const double* t, TimePart* out, std::size_t n) const requires(K == 0);
-  void flow(const State& y, State& dy, double t, const TimePart& part, const Anchor& from) const
-    requires(K == 0);
-  void anchor_flow(const State& y, State& dy, double t, const TimePart& part, Anchor& at) const
-    requires(K == 0);
+  void flow(const State& y, State& dy, double t, const TimePart& part, const Anchor& from) const requires(K == 0);
+  void anchor_flow(const State& y, State& dy, double t, const TimePart& part, Anchor& at) const requires(K == 0);
   std::array<double, witness_specs.size()> witnesses(double t, const State& y) const;
   // Witness `which` alone, equal to witnesses(t, y)[which] to the bit: the event integrator's
   // root searches call it, so that locating the touchdown costs no dynamics evaluation.

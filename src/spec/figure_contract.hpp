@@ -22,8 +22,8 @@ inline const std::vector<std::string> kWriterSidecarKeys{"data", "provenance"};
 
 struct FigureContract {
   std::string id;
-  std::string compute_source;  // the file defining its compute stage, e.g. src/compute/fig10_data.cpp
-  std::string render_source;   // the file defining its render stage, e.g. render/draw/fig10.cpp
+  std::string compute_source;             // the file defining its compute stage, e.g. src/compute/fig10_data.cpp
+  std::string render_source;              // the file defining its render stage, e.g. render/draw/fig10.cpp
   std::vector<DatasetContract> datasets;  // the first is <id>.csv, the make target
 
   // Throws std::logic_error naming the figure and the part when the contract does not declare it.

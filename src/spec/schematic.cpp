@@ -88,14 +88,14 @@ Schematic Schematic::from_dataset(const io::Dataset& d) {
   const auto mark = d.strings("mark"), place = d.strings("place"), label = d.strings("label");
   Schematic s;
   for (std::size_t r = 0; r < d.rows(); ++r) {
-    const auto named = std::find_if(kMarkNames.begin(), kMarkNames.end(),
-                                    [&](const auto& entry) { return entry.second == mark[r]; });
+    const auto named =
+        std::find_if(kMarkNames.begin(), kMarkNames.end(), [&](const auto& entry) { return entry.second == mark[r]; });
     if (named == kMarkNames.end())
       throw std::runtime_error("schematic row " + std::to_string(r + 1) + ": unknown mark '" + mark[r] + "'");
     if (std::find(kPlaces.begin(), kPlaces.end(), place[r]) == kPlaces.end())
       throw std::runtime_error("schematic row " + std::to_string(r + 1) + ": unknown place '" + place[r] + "'");
-    s.marks_.push_back({static_cast<int>(panel[r]), named->first, {x1[r], z1[r]}, {x2[r], z2[r]}, value[r],
-                        label[r], place[r]});
+    s.marks_.push_back(
+        {static_cast<int>(panel[r]), named->first, {x1[r], z1[r]}, {x2[r], z2[r]}, value[r], label[r], place[r]});
   }
   return s;
 }

@@ -51,8 +51,7 @@ class Schematic {
   // Marks added from now on belong to panel `index`, titled `title`.
   Schematic& panel(int index, std::string title);
 
-  Schematic& add(Mark mark, Vec2 a, Vec2 b = {}, double value = 0.0, std::string label = {},
-                 std::string place = {});
+  Schematic& add(Mark mark, Vec2 a, Vec2 b = {}, double value = 0.0, std::string label = {}, std::string place = {});
   // The sole of a semicircular foot: the arc about its centre, `half_span` either side of the
   // leg's end (the whole semicircle of a large foot would hide the legs).
   Schematic& foot(Vec2 centre, double radius, double leg_angle, double half_span = 0.7);

@@ -20,7 +20,7 @@ enum class Kind { Number, Count, Text, Numbers, Texts };
 struct Key {
   std::string name;
   Kind kind;
-  ValueDomain range{};                     // numbers and each element of a number array
+  ValueDomain range{};                 // numbers and each element of a number array
   std::vector<std::string> choices{};  // texts: the allowed values (empty: any)
 };
 using Table = std::vector<Key>;
@@ -52,8 +52,13 @@ const std::map<std::string, Table>& tables() {
   static const std::map<std::string, Table> t{
       // alt: what the figure shows, in words, for readers who cannot see it (the report's alt text).
       // target: the make target that builds a study beyond the paper (paper/extra/; default extras).
-      {"", {{"id", Kind::Text}, {"title", Kind::Text}, {"alt", Kind::Text}, {"caption", Kind::Text}, {"assumed", Kind::Text},
-            {"target", Kind::Text, {}, {"extras", "basin3d"}}}},
+      {"",
+       {{"id", Kind::Text},
+        {"title", Kind::Text},
+        {"alt", Kind::Text},
+        {"caption", Kind::Text},
+        {"assumed", Kind::Text},
+        {"target", Kind::Text, {}, {"extras", "basin3d"}}}},
       {"model", model_table()},
       {"reference", reference_table()},
       {"plot",
@@ -112,7 +117,8 @@ const std::map<std::string, Table>& tables() {
         {"record", Kind::Count, ValueDomain::count(1, 1e6)},
         {"max_period", Kind::Count, ValueDomain::count(1, 1024)}}},
       // Walking speed against the foot radius: the grid of R.
-      {"speed_radius", {{"from", Kind::Number, up_to(1.0)}, {"to", Kind::Number, up_to(1.0)}, {"step", Kind::Number, kPositive}}},
+      {"speed_radius",
+       {{"from", Kind::Number, up_to(1.0)}, {"to", Kind::Number, up_to(1.0)}, {"step", Kind::Number, kPositive}}},
       {"dfc",
        {{"gain", Kind::Number, kAny},
         {"state", Kind::Text, {}, {"th1", "dth1", "dth2"}},
@@ -151,9 +157,13 @@ const std::map<std::string, Table>& tables() {
         {"tradeoff_sigmas", Kind::Numbers, up_to(0.2)},
         {"optimum_starts", Kind::Count, ValueDomain::count(1, 64)}}},
       {"schematic",
-       {{"flexion", Kind::Number, kAny}, {"theta2", Kind::Number, kAny}, {"time", Kind::Number, kAny},
+       {{"flexion", Kind::Number, kAny},
+        {"theta2", Kind::Number, kAny},
+        {"time", Kind::Number, kAny},
         {"posture", Kind::Numbers, kAny}}},
-      {"pendulum", {{"flexion", Kind::Number, kAny}, {"theta0", Kind::Number, ValueDomain::between(-std::numbers::pi, std::numbers::pi)}}},
+      {"pendulum",
+       {{"flexion", Kind::Number, kAny},
+        {"theta0", Kind::Number, ValueDomain::between(-std::numbers::pi, std::numbers::pi)}}},
       // Claims' inputs: the text's ranges for trends, the readings of Section 6.1, the
       // sensitivity to an assumed T_set, moved switching instants, the distance to Fig. 9's optimum.
       {"trends", {{"from", Kind::Number, kAny}, {"to", Kind::Number, kAny}}},
@@ -178,8 +188,7 @@ const std::map<std::string, Table>& tables() {
         {"shape_size", Kind::Count, ValueDomain::count(1, 12)},
         {"pareto", Kind::Numbers, kPositive}}},
       {"history", {{"steps", Kind::Count, ValueDomain::count(1, 1000)}, {"rate", Kind::Number, up_to(1e5)}}},
-      {"curves",
-       {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, ValueDomain::non_negative()}}},
+      {"curves", {{"Tset", Kind::Numbers, kPositive}, {"delta", Kind::Numbers, ValueDomain::non_negative()}}},
   };
   return t;
 }
@@ -188,16 +197,22 @@ const std::map<std::string, Table>& tables() {
 // telescopic biped's file (Figs. 3-4).
 const std::map<std::string, std::vector<std::string>>& figure_tables() {
   static const std::map<std::string, std::vector<std::string>> f{
-      {"fig01", {"schematic", "model"}},  {"fig02", {"pendulum", "simulation", "switching", "model"}},
-      {"fig03", {"schematic", "parameters"}}, {"fig04", {"simulation", "parameters"}},
-      {"fig05", {"schematic", "model"}},  {"fig06", {"reference", "simulation", "sensitivity", "model"}},
-      {"fig07", {"reference", "simulation", "model"}}, {"fig08", {"reference", "simulation", "model"}},
+      {"fig01", {"schematic", "model"}},
+      {"fig02", {"pendulum", "simulation", "switching", "model"}},
+      {"fig03", {"schematic", "parameters"}},
+      {"fig04", {"simulation", "parameters"}},
+      {"fig05", {"schematic", "model"}},
+      {"fig06", {"reference", "simulation", "sensitivity", "model"}},
+      {"fig07", {"reference", "simulation", "model"}},
+      {"fig08", {"reference", "simulation", "model"}},
       {"fig09", {"reference", "curves", "distance", "model"}},
       {"fig10", {"reference", "simulation", "section51", "model"}},
-      {"fig11", {"reference", "simulation", "model"}}, {"fig12", {"reference", "sweep", "readings", "trends", "model"}},
+      {"fig11", {"reference", "simulation", "model"}},
+      {"fig12", {"reference", "sweep", "readings", "trends", "model"}},
       {"fig13", {"reference", "sweep", "trends", "model"}},
       {"fig14", {"reference", "sweep", "trends", "model"}},
-      {"fig15", {"reference", "basin", "ball", "model"}}, {"fig16", {"reference", "model"}},
+      {"fig15", {"reference", "basin", "ball", "model"}},
+      {"fig16", {"reference", "model"}},
       {"basin3d", {"reference", "basin", "model"}},
       {"optimize", {"reference", "optimize", "history", "model"}},
       {"orbit_am", {"reference", "bifurcation", "model"}},
@@ -262,7 +277,8 @@ Spec Spec::load(const std::string& path, Profile profile) {
 }
 
 Spec Spec::with_dpi(double dpi) const {
-  if (!(dpi > 0.0 && dpi <= 2400.0)) throw std::invalid_argument("dpi = " + format_number(dpi) + ": must be in (0, 2400]");
+  if (!(dpi > 0.0 && dpi <= 2400.0))
+    throw std::invalid_argument("dpi = " + format_number(dpi) + ": must be in (0, 2400]");
   Spec s = *this;
   if (!s.table_.contains("plot")) s.table_.insert("plot", toml::table{});
   s.table_.get("plot")->as_table()->insert_or_assign("dpi", dpi);
@@ -353,9 +369,7 @@ void Spec::check_schema() const {
   }
 }
 
-toml::node_view<const toml::node> Spec::at(const std::string& key) const {
-  return table_.at_path(key);
-}
+toml::node_view<const toml::node> Spec::at(const std::string& key) const { return table_.at_path(key); }
 
 void Spec::fail(const std::string& key, const std::string& what) const {
   throw std::runtime_error(path_ + ": key '" + key + "': " + what);
@@ -369,9 +383,7 @@ double Spec::number(const std::string& key) const {
   return *v;
 }
 
-double Spec::number(const std::string& key, double fallback) const {
-  return has(key) ? number(key) : fallback;
-}
+double Spec::number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
 
 int Spec::integer(const std::string& key, int fallback) const {
   if (!has(key)) return fallback;

@@ -76,15 +76,15 @@ std::vector<AnimationSample> telescopic_frames(const AnimationConfig& cfg, int n
     init = fp.x;
   }
   const TelescopicParams& p = cfg.telescopic.setup.params;
-  return walk_frames<sim::TelescopicSample>(
-      cfg, n_frames, w, sim::telescopic_from_section(init), [&](const sim::TelescopicSample& s) {
-        AnimationSample f;
-        f.pose = telescopic_pose(p, s.state.th, s.b.b, s.x_foot, s.t, s.step);
-        f.actuated = p.l - p.b1 + s.b.b;  // the swing leg shortens with its mass
-        f.energy = s.energy;
-        f.effort = s.force;
-        return f;
-      });
+  return walk_frames<sim::TelescopicSample>(cfg, n_frames, w, sim::telescopic_from_section(init),
+                                            [&](const sim::TelescopicSample& s) {
+                                              AnimationSample f;
+                                              f.pose = telescopic_pose(p, s.state.th, s.b.b, s.x_foot, s.t, s.step);
+                                              f.actuated = p.l - p.b1 + s.b.b;  // the swing leg shortens with its mass
+                                              f.energy = s.energy;
+                                              f.effort = s.force;
+                                              return f;
+                                            });
 }
 
 // Section 4's double pendulum: the swing leg hanging from the hip, which is held on a fixed
@@ -94,8 +94,12 @@ std::vector<AnimationSample> pendulum_frames(const AnimationConfig& cfg, int n_f
   const KneedBiped model(cfg.model.params);
   cfg.model.ref.validate();
   const double dt = 1.0 / cfg.fps;
-  const sim::PendulumRun run = pendulum::run(
-      {.params = cfg.model.params, .ref = cfg.model.ref, .theta0 = cfg.pendulum_theta0, .t_end = (n_frames - 1) * dt, .dt = dt}).run;
+  const sim::PendulumRun run = pendulum::run({.params = cfg.model.params,
+                                              .ref = cfg.model.ref,
+                                              .theta0 = cfg.pendulum_theta0,
+                                              .t_end = (n_frames - 1) * dt,
+                                              .dt = dt})
+                                   .run;
   std::vector<AnimationSample> out;
   for (const sim::PendulumSample& s : run.samples) {
     if (int(out.size()) >= n_frames) break;
@@ -173,20 +177,18 @@ AnimationResult run(const AnimationConfig& cfg) {
       break;
     case Subject::Telescopic:
       r.frames = telescopic_frames(cfg, n_frames, r.init);
-      r.labels = {.actuated = "swing leg length", .actuated_format = "%.3f m", .effort = "actuator force",
+      r.labels = {.actuated = "swing leg length",
+                  .actuated_format = "%.3f m",
+                  .effort = "actuator force",
                   .effort_format = "%.1f N"};
       break;
-    case Subject::Pendulum:
-      r.frames = pendulum_frames(cfg, n_frames);
-      break;
+    case Subject::Pendulum: r.frames = pendulum_frames(cfg, n_frames); break;
   }
   if (r.frames.empty()) throw std::runtime_error("the simulation gave no frames");
   return r;
 }
 
-io::Dataset to_dataset(const AnimationResult& result) {
-  return io::animation_table(result.frames);
-}
+io::Dataset to_dataset(const AnimationResult& result) { return io::animation_table(result.frames); }
 
 nlohmann::json sidecar(const AnimationResult& result) {
   const AnimationConfig& cfg = result.config;

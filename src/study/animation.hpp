@@ -42,8 +42,8 @@ inline constexpr const char* kTelescopicSpec = "paper/specs/fig04.toml";
 
 struct AnimationConfig {
   Subject subject = Subject::Gait;
-  sim::WalkerInputs model;     // the kneed biped's parameters (gait, pendulum)
-  double fps = kDefaultFps;    // frames per second: samples are taken at t = k / fps
+  sim::WalkerInputs model;   // the kneed biped's parameters (gait, pendulum)
+  double fps = kDefaultFps;  // frames per second: samples are taken at t = k / fps
   // steps > 0: exactly that many whole steps (gait, telescopic), the last frame at or before the
   // last heel strike; otherwise round(seconds * fps) frames, as many steps as that takes (a walk
   // that fails only after the last frame is no failure).
@@ -53,7 +53,7 @@ struct AnimationConfig {
   // The telescopic biped and Newton's guess for its gait (Fig. 4's); its source is recorded.
   telescopic::Config telescopic;
   double pendulum_theta0 = pendulum::Config{}.theta0;  // [rad] at rest with θ2 = θ3 = this
-  double pendulum_lift = 0.05;   // [m] the pendulum's pivot above the leg length, to swing clear
+  double pendulum_lift = 0.05;                         // [m] the pendulum's pivot above the leg length, to swing clear
   // The gait under delayed feedback control of A_m (analysis/dfc.hpp); the gait subject only.
   std::optional<analysis::dfc::Control> control;
 };

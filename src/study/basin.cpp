@@ -27,8 +27,8 @@ std::vector<BasinGrid> grids(const Config& c, const Vec3& fp) {
   // Each slice is within the limit on its own; their rows are held together.
   if (points > kMaxBasinPoints)
     throw ParameterError("basin: " + std::to_string(g.size()) + " slices at --res " +
-                                std::to_string(c.res.value_or(kDefaultSliceRes)) + " hold " + format_number(points) +
-                                " points, over the limit of " + format_number(kMaxBasinPoints) + "; lower --res");
+                         std::to_string(c.res.value_or(kDefaultSliceRes)) + " hold " + format_number(points) +
+                         " points, over the limit of " + format_number(kMaxBasinPoints) + "; lower --res");
   return g;
 }
 
@@ -83,9 +83,7 @@ nlohmann::json sidecar(const Result& r) {
 }
 
 Shard parse_shard(const std::string& text) {
-  const auto fail = [&](const std::string& why) -> Shard {
-    throw FieldError("shard", text + ": " + why);
-  };
+  const auto fail = [&](const std::string& why) -> Shard { throw FieldError("shard", text + ": " + why); };
   const auto slash = text.find('/');
   if (slash == std::string::npos) return fail("expected I/N, e.g. 0/4");
   Shard s;
@@ -119,19 +117,21 @@ nlohmann::json model_json(const BasinSetup& s, const BasinModel& m) {
   for (auto mu : m.gait.fp.multipliers) mods.push_back(std::abs(mu));
   const BasinOptions& o = s.basin;
   nlohmann::json out{{"model", study::to_json(s.params)},
-          {"reference", study::to_json(s.ref)},
-          {"scuffing", sim::to_string(s.sim.scuffing)},
-          {"integrator", {{"abs", s.sim.tol.abs}, {"rel", s.sim.tol.rel}}},
-          {"fixed_point", {{"section", {x[0], x[1], x[2]}},
-                           {"state", {j.th[0], j.th[1], j.th[2], j.dth[0], j.dth[1], j.dth[2]}},
-                           {"multipliers", pairs(m.gait.fp.multipliers)},
-                           {"multiplier_moduli", mods}}},
-          {"metric", "relative: sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) over (theta1, dtheta1, dtheta2)"},
-          {"rules", {{"max_steps", o.max_steps},
-                     {"capture_tol", o.capture_tol},
-                     {"cycle_tol", o.cycle_tol},
-                     {"cycle_confirm", o.cycle_confirm},
-                     {"max_period", o.max_period}}}};
+                     {"reference", study::to_json(s.ref)},
+                     {"scuffing", sim::to_string(s.sim.scuffing)},
+                     {"integrator", {{"abs", s.sim.tol.abs}, {"rel", s.sim.tol.rel}}},
+                     {"fixed_point",
+                      {{"section", {x[0], x[1], x[2]}},
+                       {"state", {j.th[0], j.th[1], j.th[2], j.dth[0], j.dth[1], j.dth[2]}},
+                       {"multipliers", pairs(m.gait.fp.multipliers)},
+                       {"multiplier_moduli", mods}}},
+                     {"metric", "relative: sqrt(sum(((x_i - x*_i)/|x*_i|)^2)) over (theta1, dtheta1, dtheta2)"},
+                     {"rules",
+                      {{"max_steps", o.max_steps},
+                       {"capture_tol", o.capture_tol},
+                       {"cycle_tol", o.cycle_tol},
+                       {"cycle_confirm", o.cycle_confirm},
+                       {"max_period", o.max_period}}}};
   if (s.control) {
     std::vector<double> controlled;
     for (auto mu : m.controlled_multipliers) controlled.push_back(std::abs(mu));
@@ -164,7 +164,9 @@ namespace {
 // A part's rows are checked like any input: indices and counts whole and non-negative,
 // coordinates finite, classes known.
 void check_basin_rows(const std::string& path, const io::Dataset& d) {
-  auto where = [&](std::size_t r, const std::string& col) { return path + ": row " + std::to_string(r + 1) + ", " + col; };
+  auto where = [&](std::size_t r, const std::string& col) {
+    return path + ": row " + std::to_string(r + 1) + ", " + col;
+  };
   for (const char* col : {"i", "ix", "iy", "iz", "steps", "period"}) {
     const auto v = d.numbers(col);
     for (std::size_t r = 0; r < v.size(); ++r)
@@ -174,7 +176,8 @@ void check_basin_rows(const std::string& path, const io::Dataset& d) {
   for (const char* col : {"theta1", "dtheta1", "dtheta2"}) {
     const auto v = d.numbers(col);
     for (std::size_t r = 0; r < v.size(); ++r)
-      if (!std::isfinite(v[r])) throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be finite");
+      if (!std::isfinite(v[r]))
+        throw std::runtime_error(where(r, col) + " = " + format_number(v[r]) + ": must be finite");
   }
   const auto classes = d.strings("class");
   for (std::size_t r = 0; r < classes.size(); ++r)
@@ -252,7 +255,8 @@ Merged merge_parts(const std::vector<std::string>& paths) {
         grids.emplace(g.name, g);
       }
     } else if (meta != run || n != count) {
-      throw std::runtime_error(path + ": from a different run than " + paths.front() + " (parameters or shard count differ)");
+      throw std::runtime_error(path + ": from a different run than " + paths.front() +
+                               " (parameters or shard count differ)");
     }
     if (index < 0 || index >= count) throw std::runtime_error(path + ": shard index out of range");
     if (!seen[static_cast<std::size_t>(index)].empty())

@@ -27,7 +27,7 @@ struct Config {
   analysis::BasinSetup setup;
   std::string slices = "abc";
   bool volume = false;
-  std::optional<int> res;               // points per axis; default kDefaultSliceRes or kDefaultVolumeRes
+  std::optional<int> res;                // points per axis; default kDefaultSliceRes or kDefaultVolumeRes
   std::optional<analysis::Shard> shard;  // one shard of the points, named in the sidecar; none: every point
   int threads = 0;                       // 0: KNEEWALK_THREADS or all cores
 };

@@ -41,8 +41,11 @@ io::Dataset to_dataset(const Result& r) {
 nlohmann::json sidecar(const Result& r) {
   const analysis::BallOptions& o = r.config.ball;
   nlohmann::json j = basin::model_json(r.config.setup, r.model);
-  j["ball"] = {{"directions", o.directions}, {"march", o.march}, {"max_radius", o.max_radius},
-               {"tolerance", o.tolerance}, {"radius", r.ball.radius}};
+  j["ball"] = {{"directions", o.directions},
+               {"march", o.march},
+               {"max_radius", o.max_radius},
+               {"tolerance", o.tolerance},
+               {"radius", r.ball.radius}};
   return j;
 }
 

@@ -17,8 +17,8 @@
 namespace kneewalk::study::basin_ball {
 
 struct Config {
-  analysis::BasinSetup setup;  // the model and the membership rules, as the basin study's
-  analysis::BallOptions ball;  // directions, march, largest radius, bisection tolerance
+  analysis::BasinSetup setup;         // the model and the membership rules, as the basin study's
+  analysis::BallOptions ball;         // directions, march, largest radius, bisection tolerance
   std::optional<io::Dataset> slices;  // a basin dataset whose slices verify the radius
   int threads = 0;                    // 0: KNEEWALK_THREADS or all cores
 };

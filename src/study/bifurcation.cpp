@@ -178,16 +178,20 @@ nlohmann::json sidecar(const Result& r) {
     j["flip_ratios"] = rr.cascade.ratios;
     j["branches"] = branches;
     // The report's table row: the flips and what ends the deepest branch and the walk.
-    auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string("none") : format_number(v.get<double>()); };
+    auto text = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("none") : format_number(v.get<double>());
+    };
     const auto& last = rr.cascade.branches.empty() ? bif::Branch{} : rr.cascade.branches.back();
-    nlohmann::json row{{"R", rr.R},
-                       {"flips", flips.empty() ? nlohmann::json("none") : nlohmann::json(nullptr)},
-                       {"deepest_period", last.period},
-                       {"deepest_end", last.end + " at " + format_number(last.end_value)},
-                       {"ratio", rr.cascade.ratios.empty() ? nlohmann::json("no cascade") : nlohmann::json(rr.cascade.ratios.back())}};
+    nlohmann::json row{
+        {"R", rr.R},
+        {"flips", flips.empty() ? nlohmann::json("none") : nlohmann::json(nullptr)},
+        {"deepest_period", last.period},
+        {"deepest_end", last.end + " at " + format_number(last.end_value)},
+        {"ratio", rr.cascade.ratios.empty() ? nlohmann::json("no cascade") : nlohmann::json(rr.cascade.ratios.back())}};
     if (!flips.empty()) {
       std::string f;
-      for (const auto& x : rr.cascade.flips) f += (f.empty() ? "" : ", ") + format_number(x.value) + " (P" + std::to_string(x.period) + ")";
+      for (const auto& x : rr.cascade.flips)
+        f += (f.empty() ? "" : ", ") + format_number(x.value) + " (P" + std::to_string(x.period) + ")";
       row["flips"] = f;
     }
     if (j.contains("upper")) {

@@ -53,7 +53,8 @@ Region run(const RegionConfig& c, const Progress& progress) {
   Region r;
   r.config = c;
   r.am_grid = sweep_grid(c.am_from, c.am_to, c.am_step);
-  for (int i = 0; i < c.k_samples; ++i) r.k_grid.push_back(c.k_from + (c.k_to - c.k_from) * i / std::max(1, c.k_samples - 1));
+  for (int i = 0; i < c.k_samples; ++i)
+    r.k_grid.push_back(c.k_from + (c.k_to - c.k_from) * i / std::max(1, c.k_samples - 1));
   r.values.resize(r.am_grid.size());
   const ProgressFn advance = progress.phase("dfc region", r.am_grid.size());
   // The fixed point continued from the nominal A_m outward, as the parameter studies do.
@@ -82,7 +83,8 @@ Region run(const RegionConfig& c, const Progress& progress) {
       v.fp = true;
       guess = g.fp.x;
       v.rho_uncontrolled = g.fp.spectral_radius();
-      for (double K : r.k_grid) v.rho.push_back(analysis::dfc::controlled_radius(*lin, {.gain = K, .state = c.control.state}));
+      for (double K : r.k_grid)
+        v.rho.push_back(analysis::dfc::controlled_radius(*lin, {.gain = K, .state = c.control.state}));
       for (const Feedback f : {Feedback::Th1, Feedback::Dth1, Feedback::Dth2})
         v.by_state.push_back(analysis::dfc::stabilising_gains(*lin, f, c.k_from, c.k_to, c.k_samples));
       Control at = c.control;
@@ -121,8 +123,11 @@ nlohmann::json sidecar(const Region& r) {
       const double a = radius(r.values[hi]), b = radius(r.values[hi + 1]);
       crossing = r.am_grid[hi] + (r.am_grid[hi + 1] - r.am_grid[hi]) * (1.0 - a) / (b - a);
     }
-    return {{"from", r.am_grid[lo]}, {"to", r.am_grid[hi]}, {"to_interpolated", crossing},
-            {"lower_is_grid_end", lo == 0}, {"upper_is_grid_end", hi + 1 == r.values.size()}};
+    return {{"from", r.am_grid[lo]},
+            {"to", r.am_grid[hi]},
+            {"to_interpolated", crossing},
+            {"lower_is_grid_end", lo == 0},
+            {"upper_is_grid_end", hi + 1 == r.values.size()}};
   };
   auto rho0 = [](const RegionValue& v) { return v.rho_uncontrolled; };
   auto rho_k = [](const RegionValue& v) { return v.rho_at_gain; };
@@ -164,7 +169,8 @@ Compare run(const CompareConfig& c) {
   so.tol.abs = so.tol.rel = kNewtonTolerance;
   const sim::Walker w(c.base, c.ref, so);
   r.gait = locate_gait(w, paper_fixed_point(), 300);
-  if (!r.gait.fp.converged) throw std::runtime_error("dfc comparison: no period-1 gait at A_m = " + format_number(c.ref.Am));
+  if (!r.gait.fp.converged)
+    throw std::runtime_error("dfc comparison: no period-1 gait at A_m = " + format_number(c.ref.Am));
   const Vec3 start = r.gait.fp.x + Vec3::Constant(c.kick);
   r.uncontrolled = analysis::dfc::controlled_walk(w, Control{.gain = 0.0, .state = c.control.state}, start, c.steps);
   r.controlled = analysis::dfc::controlled_walk(w, c.control, start, c.steps);
@@ -178,7 +184,8 @@ Compare run(const CompareConfig& c) {
 }
 
 io::Dataset to_dataset(const Compare& r) {
-  io::Dataset d({"k", "dth1_uncontrolled", "dth1_controlled", "Am_controlled", "error_uncontrolled", "error_controlled"});
+  io::Dataset d(
+      {"k", "dth1_uncontrolled", "dth1_controlled", "Am_controlled", "error_uncontrolled", "error_controlled"});
   const Vec3 x = r.gait.fp.x;
   const std::size_t n = std::max(r.uncontrolled.states.size(), r.controlled.states.size());
   auto at = [&](const analysis::dfc::ControlledWalk& wk, std::size_t k, auto f) {
@@ -219,20 +226,21 @@ nlohmann::json sidecar(const Compare& r) {
                    {"rho_controlled", r.controlled_multipliers.empty() ? NAN : std::abs(r.controlled_multipliers[0])},
                    {"period1", gait(describe(c.base, r.gait.step))}};
   const auto& ctl = r.controlled;
-  j["controlled_walk"] = {{"outcome", sim::to_string(ctl.outcome)},
-                          {"steps", ctl.states.size() - 1},
-                          {"final_distance_to_fixed_point", mean_abs_distance(ctl.states.back(), x)},
-                          {"final_step_change", ctl.states.size() > 1
-                                                    ? mean_abs_distance(ctl.states.back(), ctl.states[ctl.states.size() - 2])
-                                                    : NAN}};
+  j["controlled_walk"] = {
+      {"outcome", sim::to_string(ctl.outcome)},
+      {"steps", ctl.states.size() - 1},
+      {"final_distance_to_fixed_point", mean_abs_distance(ctl.states.back(), x)},
+      {"final_step_change",
+       ctl.states.size() > 1 ? mean_abs_distance(ctl.states.back(), ctl.states[ctl.states.size() - 2]) : NAN}};
   const auto& fp = r.controlled_fp;
-  j["controlled_newton"] = {{"converged", fp.converged},
-                            {"residual", fp.residual},
-                            {"distance_to_uncontrolled", fp.converged ? std::max(mean_abs_distance(fp.x.head<3>(), x),
-                                                                                 mean_abs_distance(fp.x.tail<3>(), x))
-                                                                      : NAN},
-                            {"multipliers", cplx(fp.multipliers)}};
-  j["uncontrolled_walk"] = {{"outcome", sim::to_string(r.uncontrolled.outcome)}, {"steps", r.uncontrolled.states.size() - 1}};
+  j["controlled_newton"] = {
+      {"converged", fp.converged},
+      {"residual", fp.residual},
+      {"distance_to_uncontrolled",
+       fp.converged ? std::max(mean_abs_distance(fp.x.head<3>(), x), mean_abs_distance(fp.x.tail<3>(), x)) : NAN},
+      {"multipliers", cplx(fp.multipliers)}};
+  j["uncontrolled_walk"] = {{"outcome", sim::to_string(r.uncontrolled.outcome)},
+                            {"steps", r.uncontrolled.states.size() - 1}};
   if (r.period2 && r.period2_steps.size() == 2) {
     const Vec3 a = r.period2->points[0], b = r.period2->points[1];
     const auto& s = r.period2_steps;
@@ -245,14 +253,20 @@ nlohmann::json sidecar(const Compare& r) {
                     {"stable", r.period2->stable()},
                     {"steps", {gait(s[0]), gait(s[1])}},
                     {"mean", {{"T", T / 2}, {"V", V}, {"mu", mu}}},
-                    {"walk_distance_to_orbit",
-                     std::min(mean_abs_distance(r.uncontrolled.states.back(), a), mean_abs_distance(r.uncontrolled.states.back(), b))}};
+                    {"walk_distance_to_orbit", std::min(mean_abs_distance(r.uncontrolled.states.back(), a),
+                                                        mean_abs_distance(r.uncontrolled.states.back(), b))}};
     j["gaits"] = {{{"gait", "period 1, controlled (= the unstable uncontrolled fixed point)"},
-                   {"T", j["period1"]["T"]}, {"V", j["period1"]["V"]}, {"mu", j["period1"]["mu"]}},
+                   {"T", j["period1"]["T"]},
+                   {"V", j["period1"]["V"]},
+                   {"mu", j["period1"]["mu"]}},
                   {{"gait", "period 2, uncontrolled: mean of its two steps"}, {"T", T / 2}, {"V", V}, {"mu", mu}},
-                  {{"gait", "period 2, uncontrolled: its first step"}, {"T", s[0].step_period}, {"V", s[0].speed},
+                  {{"gait", "period 2, uncontrolled: its first step"},
+                   {"T", s[0].step_period},
+                   {"V", s[0].speed},
                    {"mu", s[0].specific_resistance}},
-                  {{"gait", "period 2, uncontrolled: its second step"}, {"T", s[1].step_period}, {"V", s[1].speed},
+                  {{"gait", "period 2, uncontrolled: its second step"},
+                   {"T", s[1].step_period},
+                   {"V", s[1].speed},
                    {"mu", s[1].specific_resistance}}};
   } else {
     j["period2"] = nullptr;
@@ -268,9 +282,8 @@ Basin run(const BasinConfig& c, const Progress& progress) {
     double Am;
     bool controlled;
   };
-  const Panel panels[] = {{"uncontrolled", c.setup.ref.Am, false},
-                          {"controlled", c.setup.ref.Am, true},
-                          {"beyond", c.am_beyond, true}};
+  const Panel panels[] = {
+      {"uncontrolled", c.setup.ref.Am, false}, {"controlled", c.setup.ref.Am, true}, {"beyond", c.am_beyond, true}};
   const ProgressFn advance = progress.phase("dfc basin", std::size(panels));
   for (const Panel& p : panels) {
     study::basin::Config bc;
@@ -280,8 +293,8 @@ Basin run(const BasinConfig& c, const Progress& progress) {
     bc.slices = std::string("b");  // a move: GCC 12 warns -Wrestrict (falsely) on assigning the literal
     bc.res = c.res;
     bc.threads = c.threads;
-    b.panels.push_back({.name = p.name, .Am = p.Am, .controlled = p.controlled, .config = bc,
-                        .run = study::basin::run(bc)});
+    b.panels.push_back(
+        {.name = p.name, .Am = p.Am, .controlled = p.controlled, .config = bc, .run = study::basin::run(bc)});
     if (advance) advance();
   }
   return b;
@@ -335,7 +348,8 @@ nlohmann::json sidecar(const Basin& b) {
       s["radius"] = std::abs(r.model.gait.fp.multipliers.at(0));
     }
     summary[p.name] = s;
-    rows.push_back({{"panel", std::string(p.controlled ? "controlled" : "uncontrolled") + (p.name == "beyond" ? ", beyond the flip" : "")},
+    rows.push_back({{"panel", std::string(p.controlled ? "controlled" : "uncontrolled") +
+                                  (p.name == "beyond" ? ", beyond the flip" : "")},
                     {"Am", p.Am},
                     {"basin_share", s["basin_share"]},
                     {"radius", s["radius"]},
@@ -344,7 +358,8 @@ nlohmann::json sidecar(const Basin& b) {
     const auto index = data.numbers("i");
     std::vector<std::size_t> in;
     for (std::size_t row = 0; row < data.rows(); ++row)
-      if (classes[row] == analysis::to_string(analysis::BasinClass::Basin)) in.push_back(static_cast<std::size_t>(index[row]));
+      if (classes[row] == analysis::to_string(analysis::BasinClass::Basin))
+        in.push_back(static_cast<std::size_t>(index[row]));
     members.push_back(std::move(in));
   }
   // The comparison with Fig. 15(b) on the same grid (panels 0 and 1 share the fixed point).
@@ -358,9 +373,9 @@ nlohmann::json sidecar(const Basin& b) {
   j["dfc"] = analysis::dfc::to_json(b.config.control);
   j["summary"] = summary;
   j["rows"] = rows;
-  j["comparison"] = {
-      {"size_ratio", summary["controlled"]["basin_share"].get<double>() / summary["uncontrolled"]["basin_share"].get<double>()},
-      {"kept_share", plain.empty() ? 0.0 : double(kept) / plain.size()}};
+  j["comparison"] = {{"size_ratio", summary["controlled"]["basin_share"].get<double>() /
+                                        summary["uncontrolled"]["basin_share"].get<double>()},
+                     {"kept_share", plain.empty() ? 0.0 : double(kept) / plain.size()}};
   return j;
 }
 

@@ -32,12 +32,12 @@ struct RegionConfig {
 };
 struct RegionValue {
   double Am = 0.0;
-  bool fp = false;                 // the period-1 fixed point was found (every step walked)
-  std::string failure;             // otherwise why
+  bool fp = false;      // the period-1 fixed point was found (every step walked)
+  std::string failure;  // otherwise why
   double rho_uncontrolled = 0.0;
-  std::vector<double> rho;         // [K sample]
+  std::vector<double> rho;                      // [K sample]
   std::vector<std::vector<Interval>> by_state;  // stabilising K per state th1, dth1, dth2
-  double rho_at_gain = 0.0;        // the controlled radius at control.gain
+  double rho_at_gain = 0.0;                     // the controlled radius at control.gain
 };
 struct Region {
   RegionConfig config;
@@ -61,9 +61,9 @@ struct CompareConfig {
 };
 struct Compare {
   CompareConfig config;
-  analysis::GaitFixedPoint gait;             // the uncontrolled (unstable) period-1 gait
+  analysis::GaitFixedPoint gait;  // the uncontrolled (unstable) period-1 gait
   analysis::dfc::ControlledWalk uncontrolled, controlled;
-  analysis::FixedPoint<6> controlled_fp;     // Newton on the augmented map
+  analysis::FixedPoint<6> controlled_fp;                     // Newton on the augmented map
   std::vector<std::complex<double>> controlled_multipliers;  // from the augmented Jacobian
   std::optional<analysis::bif::PeriodicOrbit> period2;       // the uncontrolled period-2 orbit
   std::vector<analysis::GaitDescriptors> period2_steps;
@@ -86,7 +86,7 @@ struct BasinConfig {
   analysis::dfc::Control control;
   double am_beyond = 1.35;
   int res = basin::kDefaultSliceRes;  // points per axis of the slice
-  int threads = 0;  // 0: KNEEWALK_THREADS or all cores
+  int threads = 0;                    // 0: KNEEWALK_THREADS or all cores
 };
 struct BasinPanel {
   std::string name;  // "uncontrolled", "controlled", "beyond"

@@ -14,10 +14,10 @@
 namespace kneewalk::study::gait {
 
 struct Config {
-  sim::WalkerInputs model;       // Table I, the Section 5.2 reference, scuffing ending a step
-  std::optional<Vec3> guess;     // Newton's start; default: the paper's printed fixed point
-  int settle = 200;              // steps walked before retrying Newton when it fails
-  bool sensitivities = false;    // also d/d(A_m, T_set, δ) of the fixed point and descriptors
+  sim::WalkerInputs model;     // Table I, the Section 5.2 reference, scuffing ending a step
+  std::optional<Vec3> guess;   // Newton's start; default: the paper's printed fixed point
+  int settle = 200;            // steps walked before retrying Newton when it fails
+  bool sensitivities = false;  // also d/d(A_m, T_set, δ) of the fixed point and descriptors
   // Delayed feedback control (analysis/dfc.hpp): the same fixed point, the augmented multipliers.
   std::optional<analysis::dfc::Control> control;
 };

@@ -94,8 +94,8 @@ VarianceCheck variance_check(const Gait& g, const sim::WalkerInputs& in, const C
 }
 
 nlohmann::json check_json(const VarianceCheck& v) {
-  nlohmann::json c{{"sigma", v.config.sigma}, {"walks", v.config.walks}, {"steps", v.config.steps},
-                   {"seed", v.config.seed}};
+  nlohmann::json c{
+      {"sigma", v.config.sigma}, {"walks", v.config.walks}, {"steps", v.config.steps}, {"seed", v.config.seed}};
   for (int i = 0; i < kIndicators; ++i) {
     c["simulated"].push_back(v.simulated[i]);
     c["linear_walk"].push_back(v.linear_walk[i]);
@@ -108,8 +108,8 @@ nlohmann::json check_json(const VarianceCheck& v) {
 }
 
 std::vector<std::string> family_columns() {
-  return {"R",        "family",   "value",    "converged", "max_multiplier", "step_period", "speed", "gsn_h",
-          "gsn_v",    "gain_T_h", "gain_L_h", "gain_v_h",  "gain_T_v",       "gain_L_v",    "gain_v_v"};
+  return {"R",     "family",   "value",    "converged", "max_multiplier", "step_period", "speed",   "gsn_h",
+          "gsn_v", "gain_T_h", "gain_L_h", "gain_v_h",  "gain_T_v",       "gain_L_v",    "gain_v_v"};
 }
 }  // namespace
 

@@ -53,7 +53,7 @@ struct VarianceCheck {
 struct Config {
   sim::WalkerInputs model;  // Table I, the Section 5.2 reference, scuffing ending a step
   CheckConfig check;
-  int threads = 0;          // 0: KNEEWALK_THREADS or all cores
+  int threads = 0;  // 0: KNEEWALK_THREADS or all cores
 };
 struct Result {
   Gait gait;

@@ -96,7 +96,7 @@ nlohmann::json sidecar(const Result& r) {
 }
 
 nlohmann::json estimate_json(const MfptEstimate& e) {
-  return {{"walks", e.walks}, {"falls", e.falls}, {"capped", e.capped}, {"steps", e.steps},
+  return {{"walks", e.walks}, {"falls", e.falls}, {"capped", e.capped},          {"steps", e.steps},
           {"mfpt", e.mfpt},   {"lo", e.lo},       {"hi", null_if_infinite(e.hi)}};
 }
 
@@ -107,7 +107,8 @@ namespace {
 void check_rows(const std::string& path, const io::Dataset& d, double walks, double cap) {
   const auto walk = d.numbers("walk"), steps = d.numbers("steps"), fell = d.numbers("fell");
   auto fail = [&](std::size_t r, const char* col, double v, const std::string& why) {
-    throw std::runtime_error(path + ": row " + std::to_string(r + 1) + ", " + col + " = " + format_number(v) + ": " + why);
+    throw std::runtime_error(path + ": row " + std::to_string(r + 1) + ", " + col + " = " + format_number(v) + ": " +
+                             why);
   };
   const ValueDomain walk_index = ValueDomain::count(0, walks - 1), step_count = ValueDomain::count(0, cap);
   for (std::size_t r = 0; r < d.rows(); ++r) {
@@ -154,7 +155,8 @@ Merged merge(const std::vector<std::string>& paths) {
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::size_t walks = run.at("walks").get<std::size_t>();
   if (rows.size() != walks)
-    throw std::runtime_error("mfpt-merge: " + std::to_string(rows.size()) + " walks, the run has " + std::to_string(walks));
+    throw std::runtime_error("mfpt-merge: " + std::to_string(rows.size()) + " walks, the run has " +
+                             std::to_string(walks));
   Merged m;
   m.run = std::move(run);
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -222,8 +224,8 @@ Sweep run(const SweepConfig& c, const Progress& progress) {
 }
 
 io::Dataset to_dataset(const Sweep& s) {
-  io::Dataset d({"R", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi", "lambda2", "markov_mfpt",
-                 "markov_from_gait"});
+  io::Dataset d(
+      {"R", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi", "lambda2", "markov_mfpt", "markov_from_gait"});
   for (const SweepPoint& p : s.points) {
     const MfptEstimate& e = p.estimate;
     d.add_row({io::number(p.R), io::number(p.sigma), std::to_string(e.walks), std::to_string(e.falls),
@@ -237,9 +239,16 @@ nlohmann::json summary(const Sweep& s) {
   nlohmann::json rows = nlohmann::json::array();
   for (const SweepPoint& p : s.points) {
     const MfptEstimate& e = p.estimate;
-    rows.push_back({{"R", p.R}, {"sigma", p.sigma}, {"mfpt", e.mfpt}, {"lo", e.lo}, {"hi", null_if_infinite(e.hi)},
-                    {"falls", e.falls}, {"capped", e.capped}, {"markov_mfpt", p.markov.mfpt},
-                    {"markov_from_gait", p.markov.mfpt_from_gait}, {"lambda2", p.markov.lambda2},
+    rows.push_back({{"R", p.R},
+                    {"sigma", p.sigma},
+                    {"mfpt", e.mfpt},
+                    {"lo", e.lo},
+                    {"hi", null_if_infinite(e.hi)},
+                    {"falls", e.falls},
+                    {"capped", e.capped},
+                    {"markov_mfpt", p.markov.mfpt},
+                    {"markov_from_gait", p.markov.mfpt_from_gait},
+                    {"lambda2", p.markov.lambda2},
                     {"markov_within_ci", p.markov_within_ci}});
   }
   return {{"rows", rows},
@@ -285,8 +294,12 @@ Convergence run(const ConvergenceConfig& c, const Progress& progress) {
 nlohmann::json sidecar(const Convergence& c) {
   nlohmann::json rows = nlohmann::json::array();
   for (const ConvergenceRow& r : c.rows)
-    rows.push_back({{"res", r.res}, {"dims", c.config.markov.dims}, {"states", r.markov.states},
-                    {"from_gait", r.markov.mfpt_from_gait}, {"qsd", r.markov.mfpt}, {"lambda2", r.markov.lambda2},
+    rows.push_back({{"res", r.res},
+                    {"dims", c.config.markov.dims},
+                    {"states", r.markov.states},
+                    {"from_gait", r.markov.mfpt_from_gait},
+                    {"qsd", r.markov.mfpt},
+                    {"lambda2", r.markov.lambda2},
                     {"seconds", r.seconds}});
   return {{"R", c.config.model.params.R}, {"sigma", c.config.sigma}, {"rows", rows}};
 }

@@ -27,19 +27,19 @@ namespace kneewalk::study::mfpt {
 // --- one run (or one shard of it) ------------------------------------------------------------
 struct Config {
   sim::WalkerInputs model;
-  double sigma = 0.01;       // [m]
+  double sigma = 0.01;  // [m]
   int walks = 10000;
-  int cap = 2000;            // steps: a walk still standing then is censored
+  int cap = 2000;  // steps: a walk still standing then is censored
   std::uint64_t seed = 1;
-  analysis::Shard shard;     // {0, 1}: every walk
+  analysis::Shard shard;  // {0, 1}: every walk
   int threads = 0;
 };
 struct Result {
   Config config;
-  Vec3 fixed_point = Vec3::Zero();        // the gait every walk starts from
-  std::vector<std::size_t> walk;          // the shard's walk indices, in walk order
+  Vec3 fixed_point = Vec3::Zero();               // the gait every walk starts from
+  std::vector<std::size_t> walk;                 // the shard's walk indices, in walk order
   std::vector<analysis::FirstPassage> passages;  // passages[k]: walk walk[k]
-  analysis::MfptEstimate estimate;        // of the shard's walks
+  analysis::MfptEstimate estimate;               // of the shard's walks
 };
 // Throws std::invalid_argument for σ <= 0, ParameterError when the walks' records would pass a
 // few GB, std::runtime_error when there is no stable gait. One "mfpt" phase: a unit per walk.
@@ -59,7 +59,7 @@ nlohmann::json estimate_json(const analysis::MfptEstimate& e);
 // The run is known only through its parts' records, which must agree: the record is carried
 // through as the parts hold it, so that the merged sidecar is the single process's, byte for byte.
 struct Merged {
-  nlohmann::json run;  // the parts' shared sidecar, less the shard and the provenance
+  nlohmann::json run;                            // the parts' shared sidecar, less the shard and the provenance
   std::vector<analysis::FirstPassage> passages;  // walk i at i
   analysis::MfptEstimate estimate;
 };
@@ -89,9 +89,9 @@ struct SweepPoint {
 };
 struct Sweep {
   SweepConfig config;
-  std::vector<SweepPoint> points;  // radius by radius, σ by σ
-  int compared = 0;                // points with the chain and at least 10 falls
-  int markov_within_ci = 0;        // of those
+  std::vector<SweepPoint> points;         // radius by radius, σ by σ
+  int compared = 0;                       // points with the chain and at least 10 falls
+  int markov_within_ci = 0;               // of those
   bool mfpt_decreases_with_sigma = true;  // at every radius
 };
 // Throws std::runtime_error when a radius has no stable gait. One "mfpt" phase per point.
@@ -107,8 +107,8 @@ nlohmann::json sidecar(const Sweep& s);
 // --- the Markov chain's mesh refinement at one (gait, σ) -------------------------------------
 struct ConvergenceConfig {
   sim::WalkerInputs model;
-  double sigma = 0.002;               // [m]
-  std::vector<int> res;               // the mesh sizes, each on `markov`'s other options
+  double sigma = 0.002;  // [m]
+  std::vector<int> res;  // the mesh sizes, each on `markov`'s other options
   analysis::MarkovOptions markov;
 };
 struct ConvergenceRow {

@@ -35,8 +35,8 @@ Best best_of(const std::vector<Run>& runs, analysis::Solver solver) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const analysis::Optimum& o = runs[i].optimum;
     if (runs[i].solver != solver || !o.best || o.max_violation > kFeasible) continue;
-    if (b.run < 0 || o.best->descriptors.specific_resistance <
-                         runs[b.run].optimum.best->descriptors.specific_resistance)
+    if (b.run < 0 ||
+        o.best->descriptors.specific_resistance < runs[b.run].optimum.best->descriptors.specific_resistance)
       b.run = static_cast<int>(i);
   }
   return b;
@@ -102,7 +102,8 @@ Result run(const Config& c, const Progress& progress) {
   r.slsqp = best_of(r.runs, analysis::Solver::Slsqp);
   r.cobyla = best_of(r.runs, analysis::Solver::Cobyla);
   for (Best* b : {&r.slsqp, &r.cobyla})
-    if (b->run >= 0) b->verification = analysis::verify_gait(c.model, *r.runs[b->run].optimum.best, c.limits, c.verify_steps);
+    if (b->run >= 0)
+      b->verification = analysis::verify_gait(c.model, *r.runs[b->run].optimum.best, c.limits, c.verify_steps);
 
   // The front: from the least-μ optimum, SLSQP under a least speed, each speed alone.
   const Best& from = r.slsqp.run >= 0 ? r.slsqp : r.cobyla;
@@ -115,7 +116,8 @@ Result run(const Config& c, const Progress& progress) {
       ParetoPoint& pp = r.pareto[k];
       pp.min_speed = c.pareto_speeds[k];
       pp.optimum = analysis::optimize(problem(ck, start.ref), analysis::Solver::Slsqp, start, c.options, tick);
-      if (pp.optimum.best) pp.verification = analysis::verify_gait(c.model, *pp.optimum.best, ck.limits, c.verify_steps);
+      if (pp.optimum.best)
+        pp.verification = analysis::verify_gait(c.model, *pp.optimum.best, ck.limits, c.verify_steps);
     });
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -134,20 +136,19 @@ nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits&
     j["Am"] = g.ref.Am, j["delta"] = g.ref.delta;
   else
     j["shape"] = g.ref.shape;
-  j.update(nlohmann::json{
-          {"fixed_point", {g.gait.fp.x[0], g.gait.fp.x[1], g.gait.fp.x[2]}},
-          {"specific_resistance", d.specific_resistance},
-          {"speed", d.speed},
-          {"step_period", d.step_period},
-          {"step_length", d.step_length},
-          {"multiplier", g.multiplier},
-          {"multipliers", multipliers},
-          {"multiplier_moduli", moduli},
-          {"clearance", d.clearance},
-          {"min_clearance", d.min_clearance},
-          {"peak_torque", g.torque},
-          {"knee_work", d.knee_work},
-          {"constraints", cons}});
+  j.update(nlohmann::json{{"fixed_point", {g.gait.fp.x[0], g.gait.fp.x[1], g.gait.fp.x[2]}},
+                          {"specific_resistance", d.specific_resistance},
+                          {"speed", d.speed},
+                          {"step_period", d.step_period},
+                          {"step_length", d.step_length},
+                          {"multiplier", g.multiplier},
+                          {"multipliers", multipliers},
+                          {"multiplier_moduli", moduli},
+                          {"clearance", d.clearance},
+                          {"min_clearance", d.min_clearance},
+                          {"peak_torque", g.torque},
+                          {"knee_work", d.knee_work},
+                          {"constraints", cons}});
   return j;
 }
 
@@ -182,8 +183,9 @@ io::Dataset to_pareto_dataset(const Result& r) {
   for (const ParetoPoint& p : r.pareto) {
     if (!p.optimum.best) continue;
     const analysis::GaitPoint& g = *p.optimum.best;
-    front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed), io::number(g.descriptors.specific_resistance),
-                   io::number(g.ref.Tset), p.optimum.max_violation <= kFeasible ? "1" : "0", p.verification.holds ? "1" : "0"});
+    front.add_row({io::number(p.min_speed), io::number(g.descriptors.speed),
+                   io::number(g.descriptors.specific_resistance), io::number(g.ref.Tset),
+                   p.optimum.max_violation <= kFeasible ? "1" : "0", p.verification.holds ? "1" : "0"});
   }
   return front;
 }
@@ -223,7 +225,8 @@ nlohmann::json sidecar(const Result& r) {
   if (r.slsqp.run >= 0 && r.cobyla.run >= 0) {
     const analysis::GaitPoint &a = *r.runs[r.slsqp.run].optimum.best, &b = *r.runs[r.cobyla.run].optimum.best;
     double dshape = 0.0;
-    for (std::size_t k = 0; k < a.ref.shape.size(); ++k) dshape = std::max(dshape, std::abs(a.ref.shape[k] - b.ref.shape[k]));
+    for (std::size_t k = 0; k < a.ref.shape.size(); ++k)
+      dshape = std::max(dshape, std::abs(a.ref.shape[k] - b.ref.shape[k]));
     j["agreement"] = {{"Am", std::abs(a.ref.Am - b.ref.Am)},
                       {"Tset", std::abs(a.ref.Tset - b.ref.Tset)},
                       {"delta", std::abs(a.ref.delta - b.ref.delta)},

@@ -24,7 +24,7 @@ struct Config {
   double shape_lower = 0.0, shape_upper = 2.5;  // [rad]
   analysis::GaitLimits limits;
   analysis::OptimizeOptions options;
-  int starts = 4;            // start 0 is model.ref; the others seeded in the start box
+  int starts = 4;  // start 0 is model.ref; the others seeded in the start box
   unsigned long seed = 1;
   std::array<double, 3> start_lower{1.0, 0.7, 0.12}, start_upper{1.4, 0.9, 0.3};
   std::vector<double> pareto_speeds;  // least speeds V̄ of the front [m/s]; empty: no front
@@ -51,10 +51,10 @@ struct ParetoPoint {
 
 struct Result {
   Config config;
-  analysis::GaitPoint paper;              // the gait of model.ref
+  analysis::GaitPoint paper;  // the gait of model.ref
   std::vector<ReferenceParams> starts;
-  std::vector<Run> runs;                  // start-major, SLSQP then COBYLA
-  Best slsqp, cobyla;                     // the least feasible μ of each solver
+  std::vector<Run> runs;  // start-major, SLSQP then COBYLA
+  Best slsqp, cobyla;     // the least feasible μ of each solver
   std::vector<ParetoPoint> pareto;
   double seconds = 0.0;
 };

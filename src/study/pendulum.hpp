@@ -12,11 +12,11 @@
 namespace kneewalk::study::pendulum {
 
 struct Config {
-  BipedParams params;                                           // Table I
+  BipedParams params;                                         // Table I
   ReferenceParams ref{.Am = 1.2, .Tset = 1.0, .delta = 0.0};  // Section 4: T_set = 1 s, no delay
-  double theta0 = 0.4;  // [rad] the initial angle of both segments
-  double t_end = 3.0;   // [s]
-  double dt = 0.002;    // [s] sample step
+  double theta0 = 0.4;                                        // [rad] the initial angle of both segments
+  double t_end = 3.0;                                         // [s]
+  double dt = 0.002;                                          // [s] sample step
 };
 
 struct Result {

@@ -17,7 +17,8 @@ namespace {
 
 std::vector<double> grid(const Config& c) {
   if (!(c.step > 0.0)) throw FieldError("step", "= " + format_number(c.step) + ": must be > 0");
-  if (!(c.to >= c.from)) throw FieldError("to", "= " + format_number(c.to) + " is below from = " + format_number(c.from));
+  if (!(c.to >= c.from))
+    throw FieldError("to", "= " + format_number(c.to) + " is below from = " + format_number(c.from));
   const double count = std::floor((c.to - c.from) / c.step + 1e-9) + 1.0;
   if (count > 1e4)
     throw FieldError("step", "= " + format_number(c.step) + ": the grid would hold " + format_number(count) +
@@ -76,8 +77,7 @@ io::Dataset to_dataset(const Result& r) {
     const analysis::GaitDescriptors& g = p.descriptors;
     d.add_row({io::number(p.R), found ? "1" : "0", io::number(found ? g.speed : nan),
                io::number(found ? g.step_period : nan), io::number(found ? g.step_length : nan),
-               io::number(found ? g.specific_resistance : nan),
-               io::number(found ? p.gait.fp.spectral_radius() : nan)});
+               io::number(found ? g.specific_resistance : nan), io::number(found ? p.gait.fp.spectral_radius() : nan)});
   }
   return d;
 }

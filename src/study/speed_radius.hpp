@@ -15,14 +15,14 @@
 namespace kneewalk::study::speed_radius {
 
 struct Config {
-  sim::WalkerInputs model;  // Table I (R replaced per grid value), the Section 5.2 reference
+  sim::WalkerInputs model;                   // Table I (R replaced per grid value), the Section 5.2 reference
   double from = 0.3, to = 0.6, step = 0.01;  // the foot radii [m]
-  int settle = 200;         // steps walked before retrying Newton where it fails
+  int settle = 200;                          // steps walked before retrying Newton where it fails
 };
 
 struct Point {
   double R = 0.0;
-  analysis::GaitFixedPoint gait;         // gait.fp.converged: a period-1 gait was found
+  analysis::GaitFixedPoint gait;  // gait.fp.converged: a period-1 gait was found
   analysis::GaitDescriptors descriptors;
 };
 

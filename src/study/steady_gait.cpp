@@ -25,7 +25,8 @@ void record(const sim::Walker& w, const Config& c, Result& r) {
     sampler.step = i;
     const sim::StepResult step = w.step(js, x_foot, t, &sampler);
     if (step.outcome != sim::Outcome::Walked)
-      throw std::runtime_error("the gait failed at t = " + std::to_string(t) + " s: " + std::string(sim::to_string(step.outcome)));
+      throw std::runtime_error("the gait failed at t = " + std::to_string(t) +
+                               " s: " + std::string(sim::to_string(step.outcome)));
     if (t + step.duration >= c.t_from && t + step.duration <= c.t_end) r.step_periods.push_back(step.duration);
     t += step.duration;
     js = step.next;
@@ -64,7 +65,8 @@ void measure(const sim::Walker& w, Result& r) {
 }
 
 double restored(const KneedBiped& m, const sim::StepResult& step) {
-  return total_energy(m, step.before_impact.th, step.before_impact.dth) - total_energy(m, step.start.th, step.start.dth);
+  return total_energy(m, step.before_impact.th, step.before_impact.dth) -
+         total_energy(m, step.start.th, step.start.dth);
 }
 
 // Section 5.1's two statements, walked from the gait's fixed point x: with T_set long and no
@@ -167,14 +169,15 @@ nlohmann::json sidecar(const Result& r) {
   if (r.section51) {
     const Section51& s = *r.section51;
     const bool walked = s.with_delay_outcome == sim::Outcome::Walked && s.no_delay_outcome == sim::Outcome::Walked;
-    meta["section51"] = {{"long_Tset", c.section51->Tset},
-                         {"long_Tset_steps_walked", s.long_Tset_steps_walked},
-                         {"long_Tset_outcome", std::string(sim::to_string(s.long_Tset_outcome))},
-                         {"long_Tset_strikes_before_knee_straight", s.long_Tset_outcome == sim::Outcome::SettlingTimeViolated},
-                         {"restored_with_delay", s.restored_with_delay},
-                         {"restored_without_delay", s.restored_without_delay},
-                         {"no_delay_outcome", std::string(sim::to_string(s.no_delay_outcome))},
-                         {"delay_restores_more", walked && s.restored_with_delay > s.restored_without_delay}};
+    meta["section51"] = {
+        {"long_Tset", c.section51->Tset},
+        {"long_Tset_steps_walked", s.long_Tset_steps_walked},
+        {"long_Tset_outcome", std::string(sim::to_string(s.long_Tset_outcome))},
+        {"long_Tset_strikes_before_knee_straight", s.long_Tset_outcome == sim::Outcome::SettlingTimeViolated},
+        {"restored_with_delay", s.restored_with_delay},
+        {"restored_without_delay", s.restored_without_delay},
+        {"no_delay_outcome", std::string(sim::to_string(s.no_delay_outcome))},
+        {"delay_restores_more", walked && s.restored_with_delay > s.restored_without_delay}};
   }
   return meta;
 }

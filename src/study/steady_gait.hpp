@@ -25,11 +25,11 @@ struct Section51Config {
   int steps = 20;
 };
 struct Config {
-  BipedParams params;  // Table I
-  ReferenceParams ref;  // the Section 5.2 reference
-  Vec3 init = Vec3::Zero();  // post-impact start (θ1, θ̇1, θ̇2)
+  BipedParams params;                // Table I
+  ReferenceParams ref;               // the Section 5.2 reference
+  Vec3 init = Vec3::Zero();          // post-impact start (θ1, θ̇1, θ̇2)
   double t_from = 0.0, t_end = 0.0;  // [s] the recorded window
-  double rate = 500.0;  // samples per second
+  double rate = 500.0;               // samples per second
   std::optional<Section51Config> section51;
 };
 
@@ -45,12 +45,12 @@ struct Result {
   std::vector<double> step_periods;  // of the steps that end inside the window
   analysis::GaitFixedPoint gait;     // Newton from the paper's fixed point
   analysis::GaitDescriptors descriptors;
-  double min_clearance_knee_bent = 1e9;      // swing foot, while the knee is bent by more than 0.05 rad
+  double min_clearance_knee_bent = 1e9;  // swing foot, while the knee is bent by more than 0.05 rad
   double knee_angle_max = 0.0;
-  double energy_rise_while_bending = 1e9;    // the smallest over the bending episodes seen whole
+  double energy_rise_while_bending = 1e9;        // the smallest over the bending episodes seen whole
   double energy_change_while_stretching = -1e9;  // the largest
-  double knee_gain_max = 0.0;  // eq. (10)'s denominator −Sᵀ M⁻¹ S, its largest value
-  double restored_per_step = 0.0;  // [J] the knee cycle's energy over the steady step
+  double knee_gain_max = 0.0;                    // eq. (10)'s denominator −Sᵀ M⁻¹ S, its largest value
+  double restored_per_step = 0.0;                // [J] the knee cycle's energy over the steady step
   std::optional<Section51> section51;
 };
 // Throws std::runtime_error when the walk fails before the window's end.

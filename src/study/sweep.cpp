@@ -43,8 +43,15 @@ nlohmann::json summary_json(const Result& r) {
 
 Result run(const Config& c, const Progress& progress) {
   const std::size_t work = c.radii.size() * sweep_grid(c.from, c.to, c.step).size();
-  SweepResult s = run_sweep({.param = c.param, .from = c.from, .to = c.to, .step = c.step, .radii = c.radii,
-                             .base = c.base, .ref = c.ref, .continuation = c.continuation, .threads = c.threads},
+  SweepResult s = run_sweep({.param = c.param,
+                             .from = c.from,
+                             .to = c.to,
+                             .step = c.step,
+                             .radii = c.radii,
+                             .base = c.base,
+                             .ref = c.ref,
+                             .continuation = c.continuation,
+                             .threads = c.threads},
                             progress.phase("sweep " + std::string(to_string(c.param)), work));
   return {c, std::move(s.grid), s.start_index, std::move(s.values), std::move(s.summary)};
 }
@@ -52,17 +59,17 @@ Result run(const Config& c, const Progress& progress) {
 nlohmann::json sidecar(const Result& r) {
   const Config& s = r.config;
   nlohmann::json j{{"study", std::string(to_string(s.param))},
-          {"from", s.from},
-          {"to", s.to},
-          {"step", s.step},
-          {"radii", s.radii},
-          {"model", to_json(s.base)},
-          {"reference", to_json(s.ref)},
-          {"scuffing", sim::to_string(s.continuation.scuffing)},
-          {"max_steps", s.continuation.max_steps},
-          {"settle_tolerance", s.continuation.settle_tolerance},
-          {"continuation_start", r.grid[r.start_index]},
-          {"summary", summary_json(r)}};
+                   {"from", s.from},
+                   {"to", s.to},
+                   {"step", s.step},
+                   {"radii", s.radii},
+                   {"model", to_json(s.base)},
+                   {"reference", to_json(s.ref)},
+                   {"scuffing", sim::to_string(s.continuation.scuffing)},
+                   {"max_steps", s.continuation.max_steps},
+                   {"settle_tolerance", s.continuation.settle_tolerance},
+                   {"continuation_start", r.grid[r.start_index]},
+                   {"summary", summary_json(r)}};
   // The multiplier columns are then the controlled map's three largest and its spectral radius.
   if (s.continuation.control) j["dfc"] = dfc::to_json(*s.continuation.control);
   return j;
@@ -70,9 +77,12 @@ nlohmann::json sidecar(const Result& r) {
 
 io::Dataset to_dataset(const Result& r) {
   const std::string pname(to_string(r.config.param));
-  io::Dataset d({"R", pname, "branch", "period", "T", "V", "mu", "clearance", "min_clearance", "scuffed",
-                 "orbit_T", "orbit_V", "orbit_mu", "steps", "outcome", "fp_T", "fp_V", "fp_mu", "fp_clearance",
-                 "mult1_re", "mult1_im", "mult2_re", "mult2_im", "mult3_re", "mult3_im", "mult_max_abs"});
+  io::Dataset d({"R",           pname,      "branch",    "period",        "T",
+                 "V",           "mu",       "clearance", "min_clearance", "scuffed",
+                 "orbit_T",     "orbit_V",  "orbit_mu",  "steps",         "outcome",
+                 "fp_T",        "fp_V",     "fp_mu",     "fp_clearance",  "mult1_re",
+                 "mult1_im",    "mult2_re", "mult2_im",  "mult3_re",      "mult3_im",
+                 "mult_max_abs"});
   const std::string nan = "nan";
   for (std::size_t k = 0; k < r.values.size(); ++k) {
     for (std::size_t i = 0; i < r.grid.size(); ++i) {

@@ -15,12 +15,12 @@ namespace kneewalk::study::sweep {
 
 struct Config {
   analysis::SweepParam param = analysis::SweepParam::Am;
-  double from = 1.0, to = 1.5, step = 0.01;  // the swept values
+  double from = 1.0, to = 1.5, step = 0.01;                                               // the swept values
   std::vector<double> radii{analysis::kPaperRadii.begin(), analysis::kPaperRadii.end()};  // [m]
-  BipedParams base;      // Table I; R replaced per radius, the swept parameter per value
-  ReferenceParams ref;   // the Section 6 reference
+  BipedParams base;                            // Table I; R replaced per radius, the swept parameter per value
+  ReferenceParams ref;                         // the Section 6 reference
   analysis::ContinuationOptions continuation;  // scuffing ending a step, steps per value, Newton
-  int threads = 0;       // 0: KNEEWALK_THREADS or all cores
+  int threads = 0;                             // 0: KNEEWALK_THREADS or all cores
 };
 
 struct Result {

@@ -38,7 +38,8 @@ Result run(const Config& c, const Progress& progress) {
   r.config = c;
   r.fixed_point = gait(c, w);
   const analysis::FixedPoint<3>& fp = r.fixed_point;
-  if (!fp.converged) throw std::runtime_error(c.source + ": no fixed point of the telescopic gait near simulation.start");
+  if (!fp.converged)
+    throw std::runtime_error(c.source + ": no fixed point of the telescopic gait near simulation.start");
   r.gait = w.step(sim::telescopic_from_section(fp.x));
 
   // Sustained: from a start far from the gait the walker settles onto it.

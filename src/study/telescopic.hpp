@@ -65,14 +65,14 @@ struct SeriesPoint {
 struct Result {
   Config config;
   analysis::FixedPoint<3> fixed_point;
-  sim::TelescopicStep gait;           // the step from the fixed point
+  sim::TelescopicStep gait;  // the step from the fixed point
   sim::Outcome far_outcome = sim::Outcome::Walked;
-  double far_final_distance = 0.0;    // |last section − fixed point| after the far walk (inf if it fell)
-  std::vector<SeriesPoint> series;    // exact rows at each step's ends, the grid samples between
-  std::vector<WalkerPose> sticks;     // every stick_interval
-  std::vector<double> periods;        // of the recorded steps
-  double min_clearance = 0.0;         // swing-foot height, lowest over the recording
-  double energy_rise = 0.0;           // the smallest rise of energy while shortening, over the steps
+  double far_final_distance = 0.0;  // |last section − fixed point| after the far walk (inf if it fell)
+  std::vector<SeriesPoint> series;  // exact rows at each step's ends, the grid samples between
+  std::vector<WalkerPose> sticks;   // every stick_interval
+  std::vector<double> periods;      // of the recorded steps
+  double min_clearance = 0.0;       // swing-foot height, lowest over the recording
+  double energy_rise = 0.0;         // the smallest rise of energy while shortening, over the steps
 };
 // Throws std::runtime_error when there is no fixed point near c.start or a recorded step fails.
 Result run(const Config& c, const Progress& progress = {});

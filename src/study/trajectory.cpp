@@ -26,10 +26,21 @@ void run(const Config& c, const RowFn& row) {
   sampler.emit = [&](const sim::Sample& s) {
     Kinematics k = kinematics(model, s.state.th, s.x_foot);
     if (!level.empty()) k.hip.z += level[static_cast<std::size_t>(s.step)];
-    const double values[] = {s.t,           double(s.step),  double(s.phase), s.state.th[0],
-                             s.state.th[1], s.state.th[2],   s.state.dth[0],  s.state.dth[1],
-                             s.state.dth[2], s.energy,       s.torque,        s.clearance,
-                             s.state.th[2] - s.state.th[1],  k.hip.x,         k.hip.z,
+    const double values[] = {s.t,
+                             double(s.step),
+                             double(s.phase),
+                             s.state.th[0],
+                             s.state.th[1],
+                             s.state.th[2],
+                             s.state.dth[0],
+                             s.state.dth[1],
+                             s.state.dth[2],
+                             s.energy,
+                             s.torque,
+                             s.clearance,
+                             s.state.th[2] - s.state.th[1],
+                             k.hip.x,
+                             k.hip.z,
                              hip_to_swing_com(model, s.state.th)};
     row(values);
   };
@@ -37,9 +48,11 @@ void run(const Config& c, const RowFn& row) {
   sim::WalkResult walk;
   if (c.control) {
     analysis::dfc::ControlledStepper stepper(w, *c.control);
-    walk = sim::walk_steps_with(start, c.steps, &sampler, [&](int i, const sim::JointState& s, double x_foot, double t) {
-      return stepper.step(s, x_foot, t, &sampler, heights.empty() ? sim::Ground{} : sim::terrain_ground(heights, i));
-    });
+    walk =
+        sim::walk_steps_with(start, c.steps, &sampler, [&](int i, const sim::JointState& s, double x_foot, double t) {
+          return stepper.step(s, x_foot, t, &sampler,
+                              heights.empty() ? sim::Ground{} : sim::terrain_ground(heights, i));
+        });
   } else {
     walk = heights.empty() ? sim::walk(w, start, c.steps, &sampler) : sim::walk_terrain(w, start, heights, &sampler);
   }

@@ -20,8 +20,8 @@ namespace kneewalk::study::trajectory {
 struct Config {
   sim::WalkerInputs model;
   int steps = 10;
-  double rate = 100.0;        // samples per second
-  std::optional<Vec3> init;   // post-impact (θ1, θ̇1, θ̇2); default: the paper's fixed point
+  double rate = 100.0;       // samples per second
+  std::optional<Vec3> init;  // post-impact (θ1, θ̇1, θ̇2); default: the paper's fixed point
   // Rough ground: σ > 0 lands step k at h_k ~ N(0, σ²) above its stance level, the
   // heights of walk 0 of `seed` (analysis::terrain_heights); hip_z is then measured from the
   // first stance level.
@@ -38,8 +38,8 @@ double worst_rows(const Config& c);
 
 // The columns of a sample row, in order (step and phase are whole numbers).
 inline const std::vector<std::string> kColumns{
-    "t", "step", "phase", "theta1", "theta2", "theta3", "dtheta1", "dtheta2", "dtheta3", "energy", "torque",
-    "clearance", "knee_angle", "hip_x", "hip_z", "hip_swing_com"};
+    "t",       "step",   "phase",  "theta1",    "theta2",     "theta3", "dtheta1", "dtheta2",
+    "dtheta3", "energy", "torque", "clearance", "knee_angle", "hip_x",  "hip_z",   "hip_swing_com"};
 
 // A step failed: what() is "the walk ended at step N: <outcome>".
 struct WalkEnded : std::runtime_error {

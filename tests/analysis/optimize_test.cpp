@@ -47,9 +47,11 @@ TEST(Optimize, Eq4OptimumAtOrBelowSection62GridMinima) {
   const study::optimize::Result& r = section62();
   const GaitPoint& g = best(r, r.slsqp);
   const double mu = g.descriptors.specific_resistance, mu_am = mu_at(1.08, 0.2), mu_delta = mu_at(1.2, 0.22);
-  std::printf("optimum Am %.5f delta %.5f mu %.6f (paper %.6f); grid minima mu %.6f (Am 1.08), %.6f (delta 0.22); "
-              "%d + %d gaits located, %.2f s\n", g.ref.Am, g.ref.delta, mu, r.paper.descriptors.specific_resistance,
-              mu_am, mu_delta, r.runs[0].optimum.evaluations, r.runs[1].optimum.evaluations, r.seconds);
+  std::printf(
+      "optimum Am %.5f delta %.5f mu %.6f (paper %.6f); grid minima mu %.6f (Am 1.08), %.6f (delta 0.22); "
+      "%d + %d gaits located, %.2f s\n",
+      g.ref.Am, g.ref.delta, mu, r.paper.descriptors.specific_resistance, mu_am, mu_delta,
+      r.runs[0].optimum.evaluations, r.runs[1].optimum.evaluations, r.seconds);
   EXPECT_LE(mu, mu_am + 1e-9);
   EXPECT_LE(mu, mu_delta + 1e-9);
   EXPECT_NEAR(g.ref.Am, 1.09, 0.10);

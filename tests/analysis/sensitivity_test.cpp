@@ -115,16 +115,14 @@ TEST(Sensitivity, ParameterColumnsMatchDifferencesOfTheMap) {
     exact << d.next.col(col), d.duration[col], d.hip_advance[col];
     const Eigen::Matrix<double, 5, 1> fd = richardson(col, 1e-3).head<5>();
     const double diff = (exact - fd).cwiseAbs().maxCoeff();
-    EXPECT_LT(diff, 1e-8) << "column " << col << "\nexact " << exact.transpose() << "\nfd    "
-                          << fd.transpose();
+    EXPECT_LT(diff, 1e-8) << "column " << col << "\nexact " << exact.transpose() << "\nfd    " << fd.transpose();
     const double work_fd = richardson(col, 2e-3)[5];
     const double work_diff = std::abs(d.knee_work[col] - work_fd) / std::max(1.0, std::abs(work_fd));
     EXPECT_LT(work_diff, 1e-6) << "column " << col << ": dW " << d.knee_work[col] << " vs " << work_fd;
     worst = std::max(worst, diff);
     worst_work = std::max(worst_work, work_diff);
   }
-  std::printf("[ measured ] max |exact - fd|: P, T, step length %.2e; W (relative) %.2e\n", worst,
-              worst_work);
+  std::printf("[ measured ] max |exact - fd|: P, T, step length %.2e; W (relative) %.2e\n", worst, worst_work);
 }
 
 TEST(Sensitivity, MultipliersAgreeBetweenTolerances) {
@@ -250,8 +248,7 @@ TEST(Sensitivity, SaltationMatrixMatchesAJumpIntegratedThrough) {
   const sim::StepResult r = w.step_with_sensitivity(g.fp.x, false, d);
   ASSERT_EQ(r.outcome, sim::Outcome::Walked);
   const JumpThrough jump{w, r.duration};
-  const JumpThrough::S4 x{r.before_impact.th[0], r.before_impact.th[1], r.before_impact.dth[0],
-                          r.before_impact.dth[1]};
+  const JumpThrough::S4 x{r.before_impact.th[0], r.before_impact.th[1], r.before_impact.dth[0], r.before_impact.dth[1]};
   // Central differences at h = 1e-5, Richardson-extrapolated: truncation ~h⁴, rounding ~1e-16/h.
   Eigen::Matrix4d fd;
   for (int j = 0; j < 4; ++j) {

@@ -32,8 +32,8 @@ TEST(TerrainMap, LevelGroundIsTheSectionMapAndItsDifferencesMatchTheExactJacobia
   sim::SimOptions o;
   o.tol.abs = o.tol.rel = kNewtonTolerance;
   o.measure_work = false;
-  const MapSensitivity m = poincare_map_with_sensitivity(sim::Walker(BipedParams{}, ReferenceParams{}, o),
-                                                         nominal().fp.x, false);
+  const MapSensitivity m =
+      poincare_map_with_sensitivity(sim::Walker(BipedParams{}, ReferenceParams{}, o), nominal().fp.x, false);
   ASSERT_TRUE(m.map.next);
   // ∂x/∂s on the section: (θ1, θ2, θ̇1, θ̇2) = (s0, −s0, s1, s2).
   Eigen::Matrix<double, 4, 3> T = Eigen::Matrix<double, 4, 3>::Zero();
@@ -94,7 +94,8 @@ TEST(TerrainMap, LinearisedWalkVarianceIsTheH2Prediction) {
   const GaitSensitivityNorm g = gait_sensitivity_norm(lin);
   const double sigma = 2e-4;
   const Indicators v = sample_variance(walk_linearised(lin, terrain_heights(1, 0, 1000000, sigma)));
-  for (int i = 0; i < kIndicators; ++i) EXPECT_NEAR(v[i] / (sigma * sigma * g.gain(i, 0) * g.gain(i, 0)), 1.0, 0.02) << i;
+  for (int i = 0; i < kIndicators; ++i)
+    EXPECT_NEAR(v[i] / (sigma * sigma * g.gain(i, 0) * g.gain(i, 0)), 1.0, 0.02) << i;
 }
 
 TEST(TerrainMap, GaitSensitivityNormIsTheStationaryGain) {

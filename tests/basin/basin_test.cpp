@@ -316,8 +316,9 @@ TEST(BasinCli, ShardsMergeToTheSingleRunByteForByte) {
   std::string parts;
   for (int i = 0; i < 3; ++i) {
     const fs::path p = d / ("part" + std::to_string(i) + ".csv");
-    const CmdResult r = sh(kCli + " basin b --res 21 --scuffing ignored -j " + std::to_string(i + 1) + " --shard " + std::to_string(i) +
-                         "/3 -o " + p.string(), d);
+    const CmdResult r = sh(kCli + " basin b --res 21 --scuffing ignored -j " + std::to_string(i + 1) + " --shard " +
+                               std::to_string(i) + "/3 -o " + p.string(),
+                           d);
     ASSERT_EQ(r.rc, 0) << r.err;
     parts = p.string() + " " + parts;  // any order
   }
@@ -327,7 +328,8 @@ TEST(BasinCli, ShardsMergeToTheSingleRunByteForByte) {
   EXPECT_EQ(slurp(d / "basin.csv.json"), slurp(ref / "basin.csv.json"));
   // A missing part is an error naming it.
   const CmdResult bad = sh(kCli + " basin-merge " + (d / "part0.csv").string() + " " + (d / "part2.csv").string() +
-                         " -o " + (d / "bad.csv").string(), d);
+                               " -o " + (d / "bad.csv").string(),
+                           d);
   EXPECT_NE(bad.rc, 0);
   EXPECT_NE(bad.err.find("shard 1/3 is missing"), std::string::npos) << bad.err;
 }
@@ -338,8 +340,10 @@ TEST(BasinCli, MpiTwoRanksEqualTheSingleRun) {
 #else
   const fs::path& ref = reference_run();
   const fs::path d = temp_dir("mpi");
-  const CmdResult r = sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " + KNEEWALK_MPI_BASIN +
-                       " b --res 21 --scuffing ignored -j 1 --chunk 7 -o " + (d / "basin.csv").string(), d);
+  const CmdResult r =
+      sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " + KNEEWALK_MPI_BASIN +
+             " b --res 21 --scuffing ignored -j 1 --chunk 7 -o " + (d / "basin.csv").string(),
+         d);
   ASSERT_EQ(r.rc, 0) << r.out << r.err;
   EXPECT_EQ(slurp(d / "basin.csv"), slurp(ref / "basin.csv"));
   EXPECT_EQ(slurp(d / "basin.csv.json"), slurp(ref / "basin.csv.json"));
@@ -356,8 +360,9 @@ TEST(BasinCli, MpiMfptTwoRanksEqualTheSingleRun) {
   const std::string args = " --sigma 0.002 --walks 30 --cap 200 --scuffing ignored -o ";
   const CmdResult one = sh(kCli + " mfpt -j 2" + args + (d / "one" / "mfpt.csv").string(), d);
   ASSERT_EQ(one.rc, 0) << one.err;
-  const CmdResult r = sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " + KNEEWALK_MPI_MFPT +
-                         " -j 1" + args + (d / "mpi" / "mfpt.csv").string(), d);
+  const CmdResult r = sh(std::string(KNEEWALK_MPIEXEC) + " --oversubscribe --allow-run-as-root -np 2 " +
+                             KNEEWALK_MPI_MFPT + " -j 1" + args + (d / "mpi" / "mfpt.csv").string(),
+                         d);
   ASSERT_EQ(r.rc, 0) << r.out << r.err;
   EXPECT_EQ(slurp(d / "mpi" / "mfpt.csv"), slurp(d / "one" / "mfpt.csv"));
   EXPECT_EQ(slurp(d / "mpi" / "mfpt.csv.json"), slurp(d / "one" / "mfpt.csv.json"));
@@ -366,8 +371,9 @@ TEST(BasinCli, MpiMfptTwoRanksEqualTheSingleRun) {
 
 TEST(BasinCli, BadInputIsAOneLineError) {
   const fs::path d = temp_dir("bad");
-  for (const std::string& args : std::vector<std::string>{"basin b --shard 3/2 -o x.csv", "basin b --res 0", "basin --volume --res 1",
-                                 "basin b --shard 1/2", "basin-merge -o y.csv " + (d / "none.csv").string()}) {
+  for (const std::string& args :
+       std::vector<std::string>{"basin b --shard 3/2 -o x.csv", "basin b --res 0", "basin --volume --res 1",
+                                "basin b --shard 1/2", "basin-merge -o y.csv " + (d / "none.csv").string()}) {
     const CmdResult r = sh(kCli + " " + args, d);
     EXPECT_NE(r.rc, 0) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
@@ -428,7 +434,8 @@ TEST(BasinStudy, ReportsOnePhaseAndOneAdvancePerPoint) {
     std::vector<std::pair<std::string, std::size_t>> phases;
     std::atomic<std::size_t> advances{0};
     const study::basin::Result r = study::basin::run(
-        c, {[&](const std::string& name, std::size_t units) { phases.emplace_back(name, units); }, [&] { ++advances; }});
+        c,
+        {[&](const std::string& name, std::size_t units) { phases.emplace_back(name, units); }, [&] { ++advances; }});
     const std::size_t points = r.classified.at(0).indices.size();
     EXPECT_EQ(points, shard ? 4u : 9u);
     ASSERT_EQ(phases.size(), 1u);

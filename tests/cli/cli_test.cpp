@@ -28,8 +28,8 @@ TEST(Cli, FixedPointJsonHasTheDocumentedKeys) {
   const CliRun r = run("fixed-point --json");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"state", "multipliers", "multiplier_moduli", "stable", "step_period", "step_length",
-                          "speed", "specific_resistance", "clearance"})
+  for (const char* key : {"state", "multipliers", "multiplier_moduli", "stable", "step_period", "step_length", "speed",
+                          "specific_resistance", "clearance"})
     EXPECT_TRUE(j.contains(key)) << key;
   ASSERT_EQ(j["state"].size(), 6u);
   const double printed[6] = {-0.2548, 0.2548, 0.2548, 1.0992, 0.9299, 0.9299};
@@ -115,7 +115,6 @@ TEST(Cli, FixedPointSensitivitiesHaveAColumnPerParameter) {
   EXPECT_GT(j["step_period"][1].get<double>(), 0.0);
 }
 
-
 // One switch, one spelling: every command that walks takes --scuffing ends-step|ignored (and no
 // other scuffing flag), rejects any other word naming the option, and records the choice in its
 // sidecar under the same word.
@@ -132,8 +131,9 @@ TEST(Cli, ScuffingIsOneOptionSpelledTheSameEverywhere) {
   EXPECT_NE(bad.out.find("--scuffing"), std::string::npos) << bad.out;
 
   const std::string sweep_csv = temp_path("scuffing_sweep.csv"), basin_csv = temp_path("scuffing_basin.csv");
-  ASSERT_EQ(run("sweep --param Am --from 1.2 --to 1.2 --R 0.5 --no-fixed-points -q --scuffing ignored -o " +
-                sweep_csv).code, 0);
+  ASSERT_EQ(
+      run("sweep --param Am --from 1.2 --to 1.2 --R 0.5 --no-fixed-points -q --scuffing ignored -o " + sweep_csv).code,
+      0);
   ASSERT_EQ(run("basin b --res 2 --scuffing ends-step -o " + basin_csv).code, 0);
   for (const auto& [csv, word] : {std::pair{sweep_csv, "ignored"}, std::pair{basin_csv, "ends-step"}}) {
     std::ifstream in(csv + ".json");
@@ -164,10 +164,9 @@ TEST(Cli, OptimizeJsonReportsBothSolversAndTheirChecks) {
 }
 
 TEST(Cli, OptimizeBadInputNamesTheOption) {
-  for (const auto& [args, culprit] : {std::pair{"optimize --family bogus", "--family"},
-                                      std::pair{"optimize --family spline --fix Am", "--fix"},
-                                      std::pair{"optimize --starts 0", "--starts"},
-                                      std::pair{"optimize --pareto 0.5,x", "--pareto"}}) {
+  for (const auto& [args, culprit] :
+       {std::pair{"optimize --family bogus", "--family"}, std::pair{"optimize --family spline --fix Am", "--fix"},
+        std::pair{"optimize --starts 0", "--starts"}, std::pair{"optimize --pareto 0.5,x", "--pareto"}}) {
     const CliRun r = run(args);
     EXPECT_NE(r.code, 0) << args;
     EXPECT_NE(r.out.find(culprit), std::string::npos) << args << " -> " << r.out;

@@ -73,8 +73,8 @@ std::vector<Flag> flags_of(const std::string& help) {
     Flag f;
     f.group = group;
     std::string left;
-    const bool wrapped = i + 1 < lines.size() && lines[i + 1].size() > kColumn &&
-                         lines[i + 1].find_first_not_of(' ') == kColumn;
+    const bool wrapped =
+        i + 1 < lines.size() && lines[i + 1].size() > kColumn && lines[i + 1].find_first_not_of(' ') == kColumn;
     if (wrapped) {
       left = l;
       f.help = lines[i + 1].substr(kColumn);
@@ -100,27 +100,28 @@ std::vector<std::string> subcommands() {
       in_list = true;
       continue;
     }
-    if (in_list && l.rfind("  ", 0) == 0 && l.size() > 2 && l[2] != ' ') out.push_back(l.substr(2, l.find(' ', 2) - 2));
-    else if (in_list && !l.empty() && l[0] != ' ') in_list = false;
+    if (in_list && l.rfind("  ", 0) == 0 && l.size() > 2 && l[2] != ' ')
+      out.push_back(l.substr(2, l.find(' ', 2) - 2));
+    else if (in_list && !l.empty() && l[0] != ' ')
+      in_list = false;
   }
   return out;
 }
 
 bool has(const std::vector<Flag>& flags, const std::string& name) {
-  return std::any_of(flags.begin(), flags.end(), [&](const Flag& f) {
-    return std::find(f.names.begin(), f.names.end(), name) != f.names.end();
-  });
+  return std::any_of(flags.begin(), flags.end(),
+                     [&](const Flag& f) { return std::find(f.names.begin(), f.names.end(), name) != f.names.end(); });
 }
 
 // The paper's symbols, kept as silent aliases of the kebab-case flags.
 const std::set<std::string> kPaperSymbols = {"--Am", "--Tset", "--mH", "--R", "--l", "--g"};
-const std::set<std::string> kWritesFiles = {"fixed-point", "simulate", "sweep", "basin", "basin-merge",
-                                            "basin-ball", "optimize", "gsn", "mfpt", "mfpt-merge",
+const std::set<std::string> kWritesFiles = {"fixed-point", "simulate",      "sweep", "basin", "basin-merge",
+                                            "basin-ball",  "optimize",      "gsn",   "mfpt",  "mfpt-merge",
                                             "figure-data", "figure-render", "video", "report"};
 const std::set<std::string> kQuiet = {"sweep", "basin", "basin-ball", "optimize", "mfpt", "video", "figure-data"};
 const std::set<std::string> kJobs = {"sweep", "basin", "basin-ball", "optimize", "gsn", "mfpt", "figure-data"};
-const std::set<std::string> kJson = {"fixed-point", "sweep", "basin", "basin-ball", "optimize", "gsn", "mfpt", "mfpt-merge",
-                                     "report"};
+const std::set<std::string> kJson = {"fixed-point", "sweep", "basin",      "basin-ball", "optimize",
+                                     "gsn",         "mfpt",  "mfpt-merge", "report"};
 
 }  // namespace
 
@@ -160,7 +161,8 @@ TEST(Conventions, EverySubcommandsHelpFollowsThem) {
         }
         const auto [at, fresh] = described.try_emplace(n, f.help, c);
         if (!fresh) {
-          EXPECT_EQ(at->second.first, f.help) << n << " is described two ways: in " << at->second.second << " and " << c;
+          EXPECT_EQ(at->second.first, f.help)
+              << n << " is described two ways: in " << at->second.second << " and " << c;
         }
       }
     }
@@ -250,7 +252,8 @@ TEST(Conventions, AStaleAliasWarnsAndStillWorks) {
   EXPECT_EQ(p.code, 0);
   EXPECT_EQ(lines_of(p.out).size(), 2u);
   EXPECT_NE(p.err.find("--csv is deprecated"), std::string::npos);
-  const SplitRun t = kw_in(dir, "sweep --param Am --from 1.2 --to 1.2 --foot-radii 0.5 --threads 1 -q --no-fixed-points");
+  const SplitRun t =
+      kw_in(dir, "sweep --param Am --from 1.2 --to 1.2 --foot-radii 0.5 --threads 1 -q --no-fixed-points");
   ASSERT_EQ(t.code, 0) << t.err;
   EXPECT_EQ(t.err, "kneewalk: warning: --threads is deprecated, use -j/--jobs\n");
   // The paper's symbols are aliases that stay silent: the same numbers, no warning.

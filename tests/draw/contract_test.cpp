@@ -40,7 +40,8 @@ std::string contract_breach(const std::string& dataset, const std::string& field
   for (std::size_t at; (at = key.find("~0")) != std::string::npos;) key.replace(at, 2, "~");
   const auto& keys = d->sidecar_keys;
   if (std::find(keys.begin(), keys.end(), key) == keys.end() &&
-      std::find(figures::kWriterSidecarKeys.begin(), figures::kWriterSidecarKeys.end(), key) == figures::kWriterSidecarKeys.end())
+      std::find(figures::kWriterSidecarKeys.begin(), figures::kWriterSidecarKeys.end(), key) ==
+          figures::kWriterSidecarKeys.end())
     return "key '" + key + "' of " + field + " is not declared for " + dataset + ".csv.json";
   return "";
 }
@@ -58,7 +59,8 @@ void expect_sidecars_as_declared(const std::string& id, const fs::path& dir) {
     std::set<std::string> written, expected(d.sidecar_keys.begin(), d.sidecar_keys.end());
     for (const auto& [key, value] : side.items()) written.insert(key);
     expected.insert(figures::kWriterSidecarKeys.begin(), figures::kWriterSidecarKeys.end());
-    for (const std::string& k : written) EXPECT_TRUE(expected.count(k)) << id << d.part << ": writes undeclared key " << k;
+    for (const std::string& k : written)
+      EXPECT_TRUE(expected.count(k)) << id << d.part << ": writes undeclared key " << k;
     for (const std::string& k : expected) EXPECT_TRUE(written.count(k)) << id << d.part << ": lacks declared key " << k;
   }
 }
@@ -104,7 +106,8 @@ TEST(FigureContract, EveryClaimReadsADeclaredDatasetAndKey) {
 }
 
 TEST(FigureContract, WrittenSidecarsCarryExactlyTheDeclaredKeys) {
-  for (const char* id : {"fig01", "fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig16"})
+  for (const char* id :
+       {"fig01", "fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11", "fig16"})
     expect_sidecars_as_declared(id, data_of(id).parent_path());
   for (const char* id : {"dfc_region", "dfc_compare"}) expect_sidecars_as_declared(id, extra_data_dir_of(id));
 }

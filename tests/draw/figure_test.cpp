@@ -128,7 +128,8 @@ TEST(FigureClaims, PumpedAmplitudeFollowsTheClosedForm) {
   EXPECT_NEAR(1.0 - std::cos(thD), std::pow(L / S, 3) * (1.0 - std::cos(thA)), 1e-8);
   EXPECT_GT(thD, std::abs(thA));
   // θ̇ jumps by (L/S)² at B -> C.
-  EXPECT_NEAR(m["points"]["C"]["dtheta"].get<double>(), (L / S) * (L / S) * m["points"]["B"]["dtheta"].get<double>(), 1e-12);
+  EXPECT_NEAR(m["points"]["C"]["dtheta"].get<double>(), (L / S) * (L / S) * m["points"]["B"]["dtheta"].get<double>(),
+              1e-12);
 }
 
 // pumping_gain with no offset is the optimal cycle itself, and moving either switch loses energy.
@@ -224,7 +225,8 @@ TEST(FigureClaims, PaperClaimsOnTheseFiguresAreReproduced) {
     static const std::set<std::string> here{"fig02", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"};
     if (!here.count(c.dataset)) continue;
     const auto read = figures::placeholders(c.explanation);
-    if (std::any_of(read.begin(), read.end(), [](const auto& p) { return !p.dataset.empty() && !here.count(p.dataset); }))
+    if (std::any_of(read.begin(), read.end(),
+                    [](const auto& p) { return !p.dataset.empty() && !here.count(p.dataset); }))
       continue;
     data_of(c.dataset);
     const figures::ClaimResult r = figures::evaluate(c, work_dir().string());

@@ -97,8 +97,10 @@ TEST_P(FigurePlacement, LegendsCoverNoDataAndLabelsCrossNoLine) {
         int covered = 0, crossed = 0;
         for (const plot::Point& s : g.samples) covered += plot::inside(s, *g.legend);
         for (const plot::Segment& s : g.lines) crossed += plot::crosses(s, *g.legend);
-        EXPECT_EQ(covered, 0) << where << ": the legend " << box_text(*g.legend) << " covers " << covered << " data samples";
-        EXPECT_EQ(crossed, 0) << where << ": the legend " << box_text(*g.legend) << " lies on " << crossed << " line pieces";
+        EXPECT_EQ(covered, 0) << where << ": the legend " << box_text(*g.legend) << " covers " << covered
+                              << " data samples";
+        EXPECT_EQ(crossed, 0) << where << ": the legend " << box_text(*g.legend) << " lies on " << crossed
+                              << " line pieces";
       }
       for (std::size_t i = 0; i < g.labels.size(); ++i) {
         // A tenth of a point in from the logical box: a line that only touches it is clear.
@@ -108,8 +110,8 @@ TEST_P(FigurePlacement, LegendsCoverNoDataAndLabelsCrossNoLine) {
         EXPECT_EQ(crossed, 0) << where << ": label '" << g.label_text[i] << "' " << box_text(g.labels[i]) << " crosses "
                               << crossed << " line pieces";
         for (std::size_t j = 0; j < i; ++j)
-          EXPECT_FALSE(box.overlaps(g.labels[j])) << where << ": labels '" << g.label_text[i] << "' and '"
-                                                  << g.label_text[j] << "' overlap";
+          EXPECT_FALSE(box.overlaps(g.labels[j]))
+              << where << ": labels '" << g.label_text[i] << "' and '" << g.label_text[j] << "' overlap";
         if (g.legend) {
           EXPECT_FALSE(box.overlaps(*g.legend)) << where << ": label '" << g.label_text[i] << "' under the legend";
         }
@@ -118,7 +120,8 @@ TEST_P(FigurePlacement, LegendsCoverNoDataAndLabelsCrossNoLine) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, FigurePlacement, ::testing::ValuesIn(kAll), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Paper, FigurePlacement, ::testing::ValuesIn(kAll),
+                         [](const auto& info) { return info.param; });
 
 namespace {
 
@@ -137,7 +140,8 @@ std::string run(const std::string& cmd) {
 // pdffonts lists each font of a PDF with an "emb" column; every one must say yes, or a reader
 // without DejaVu would see another font (and other line breaks) in the journal's PDF.
 TEST(FigurePdf, EmbedsEveryFontAndIsByteDeterministic) {
-  ASSERT_EQ(std::system("command -v pdffonts >/dev/null 2>&1"), 0) << "no pdffonts (scripts/deps.sh core installs poppler-utils)";
+  ASSERT_EQ(std::system("command -v pdffonts >/dev/null 2>&1"), 0)
+      << "no pdffonts (scripts/deps.sh core installs poppler-utils)";
   for (const std::string id : {"fig01", "fig09", "fig10"}) {
     const Rendered r = render(id);
     ASSERT_EQ(r.pdf_twice.size(), 2u) << id;
@@ -183,7 +187,7 @@ plot::Rect label_box(const std::string& markup, const figures::Spec& spec) {
       if (g.label_text[i] == markup) box = g.labels[i];
   });
   pipeline::figure_stages("fig16").render(spec.with_dpi(20), data_of("fig16").parent_path().string(),
-                                                (work_dir() / "placement" / "fig16_pinned").string());
+                                          (work_dir() / "placement" / "fig16_pinned").string());
   figures::set_figure_observer({});
   return box;
 }

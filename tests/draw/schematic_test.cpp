@@ -246,10 +246,12 @@ TEST(SchematicFigures, Fig16ShowsAConsistentHeelStrike) {
   EXPECT_NEAR(q[2], -q[6], 1e-8);
   EXPECT_GT(q[4], q[0]);  // leg 2 strikes ahead
   // Eq. (23): the hip reached along either leg is the same point.
-  const auto h1 = meta["hip_from_leg1"].get<std::vector<double>>(), h2 = meta["hip_from_leg2"].get<std::vector<double>>();
+  const auto h1 = meta["hip_from_leg1"].get<std::vector<double>>(),
+             h2 = meta["hip_from_leg2"].get<std::vector<double>>();
   EXPECT_NEAR(h1[0], h2[0], 1e-12);
   EXPECT_NEAR(h1[1], h2[1], 1e-12);
-  for (const auto* d : all(s, Mark::Dimension)) EXPECT_NEAR(length(*d), kneed_lengths(p).at(d->label), 1e-9) << d->label;
+  for (const auto* d : all(s, Mark::Dimension))
+    EXPECT_NEAR(length(*d), kneed_lengths(p).at(d->label), 1e-9) << d->label;
   const auto centres = all(s, Mark::Centre);
   ASSERT_EQ(centres.size(), 2u);
   for (const auto* c : centres) EXPECT_NEAR(c->a.z, p.R, 1e-9);

@@ -18,10 +18,14 @@ TEST(BifurcationClaims, LoadAndEachCanFail) {
     EXPECT_TRUE(datasets.count(c.dataset)) << c.id;
     // A value on the wrong side of the check is not reproduced.
     nlohmann::json wrong;
-    if (c.check == "close") wrong = c.value[0] + 2 * c.tolerance + 1e-12;
-    else if (c.check == "less") wrong = c.value[0] + std::abs(c.value[0]) + 1.0;
-    else if (c.check == "greater") wrong = c.value[0] - std::abs(c.value[0]) - 1.0;
-    else wrong = c.check == "false";
+    if (c.check == "close")
+      wrong = c.value[0] + 2 * c.tolerance + 1e-12;
+    else if (c.check == "less")
+      wrong = c.value[0] + std::abs(c.value[0]) + 1.0;
+    else if (c.check == "greater")
+      wrong = c.value[0] - std::abs(c.value[0]) - 1.0;
+    else
+      wrong = c.check == "false";
     EXPECT_NE(judge(c, wrong).verdict, Verdict::Reproduced) << c.id;
   }
   for (const ReportTable& t : f.tables) EXPECT_TRUE(datasets.count(t.dataset)) << t.id;

@@ -38,8 +38,8 @@ TEST(DfcCli, ControlStabilisesTheSameFixedPointBeyondTheFlip) {
 }
 
 TEST(DfcCli, BadStateIsAOneLineErrorNamingTheOption) {
-  for (const char* args : {"fixed-point --dfc-gain 1 --dfc-state knee", "fixed-point --dfc-state th1",
-                           "fixed-point --dfc-gain nan"}) {
+  for (const char* args :
+       {"fixed-point --dfc-gain 1 --dfc-state knee", "fixed-point --dfc-state th1", "fixed-point --dfc-gain nan"}) {
     const auto r = run(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_NE(r.out.find("--dfc-"), std::string::npos) << r.out;
@@ -119,9 +119,11 @@ TEST(DfcCli, EachCommandRecordsTheControlInItsSidecar) {
 TEST(DfcCli, BadControlOnEachCommandIsAOneLineUsageError) {
   TempDir dir;
   const std::string csv = " -o " + dir.file("x.csv");
-  for (const std::string& cmd : {"simulate" + csv, "sweep --param Am --from 1.2 --to 1.2" + csv, "basin b" + csv,
-                                 "video --out " + dir.file("x.mp4"), "video --subject pendulum --out " + dir.file("p.mp4")}) {
-    for (const char* bad : {" --dfc-gain nan", " --dfc-gain inf", " --dfc-gain 1 --dfc-state knee", " --dfc-state th1"}) {
+  for (const std::string& cmd :
+       {"simulate" + csv, "sweep --param Am --from 1.2 --to 1.2" + csv, "basin b" + csv,
+        "video --out " + dir.file("x.mp4"), "video --subject pendulum --out " + dir.file("p.mp4")}) {
+    for (const char* bad :
+         {" --dfc-gain nan", " --dfc-gain inf", " --dfc-gain 1 --dfc-state knee", " --dfc-state th1"}) {
       if (cmd.find("pendulum") != std::string::npos && std::string(bad) != " --dfc-gain nan") continue;
       const auto r = run(cmd + bad);
       EXPECT_EQ(r.code, 2) << cmd << bad << ": " << r.out;
@@ -154,7 +156,7 @@ TEST(DfcCli, SimulateConvergesToThePeriodOneGaitWhereTheWalkerAlternates) {
   ASSERT_EQ(b.size(), 80u);
   // Durations of steps 77 and 78 (the last whole ones between first samples).
   const double a1 = a[78] - a[77], a2 = a[79] - a[78], b1 = b[78] - b[77], b2 = b[79] - b[78];
-  EXPECT_GT(std::abs(a1 - a2), 0.05);  // period 2: 0.849 s and 0.926 s
+  EXPECT_GT(std::abs(a1 - a2), 0.05);   // period 2: 0.849 s and 0.926 s
   EXPECT_NEAR(a2, a[77] - a[76], tol);  // the orbit repeats after two steps
   EXPECT_NEAR(b1, T, tol);
   EXPECT_NEAR(b2, T, tol);

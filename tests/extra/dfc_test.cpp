@@ -53,7 +53,8 @@ TEST(Dfc, ControlledFixedPointIsTheUncontrolledOne) {
   const auto& g = unstable_gait();
   const auto fp = dfc::find_controlled_gait(beyond_flip(), kControl, g.fp.x + Vec3(0.003, -0.004, 0.002));
   ASSERT_TRUE(fp.converged);
-  const double d = std::max((fp.x.head<3>() - g.fp.x).cwiseAbs().maxCoeff(), (fp.x.tail<3>() - g.fp.x).cwiseAbs().maxCoeff());
+  const double d =
+      std::max((fp.x.head<3>() - g.fp.x).cwiseAbs().maxCoeff(), (fp.x.tail<3>() - g.fp.x).cwiseAbs().maxCoeff());
   EXPECT_LE(d, 1e-9);
   EXPECT_LT(fp.spectral_radius(), 1.0);  // and the control makes it stable
 }
@@ -170,6 +171,5 @@ TEST(Bifurcation, PeriodOneBranchContinuedDownwardMeetsTheWalk) {
   o.record = 8;
   const auto walk = bif::orbit_diagram(b, ReferenceParams{}, SweepParam::Am, grid, paper_fixed_point(), so, o);
   ASSERT_EQ(walk[0].outcome, sim::Outcome::Walked);
-  for (const Vec3& x : walk[0].points)
-    EXPECT_LE((x - one.values.front().orbit.points[0]).cwiseAbs().maxCoeff(), 1e-6);
+  for (const Vec3& x : walk[0].points) EXPECT_LE((x - one.values.front().orbit.points[0]).cwiseAbs().maxCoeff(), 1e-6);
 }

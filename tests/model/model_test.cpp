@@ -17,8 +17,8 @@ struct Printed {
   Vec3 g;
 };
 Printed appendix_a(const BipedParams& P, const Vec3& th, const Vec3& dth) {
-  const double m1 = P.m1(), m2 = P.m2, m3 = P.m3, mH = P.mH, r1 = P.r1(), r2 = P.r2, r3 = P.r3,
-               a2 = P.a2, l = P.l, R = P.R, I = P.I(), g = P.g;
+  const double m1 = P.m1(), m2 = P.m2, m3 = P.m3, mH = P.mH, r1 = P.r1(), r2 = P.r2, r3 = P.r3, a2 = P.a2, l = P.l,
+               R = P.R, I = P.I(), g = P.g;
   const double t1 = th[0], t2 = th[1], t3 = th[2];
   const double msum = mH + m2 + m3, k2 = m2 * r2 + m3 * a2;
   Printed p;
@@ -101,8 +101,8 @@ TEST(Model, MdotMinusTwoCIsSkewSymmetric) {
   for (int i = 0; i < 50; ++i) {
     const Vec3 th = rs.angles(), dth = rs.rates();
     const double h = 1e-6;
-    const Mat3 Mdot = (dynamics(model, th + h * dth, Vec3::Zero()).M -
-                       dynamics(model, th - h * dth, Vec3::Zero()).M) / (2 * h);
+    const Mat3 Mdot =
+        (dynamics(model, th + h * dth, Vec3::Zero()).M - dynamics(model, th - h * dth, Vec3::Zero()).M) / (2 * h);
     const Mat3 N = Mdot - 2 * coriolis_matrix(model, th, dth);
     EXPECT_LT((N + N.transpose()).norm(), 1e-7);
   }

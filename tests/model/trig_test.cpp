@@ -82,8 +82,7 @@ TEST(SinCos, EachLaneOfAPairIsTheScalarResultWhateverItsPartner) {
   std::uniform_real_distribution<double> legs(-4.0, 4.0);
   const double partners[] = {0.0, -0.0, 1e-30, 3.0, -70.0, 1e300, kInf, std::nan("")};
   auto same = [](double a, double b) {
-    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
-           (std::isnan(a) && std::isnan(b));
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b));
   };
   for (int i = 0; i < 20000; ++i) {
     const double a = legs(gen), b = i % 2 ? legs(gen) : partners[i / 2 % std::size(partners)];

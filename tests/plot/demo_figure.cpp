@@ -35,8 +35,10 @@ std::vector<WalkerPose> step_poses(int n) {
     sw.foot_centre = {sw.knee.x - shank * std::sin(c), sw.knee.z - shank * std::cos(c)};
     auto mid = [](Vec2 u, Vec2 v) { return Vec2{(u.x + v.x) / 2, (u.z + v.z) / 2}; };
     p.masses = {{st.hip, 10.0},
-                {mid(st.hip, st.knee), 0.5}, {mid(st.knee, st.foot_centre), 0.5},
-                {mid(sw.hip, sw.knee), 0.5}, {mid(sw.knee, sw.foot_centre), 0.5}};
+                {mid(st.hip, st.knee), 0.5},
+                {mid(st.knee, st.foot_centre), 0.5},
+                {mid(sw.hip, sw.knee), 0.5},
+                {mid(sw.knee, sw.foot_centre), 0.5}};
     poses.push_back(p);
   }
   return poses;
@@ -95,7 +97,8 @@ Figure make_figure() {
   b.fill_between(mu, lo, hi, {.color = palette::blue, .opacity = 0.15, .label = "±1σ"});
   b.axhline(0.0, {.color = palette::grey, .width = 0.6, .line = LineStyle::Dashed});
   b.plot(mu, uk, {.color = palette::blue, .marker = Marker::Circle, .label = "stance"});
-  b.scatter(mu, uk2, {.color = palette::vermillion, .marker = Marker::Square, .marker_filled = false, .label = "swing"});
+  b.scatter(mu, uk2,
+            {.color = palette::vermillion, .marker = Marker::Square, .marker_filled = false, .label = "swing"});
   b.scatter(mu, uk3, {.color = palette::green, .marker = Marker::Diamond, .label = "heel strike"});
   b.annotate("optimum", {0.28, -0.45}, {0.2, uk3[3]}, {.size = 7, .anchor = Anchor::Left});
   b.set_xlabel("μ = <i>m</i><sub>t</sub> / <i>m</i><sub>h</sub>").set_ylabel("<i>u</i><sub>K</sub> [N m]");

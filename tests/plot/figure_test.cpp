@@ -168,7 +168,8 @@ Pixels line_image(LineStyle style, double& row) {
   Figure fig(PhysicalSize::mm(60, 20));
   fig.set_dpi(200).set_panel_labels(PanelLabels::None);
   Axes& ax = fig.add_panel(0, 0);
-  ax.plot(std::vector<double>{0, 1}, std::vector<double>{0.5, 0.5}, {.color = palette::black, .width = 1.5, .line = style});
+  ax.plot(std::vector<double>{0, 1}, std::vector<double>{0.5, 0.5},
+          {.color = palette::black, .width = 1.5, .line = style});
   ax.set_xlim(0, 1).set_ylim(0, 1).set_frame(Frame::None).show_xaxis(false).show_yaxis(false);
   row = to_pixels(fig, {0, fig.layout()[0].transform.to_y(0.5)}).y;
   return Pixels(fig.render(Format::Png));
@@ -205,7 +206,7 @@ TEST(Styles, LineStylesRenderDifferently) {
   const auto [dmin, dmax] = std::minmax_element(dashed.begin(), dashed.end());
   EXPECT_LE(*dmax - *dmin, 2);  // dashes of one length
   const auto [ddmin, ddmax] = std::minmax_element(dashdot.begin(), dashdot.end());
-  EXPECT_GT(*ddmax, 3 * *ddmin);  // long dashes and short dots alternate
+  EXPECT_GT(*ddmax, 3 * *ddmin);                                      // long dashes and short dots alternate
   EXPECT_LT(*std::max_element(dotted.begin(), dotted.end()), *dmin);  // dots shorter than dashes
   EXPECT_GT(dotted.size(), dashed.size());
 }

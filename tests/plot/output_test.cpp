@@ -56,7 +56,7 @@ TEST(Output, PdfIsCompleteAndCarriesMetadata) {
   EXPECT_TRUE(contains(pdf, "figure_id=fig-test"));  // in /Keywords
   EXPECT_TRUE(contains(pdf, "commit="));
   EXPECT_TRUE(contains(pdf, "/Creator (kneewalk"));
-  EXPECT_TRUE(contains(pdf, "20010203040506"));  // creation and modification date
+  EXPECT_TRUE(contains(pdf, "20010203040506"));      // creation and modification date
   EXPECT_TRUE(contains(pdf, "/Interpolate false"));  // rasters stay unsmoothed
 }
 

@@ -70,12 +70,12 @@ TEST(Stick, InkLandsOnLegsFeetAndGround) {
     const Point q = to_pixels(r.fig, r.t(x, z));
     return p.darkness_near(q.x, q.y, 2);
   };
-  EXPECT_GT(ink(-0.35, 0.325), 400);  // swing shank, solid
-  EXPECT_GT(ink(0, 1), 600);          // hip mass
+  EXPECT_GT(ink(-0.35, 0.325), 400);                                            // swing shank, solid
+  EXPECT_GT(ink(0, 1), 600);                                                    // hip mass
   EXPECT_GT(ink(-0.45 + 0.1 * std::sin(0.4), 0.1 - 0.1 * std::cos(0.4)), 300);  // bottom of the swing foot
-  EXPECT_GT(ink(r.t.xlim().lo + 0.02, 0.0), 400);  // the ground, far from the walker
-  EXPECT_LT(ink(0, 0.5), 30);         // between the legs
-  EXPECT_LT(ink(-0.4, 0.9), 30);      // beside the hip
+  EXPECT_GT(ink(r.t.xlim().lo + 0.02, 0.0), 400);                               // the ground, far from the walker
+  EXPECT_LT(ink(0, 0.5), 30);                                                   // between the legs
+  EXPECT_LT(ink(-0.4, 0.9), 30);                                                // beside the hip
   // Equal scales: the round feet stay round.
   EXPECT_NEAR(r.t.scale_x(), r.t.scale_y(), 1e-9 * r.t.scale_x());
 }

@@ -40,8 +40,8 @@ TEST(NiceTicks, TinyAndLarge) {
   ASSERT_EQ(tiny.size(), 5u);
   for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(tiny[i], (i + 1) * 1e-9);
   EXPECT_EQ(nice_ticks(0, 3.2e6, 5), (V{0, 1e6, 2e6, 3e6}));
-  EXPECT_EQ(nice_ticks(1e12, 1.00000000005e12, 6), (V{1e12, 1.00000000001e12, 1.00000000002e12,
-                                                       1.00000000003e12, 1.00000000004e12, 1.00000000005e12}));
+  EXPECT_EQ(nice_ticks(1e12, 1.00000000005e12, 6),
+            (V{1e12, 1.00000000001e12, 1.00000000002e12, 1.00000000003e12, 1.00000000004e12, 1.00000000005e12}));
 }
 
 TEST(NiceTicks, DegenerateInput) {

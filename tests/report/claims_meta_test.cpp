@@ -70,8 +70,8 @@ TEST(ClaimsCanFail, EveryClaimChangesVerdictWhenOursMoves) {
     const json ours = ours_of(c);
     const Verdict v = judge(c, ours).verdict;
     if (v == Verdict::Reproduced) {
-      EXPECT_NE(judge(c, away(c, ours)).verdict, Verdict::Reproduced) << "ours " << ours.dump() << " moved to "
-                                                                       << away(c, ours).dump();
+      EXPECT_NE(judge(c, away(c, ours)).verdict, Verdict::Reproduced)
+          << "ours " << ours.dump() << " moved to " << away(c, ours).dump();
     } else {
       // Not reproduced (or null: nothing found): the printed value must reproduce.
       EXPECT_EQ(judge(c, printed(c)).verdict, Verdict::Reproduced) << "ours " << ours.dump();
@@ -128,7 +128,8 @@ TEST(Report, ShortfallsHaveTheirSectionAndConsistencyIsCountedApart) {
     std::ofstream o(dir / "claims.toml");
     auto claim = [&](const char* id, const char* field, double value, const char* extra) {
       o << "[[claims]]\nid='" << id << "'\nwhere='w'\nclaim='c'\nprinted='p'\ndataset='d'\nfield='" << field
-        << "'\ncheck='close'\nvalue=" << value << "\ntolerance=0.1\ntolerance_basis='printed digits'\n" << extra << "\n";
+        << "'\ncheck='close'\nvalue=" << value << "\ntolerance=0.1\ntolerance_basis='printed digits'\n"
+        << extra << "\n";
     };
     claim("same", "/a", 1.0, "");
     claim("off", "/b", 1.0, "explanation='ours is 2'\nexpected='differs-explained'");

@@ -21,11 +21,21 @@ d::Document every_block() {
   doc.blocks.push_back(d::Contents{{{"first", "First heading"}}, 0, "Readings", {{"table-x", "A reading"}}});
   doc.blocks.push_back(d::List{{{d::link("a link", "#first")}, {d::link("src/unlinked.cpp", "")}}});
   d::Table t{{{{d::text("column one")}, "verdict"}, {{d::text("column two")}, ""}}, {}, "", "table-wrap"};
-  t.rows.push_back({{{{d::text("reproduced"), d::note("an explanation")}, "verdict"}, {{d::text("a | b")}, ""}}, "claim", "claim-x"});
+  t.rows.push_back({{{{d::text("reproduced"), d::note("an explanation")}, "verdict"}, {{d::text("a | b")}, ""}},
+                    "claim",
+                    "claim-x"});
   doc.blocks.push_back(t);
   doc.blocks.push_back(d::Thumbs{"Figures", {{"fig01", "The model", "alt words", "1 reproduced", "reproduced", true}}});
-  doc.blocks.push_back(d::Figure{"fig02", "Pumping", "alt of two", "θ<sub>1</sub> rises", true, true, "no claims",
-                                 {d::text("Spec "), d::link("paper/specs/fig02.toml", "../paper/specs/fig02.toml", "src")}, 3});
+  doc.blocks.push_back(
+      d::Figure{"fig02",
+                "Pumping",
+                "alt of two",
+                "θ<sub>1</sub> rises",
+                true,
+                true,
+                "no claims",
+                {d::text("Spec "), d::link("paper/specs/fig02.toml", "../paper/specs/fig02.toml", "src")},
+                3});
   doc.blocks.push_back(d::Videos{{{"gait_2d", "The gait", true, true}, {"gait_3d", "In 3-D", false, false}}});
   return doc;
 }
@@ -33,10 +43,28 @@ d::Document every_block() {
 TEST(ReportDocument, BothWritersSayEveryTextOfTheDocument) {
   const d::Document doc = every_block();
   const std::string html = d::to_html(doc), md = d::to_markdown(doc);
-  for (const char* words : {"A title", "First heading", "plain words", "bold words", "italic words", "code words",
-                            "small words", "Readings", "A reading", "a link", "src/unlinked.cpp", "column one",
-                            "column two", "an explanation", "The model", "1 reproduced", "Pumping", "no claims",
-                            "paper/specs/fig02.toml", "The gait", "In 3-D", "computed at CI resolution"}) {
+  for (const char* words : {"A title",
+                            "First heading",
+                            "plain words",
+                            "bold words",
+                            "italic words",
+                            "code words",
+                            "small words",
+                            "Readings",
+                            "A reading",
+                            "a link",
+                            "src/unlinked.cpp",
+                            "column one",
+                            "column two",
+                            "an explanation",
+                            "The model",
+                            "1 reproduced",
+                            "Pumping",
+                            "no claims",
+                            "paper/specs/fig02.toml",
+                            "The gait",
+                            "In 3-D",
+                            "computed at CI resolution"}) {
     EXPECT_NE(html.find(words), std::string::npos) << "page lacks: " << words;
     EXPECT_NE(md.find(words), std::string::npos) << "Markdown lacks: " << words;
   }

@@ -107,7 +107,8 @@ TEST(Explanation, FollowsTheValueInTheSidecar) {
   };
 
   const auto original = evaluate(c, dir.string());
-  EXPECT_NE(original.explanation.find("down to a2 = " + format(before) + " m"), std::string::npos) << original.explanation;
+  EXPECT_NE(original.explanation.find("down to a2 = " + format(before) + " m"), std::string::npos)
+      << original.explanation;
   EXPECT_NE(original.explanation.find(", " + distance(before) + " m below the print"), std::string::npos)
       << original.explanation;
 
@@ -116,7 +117,8 @@ TEST(Explanation, FollowsTheValueInTheSidecar) {
   std::ofstream(dir / "fig12.csv.json") << side.dump(2);
   const auto moved = evaluate(c, dir.string());
   EXPECT_NE(moved.explanation.find("down to a2 = " + format(after) + " m"), std::string::npos) << moved.explanation;
-  EXPECT_NE(moved.explanation.find(", " + distance(after) + " m below the print"), std::string::npos) << moved.explanation;
+  EXPECT_NE(moved.explanation.find(", " + distance(after) + " m below the print"), std::string::npos)
+      << moved.explanation;
   EXPECT_NE(moved.explanation.find("(" + format(after) + " / "), std::string::npos) << moved.explanation;
   EXPECT_EQ(moved.explanation.find("down to a2 = " + format(before) + " m"), std::string::npos) << moved.explanation;
   fs::remove_all(dir);
@@ -192,7 +194,8 @@ TEST(Explanation, EveryPlaceholderResolvesAgainstTheBuiltData) {
       SCOPED_TRACE(c.id);
       const auto ps = placeholders(c.explanation);
       bool built = fs::exists(kData / (c.dataset + ".csv.json"));
-      for (const auto& p : ps) built = built && fs::exists(kData / ((p.dataset.empty() ? c.dataset : p.dataset) + ".csv.json"));
+      for (const auto& p : ps)
+        built = built && fs::exists(kData / ((p.dataset.empty() ? c.dataset : p.dataset) + ".csv.json"));
       if (ps.empty() || !built) continue;
       const auto r = evaluate(c, kData.string());
       EXPECT_NE(r.verdict, Verdict::NotComputed);
@@ -223,11 +226,12 @@ TEST(Explanation, NoStaticDecimalBeyondTheDeclaredLiterals) {
       }
       outside += c.explanation.substr(at);
       for (std::sregex_iterator it(outside.begin(), outside.end(), decimal), end; it != end; ++it) {
-        EXPECT_TRUE(declared.count(it->str())) << c.id << ": " << it->str()
-                                               << " is neither a placeholder nor in explanation_literals";
+        EXPECT_TRUE(declared.count(it->str()))
+            << c.id << ": " << it->str() << " is neither a placeholder nor in explanation_literals";
         used.insert(it->str());
       }
     }
-    for (const std::string& l : declared) EXPECT_TRUE(used.count(l)) << l << " is declared literal but no explanation uses it";
+    for (const std::string& l : declared)
+      EXPECT_TRUE(used.count(l)) << l << " is declared literal but no explanation uses it";
   }
 }

@@ -42,7 +42,8 @@ std::string chromium(const std::string& args) {
   const fs::path profile = fs::temp_directory_path() / ("kneewalk_chromium_" + std::to_string(::getpid()));
   return std::string(kChromium) +
          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
-         " --disable-component-update --disable-sync --user-data-dir=" + profile.string() + " " + args + " 2>/dev/null";
+         " --disable-component-update --disable-sync --user-data-dir=" +
+         profile.string() + " " + args + " 2>/dev/null";
 }
 
 class Report : public ::testing::Test {
@@ -59,7 +60,8 @@ class Report : public ::testing::Test {
 
 TEST_F(Report, EveryImageLoadsAndEveryClaimHasARow) {
   // The page plays no video by itself; #play-videos asks its test hook to load and play each.
-  const std::string dom = run(chromium("--virtual-time-budget=15000 --dump-dom file://" + page_.string() + "#play-videos"));
+  const std::string dom =
+      run(chromium("--virtual-time-budget=15000 --dump-dom file://" + page_.string() + "#play-videos"));
   ASSERT_NE(dom.find("</html>"), std::string::npos) << "no page dumped";
 
   const std::regex img(R"re(<img[^>]*>)re");
@@ -115,15 +117,16 @@ double measured(const std::string& dom, const std::string& name) {
 fs::path harness(const fs::path& page, int width, int height) {
   const fs::path h = fs::temp_directory_path() /
                      ("kneewalk_report_harness_" + std::to_string(width) + "_" + std::to_string(::getpid()) + ".html");
-  std::ofstream(h) << "<!DOCTYPE html><html><body style=\"margin:0\"><iframe id=\"f\" src=\"file://" << page.string()
-                   << "\" style=\"width:" << width << "px;height:" << height << "px;border:0;display:block\"></iframe>"
-                   << "<script>f.addEventListener('load',()=>setTimeout(()=>{const p=f.contentDocument,d=document.body.dataset;"
-                      "for(const k in p.body.dataset)d[k]=p.body.dataset[k];"
-                      "d.escapedTags=/<\\/?(sub|sup|i|b|em)>/.test(p.body.innerText)?1:0;"
-                      "d.videoEntries=p.querySelectorAll('.video-entry').length;d.videos=p.querySelectorAll('video').length;"
-                      "const t=p.querySelector('.totals'),v=p.querySelector('.video-entry');"
-                      "d.totalsFirst=t&&v&&(t.compareDocumentPosition(v)&Node.DOCUMENT_POSITION_FOLLOWING)?1:0},1000))"
-                      "</script></body></html>";
+  std::ofstream(h)
+      << "<!DOCTYPE html><html><body style=\"margin:0\"><iframe id=\"f\" src=\"file://" << page.string()
+      << "\" style=\"width:" << width << "px;height:" << height << "px;border:0;display:block\"></iframe>"
+      << "<script>f.addEventListener('load',()=>setTimeout(()=>{const p=f.contentDocument,d=document.body.dataset;"
+         "for(const k in p.body.dataset)d[k]=p.body.dataset[k];"
+         "d.escapedTags=/<\\/?(sub|sup|i|b|em)>/.test(p.body.innerText)?1:0;"
+         "d.videoEntries=p.querySelectorAll('.video-entry').length;d.videos=p.querySelectorAll('video').length;"
+         "const t=p.querySelector('.totals'),v=p.querySelector('.video-entry');"
+         "d.totalsFirst=t&&v&&(t.compareDocumentPosition(v)&Node.DOCUMENT_POSITION_FOLLOWING)?1:0},1000))"
+         "</script></body></html>";
   return h;
 }
 
@@ -140,8 +143,8 @@ TEST_F(Report, TheVerdictComesFirstAndStaysInViewAt1400And390) {
     SCOPED_TRACE("at " + std::to_string(width) + " px");
     const int height = width == 390 ? 844 : 1000;
     const fs::path h = harness(page_, width, height);
-    const std::string window = "--allow-file-access-from-files --window-size=" + std::to_string(std::max(width, 500)) + "," +
-                               std::to_string(height) + " ";
+    const std::string window = "--allow-file-access-from-files --window-size=" + std::to_string(std::max(width, 500)) +
+                               "," + std::to_string(height) + " ";
     const std::string dom = run(chromium(window + "--virtual-time-budget=5000 --dump-dom file://" + h.string()));
     ASSERT_NE(dom.find("</html>"), std::string::npos) << "no page dumped";
     ASSERT_EQ(measured(dom, "viewport"), width) << "the page is not " << width << " px wide";
@@ -252,7 +255,8 @@ TEST_F(Page, VideosEmbeddedWhenMadeAndOtherwiseTheCommand) {
   // Played on a click only, and the four not made each say how to make them.
   EXPECT_EQ(page.find("autoplay"), std::string::npos);
   EXPECT_EQ(page.find("preload=\"auto\""), std::string::npos);
-  EXPECT_NE(page.find("<video controls muted playsinline preload=\"none\" poster=\"gait_2d.poster.png\""), std::string::npos);
+  EXPECT_NE(page.find("<video controls muted playsinline preload=\"none\" poster=\"gait_2d.poster.png\""),
+            std::string::npos);
   const std::string missing = "<div class=\"video-missing\">not built — <code>make videos</code></div>";
   int noted = 0;
   for (auto at = page.find(missing); at != std::string::npos; at = page.find(missing, at + 1)) ++noted;
@@ -271,17 +275,19 @@ TEST_F(Page, TotalsSummaryAndContentsComeFirst) {
     at.push_back(page.find(mark));
     EXPECT_NE(at.back(), std::string::npos) << mark;
   }
-  EXPECT_TRUE(std::is_sorted(at.begin(), at.end())) << "the page is not in the order verdict, contents, figures, videos";
-  for (const char* category : {"reproduced", "differs (explained)", "not reproduced", "not computed", "consistency checks",
-                               "beyond the paper"})
+  EXPECT_TRUE(std::is_sorted(at.begin(), at.end()))
+      << "the page is not in the order verdict, contents, figures, videos";
+  for (const char* category : {"reproduced", "differs (explained)", "not reproduced", "not computed",
+                               "consistency checks", "beyond the paper"})
     EXPECT_NE(page.find(std::string("<td class=\"category\"><b>") + category + "</b>"), std::string::npos) << category;
   for (const char* section : {"claims", "consistency", "figures", "beyond", "videos", "misprints", "provenance"})
-    EXPECT_NE(page.find(std::string("<li><a href=\"#") + section + "\">"), std::string::npos) << "not in the contents: " << section;
+    EXPECT_NE(page.find(std::string("<li><a href=\"#") + section + "\">"), std::string::npos)
+        << "not in the contents: " << section;
 
   const std::string md = slurp(dir_ / "REPORT.md");
   std::vector<std::size_t> md_at;
-  for (const char* mark : {"| category | claims |", "## Contents", "## Every figure at a glance", "## Claims", "## Figures",
-                           "## Videos"}) {
+  for (const char* mark : {"| category | claims |", "## Contents", "## Every figure at a glance", "## Claims",
+                           "## Figures", "## Videos"}) {
     md_at.push_back(md.find(mark));
     EXPECT_NE(md_at.back(), std::string::npos) << mark;
   }
@@ -318,11 +324,14 @@ TEST_F(Page, CaptionsLinkFilesThatExist) {
       ++links[id];
       EXPECT_TRUE(fs::is_regular_file(dir_ / (*l)[1].str())) << id << " links " << (*l)[1] << ", which does not exist";
     }
-    EXPECT_NE(body.find("<code>kneewalk figure-data " + id + " --spec paper/specs/" + id + ".toml --out figures/data</code>"),
-              std::string::npos) << id;
+    EXPECT_NE(
+        body.find("<code>kneewalk figure-data " + id + " --spec paper/specs/" + id + ".toml --out figures/data</code>"),
+        std::string::npos)
+        << id;
     EXPECT_NE(body.find("<code>kneewalk figure-render " + id + " --spec paper/specs/" + id +
                         ".toml --data figures/data --out figures/" + id + "</code>"),
-              std::string::npos) << id;
+              std::string::npos)
+        << id;
   }
   for (const auto& e : fs::directory_iterator(kSource / "paper/specs"))
     EXPECT_EQ(links[e.path().stem().string()], 3) << e.path().stem() << ": spec, compute and render";
@@ -353,11 +362,13 @@ TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
   for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it)
     stages[(*it)[1]] = {(*it)[2], (*it)[3]};
   ASSERT_GT(stages.size(), 20u);
-  EXPECT_EQ(stages.size(), kneewalk::figures::figure_contracts().size()) << "the contracts have ids the registry has not, or lack some";
+  EXPECT_EQ(stages.size(), kneewalk::figures::figure_contracts().size())
+      << "the contracts have ids the registry has not, or lack some";
   for (const auto& [id, fns] : stages) {
     const kneewalk::figures::FigureContract* contract = kneewalk::figures::find_figure_contract(id);
     ASSERT_NE(contract, nullptr) << "no contract for " << id;
-    for (const auto& [file, function] : {std::pair{contract->compute_source, fns.first}, std::pair{contract->render_source, fns.second}}) {
+    for (const auto& [file, function] :
+         {std::pair{contract->compute_source, fns.first}, std::pair{contract->render_source, fns.second}}) {
       ASSERT_TRUE(fs::is_regular_file(kSource / file)) << id << ": " << file << " does not exist";
       EXPECT_TRUE(std::regex_search(slurp(kSource / file), std::regex("\\n[A-Za-z][^\\n;]*\\b" + function + "\\(")))
           << id << ": " << file << " does not define " << function;
@@ -375,7 +386,8 @@ TEST(FigureSources, EveryRegistryIdHasTheFilesThatDefineItsStages) {
 TEST(Badge, WorstVerdictAndCountsThatSumToTheClaims) {
   using kneewalk::figures::Verdict;
   std::vector<kneewalk::figures::ClaimResult> results;
-  auto add = [&](const char* dataset, Verdict v, kneewalk::figures::ClaimKind kind = kneewalk::figures::ClaimKind::Reproduction) {
+  auto add = [&](const char* dataset, Verdict v,
+                 kneewalk::figures::ClaimKind kind = kneewalk::figures::ClaimKind::Reproduction) {
     kneewalk::figures::ClaimResult r;
     r.claim.dataset = dataset;
     r.claim.kind = kind;
@@ -408,7 +420,8 @@ TEST(Badge, WorstVerdictAndCountsThatSumToTheClaims) {
   for (const auto& c : kneewalk::figures::load_claims((kSource / "paper/claims.toml").string()))
     paper.push_back(kneewalk::figures::evaluate(c, data.string()));
   for (const auto& e : fs::directory_iterator(kSource / "paper/extra/claims"))
-    for (const auto& c : kneewalk::figures::load_claims(e.path().string())) beyond.push_back(kneewalk::figures::evaluate(c, data.string()));
+    for (const auto& c : kneewalk::figures::load_claims(e.path().string()))
+      beyond.push_back(kneewalk::figures::evaluate(c, data.string()));
   std::size_t on_badges = 0;
   for (const bool extra : {false, true}) {
     const auto& claims = extra ? beyond : paper;
@@ -416,7 +429,8 @@ TEST(Badge, WorstVerdictAndCountsThatSumToTheClaims) {
       if (e.path().extension() != ".toml") continue;
       const std::string id = e.path().stem().string();
       const auto badge = kneewalk::figures::figure_badge(id, claims, extra);
-      EXPECT_EQ(badge.claims(), std::count_if(claims.begin(), claims.end(), [&](const auto& r) { return r.claim.dataset == id; }));
+      EXPECT_EQ(badge.claims(),
+                std::count_if(claims.begin(), claims.end(), [&](const auto& r) { return r.claim.dataset == id; }));
       on_badges += badge.claims();
     }
   }
@@ -483,7 +497,8 @@ value = 0.0
   EXPECT_NE(std::find(problems.begin(), problems.end(), "result extra-greater fails"), problems.end());
   // The paper's totals do not count them.
   EXPECT_EQ(summary.results.size(), kneewalk::figures::load_claims((kSource / "paper/claims.toml").string()).size());
-  EXPECT_EQ(summary.total(kneewalk::figures::ClaimKind::Reproduction) + summary.total(kneewalk::figures::ClaimKind::Consistency),
+  EXPECT_EQ(summary.total(kneewalk::figures::ClaimKind::Reproduction) +
+                summary.total(kneewalk::figures::ClaimKind::Consistency),
             static_cast<int>(summary.results.size()));
   page = slurp(dir_ / "index.html");
   EXPECT_NE(page.find("id=\"claim-extra-greater\""), std::string::npos);
@@ -498,8 +513,8 @@ TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
   if (!fs::exists(data)) GTEST_SKIP() << "no " << data << " (make figures writes it)";
   const fs::path dir = fs::temp_directory_path() / ("kneewalk_report_data_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  kneewalk::figures::write_report({(kSource / "paper/claims.toml").string(), (kSource / "paper/specs").string(),
-                                   data.string(), dir.string()});
+  kneewalk::figures::write_report(
+      {(kSource / "paper/claims.toml").string(), (kSource / "paper/specs").string(), data.string(), dir.string()});
   const std::string page = slurp(dir / "index.html");
   fs::remove_all(dir);
   const std::regex row(R"re(<tr class="claim[^"]*"[^>]*>(.*?)</tr>)re");
@@ -510,7 +525,8 @@ TEST(PageWithData, ClaimNumbersHaveFewSignificantDigits) {
     const std::string r = (*it)[1];
     std::vector<std::string> cells;
     const std::regex td(R"re(<td[^>]*>(.*?)</td>)re");
-    for (auto c = std::sregex_iterator(r.begin(), r.end(), td); c != std::sregex_iterator(); ++c) cells.push_back((*c)[1]);
+    for (auto c = std::sregex_iterator(r.begin(), r.end(), td); c != std::sregex_iterator(); ++c)
+      cells.push_back((*c)[1]);
     ASSERT_GE(cells.size(), 8u) << r;
     for (int k : {5, 6, 7}) {
       // The number, not the tolerance's basis after it (authored prose that may say "1e-6").

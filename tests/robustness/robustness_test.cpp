@@ -88,7 +88,8 @@ TEST(Render, WritesNothingIntoItsInputFolder) {
   TempDir data, out;
   ASSERT_EQ(kw("figure-data fig06 --out " + data.path().string()).code, 0);
   auto before = data.entries();
-  const CommandRun r = kw("figure-render fig06 --dpi 30 --data " + data.path().string() + " --out " + out.file("fig06"));
+  const CommandRun r =
+      kw("figure-render fig06 --dpi 30 --data " + data.path().string() + " --out " + out.file("fig06"));
   ASSERT_EQ(r.code, 0) << r.out;
   auto after = data.entries();
   std::sort(before.begin(), before.end());
@@ -192,8 +193,8 @@ TEST(BadSpec, AnEmptyArrayIsRefused) {
   text.replace(text.find(from), from.size(), "[ci.mfpt]\nsigmas = []");
   std::ofstream(dir.file("mfpt.toml")) << text;
   for (const char* profile : {"", "--ci "}) {
-    const CommandRun r =
-        kw(std::string("figure-data mfpt ") + profile + "--spec " + dir.file("mfpt.toml") + " --out " + dir.file("data"));
+    const CommandRun r = kw(std::string("figure-data mfpt ") + profile + "--spec " + dir.file("mfpt.toml") + " --out " +
+                            dir.file("data"));
     expect_error(r, kFailure, "key 'mfpt.sigmas': must be a non-empty array of numbers");
   }
   EXPECT_FALSE(std::filesystem::exists(dir.file("data")));
@@ -220,7 +221,8 @@ TEST(CiProfile, OverridesApplyOnlyUnderCiAndABadOneIsRefusedEitherWay) {
 
   const std::string bad = spec_with(dir, "fig06", "[reference]", "[ci.simulation]\nt_end = -1\n\n[reference]");
   for (const char* profile : {"", "--ci "}) {
-    const CommandRun r = kw(std::string("figure-data fig06 ") + profile + "--spec " + bad + " --out " + dir.file("bad"));
+    const CommandRun r =
+        kw(std::string("figure-data fig06 ") + profile + "--spec " + bad + " --out " + dir.file("bad"));
     expect_error(r, kFailure, "[ci]: key 'simulation.t_end'");
   }
   const std::string not_table = spec_with(dir, "fig06", "[reference]", "[ci]\nsimulation = 3\n\n[reference]");
@@ -254,31 +256,31 @@ TEST_P(BadFlag, IsAUsageErrorNamingTheOption) {
 
 INSTANTIATE_TEST_SUITE_P(
     Flags, BadFlag,
-    ::testing::Values(std::pair{"simulate --rate nan -o {out}", "--rate"}, std::pair{"simulate --rate inf -o {out}", "--rate"},
-                      std::pair{"basin a --capture-tol nan -o {out}", "--capture-tol"},
-                      std::pair{"basin a --cycle-tol nan -o {out}", "--cycle-tol"},
-                      std::pair{"basin a --res 100000 -o {out}", "over the limit"},
-                      std::pair{"basin a --res 1 -o {out}", "--res"},
-                      std::pair{"sweep --param Am --from nan --to 1", "--from"},
-                      std::pair{"sweep --param Am --from 1.2 --to 1.1", "--to 1.1 is below --from 1.2"},
-                      std::pair{"fixed-point --Am nan", "--am"}, std::pair{"fixed-point --mh 5.5e40", "--mh"},
-                      std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
-                      std::pair{"simulate --rate 1e5 --steps 1000 -o {out}", "rows, over the limit"},
-                      std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
-                      std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
-                      std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
-                      std::pair{"mfpt --sigma 0.01 --walks 1000000000 -o {out}", "--walks 1000000000: about 200 GB"},
-                      std::pair{"basin all --res 4472 -o {out}", "3 slices at --res 4472 hold 5.99964e+07 points"},
-                      // The basin study's FieldError, named "shard", in the flag's words.
-                      std::pair{"basin a --res 2 --shard 3/2 -o {out}",
-                                "kneewalk: --shard 3/2: the shard index I must lie in 0..1 (0-based)\n"},
-                      std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
-                                "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
-                      std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
-                      std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
-                      std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
-                      std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
-                      std::pair{"fixed-point -o ''", "--out: an empty name"}));
+    ::testing::Values(
+        std::pair{"simulate --rate nan -o {out}", "--rate"}, std::pair{"simulate --rate inf -o {out}", "--rate"},
+        std::pair{"basin a --capture-tol nan -o {out}", "--capture-tol"},
+        std::pair{"basin a --cycle-tol nan -o {out}", "--cycle-tol"},
+        std::pair{"basin a --res 100000 -o {out}", "over the limit"}, std::pair{"basin a --res 1 -o {out}", "--res"},
+        std::pair{"sweep --param Am --from nan --to 1", "--from"},
+        std::pair{"sweep --param Am --from 1.2 --to 1.1", "--to 1.1 is below --from 1.2"},
+        std::pair{"fixed-point --Am nan", "--am"}, std::pair{"fixed-point --mh 5.5e40", "--mh"},
+        std::pair{"fixed-point --a2 4e19 --a3 6e19 --l 1e20", "--a2"},
+        std::pair{"simulate --rate 1e5 --steps 1000 -o {out}", "rows, over the limit"},
+        std::pair{"simulate --init 1,nan,2 -o {out}", "--init"}, std::pair{"simulate --bogus -o {out}", "--bogus"},
+        std::pair{"basin-ball --march 1e-10 -o {out}", "--march 1e-10 = 6e+09 marches per direction"},
+        std::pair{"basin-ball --tolerance 1e-17 -o {out}", "--tolerance 1e-17 is finer than a double"},
+        std::pair{"mfpt --sigma 0.01 --walks 1000000000 -o {out}", "--walks 1000000000: about 200 GB"},
+        std::pair{"basin all --res 4472 -o {out}", "3 slices at --res 4472 hold 5.99964e+07 points"},
+        // The basin study's FieldError, named "shard", in the flag's words.
+        std::pair{"basin a --res 2 --shard 3/2 -o {out}",
+                  "kneewalk: --shard 3/2: the shard index I must lie in 0..1 (0-based)\n"},
+        std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
+                  "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
+        std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
+        std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
+        std::pair{"fixed-point -o ''", "--out: an empty name"}));
 
 // The stale --csv spelling is refused the same way (after its deprecation warning).
 TEST(BadFlag, AnEmptyCsvNameIsRefused) {
@@ -304,10 +306,11 @@ TEST(BadFlag, ASeedPastTwoToThe64IsRefused) {
 TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
   for (const char* value : {"99999", "abc", "-1", "2x", "0"}) {
     TempDir dir;
-    const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR +
-                                                        " && KNEEWALK_THREADS=" + value + " " + KNEEWALK_BIN +
-                                                        " basin a --res 2 --max-steps 3 -o " + dir.file("out.csv"));
-    expect_error(r, kUsage, std::string("KNEEWALK_THREADS=") + value + ": expected a whole number of threads from 1 to 1024");
+    const CommandRun r =
+        kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR + " && KNEEWALK_THREADS=" + value +
+                                       " " + KNEEWALK_BIN + " basin a --res 2 --max-steps 3 -o " + dir.file("out.csv"));
+    expect_error(r, kUsage,
+                 std::string("KNEEWALK_THREADS=") + value + ": expected a whole number of threads from 1 to 1024");
     EXPECT_TRUE(dir.entries().empty());
   }
 }
@@ -316,11 +319,11 @@ TEST(BadEnvironment, KneewalkThreadsIsAUsageErrorNamingIt) {
 // whichever way the command prints (a JSON object, a summary, a dataset).
 TEST(StandardOutput, AFailedWriteIsAFailureWithItsReason) {
   const std::pair<const char*, const char*> sinks[] = {{">/dev/full", "No space left on device"},
-                                                        {">&-", "Bad file descriptor"}};
-  for (const char* args : {"--help", "--version", "basin --help", "fixed-point --json", "fixed-point",
-                           "basin a --res 2 --max-steps 3",
-                           "basin a --res 2 --max-steps 3 --json", "basin a --res 2 --max-steps 3 -o -",
-                           "mfpt --sigma 0.01 --walks 2 --cap 10 --json", "mfpt --sigma 0.01 --walks 2 --cap 10"})
+                                                       {">&-", "Bad file descriptor"}};
+  for (const char* args :
+       {"--help", "--version", "basin --help", "fixed-point --json", "fixed-point", "basin a --res 2 --max-steps 3",
+        "basin a --res 2 --max-steps 3 --json", "basin a --res 2 --max-steps 3 -o -",
+        "mfpt --sigma 0.01 --walks 2 --cap 10 --json", "mfpt --sigma 0.01 --walks 2 --cap 10"})
     for (const auto& [sink, reason] : sinks) {
       const CommandRun r = kneewalk::testing::run_command(std::string("cd ") + KNEEWALK_SOURCE_DIR + " && { " +
                                                           KNEEWALK_BIN + " " + args + " " + sink + "; }");
@@ -428,7 +431,8 @@ class MfptMergeInput : public ::testing::Test {
  protected:
   void SetUp() override {
     for (int k = 0; k < 2; ++k) {
-      const CommandRun r = kw("mfpt --sigma 0.01 --walks 4 --cap 20 -q --shard " + std::to_string(k) + "/2 -o " + part(k));
+      const CommandRun r =
+          kw("mfpt --sigma 0.01 --walks 4 --cap 20 -q --shard " + std::to_string(k) + "/2 -o " + part(k));
       ASSERT_EQ(r.code, 0) << r.out;
     }
   }
@@ -532,13 +536,15 @@ TEST_F(FullDisk, AFigureSetIsWholeOrAbsent) {
   fill_leaving(40 * 1024);  // room for the PDF, not for all three files
   const CommandRun r = kw("figure-render fig06 --data " + dir.file("data") + " --out " + dir.file("fig06"));
   expect_error(r, kFailure, "No space left on device");
-  for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_FALSE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
+  for (const char* ext : {".png", ".pdf", ".svg"})
+    EXPECT_FALSE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
   std::vector<std::string> left = dir.entries();
   std::sort(left.begin(), left.end());
   EXPECT_EQ(left, (std::vector<std::string>{"data", "filler"}));
   std::filesystem::remove(dir.file("filler"));
   EXPECT_EQ(kw("figure-render fig06 --data " + dir.file("data") + " --out " + dir.file("fig06")).code, 0);
-  for (const char* ext : {".png", ".pdf", ".svg"}) EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
+  for (const char* ext : {".png", ".pdf", ".svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("fig06") + ext)));
 }
 
 TEST_F(FullDisk, AnOldDatasetPairSurvivesAFailedRewrite) {

@@ -15,10 +15,9 @@ TEST(EventIntegrator, LocatesCrossingOnDenseOutputFarBelowStepSize) {
   Tolerances tol;
   tol.abs = tol.rel = 1e-12;
   tol.max_dt = 0.3;  // steps far larger than the required event accuracy
-  const auto end = integrate_segment(sys, State{1.0, 0.0}, 0.0, 10.0, witness,
-                                     std::array<Crossing, 1>{Crossing::Down},
-                                     [](int, double, const State&) { return true; },
-                                     [](double, double, auto&) {}, tol);
+  const auto end = integrate_segment(
+      sys, State{1.0, 0.0}, 0.0, 10.0, witness, std::array<Crossing, 1>{Crossing::Down},
+      [](int, double, const State&) { return true; }, [](double, double, auto&) {}, tol);
   ASSERT_EQ(end.event, 0);
   EXPECT_NEAR(end.t, std::numbers::pi / 2, 1e-11);
   EXPECT_NEAR(end.y[0], 0.0, 1e-11);

@@ -48,8 +48,7 @@ Body body(const BipedParams& p, const JointState& s, double x_foot) {
   b.m = {p.m2, p.m3, p.m1()};
   b.pos = {b.hip - p.r2 * e(s.th[1]), b.hip - p.a2 * e(s.th[1]) - p.r3 * e(s.th[2]),
            centre + (p.r1() - p.R) * e(s.th[0])};
-  b.vel = {b.vhip - p.r2 * de(s.th[1], s.dth[1]),
-           b.vhip - p.a2 * de(s.th[1], s.dth[1]) - p.r3 * de(s.th[2], s.dth[2]),
+  b.vel = {b.vhip - p.r2 * de(s.th[1], s.dth[1]), b.vhip - p.a2 * de(s.th[1], s.dth[1]) - p.r3 * de(s.th[2], s.dth[2]),
            vcentre + (p.r1() - p.R) * de(s.th[0], s.dth[0])};
   b.stance_spin = -p.I() * s.dth[0];  // cross(e, ė) = −θ̇
   return b;
@@ -168,7 +167,8 @@ TEST(KneedSystem, HeelStrikeResetConservesMomentumAboutTheNewContactAndLosesEner
     const double h1 = momentum_about(p, {hs.th, hs.dth}, hs.x_foot, contact);
     EXPECT_NEAR(h1, h0, 1e-12 * std::abs(h0));
     EXPECT_GT(r.impact_loss, 0.0);
-    EXPECT_LT(kinetic_energy(w.model(), hs.th, hs.dth), kinetic_energy(w.model(), r.before_impact.th, r.before_impact.dth));
+    EXPECT_LT(kinetic_energy(w.model(), hs.th, hs.dth),
+              kinetic_energy(w.model(), r.before_impact.th, r.before_impact.dth));
     // The old stance leg lifts off without an impulse at its foot: only the hip pushes on it, so
     // its angular momentum about the hip is kept; after the exchange it is the swing leg.
     const JointState& b = r.before_impact;

@@ -57,7 +57,9 @@ void expect_variational_system_is_the_plain_one(int seed) {
   }
 }
 
-TEST(Invariants, TheSectionSystemsWitnessesAreThePlainOnesAndItsFlowToRounding) { expect_variational_system_is_the_plain_one<kSectionColumns>(11); }
+TEST(Invariants, TheSectionSystemsWitnessesAreThePlainOnesAndItsFlowToRounding) {
+  expect_variational_system_is_the_plain_one<kSectionColumns>(11);
+}
 
 TEST(Invariants, TheParameterSystemsWitnessesAreThePlainOnesAndItsFlowToRounding) {
   expect_variational_system_is_the_plain_one<kSectionColumns + kParamColumns>(12);

@@ -63,7 +63,7 @@ TEST(Walker, HeelStrikeIsLocatedOnTheDenseOutput) {
   EXPECT_NEAR(th[1], th[2], 1e-15);        // knee locked
   EXPECT_GE(r.duration, ReferenceParams{}.Tset);
   EXPECT_GT(swing_foot_lead(w.model(), th), 0.0);
-  EXPECT_LT(r.knee_lock_loss, 1e-9);       // the reference reaches the lock at zero velocity
+  EXPECT_LT(r.knee_lock_loss, 1e-9);  // the reference reaches the lock at zero velocity
   EXPECT_GT(r.impact_loss, 0.0);
 }
 
@@ -127,8 +127,7 @@ TEST(Walker, OutcomeFellWhenStanceLegPassesHorizontal) {
   ref.Am = 2.5;
   const Walker w(BipedParams{}, ref, opt);
   const StepResult r = w.step(from_section({-0.2548, 4.0, 0.0}));
-  EXPECT_TRUE(r.outcome == Outcome::Fell || r.outcome == Outcome::SettlingTimeViolated)
-      << to_string(r.outcome);
+  EXPECT_TRUE(r.outcome == Outcome::Fell || r.outcome == Outcome::SettlingTimeViolated) << to_string(r.outcome);
   EXPECT_TRUE(std::isfinite(r.duration));
 }
 
@@ -227,8 +226,13 @@ TEST(SplitFlow, TimePartsAreTheReferenceToTheBit) {
   const ReferenceParams ref;
   const Walker w(BipedParams{}, ref);
   const auto sys = w.system();
-  std::vector<double> ts = {0.0, ref.delta, std::nextafter(ref.delta, 0.0), std::nextafter(ref.delta, 1.0),
-                            ref.Tset, std::nextafter(ref.Tset, 0.0), std::nextafter(ref.Tset, 2.0)};
+  std::vector<double> ts = {0.0,
+                            ref.delta,
+                            std::nextafter(ref.delta, 0.0),
+                            std::nextafter(ref.delta, 1.0),
+                            ref.Tset,
+                            std::nextafter(ref.Tset, 0.0),
+                            std::nextafter(ref.Tset, 2.0)};
   for (int i = 0; i <= 120; ++i) ts.push_back(i * 0.01);  // an odd count: the last one alone
   std::vector<KneeReference> parts(ts.size());
   sys.time_parts(ts.data(), parts.data(), ts.size());

@@ -194,7 +194,8 @@ void expect_larger_foot_better(SweepParam p) {
       const SweepValue &a = r.values[k][i], &b = r.values[k + 1][i];
       if (!a.convergent() || !b.convergent()) continue;
       ++compared;
-      EXPECT_GT(b.mean_speed, a.mean_speed) << "at " << r.grid[i] << ", R " << kPaperRadii[k] << " -> " << kPaperRadii[k + 1];
+      EXPECT_GT(b.mean_speed, a.mean_speed)
+          << "at " << r.grid[i] << ", R " << kPaperRadii[k] << " -> " << kPaperRadii[k + 1];
       EXPECT_LT(b.mean_specific_resistance, a.mean_specific_resistance) << "at " << r.grid[i];
     }
   EXPECT_GT(compared, 20);
@@ -258,7 +259,8 @@ TEST(SweepDelta, PeriodDoublingAtLargeDelay) {
   int with = 0;
   for (std::size_t k = 0; k < 3; ++k) {
     const RadiusSummary& s = r.summary[k];
-    for (double x : s.period_doublings) std::printf("  delta: multiplier crosses -1, R = %.2f at %.4f\n", kPaperRadii[k], x);
+    for (double x : s.period_doublings)
+      std::printf("  delta: multiplier crosses -1, R = %.2f at %.4f\n", kPaperRadii[k], x);
     if (!s.period_doublings.empty()) {
       ++with;
       EXPECT_GT(s.period_doublings[0], 0.24);
@@ -316,10 +318,9 @@ bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.siz
 }  // namespace
 
 TEST(SweepCli, BadInputGivesOneLineError) {
-  for (const char* args : {"sweep --param Tset --from 0.5 --to 1 --step 0.1 -q",
-                           "sweep --param Am --from 1 --to 1.5 --step 0 -q",
-                           "sweep --param Am --from 1.5 --to 1 --step 0.1 -q",
-                           "sweep --param Am --from 1 --to 1.1 --R 0.5,x -q"}) {
+  for (const char* args :
+       {"sweep --param Tset --from 0.5 --to 1 --step 0.1 -q", "sweep --param Am --from 1 --to 1.5 --step 0 -q",
+        "sweep --param Am --from 1.5 --to 1 --step 0.1 -q", "sweep --param Am --from 1 --to 1.1 --R 0.5,x -q"}) {
     const auto [rc, err] = cli(args);
     EXPECT_NE(rc, 0) << args;
     EXPECT_TRUE(one_line(err)) << args << ": '" << err << "'";

@@ -50,8 +50,10 @@ TEST(TelescopicModel, ReferenceFollowsEquationTwo) {
   EXPECT_EQ(z.b, P.b1);
   // Derivatives against central differences.
   const double t = 0.17, h = 1e-6;
-  EXPECT_NEAR(leg_reference(P, REF, t).db, (leg_reference(P, REF, t + h).b - leg_reference(P, REF, t - h).b) / (2 * h), 1e-7);
-  EXPECT_NEAR(leg_reference(P, REF, t).ddb, (leg_reference(P, REF, t + h).db - leg_reference(P, REF, t - h).db) / (2 * h), 1e-6);
+  EXPECT_NEAR(leg_reference(P, REF, t).db, (leg_reference(P, REF, t + h).b - leg_reference(P, REF, t - h).b) / (2 * h),
+              1e-7);
+  EXPECT_NEAR(leg_reference(P, REF, t).ddb,
+              (leg_reference(P, REF, t + h).db - leg_reference(P, REF, t - h).db) / (2 * h), 1e-6);
 }
 
 TEST(TelescopicModel, MassMatrixIsSymmetricPositiveDefinite) {

@@ -45,10 +45,11 @@ TEST(TelescopicGait, PumpingRestoresTheHeelStrikeLoss) {
   // Energy bookkeeping over the step, and the rise while the leg shortens.
   EXPECT_NEAR(s.energy_before_impact - s.energy_start, s.pumping_work, 1e-9);
   EXPECT_GT(s.shortening_work, s.pumping_work);
-  std::printf("fixed point %.6f %.6f %.6f, T = %.5f s, step %.5f m, work %.6f J (shortening %.6f J), loss %.6f J, "
-              "E0 %.6f J, mu %.5f, %.5f%+.5fi\n",
-              fp.x[0], fp.x[1], fp.x[2], s.duration, s.step_length, s.pumping_work, s.shortening_work, s.impact_loss,
-              s.energy_start, fp.multipliers[0].real(), fp.multipliers[1].real(), fp.multipliers[1].imag());
+  std::printf(
+      "fixed point %.6f %.6f %.6f, T = %.5f s, step %.5f m, work %.6f J (shortening %.6f J), loss %.6f J, "
+      "E0 %.6f J, mu %.5f, %.5f%+.5fi\n",
+      fp.x[0], fp.x[1], fp.x[2], s.duration, s.step_length, s.pumping_work, s.shortening_work, s.impact_loss,
+      s.energy_start, fp.multipliers[0].real(), fp.multipliers[1].real(), fp.multipliers[1].imag());
 }
 
 TEST(TelescopicGait, SustainedWalkingFromAFarStart) {

@@ -181,8 +181,7 @@ TEST(AnimationDataset, ASidecarWithoutTheFrameRateOrLabelsIsNamed) {
             std::string::npos);
   side = sidecar(r);
   side["traces"].erase("effort_format");
-  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r), side, opt); })
-                .find("effort_format"),
+  EXPECT_NE(test_support::what_of([&] { video::render_animation(to_dataset(r), side, opt); }).find("effort_format"),
             std::string::npos);
   EXPECT_TRUE(dir.entries().empty());
 }

@@ -89,8 +89,7 @@ TEST(VideoCamera, TheHorizonIsWhereALevelLineOfSightLands) {
   const double fovy = 30 * kPi / 180, pitch = 13 * kPi / 180;
   const Vec3 target(0, 0, 0.5);
   const Vec3 eye = orbit_eye(target, 3.9, 0.0, pitch);  // looking toward +y, pitched down
-  const Mat4 vp =
-      perspective(fovy, double(width) / height, 0.5, 1e6) * look_at(eye, target, Vec3(0, 0, 1));
+  const Mat4 vp = perspective(fovy, double(width) / height, 0.5, 1e6) * look_at(eye, target, Vec3(0, 0, 1));
   // Far along the level direction of the view, at the eye's height.
   const auto px = project_to_pixel(vp, eye + Vec3(0, 1e4, 0), width, height);
   ASSERT_TRUE(px.has_value());
@@ -103,8 +102,7 @@ TEST(VideoCamera, APointOnTheCameraAxisProjectsToTheImageCentre) {
   const int width = 1280, height = 720;
   const Vec3 target(5, 0, 0.5);
   const Vec3 eye = orbit_eye(target, 3.9, 32 * kPi / 180, 13 * kPi / 180);
-  const Mat4 vp = perspective(30 * kPi / 180, double(width) / height, 0.5, 60) *
-                  look_at(eye, target, Vec3(0, 0, 1));
+  const Mat4 vp = perspective(30 * kPi / 180, double(width) / height, 0.5, 60) * look_at(eye, target, Vec3(0, 0, 1));
   for (double s : {0.2, 1.0, 4.0}) {
     const auto px = project_to_pixel(vp, eye + s * (target - eye), width, height);
     ASSERT_TRUE(px.has_value());

@@ -42,8 +42,7 @@ std::vector<std::uint8_t> pattern(int w, int h, int k) {
   return px;
 }
 
-void encode_pattern(const std::string& path, int w, int h, double fps, int frames,
-                    const EncoderOptions& o = {}) {
+void encode_pattern(const std::string& path, int w, int h, double fps, int frames, const EncoderOptions& o = {}) {
   VideoEncoder enc(path, w, h, fps, o);
   for (int k = 0; k < frames; ++k) enc.push_frame(pattern(w, h, k).data(), 4 * w);
   enc.finish();
@@ -115,8 +114,7 @@ TEST(VideoEncoder, SameFramesGiveSameBytesWithoutToolStamps) {
   encode_pattern(dir.file("b.mp4"), 160, 120, 25.0, 20);
   const std::string a = slurp(dir.file("a.mp4")), b = slurp(dir.file("b.mp4"));
   EXPECT_FALSE(a.empty());
-  EXPECT_TRUE(a == b) << "encodes of the same frames differ (" << a.size() << " vs " << b.size()
-                      << " bytes)";
+  EXPECT_TRUE(a == b) << "encodes of the same frames differ (" << a.size() << " vs " << b.size() << " bytes)";
   EXPECT_EQ(a.find("Lavf"), std::string::npos) << "muxer version written despite bitexact";
 }
 
@@ -136,8 +134,7 @@ TEST(VideoEncoder, SameBytesWhateverRanBefore) {
   }
   encode_pattern(dir.file("b.mp4"), 320, 180, 30.0, 30);
   const std::string a = slurp(dir.file("a.mp4")), b = slurp(dir.file("b.mp4"));
-  EXPECT_TRUE(a == b) << "encodes of the same frames differ (" << a.size() << " vs " << b.size()
-                      << " bytes)";
+  EXPECT_TRUE(a == b) << "encodes of the same frames differ (" << a.size() << " vs " << b.size() << " bytes)";
 }
 
 TEST(VideoEncoder, HonoursTheInputPixelOrder) {
@@ -201,8 +198,7 @@ TEST_P(VideoEncoderBadSize, IsRejectedNamingItAndLeavesNoFile) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, VideoEncoderBadSize,
                          ::testing::Values(BadSize{0, 240, "width 0 must be positive"},
-                                           BadSize{320, 0, "height 0 must be positive"},
-                                           BadSize{-2, 240, "width -2"},
+                                           BadSize{320, 0, "height 0 must be positive"}, BadSize{-2, 240, "width -2"},
                                            BadSize{321, 240, "width 321 must be even"},
                                            BadSize{320, 241, "height 241 must be even"},
                                            BadSize{8194, 240, "width 8194 exceeds"},
@@ -211,8 +207,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, VideoEncoderBadSize,
 TEST(VideoEncoder, RejectsBadFrameRatesNamingThem) {
   TempDir dir;
   EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.file("x.mp4"), 320, 240, 0.0); }), "fps 0 must");
-  for (double fps : {-5.0, 241.0, std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity()}) {
+  for (double fps : {-5.0, 241.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     const std::string msg = what_of([&] { VideoEncoder(dir.file("x.mp4"), 320, 240, fps); });
     EXPECT_CONTAINS(msg, "fps ");
     EXPECT_CONTAINS(msg, "must be > 0 and <= 240");
@@ -230,8 +225,7 @@ TEST(VideoEncoder, RejectsUnwritablePathsNamingThem) {
   EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.file("plain") + "/x.mp4", 320, 240, 30.0); }),
                   "'" + dir.file("plain") + "' is not a directory");
 
-  EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.path().string(), 320, 240, 30.0); }),
-                  "is a directory");
+  EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.path().string(), 320, 240, 30.0); }), "is a directory");
   EXPECT_CONTAINS(what_of([&] { VideoEncoder("", 320, 240, 30.0); }), "path is empty");
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"plain"});
 }
@@ -294,8 +288,7 @@ TEST(VideoEncoder, MisuseIsReportedAndDiscardsTheFile) {
   VideoEncoder enc(path, 64, 48, 30.0);
   enc.push_frame(pattern(64, 48, 0).data(), 256);
   enc.finish();
-  EXPECT_CONTAINS(what_of([&] { enc.push_frame(pattern(64, 48, 1).data(), 256); }),
-                  "after finish()");
+  EXPECT_CONTAINS(what_of([&] { enc.push_frame(pattern(64, 48, 1).data(), 256); }), "after finish()");
   EXPECT_EQ(probe(path).frames, 1);
 }
 
@@ -306,8 +299,7 @@ TEST(VideoEncoder, RejectsBadOptions) {
   EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.file("x.mp4"), 64, 48, 30.0, o); }), "crf 60");
   o = {};
   o.preset = "ludicrous";
-  EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.file("x.mp4"), 64, 48, 30.0, o); }),
-                  "preset 'ludicrous'");
+  EXPECT_CONTAINS(what_of([&] { VideoEncoder(dir.file("x.mp4"), 64, 48, 30.0, o); }), "preset 'ludicrous'");
   EXPECT_TRUE(dir.entries().empty());
 }
 
@@ -403,8 +395,7 @@ TEST(Probe, DecodedFrameMatchesWhatWasEncoded) {
   const auto other = pattern(128, 96, 2);
   double err_other = 0;
   for (int i = 0; i < 128 * 96; ++i)
-    for (int c = 0; c < 3; ++c)
-      err_other += std::abs(int(img.rgb[3 * i + c]) - int(other[4 * i + c]));
+    for (int c = 0; c < 3; ++c) err_other += std::abs(int(img.rgb[3 * i + c]) - int(other[4 * i + c]));
   EXPECT_GT(err_other, 3 * err);  // measured 7x
 }
 

@@ -31,8 +31,7 @@ bool updating() {
 }
 
 bool within_tolerance(const plot::ImageDiff& d) {
-  return d.same_size && d.differing_fraction <= kMaxDifferingFraction &&
-         d.mean_abs_diff <= kMaxMeanAbsDiff;
+  return d.same_size && d.differing_fraction <= kMaxDifferingFraction && d.mean_abs_diff <= kMaxMeanAbsDiff;
 }
 
 // Renders 2 s of walking, decodes frame kFrame and returns where it was written as PNG.
@@ -63,17 +62,15 @@ void check_against_golden(VideoOptions::View view, const std::string& name) {
     fs::copy_file(actual, golden, fs::copy_options::overwrite_existing);
     GTEST_SKIP() << "golden rewritten: " << golden;
   }
-  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden
-                                  << " (create it with KNEEWALK_UPDATE_GOLDEN=1)";
+  ASSERT_TRUE(fs::exists(golden)) << "missing golden " << golden << " (create it with KNEEWALK_UPDATE_GOLDEN=1)";
   const std::string diff = fs::path(actual).replace_extension(".diff.png").string();
   fs::remove(diff);  // a diff left by an earlier failure would mislead
   const plot::ImageDiff d = plot::compare_png(actual, golden, kChannelThreshold);
   if (!within_tolerance(d)) {
     plot::compare_png(actual, golden, kChannelThreshold, diff);
-    ADD_FAILURE() << std::setprecision(3) << name << " frame " << kFrame << " differs from "
-                  << golden << ": " << d.differing_pixels << " pixels ("
-                  << 100 * d.differing_fraction << "%) beyond " << kChannelThreshold
-                  << " levels, mean |diff| " << d.mean_abs_diff << "\n  actual: " << actual
+    ADD_FAILURE() << std::setprecision(3) << name << " frame " << kFrame << " differs from " << golden << ": "
+                  << d.differing_pixels << " pixels (" << 100 * d.differing_fraction << "%) beyond "
+                  << kChannelThreshold << " levels, mean |diff| " << d.mean_abs_diff << "\n  actual: " << actual
                   << "\n  diff:   " << diff;
   }
 }
@@ -84,8 +81,7 @@ TEST(Golden, ShadedView3D) { check_against_golden(VideoOptions::ThreeD, "walk_3d
 // The tolerance must be tight enough to notice motion: a frame a third of a second away fails.
 TEST(Golden, ToleranceRejectsADifferentFrame) {
   if (updating()) GTEST_SKIP() << "goldens are being rewritten";
-  for (auto [view, name] :
-       {std::pair{VideoOptions::TwoD, "walk_2d"}, std::pair{VideoOptions::ThreeD, "walk_3d"}}) {
+  for (auto [view, name] : {std::pair{VideoOptions::TwoD, "walk_2d"}, std::pair{VideoOptions::ThreeD, "walk_3d"}}) {
     const std::string golden = std::string(KNEEWALK_GOLDEN_DIR) + "/" + name + ".png";
     ASSERT_TRUE(fs::exists(golden)) << golden;
     const std::string other = render_and_decode(view, std::string(name) + "_other", kFrame - 10);

@@ -37,8 +37,7 @@ TEST(Track, FootprintsAreTheSupportContactAtEachNewStep) {
     EXPECT_EQ(prints[i].step, int(i));
     const auto& first = s[prints[i].first_sample].pose;
     EXPECT_EQ(first.step, int(i));
-    EXPECT_TRUE(prints[i].first_sample == 0 ||
-                s[prints[i].first_sample - 1].pose.step == int(i) - 1);
+    EXPECT_TRUE(prints[i].first_sample == 0 || s[prints[i].first_sample - 1].pose.step == int(i) - 1);
     EXPECT_DOUBLE_EQ(prints[i].x, first.legs[0].foot_centre.x);
     if (i > 0) {
       EXPECT_NEAR(prints[i].x - prints[i - 1].x, 0.497, 0.03);  // one stride
@@ -100,11 +99,9 @@ TEST(Renderer2D, FootArcFacesAwayFromTheKnee) {
       return std::array<int, 3>{c[0], c[1], c[2]};
     };
     auto sky_beside = [&](Vec2 w) { return rgb_at({w.x + 1.2, w.z}); };  // same row, nothing drawn
-    const Vec2 knee_dir{std::sin(angle), std::cos(angle)},
-        across{std::cos(angle), -std::sin(angle)};
+    const Vec2 knee_dir{std::sin(angle), std::cos(angle)}, across{std::cos(angle), -std::sin(angle)};
     auto at = [&](double along_knee, double sideways) {
-      return Vec2{knee_dir.x * along_knee + across.x * sideways,
-                  0.5 + knee_dir.z * along_knee + across.z * sideways};
+      return Vec2{knee_dir.x * along_knee + across.x * sideways, 0.5 + knee_dir.z * along_knee + across.z * sideways};
     };
     const Vec2 in_arc = at(-0.3, 0.25), past_flat_side = at(0.12, 0.3);
     EXPECT_NE(rgb_at(in_arc), sky_beside(in_arc)) << angle;
@@ -128,8 +125,7 @@ TEST(Renderer2D, DrawsTheSameFrameTheSameWay) {
 TEST(Renderer3D, EachLegKeepsItsSideAsRolesSwap) {
   for (int step = 0; step < 4; ++step) {
     EXPECT_EQ(Renderer3D::leg_y(1, step), Renderer3D::leg_y(0, step + 1));  // swing becomes support
-    EXPECT_EQ(std::abs(Renderer3D::leg_y(0, step) - Renderer3D::leg_y(1, step)),
-              2 * Renderer3D::kLegOffset);
+    EXPECT_EQ(std::abs(Renderer3D::leg_y(0, step) - Renderer3D::leg_y(1, step)), 2 * Renderer3D::kLegOffset);
   }
 }
 
@@ -155,8 +151,7 @@ struct AaError {
 AaError aa_error(int supersample, Supersampling mode) {
   constexpr int kW = 320, kH = 180;
   const auto s = synthetic_walk(2.0, 30.0);
-  Renderer3D reference(s, kW, kH, 4, Supersampling::Whole), one(s, kW, kH, 1),
-      tested(s, kW, kH, supersample, mode);
+  Renderer3D reference(s, kW, kH, 4, Supersampling::Whole), one(s, kW, kH, 1), tested(s, kW, kH, supersample, mode);
   std::vector<std::uint8_t> ref(kW * kH * 4), plain(ref.size()), got(ref.size());
   double sse_all = 0, sse_edges = 0, n_all = 0, n_edges = 0;
   for (int k : {10, 30, 50}) {
@@ -188,8 +183,8 @@ TEST(Renderer3D, EdgesModeAntiAliasesAsWellAsWholeFrameSupersampling) {
   EXPECT_GE(edges.all_db, whole.all_db - 0.25);
   EXPECT_GE(edges.edges_db, whole.edges_db - 0.25);
   EXPECT_GE(edges.edges_db, none.edges_db + 4.0);  // the edges really are anti-aliased
-  std::printf("dB vs supersample 4 (all, edges): Whole 2 %.2f %.2f, Edges 2 %.2f %.2f, 1 %.2f %.2f\n",
-              whole.all_db, whole.edges_db, edges.all_db, edges.edges_db, none.all_db, none.edges_db);
+  std::printf("dB vs supersample 4 (all, edges): Whole 2 %.2f %.2f, Edges 2 %.2f %.2f, 1 %.2f %.2f\n", whole.all_db,
+              whole.edges_db, edges.all_db, edges.edges_db, none.all_db, none.edges_db);
 }
 
 // Edges mode differs from Whole mode only in how the background is sampled, by little.
@@ -233,8 +228,7 @@ TEST(WalkVideo, RejectsSamplesNotAtFrameTimesAndLeavesNoFile) {
   opt.width = 160;
   opt.height = 90;
   opt.fps = 30;
-  EXPECT_CONTAINS(what_of([&] { render_walk_video(synthetic_walk(0.5, 60.0), opt); }),
-                  "resample the motion at 30");
+  EXPECT_CONTAINS(what_of([&] { render_walk_video(synthetic_walk(0.5, 60.0), opt); }), "resample the motion at 30");
   EXPECT_CONTAINS(what_of([&] { render_walk_video({}, opt); }), "no samples");
   opt.width = 161;
   EXPECT_CONTAINS(what_of([&] { render_walk_video(synthetic_walk(0.5, 30.0), opt); }), "width 161");

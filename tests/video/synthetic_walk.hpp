@@ -13,9 +13,9 @@
 namespace kneewalk::video::testing {
 
 struct WalkParams {
-  double step_period = 0.7;    // s
-  double stance_angle = 0.25;  // rad: the support leg goes from -this to +this
-  double knee_peak = 0.65;     // rad of swing knee flexion
+  double step_period = 0.7;                                   // s
+  double stance_angle = 0.25;                                 // rad: the support leg goes from -this to +this
+  double knee_peak = 0.65;                                    // rad of swing knee flexion
   double thigh = 0.3, shank = 0.2, foot_radius = 0.5;         // hip->knee->foot centre, sole below
   double hip_mass = 5.5, thigh_mass = 1.0, shank_mass = 4.0;  // kg
 };
@@ -36,8 +36,7 @@ inline AnimationSample walk_sample(double t, const WalkParams& w = {}) {
   const double theta = a * std::sinh(1.2 * (2.0 * p - 1.0)) / std::sinh(1.2);
   const double smooth = p * p * (3.0 - 2.0 * p);
   const double phi = a - 2.0 * a * smooth;  // swing thigh, trailing -> leading
-  const double kappa =
-      p < 0.8 ? w.knee_peak * std::pow(std::sin(std::numbers::pi * p / 0.8), 2) : 0.0;
+  const double kappa = p < 0.8 ? w.knee_peak * std::pow(std::sin(std::numbers::pi * p / 0.8), 2) : 0.0;
 
   AnimationSample s;
   WalkerPose& pose = s.pose;
@@ -66,7 +65,7 @@ inline AnimationSample walk_sample(double t, const WalkParams& w = {}) {
                  {mid(sw.knee, sw.foot_centre), w.shank_mass}};
 
   s.actuated = kappa * 180.0 / std::numbers::pi;  // degrees
-  s.energy = 62.0 + 1.5 * smooth;  // the knee motor adds what heel strike takes away
+  s.energy = 62.0 + 1.5 * smooth;                 // the knee motor adds what heel strike takes away
   s.effort = p < 0.8 ? 4.0 * std::sin(2.0 * std::numbers::pi * p / 0.8) : 0.0;
   return s;
 }

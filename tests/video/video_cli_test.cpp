@@ -21,7 +21,9 @@ using testing::TempDir;
 
 using CliRun = kneewalk::testing::CommandRun;
 
-CliRun run(const std::string& args) { return kneewalk::testing::run_command(std::string(KNEEWALK_BIN) + " video " + args); }
+CliRun run(const std::string& args) {
+  return kneewalk::testing::run_command(std::string(KNEEWALK_BIN) + " video " + args);
+}
 
 void expect_clip(const std::string& path, int frames, double fps) {
   const VideoInfo info = probe(path);
@@ -39,8 +41,7 @@ class VideoCliView : public ::testing::TestWithParam<const char*> {};
 TEST_P(VideoCliView, OneSecondClipDecodesAsAsked) {
   TempDir dir;
   const std::string out = dir.file("walk.mp4");
-  const CliRun r = run("--seconds 1 --fps 30 --size 320x180 --view " + std::string(GetParam()) +
-                    " --out " + out);
+  const CliRun r = run("--seconds 1 --fps 30 --size 320x180 --view " + std::string(GetParam()) + " --out " + out);
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(r.out, "");  // no progress bar when stderr is not a terminal
   expect_clip(out, 30, 30.0);
@@ -180,7 +181,8 @@ TEST(VideoCli, ControlledGaitBeyondTheFlipClip) {
   TempDir dir;
   const std::string beyond = " --seconds 2 --fps 30 --size 320x180 --Am 1.35 --scuffing ignored";
   const std::string ctl = dir.file("ctl.mp4"), plain = dir.file("plain.mp4");
-  const CliRun a = run("--out " + ctl + " --keep-data " + dir.file("ctl.csv") + beyond + " --dfc-gain 2 --dfc-state th1");
+  const CliRun a =
+      run("--out " + ctl + " --keep-data " + dir.file("ctl.csv") + beyond + " --dfc-gain 2 --dfc-state th1");
   ASSERT_EQ(a.code, 0) << a.out;
   const CliRun b = run("--out " + plain + " --keep-data " + dir.file("plain.csv") + beyond);
   ASSERT_EQ(b.code, 0) << b.out;

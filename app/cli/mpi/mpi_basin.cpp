@@ -62,7 +62,9 @@ int run(int argc, char** argv, int rank, int size) {
   app.footer(cli::kExitFooter);
   cli::add_basin_options(app, a, /*with_shard=*/false);
   int chunk = 64;
-  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")->check(cli::in(ValueDomain::count(1, 1e9)))->capture_default_str();
+  app.add_option("--chunk", chunk, "points per work unit handed out by rank 0")
+      ->check(cli::in(ValueDomain::count(1, 1e9)))
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -150,9 +152,11 @@ int run(int argc, char** argv, int rank, int size) {
   for (const auto& g : grids) {
     study::basin::GridPoints& c = r.classified.emplace_back();
     for (std::size_t i = 0; i < g.size(); ++i, ++pos) {
-      if (results[3 * pos] < 0) throw std::runtime_error("kneewalk-mpi-basin: point " + std::to_string(pos) + " missing");
+      if (results[3 * pos] < 0)
+        throw std::runtime_error("kneewalk-mpi-basin: point " + std::to_string(pos) + " missing");
       c.indices.push_back(i);
-      c.points.push_back({static_cast<analysis::BasinClass>(results[3 * pos]), results[3 * pos + 1], results[3 * pos + 2]});
+      c.points.push_back(
+          {static_cast<analysis::BasinClass>(results[3 * pos]), results[3 * pos + 1], results[3 * pos + 2]});
     }
   }
   cli::report_basin(a, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

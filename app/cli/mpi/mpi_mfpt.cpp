@@ -38,7 +38,8 @@ int run(int argc, char** argv, int rank, int size) {
   const auto t0 = std::chrono::steady_clock::now();
   study::mfpt::Config shard = a.config;
   shard.shard = {rank, size};
-  const study::mfpt::Result part = study::mfpt::run(shard, rank != 0 ? study::Progress{} : figures::terminal_progress());
+  const study::mfpt::Result part =
+      study::mfpt::run(shard, rank != 0 ? study::Progress{} : figures::terminal_progress());
   // Per walk of the part, in its walk order: (steps, fell).
   std::vector<int> mine;
   for (const analysis::FirstPassage& p : part.passages) {
