@@ -8,7 +8,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 # inside <regex>'s std::function (src/report/report.cpp), a false positive in a standard header.
 CI_FLAGS := $(if $(CI),-DKNEEWALK_WERROR=ON)
 
-.PHONY: all deps build python check test sanitize bench figures videos golden clean figures-all extras extras-all FORCE
+.PHONY: all deps build python check test sanitize bench figures videos golden clean format figures-all extras extras-all FORCE
 
 KW        := $(BUILD)/bin/kneewalk
 SPECS     := $(wildcard paper/specs/*.toml)
@@ -84,6 +84,10 @@ UNIT_TARGETS := kneewalk kneewalk_cli_docs model_tests sim_tests analysis_tests 
 check: $(BUILD)/CMakeCache.txt
 	@cmake --build $(BUILD) -j $(JOBS) --target $(UNIT_TARGETS)
 	@cd $(BUILD) && ctest -L unit --output-on-failure -j $(JOBS)
+
+# Lays every C++ source out as .clang-format says (the sources_formatted test checks it).
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
 
 # The unit suites once more under AddressSanitizer + UndefinedBehaviorSanitizer, in a build tree
 # of their own; CI runs this after `make test`. Leaks inside fontconfig, OSMesa's LLVM and

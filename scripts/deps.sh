@@ -10,7 +10,8 @@ core=(cmake ninja-build g++ make pkg-config git
       pybind11-dev python3-dev python3-numpy python3-pytest python3-venv python3-pip python3-setuptools python3-wheel
       libnlopt-dev libnlopt-cxx-dev
       python3-jsonschema help2man python3-matplotlib
-      poppler-utils)  # pdffonts: the PDF figures embed their fonts (tests/draw)
+      poppler-utils  # pdffonts: the PDF figures embed their fonts (tests/draw)
+      clang-format)  # the sources keep .clang-format (tests/docs, make format)
 browser=(chromium)
 want=("${core[@]}")
 [ "${1:-core}" = browser ] && want=("${browser[@]}")
