@@ -30,17 +30,8 @@ void basin3d_render(const Spec& spec, const std::string& data_dir, const std::st
   for (const auto& p : panels) {
     const BasinRaster r(d, grid, p[2], nearest(p[2]));
     plot::Axes& ax = fig.add_panel(p[0], p[1]);
-    ax.image(r.membership(), r.cell_x(), r.cell_y());
-    const std::vector<double> x{r.plot_coord(fp, 0)}, y{r.plot_coord(fp, 1)};
-    ax.scatter(x, y,
-               {.color = plot::palette::white,
-                .width = 1.0,
-                .line = plot::LineStyle::None,
-                .marker = plot::Marker::Circle,
-                .marker_size = 5.0,
-                .marker_filled = false});
-    ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
-    ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label()).set_caption("plane " + r.caption(fp));
+    draw_slice(ax, r, r.membership(), fp);
+    ax.set_caption("plane " + r.caption(fp));
   }
   // Projection along θ1: share of each (θ̇1, θ̇2) column in the basin, as grey.
   const int n0 = grid.at("axes")[0].at("n");

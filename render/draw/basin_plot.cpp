@@ -148,4 +148,18 @@ std::size_t BasinRaster::count(int k) const {
   return n;
 }
 
+void draw_slice(plot::Axes& ax, const BasinRaster& r, const plot::Raster& image, const nlohmann::json& fixed_point) {
+  ax.image(image, r.cell_x(), r.cell_y());
+  const std::vector<double> x{r.plot_coord(fixed_point, 0)}, y{r.plot_coord(fixed_point, 1)};
+  ax.scatter(x, y,
+             {.color = plot::palette::white,
+              .width = 1.0,
+              .line = plot::LineStyle::None,
+              .marker = plot::Marker::Circle,
+              .marker_size = 5.0,
+              .marker_filled = false});
+  ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
+  ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label());
+}
+
 }  // namespace kneewalk::figures

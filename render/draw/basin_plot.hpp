@@ -54,6 +54,10 @@ class BasinRaster {
   double fixed_value_ = 0.0;
 };
 
+// What every basin panel draws: the raster over its cells, the fixed point as a white ring, the
+// axes' limits at the grid's ends and their labels.
+void draw_slice(plot::Axes& ax, const BasinRaster& r, const plot::Raster& image, const nlohmann::json& fixed_point);
+
 std::string coord_symbol(int coord);  // Pango markup: θ<sub>1</sub>, θ̇<sub>1</sub>, θ̇<sub>2</sub>
 std::string coord_unit(int coord);    // rad, rad/s
 

@@ -22,17 +22,7 @@ void dfc_basin_render(const Spec& spec, const std::string& data_dir, const std::
     const nlohmann::json& s = side.at("summary").at(grids[k].at("name").get<std::string>());
     const nlohmann::json& fp = s.at("fixed_point");
     plot::Axes& ax = fig.add_panel(0, static_cast<int>(k));
-    ax.image(r.membership(), r.cell_x(), r.cell_y());
-    const std::vector<double> x{r.plot_coord(fp, 0)}, y{r.plot_coord(fp, 1)};
-    ax.scatter(x, y,
-               {.color = plot::palette::white,
-                .width = 1.0,
-                .line = plot::LineStyle::None,
-                .marker = plot::Marker::Circle,
-                .marker_size = 5.0,
-                .marker_filled = false});
-    ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
-    ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label());
+    draw_slice(ax, r, r.membership(), fp);
     ax.set_xticks({0, 0.1, 0.2, 0.3, 0.4}).set_yticks({0, 1, 2, 3});
     char text[160];
     std::snprintf(text, sizeof text, "%s, <i>A</i><sub>m</sub> = %.2f rad: %.1f\u00a0%%",

@@ -17,18 +17,7 @@ namespace {
 // One slice's panel: raster, fixed point, axes as in the paper.
 void slice_panel(plot::Axes& ax, const BasinRaster& r, const nlohmann::json& fp, bool classes) {
   const plot::Raster img = classes ? r.classes() : r.membership();
-  ax.image(img, r.cell_x(), r.cell_y());
-  // The fixed point in this slice's coordinates.
-  const std::vector<double> x{r.plot_coord(fp, 0)}, y{r.plot_coord(fp, 1)};
-  ax.scatter(x, y,
-             {.color = plot::palette::white,
-              .width = 1.0,
-              .line = plot::LineStyle::None,
-              .marker = plot::Marker::Circle,
-              .marker_size = 5.0,
-              .marker_filled = false});
-  ax.set_xlim(r.x_axis.lo_plot(), r.x_axis.hi_plot()).set_ylim(r.y_axis.lo_plot(), r.y_axis.hi_plot());
-  ax.set_xlabel(r.x_axis.label()).set_ylabel(r.y_axis.label());
+  draw_slice(ax, r, img, fp);
   auto ticks = [](const PlotAxis& a) {
     return a.coord == 0 ? std::vector<double>{0, 0.1, 0.2, 0.3, 0.4} : std::vector<double>{0, 1, 2, 3};
   };
