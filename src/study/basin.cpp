@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
+#include <utility>
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "study/basin_ball.hpp"
 #include "study/field_error.hpp"
 #include "study/params_json.hpp"
 
@@ -315,6 +318,96 @@ double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetri
     d2 += step * step;
   }
   return std::sqrt(d2);
+}
+
+namespace {
+
+// "5.38 % in relative error" is not defined in the print: the ball's radius under each plain
+// reading, from the same first exits along the directions.
+struct Norm {
+  const char* name;
+  double (*norm)(const Vec3& y, const Vec3& dx, const Vec3& x);  // y: relative, dx: absolute deviation
+};
+const Norm kBallNorms[] = {
+    {"component-wise relative, Euclidean norm (ours): sqrt(Σ(Δx_i/x*_i)²)",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.norm(); }},
+    {"component-wise relative, max-norm: max|Δx_i/x*_i|",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().maxCoeff(); }},
+    {"component-wise relative, 1-norm: Σ|Δx_i/x*_i|",
+     [](const Vec3& y, const Vec3&, const Vec3&) { return y.cwiseAbs().sum(); }},
+    {"‖Δx‖/‖x*‖ on the 3-D section (θ1, θ̇1, θ̇2)",
+     [](const Vec3&, const Vec3& dx, const Vec3& x) { return dx.norm() / x.norm(); }},
+    {"‖Δq‖/‖q*‖ in the 6-D state (θ1, θ2, θ3, θ̇1, θ̇2, θ̇3)",
+     [](const Vec3&, const Vec3& dx, const Vec3& x) {
+       // The 6-D state just after a heel strike: θ2 = θ3 = −θ1, θ̇3 = θ̇2.
+       auto n6 = [](const Vec3& v) { return std::sqrt(3 * v[0] * v[0] + v[1] * v[1] + 2 * v[2] * v[2]); };
+       return n6(dx) / n6(x);
+     }},
+};
+constexpr std::size_t kBallNormCount = std::size(kBallNorms);
+
+// Norm I of the unit direction u: the ball search's gauge (BallOptions::gauges).
+template <std::size_t I>
+double gauge(const Vec3& u, const RelativeMetric& m) {
+  return kBallNorms[I].norm(u, u.cwiseProduct(m.scale), m.center);
+}
+template <std::size_t... I>
+std::vector<double (*)(const Vec3&, const RelativeMetric&)> gauges(std::index_sequence<I...>) {
+  return {&gauge<I>...};
+}
+
+}  // namespace
+
+Readings readings(const ReadingsConfig& c, const Result& r, const Progress& progress) {
+  const RelativeMetric& metric = r.model.classifier.metric();
+  const io::Dataset d = to_dataset(r);
+  Readings out;
+  for (const BasinGrid& g : r.grids)
+    out.grids.push_back({g.name, summarize(d, g.name), slice_ball_radius(d, metric, g.name), cell_diagonal(g, metric)});
+  // The paper's 5.38 % ball, by bisection along evenly spread directions.
+  BallOptions bo;
+  bo.directions = c.ball_directions;
+  bo.minimum_only = true;  // only the minima under the norms below are kept
+  bo.gauges = gauges(std::make_index_sequence<kBallNormCount>{});
+  out.ball_directions = bo.directions;
+  out.ball = basin_ball::run({r.config.setup, bo, std::nullopt, r.config.threads}, progress).ball;
+  for (const Norm& n : kBallNorms) {
+    double best = INFINITY;
+    for (const auto& dir : out.ball.directions) {
+      const Vec3 y = dir.exit * dir.direction;
+      best = std::min(best, n.norm(y, y.cwiseProduct(metric.scale), metric.center));
+    }
+    out.by_norm.push_back({n.name, 100.0 * best});
+  }
+  return out;
+}
+
+nlohmann::json sidecar(const Readings& r) {
+  nlohmann::json summary = nlohmann::json::object();
+  for (const GridReading& g : r.grids) {
+    nlohmann::json shares = nlohmann::json::object();
+    for (int k = 0; k < kBasinClassCount; ++k)
+      if (g.summary.counts[k])
+        shares[std::string(to_string(static_cast<BasinClass>(k)))] = g.summary.share(static_cast<BasinClass>(k));
+    summary[g.grid] = {{"points", g.summary.points},         {"shares", shares},
+                       {"mean_steps", g.summary.mean_steps}, {"nearest_non_member", g.nearest_non_member},
+                       {"cell_diagonal", g.cell_diagonal},   {"contains_fixed_point", g.contains_fixed_point()}};
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<double> radii;
+  for (const BallReading& b : r.by_norm) {
+    rows.push_back({{"reading", b.reading}, {"radius_percent", b.radius_percent}});
+    radii.push_back(b.radius_percent);
+  }
+  const Vec3& w = r.ball.worst_direction;
+  return {{"summary", summary},
+          {"ball",
+           {{"radius_percent", 100.0 * r.ball.radius},
+            {"directions", r.ball_directions},
+            {"worst_direction", {w[0], w[1], w[2]}},
+            {"worst_class", std::string(to_string(r.ball.worst_class))},
+            {"readings", rows},
+            {"radius_percent_by_reading", radii}}}};
 }
 
 }  // namespace kneewalk::study::basin

@@ -2,7 +2,9 @@
 // The basin study (Section 6.3, Fig. 15, `kneewalk basin`, Python's basin()): the class of every
 // point of the paper's slices or of the 3-D volume under analysis/basin.hpp's rules — or of one
 // shard of those points — as plain results, their dataset (one row per point) and the sidecar
-// that describes the run; shards merge back into one run byte for byte.
+// that describes the run; shards merge back into one run byte for byte. Section 6.3's readings
+// of a run of the slices: each slice's shares and whether it holds the fixed point inside its
+// basin, and the 5.38 % ball under each plain reading of the print's "relative error".
 #include <array>
 #include <optional>
 #include <string>
@@ -94,5 +96,36 @@ double slice_ball_radius(const io::Dataset& d, const analysis::RelativeMetric& m
 // One grid cell's diagonal in the relative metric: a fixed point whose nearest non-member on
 // the grid is farther than this sits inside a black region, not on its edge.
 double cell_diagonal(const analysis::BasinGrid& g, const analysis::RelativeMetric& m);
+
+// --- Section 6.3's readings of a run -----------------------------------------------------------
+struct ReadingsConfig {
+  int ball_directions = analysis::BallOptions{}.directions;  // the ball's bisection directions
+};
+struct GridReading {
+  std::string grid;
+  Summary summary;
+  double nearest_non_member = 0.0;  // slice_ball_radius
+  double cell_diagonal = 0.0;
+  bool contains_fixed_point() const { return nearest_non_member > cell_diagonal; }
+};
+// The ball's radius under one norm: for any norm N the largest ball is the least over the
+// directions of N(exit point − x*), since N scales along a ray.
+struct BallReading {
+  std::string reading;  // the norm, in words
+  double radius_percent = 0.0;
+};
+struct Readings {
+  std::vector<GridReading> grids;  // [grid of the run]
+  int ball_directions = 0;
+  analysis::BallResult ball;         // in the relative metric, the exits bounded by every reading's minimum
+  std::vector<BallReading> by_norm;  // the relative metric's own (Euclidean) first
+};
+// Classifies nothing again: the grids' readings come from the run, the ball from a basin-ball
+// run on its setup (one progress phase, "basin-ball").
+Readings readings(const ReadingsConfig& c, const Result& r, const Progress& progress = {});
+// "summary": per grid its points, shares, mean steps, nearest non-member, cell diagonal and
+// whether it contains the fixed point; "ball": the radius, directions, worst direction and class,
+// the readings and their radii in order.
+nlohmann::json sidecar(const Readings& r);
 
 }  // namespace kneewalk::study::basin
