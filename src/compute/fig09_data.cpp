@@ -1,20 +1,13 @@
 // Fig. 9: knee-flexion references of eq. (4) beside the optimal pumping trajectory of Fig. 2.
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "study/params_json.hpp"
 #include "compute/figure_data.hpp"
 #include "io/dataset.hpp"
-#include "model/kneed_biped.hpp"
+#include "model/double_pendulum.hpp"
 
 namespace kneewalk::figures {
-
-double swing_half_period(const BipedParams& p) {
-  const double I_hip = p.m2 * p.r2 * p.r2 + p.m3 * (p.a2 + p.r3) * (p.a2 + p.r3);
-  const double md = p.m2 * p.r2 + p.m3 * (p.a2 + p.r3);
-  return std::numbers::pi * std::sqrt(I_hip / (md * p.g));
-}
 
 namespace {
 

@@ -25,10 +25,6 @@ void double_pendulum_data(const Spec&, const std::string&, const DataOptions&);
 void fig02_data(const Spec&, const std::string&, const DataOptions&);  // optimal pumping cycle
 void fig04_data(const Spec&, const std::string&, const DataOptions&);  // telescopic gait (+ fig04_sticks)
 void fig09_data(const Spec&, const std::string&, const DataOptions&);
-// Half-period of small swings of the straight swing leg about a fixed hip: Fig. 9's optimal
-// (Lavrovskii–Formalskii) pumping shortens the pendulum at the bottom of the swing (t = T/4 of
-// the full period) and lengthens it at the extreme (T/2), both instantaneously.
-double swing_half_period(const BipedParams& p);
 void optimize_data(const Spec&, const std::string&, const DataOptions&);  // optimisation (paper/extra)
 void fig15_data(const Spec&, const std::string&, const DataOptions&);     // basin of attraction
 void basin3d_data(const Spec&, const std::string&, const DataOptions&);   // make basin3d

@@ -1,5 +1,8 @@
 #include "model/double_pendulum.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace kneewalk {
 
 namespace {
@@ -30,6 +33,12 @@ double pendulum_energy(const KneedBiped& model, double th2, double dth2, const K
 
 double pendulum_pivot_to_com(const KneedBiped& model, double th2, const KneeReference& f) {
   return hip_to_swing_com(model, full_angles(0.0, th2, f.f));
+}
+
+double swing_half_period(const BipedParams& p) {
+  const double I_hip = p.m2 * p.r2 * p.r2 + p.m3 * (p.a2 + p.r3) * (p.a2 + p.r3);
+  const double md = p.m2 * p.r2 + p.m3 * (p.a2 + p.r3);
+  return std::numbers::pi * std::sqrt(I_hip / (md * p.g));
 }
 
 }  // namespace kneewalk

@@ -17,4 +17,9 @@ double pendulum_energy(const KneedBiped& model, double th2, double dth2, const K
 // Distance from the pivot to the pendulum's centre of mass (Fig. 8).
 double pendulum_pivot_to_com(const KneedBiped& model, double th2, const KneeReference& f);
 
+// Half-period of small swings of the straight swing leg about a fixed hip: Fig. 9's optimal
+// (Lavrovskii–Formalskii) pumping shortens the pendulum at the bottom of the swing (t = T/4 of
+// the full period) and lengthens it at the extreme (T/2), both instantaneously.
+double swing_half_period(const BipedParams& p);
+
 }  // namespace kneewalk

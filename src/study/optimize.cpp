@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/parallel.hpp"
+#include "model/double_pendulum.hpp"
 #include "study/field_error.hpp"
+#include "study/params_json.hpp"
 
 namespace kneewalk::study::optimize {
 
@@ -122,6 +124,13 @@ Result run(const Config& c, const Progress& progress) {
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+const Best& chosen(const Result& r) { return r.slsqp.run >= 0 ? r.slsqp : r.cobyla; }
+
+const analysis::GaitPoint* optimum(const Result& r) {
+  const Best& b = chosen(r);
+  return b.run >= 0 ? &*r.runs[static_cast<std::size_t>(b.run)].optimum.best : nullptr;
 }
 
 nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim) {
@@ -246,6 +255,97 @@ nlohmann::json sidecar(const Result& r) {
   j["pareto"] = front;
   j["seconds"] = r.seconds;
   return j;
+}
+
+Comparison compare(const ComparisonConfig& c) {
+  Config bezier = c.eq4;
+  bezier.family = analysis::Family::Bezier;
+  bezier.pareto_speeds.clear();
+  Comparison out{c, run(c.eq4), run(bezier), {}, {}, {}};
+  const analysis::GaitPoint* e = optimum(out.eq4);
+  const analysis::GaitPoint* b = optimum(out.bezier);
+  if (!e || !b) throw std::runtime_error("optimize: an optimisation found no feasible gait");
+  out.eq4_optimum = *e;
+  out.bezier_optimum = *b;
+  const analysis::GaitPoint& best = out.better();
+  const sim::Walker w(c.eq4.model.params, best.ref, c.eq4.model.sim());
+  sim::Sampler sampler;
+  sampler.dt = 1.0 / c.gait_rate;
+  sampler.emit = [&](const sim::Sample& s) { out.gait.push_back(s); };
+  const sim::WalkResult walked = sim::walk(w, sim::from_section(best.gait.fp.x), c.gait_steps, &sampler);
+  if (walked.outcome != sim::Outcome::Walked)
+    throw std::runtime_error("optimize: the optimal gait failed: " + std::string(sim::to_string(walked.outcome)));
+  return out;
+}
+
+namespace {
+nlohmann::json table_row(const std::string& name, const analysis::GaitPoint& g, double mu0) {
+  const analysis::GaitDescriptors& d = g.descriptors;
+  return {{"gait", name},
+          {"mu", d.specific_resistance},
+          {"improvement_percent", 100.0 * (mu0 - d.specific_resistance) / mu0},
+          {"speed", d.speed},
+          {"period", d.step_period},
+          {"multiplier", g.multiplier},
+          {"clearance", d.clearance},
+          {"peak_torque", g.torque}};
+}
+}  // namespace
+
+nlohmann::json sidecar(const Comparison& c) {
+  const double mu0 = c.eq4.paper.descriptors.specific_resistance;
+  const double mu_e = c.eq4_optimum.descriptors.specific_resistance,
+               mu_b = c.bezier_optimum.descriptors.specific_resistance;
+  return {{"model", study::to_json(c.config.eq4.model.params)},
+          {"eq4", sidecar(c.eq4)},
+          {"spline", sidecar(c.bezier)},
+          {"table",
+           {table_row("paper (eq. 4: A_m 1.2, T_set 0.8, δ 0.2)", c.eq4.paper, mu0),
+            table_row("best eq. (4)", c.eq4_optimum, mu0), table_row("best Bézier (spline)", c.bezier_optimum, mu0)}},
+          {"improvement_percent", {{"eq4", 100.0 * (mu0 - mu_e) / mu0}, {"spline", 100.0 * (mu0 - mu_b) / mu0}}},
+          {"limits_hold", chosen(c.eq4).verification.holds && chosen(c.bezier).verification.holds},
+          {"spline_at_or_below_eq4", mu_b <= mu_e},
+          {"seconds", c.eq4.seconds + c.bezier.seconds}};
+}
+
+io::Dataset to_profile_dataset(const Comparison& c) {
+  const ReferenceParams& nominal = c.config.eq4.model.ref;
+  const double half = swing_half_period(c.config.eq4.model.params);
+  const double t_end = c.config.profile_t_end;
+  const int n = c.config.profile_samples;
+  io::Dataset profiles({"t", "fig9_optimal", "nominal", "eq4", "spline"});
+  for (int i = 0; i < n; ++i) {
+    const double t = t_end * i / (n - 1);
+    profiles.add_row({io::number(t), io::number(t >= half / 2 && t < half ? nominal.Am : 0.0),
+                      io::number(knee_reference(nominal, t).f), io::number(knee_reference(c.eq4_optimum.ref, t).f),
+                      io::number(knee_reference(c.bezier_optimum.ref, t).f)});
+  }
+  return profiles;
+}
+
+io::Dataset to_gait_dataset(const Comparison& c) {
+  const KneedBiped m(c.config.eq4.model.params);
+  io::Dataset gait({"t", "step", "phase", "theta1", "theta2", "theta3", "dtheta1", "dtheta2", "dtheta3", "energy",
+                    "torque", "clearance", "hip_swing_com", "knee_angle"});
+  for (const sim::Sample& s : c.gait) {
+    std::vector<std::string> row{io::number(s.t), std::to_string(s.step), std::to_string(s.phase)};
+    for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.th[i]));
+    for (int i = 0; i < 3; ++i) row.push_back(io::number(s.state.dth[i]));
+    for (double v : {s.energy, s.torque, s.clearance, hip_to_swing_com(m, s.state.th), s.state.th[2] - s.state.th[1]})
+      row.push_back(io::number(v));
+    gait.add_row(std::move(row));
+  }
+  return gait;
+}
+
+nlohmann::json gait_sidecar(const Comparison& c) {
+  return {{"reference", to_json(c.better(), c.config.eq4.limits)}, {"steps", c.config.gait_steps}};
+}
+
+nlohmann::json pareto_sidecar(const Comparison& c) {
+  return {{"family", "eq4"},
+          {"optimum_speed", c.eq4_optimum.descriptors.speed},
+          {"optimum_mu", c.eq4_optimum.descriptors.specific_resistance}};
 }
 
 }  // namespace kneewalk::study::optimize

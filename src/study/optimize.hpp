@@ -2,7 +2,9 @@
 // The gait-optimisation study (`kneewalk optimize`, the extras optimize_*): the knee reference
 // (eq. 4, or the Bézier flexion) of least specific resistance under the limits of analysis::GaitLimits, from seeded starts by
 // SLSQP and COBYLA in parallel, each optimum walked 100 steps to check its limits, and
-// optionally the Pareto front of μ against a least speed V̄.
+// optionally the Pareto front of μ against a least speed V̄; and eq. (4)'s family beside the
+// Bézier one (paper/extra/optimize.toml): their optima against the paper's gait, and the better
+// one walked.
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "analysis/optimize.hpp"
 #include "io/dataset.hpp"
+#include "sim/walker.hpp"
 #include "study/progress.hpp"
 
 namespace kneewalk::study::optimize {
@@ -65,6 +68,11 @@ struct Result {
 // the Pareto front's evaluations come on top.
 Result run(const Config& c, const Progress& progress = {});
 
+// SLSQP's best, COBYLA's where SLSQP found no feasible optimum.
+const Best& chosen(const Result& r);
+// The chosen best's gait; nullptr when neither solver found a feasible one.
+const analysis::GaitPoint* optimum(const Result& r);
+
 // The seeded starts: start 0 is model.ref, the others uniform in the start box (free components);
 // for the Bezier family each is replaced by its least-squares Bézier fit (fit_shape), δ = 0.
 std::vector<ReferenceParams> seeded_starts(const Config& c);
@@ -77,5 +85,38 @@ io::Dataset to_pareto_dataset(const Result& r);
 nlohmann::json sidecar(const Result& r);
 // One gait of the study: its reference, fixed point, descriptors, multipliers and constraints.
 nlohmann::json to_json(const analysis::GaitPoint& g, const analysis::GaitLimits& lim);
+
+// --- eq. (4)'s family beside the Bézier one --------------------------------------------------
+struct ComparisonConfig {
+  Config eq4;                  // with its Pareto front; the Bézier study is it with family Bezier and no front
+  double profile_t_end = 1.2;  // [s] the flexions drawn over [0, profile_t_end]
+  int profile_samples = 601;
+  int gait_steps = 4;        // the better optimum walked from its fixed point
+  double gait_rate = 500.0;  // [1/s] its samples on the dense output
+};
+struct Comparison {
+  ComparisonConfig config;
+  Result eq4, bezier;
+  analysis::GaitPoint eq4_optimum, bezier_optimum;
+  std::vector<sim::Sample> gait;  // the better optimum's walk
+  const analysis::GaitPoint& better() const {
+    return bezier_optimum.descriptors.specific_resistance < eq4_optimum.descriptors.specific_resistance ? bezier_optimum
+                                                                                                        : eq4_optimum;
+  }
+};
+// Throws std::runtime_error when a family has no feasible optimum or the better one fails to walk.
+Comparison compare(const ComparisonConfig& c);
+// The model, both studies, the table of the paper's gait and the two optima (μ, its improvement
+// on the paper's, V̄, T, multiplier, clearance, peak torque), the improvements, whether the
+// limits hold and the spline is at or below eq. (4), and the seconds.
+nlohmann::json sidecar(const Comparison& c);
+// The flexions f(t) on the profile's samples: t, fig9_optimal (Fig. 9's optimum at the nominal
+// amplitude), nominal (eq. (4) at the model's reference), eq4 and spline (the two optima).
+io::Dataset to_profile_dataset(const Comparison& c);
+// Fig. 10's columns: t,step,phase,theta1..3,dtheta1..3,energy,torque,clearance,hip_swing_com,knee_angle.
+io::Dataset to_gait_dataset(const Comparison& c);
+nlohmann::json gait_sidecar(const Comparison& c);  // the better optimum's reference, the steps
+// The eq. (4) study's front (to_pareto_dataset) with its optimum's speed and μ.
+nlohmann::json pareto_sidecar(const Comparison& c);
 
 }  // namespace kneewalk::study::optimize
