@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "compute/figure_data.hpp"
-#include "study/optimize.hpp"
 #include "study/gsn.hpp"
 #include "study/mfpt.hpp"
 
@@ -36,13 +35,6 @@ void gsn_data(const Spec& spec, const std::string& dir, const DataOptions& opt) 
   io::write_dataset(dataset_path(dir, spec.id()), study::gsn::to_dataset(r), study::gsn::sidecar(r));
 }
 
-namespace {
-const analysis::GaitPoint* optimum_of(const study::optimize::Result& r) {
-  const study::optimize::Best& b = r.slsqp.run >= 0 ? r.slsqp : r.cobyla;  // as the optimize extra
-  return b.run >= 0 ? &*r.runs[static_cast<std::size_t>(b.run)].optimum.best : nullptr;
-}
-}  // namespace
-
 void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt) {
   study::mfpt::SweepConfig c;
   c.model = walker_inputs(spec);
@@ -66,67 +58,13 @@ void mfpt_data(const Spec& spec, const std::string& dir, const DataOptions& opt)
   for (const double n : spec.numbers("mfpt.convergence_res")) conv.res.push_back(static_cast<int>(std::lround(n)));
   conv.markov = c.markov;
   meta["markov_convergence"] = study::mfpt::sidecar(study::mfpt::run(conv));
-
-  // Efficiency against robustness: the gait of least specific resistance (the gait optimiser,
-  // eq. (4) from this spec's reference, its default limits) beside this spec's gait at R = 0.5 m.
-  study::optimize::Config oc;
-  oc.model.params = spec.biped();
-  oc.model.ref = spec.reference();
-  oc.starts = spec.integer("mfpt.optimum_starts", 1);
-  oc.threads = opt.threads;
-  const study::optimize::Result best = study::optimize::run(oc);
-  const analysis::GaitPoint* o = optimum_of(best);
-  if (!o) throw std::runtime_error("mfpt: the optimiser found no feasible gait");
-  struct TradeoffGait {
-    std::string name;
-    ReferenceParams ref;
-    double mu;
-  };
-  const TradeoffGait gaits[] = {{"nominal", best.paper.ref, best.paper.descriptors.specific_resistance},
-                                {"optimal", o->ref, o->descriptors.specific_resistance}};
-  io::Dataset trade({"gait", "Am", "Tset", "delta", "mu", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi"});
-  nlohmann::json tmeta = nlohmann::json::array();
-  for (const TradeoffGait& g : gaits) {
-    study::mfpt::SweepConfig t = c;
-    t.model.params.R = oc.model.params.R;
-    t.model.ref = g.ref;
-    t.radii = {oc.model.params.R};
-    t.sigmas = spec.numbers("mfpt.tradeoff_sigmas");
-    t.with_markov = false;
-    const study::mfpt::Sweep ts = study::mfpt::run(t, opt.progress);
-    const io::Dataset rows = study::mfpt::to_dataset(ts);
-    for (std::size_t r = 0; r < rows.rows(); ++r)
-      trade.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),
-                     rows.cell(r, 1), rows.cell(r, 2), rows.cell(r, 3), rows.cell(r, 4), rows.cell(r, 5),
-                     rows.cell(r, 6), rows.cell(r, 7)});
-    tmeta.push_back({{"gait", g.name},
-                     {"Am", g.ref.Am},
-                     {"Tset", g.ref.Tset},
-                     {"delta", g.ref.delta},
-                     {"mu", g.mu},
-                     {"summary", study::mfpt::summary(ts)}});
-  }
-  nlohmann::json trade_meta = study::mfpt::sidecar(s);
-  trade_meta.erase("summary");  // the trade-off's gaits carry their own
-  trade_meta["study"] = "mfpt-tradeoff";
-  trade_meta["R"] = oc.model.params.R;
-  trade_meta["sigmas"] = spec.numbers("mfpt.tradeoff_sigmas");
-  trade_meta["gaits"] = tmeta;
-  trade_meta["optimiser"] = {{"starts", oc.starts},
-                             {"family", "eq4"},
-                             {"scuffing", "ends-step"},
-                             {"limits", "analysis::GaitLimits defaults (as paper/extra/optimize.toml)"}};
-  meta["tradeoff"] = tmeta;
-  // Whether the least-μ gait's MFPT lies below the nominal one's at every σ (the upper end of
-  // its 95 % interval below the nominal's lower end).
-  bool sooner = true;
-  const auto& nominal_rows = tmeta[0]["summary"]["rows"];
-  const auto& optimal_rows = tmeta[1]["summary"]["rows"];
-  for (std::size_t r = 0; r < nominal_rows.size(); ++r)
-    sooner = sooner && !optimal_rows[r]["hi"].is_null() &&
-             optimal_rows[r]["hi"].get<double>() < nominal_rows[r]["lo"].get<double>();
-  meta["tradeoff_summary"] = {{"least_mu_falls_sooner", sooner}};
-  io::write_dataset(dataset_path(dir, spec.id(), "_tradeoff"), trade, trade_meta);
+  // Efficiency against robustness at this spec's R.
+  const study::mfpt::TradeoffConfig tc{.sweep = c,
+                                       .sigmas = spec.numbers("mfpt.tradeoff_sigmas"),
+                                       .optimum_starts = spec.integer("mfpt.optimum_starts", 1)};
+  const study::mfpt::Tradeoff t = study::mfpt::tradeoff(tc, opt.progress);
+  meta.update(study::mfpt::summary(t));
+  io::write_dataset(dataset_path(dir, spec.id(), "_tradeoff"), study::mfpt::to_dataset(t), study::mfpt::sidecar(t));
   io::write_dataset(dataset_path(dir, spec.id()), study::mfpt::to_dataset(s), meta);
 }
 

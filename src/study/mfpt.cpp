@@ -10,6 +10,7 @@
 #include "analysis/parallel.hpp"
 #include "model/fields.hpp"
 #include "study/gsn.hpp"
+#include "study/optimize.hpp"
 #include "study/rough_ground.hpp"
 
 namespace kneewalk::study::mfpt {
@@ -257,8 +258,8 @@ nlohmann::json summary(const Sweep& s) {
           {"mfpt_decreases_with_sigma", s.mfpt_decreases_with_sigma}};
 }
 
-nlohmann::json sidecar(const Sweep& s) {
-  const SweepConfig& c = s.config;
+namespace {
+nlohmann::json sweep_config_json(const SweepConfig& c) {
   nlohmann::json j = rough_ground::model_json(c.model);
   j["study"] = "mfpt-sweep";
   j["radii"] = c.radii;
@@ -268,6 +269,12 @@ nlohmann::json sidecar(const Sweep& s) {
   j["seed"] = c.seed;
   if (c.with_markov)
     j["markov"] = {{"res", c.markov.res}, {"dims", c.markov.dims}, {"span", c.markov.span}, {"nodes", c.markov.nodes}};
+  return j;
+}
+}  // namespace
+
+nlohmann::json sidecar(const Sweep& s) {
+  nlohmann::json j = sweep_config_json(s.config);
   j["summary"] = summary(s);
   return j;
 }
@@ -302,6 +309,76 @@ nlohmann::json sidecar(const Convergence& c) {
                     {"lambda2", r.markov.lambda2},
                     {"seconds", r.seconds}});
   return {{"R", c.config.model.params.R}, {"sigma", c.config.sigma}, {"rows", rows}};
+}
+
+Tradeoff tradeoff(const TradeoffConfig& c, const Progress& progress) {
+  optimize::Config oc;
+  oc.model.params = c.sweep.model.params;
+  oc.model.ref = c.sweep.model.ref;
+  oc.starts = c.optimum_starts;
+  oc.threads = c.sweep.threads;
+  const optimize::Result best = optimize::run(oc);
+  const analysis::GaitPoint* o = optimize::optimum(best);
+  if (!o) throw std::runtime_error("mfpt: the optimiser found no feasible gait");
+  Tradeoff out{c, {}, true};
+  const std::pair<const char*, const analysis::GaitPoint*> gaits[] = {{"nominal", &best.paper}, {"optimal", o}};
+  for (const auto& [name, g] : gaits) {
+    SweepConfig t = c.sweep;
+    t.model.ref = g->ref;
+    t.radii = {c.sweep.model.params.R};
+    t.sigmas = c.sigmas;
+    t.with_markov = false;
+    out.gaits.push_back({name, g->ref, g->descriptors.specific_resistance, run(t, progress)});
+  }
+  const std::vector<SweepPoint>& nominal = out.gaits[0].sweep.points;
+  const std::vector<SweepPoint>& optimal = out.gaits[1].sweep.points;
+  for (std::size_t r = 0; r < nominal.size(); ++r)
+    out.least_mu_falls_sooner = out.least_mu_falls_sooner && std::isfinite(optimal[r].estimate.hi) &&
+                                optimal[r].estimate.hi < nominal[r].estimate.lo;
+  return out;
+}
+
+io::Dataset to_dataset(const Tradeoff& t) {
+  io::Dataset d({"gait", "Am", "Tset", "delta", "mu", "sigma", "walks", "falls", "capped", "mfpt", "lo", "hi"});
+  for (const TradeoffGait& g : t.gaits)
+    for (const SweepPoint& p : g.sweep.points) {
+      const MfptEstimate& e = p.estimate;
+      d.add_row({g.name, io::number(g.ref.Am), io::number(g.ref.Tset), io::number(g.ref.delta), io::number(g.mu),
+                 io::number(p.sigma), std::to_string(e.walks), std::to_string(e.falls), std::to_string(e.capped),
+                 io::number(e.mfpt), io::number(e.lo), io::number(e.hi)});
+    }
+  return d;
+}
+
+namespace {
+nlohmann::json gaits_json(const Tradeoff& t) {
+  nlohmann::json gaits = nlohmann::json::array();
+  for (const TradeoffGait& g : t.gaits)
+    gaits.push_back({{"gait", g.name},
+                     {"Am", g.ref.Am},
+                     {"Tset", g.ref.Tset},
+                     {"delta", g.ref.delta},
+                     {"mu", g.mu},
+                     {"summary", summary(g.sweep)}});
+  return gaits;
+}
+}  // namespace
+
+nlohmann::json sidecar(const Tradeoff& t) {
+  nlohmann::json j = sweep_config_json(t.config.sweep);
+  j["study"] = "mfpt-tradeoff";
+  j["R"] = t.config.sweep.model.params.R;
+  j["sigmas"] = t.config.sigmas;
+  j["gaits"] = gaits_json(t);
+  j["optimiser"] = {{"starts", t.config.optimum_starts},
+                    {"family", "eq4"},
+                    {"scuffing", "ends-step"},
+                    {"limits", "analysis::GaitLimits defaults (as paper/extra/optimize.toml)"}};
+  return j;
+}
+
+nlohmann::json summary(const Tradeoff& t) {
+  return {{"tradeoff", gaits_json(t)}, {"tradeoff_summary", {{"least_mu_falls_sooner", t.least_mu_falls_sooner}}}};
 }
 
 }  // namespace kneewalk::study::mfpt

@@ -3,7 +3,8 @@
 // kneewalk-mpi-mfpt, Python's mfpt() and mfpt_markov(), paper/extra/mfpt.toml): by Monte Carlo,
 // sharded like the basin (walk i of a run always draws the same heights, so shards merge back
 // into the run byte for byte); its sweep over σ and the foot radius beside the Markov chain's
-// estimate; and the chain's mesh refinement.
+// estimate; the chain's mesh refinement; and efficiency against robustness, the MFPT of the
+// gait of least specific resistance beside the nominal gait's.
 //
 //   kneewalk::study::mfpt::Config c;
 //   c.sigma = 0.002;
@@ -19,6 +20,7 @@
 #include "analysis/sweep.hpp"
 #include "analysis/terrain.hpp"
 #include "io/dataset.hpp"
+#include "model/params.hpp"
 #include "sim/walker.hpp"
 #include "study/progress.hpp"
 
@@ -124,5 +126,39 @@ struct Convergence {
 Convergence run(const ConvergenceConfig& c, const Progress& progress = {});
 // {R, sigma, rows: per mesh {res, dims, states, from_gait, qsd = 1/(1 − λ2), lambda2, seconds}}.
 nlohmann::json sidecar(const Convergence& c);
+
+// --- efficiency against robustness ----------------------------------------------------------
+// The gait of least specific resistance (the gait optimiser: eq. (4) from the model's reference,
+// its default limits, scuffing ending a step) beside the model's own gait, each walked over σ at
+// the model's R by Monte Carlo.
+struct TradeoffConfig {
+  SweepConfig sweep;           // the σ sweep it sits beside: its model, walks, cap, seed, threads
+  std::vector<double> sigmas;  // [m]
+  int optimum_starts = 1;      // the optimiser's seeded starts
+};
+struct TradeoffGait {
+  std::string name;  // "nominal", "optimal"
+  ReferenceParams ref;
+  double mu = 0.0;  // its specific resistance
+  Sweep sweep;      // one radius, no chain
+};
+struct Tradeoff {
+  TradeoffConfig config;
+  std::vector<TradeoffGait> gaits;  // the nominal gait, then the optimal one
+  // The least-μ gait's MFPT below the nominal one's at every σ: the upper end of its 95 %
+  // interval below the nominal's lower end.
+  bool least_mu_falls_sooner = false;
+};
+// Throws std::runtime_error when the optimiser finds no feasible gait or a gait is not stable.
+// An "mfpt" phase per (gait, σ); the optimiser draws none.
+Tradeoff tradeoff(const TradeoffConfig& c, const Progress& progress = {});
+// One row per (gait, σ): gait,Am,Tset,delta,mu,sigma,walks,falls,capped,mfpt,lo,hi
+io::Dataset to_dataset(const Tradeoff& t);
+// The settings of the σ sweep beside it (its model, grid, walks and chain), the trade-off's R,
+// σ, gaits (each with its summary) and optimiser.
+nlohmann::json sidecar(const Tradeoff& t);
+// What the σ sweep's sidecar carries of it: "tradeoff" (the gaits with their summaries) and
+// "tradeoff_summary" {least_mu_falls_sooner}.
+nlohmann::json summary(const Tradeoff& t);
 
 }  // namespace kneewalk::study::mfpt
