@@ -117,12 +117,12 @@ int orbit_period(const std::vector<Vec3>& points, double tol, int max_period) {
 }
 
 std::optional<PeriodicOrbit> find_orbit(const sim::Walker& w, const Vec3& guess, int period, sim::Outcome* failure) {
-  const sim::Walker precise = newton_walker(w);
+  const sim::SimOptions precise = newton_options(w);
   sim::Outcome last = sim::Outcome::Walked;
   auto PJ = [&](const Vec3& x) -> std::optional<MapValue<3>> {
     MapValue<3> out{x, Eigen::Matrix3d::Identity()};
     for (int k = 0; k < period; ++k) {
-      const MapSensitivity m = poincare_map_with_sensitivity(precise, out.value, false);
+      const MapSensitivity m = poincare_map_with_sensitivity(w, precise, out.value, false);
       if (!m.map.next) {
         last = m.map.step.outcome;
         return std::nullopt;
@@ -143,7 +143,7 @@ std::optional<PeriodicOrbit> find_orbit(const sim::Walker& w, const Vec3& guess,
   Vec3 x = fp.x;
   for (int k = 0; k < period; ++k) {
     orb.points.push_back(x);
-    x = *poincare_map(precise, x).next;
+    x = *poincare_map(w, precise, x).next;
   }
   return orb;
 }

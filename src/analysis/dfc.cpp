@@ -83,13 +83,18 @@ Mat6 augmented_jacobian(const Eigen::Matrix3d& Ps, const Vec3& PA, const Control
 }
 
 std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, const Control& c, const Vec6& z) {
+  return controlled_map_with_jacobian(w, w.options(), c, z);
+}
+
+std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, const sim::SimOptions& opt,
+                                                        const Control& c, const Vec6& z) {
   const Vec3 s = z.head<3>(), s_prev = z.tail<3>();
   const double Am = controlled_amplitude(w.reference().Am, c, s, s_prev);
   Control active = c;
   if (std::abs(raw_change(c, s, s_prev)) > c.max_change) active.gain = 0.0;  // saturated: A_m,k constant
   // ∂P/∂A_m only when the control acts: the step without parameter columns is cheaper.
   const bool acts = active.gain != 0.0;
-  const MapSensitivity m = poincare_map_with_sensitivity(with_amplitude(w, Am), s, acts);
+  const MapSensitivity m = poincare_map_with_sensitivity(with_amplitude(w, Am), opt, s, acts);
   if (!m.map.next) return std::nullopt;
   const Eigen::Matrix3d Ps = m.d.next.leftCols<3>();
   const Vec3 PA = acts ? Vec3(m.d.next.col(3)) : Vec3::Zero();
@@ -97,7 +102,7 @@ std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, co
 }
 
 std::optional<Linearisation> linearise(const sim::Walker& w, const Vec3& x) {
-  const MapSensitivity m = poincare_map_with_sensitivity(newton_walker(w), x, true);
+  const MapSensitivity m = poincare_map_with_sensitivity(w, newton_options(w), x, true);
   if (!m.map.next) return std::nullopt;
   return Linearisation{m.d.next.leftCols<3>(), m.d.next.col(3)};
 }
@@ -154,8 +159,8 @@ ControlledWalk controlled_walk(const sim::Walker& w, const Control& c, const Vec
 
 FixedPoint<6> find_controlled_gait(const sim::Walker& w, const Control& c, const Vec3& guess,
                                    const NewtonOptions& opt) {
-  const sim::Walker precise = newton_walker(w);
-  auto PJ = [&](const Vec6& z) { return controlled_map_with_jacobian(precise, c, z); };
+  const sim::SimOptions precise = newton_options(w);
+  auto PJ = [&](const Vec6& z) { return controlled_map_with_jacobian(w, precise, c, z); };
   return newton_fixed_point_exact<6>(PJ, join(guess, guess), opt);
 }
 

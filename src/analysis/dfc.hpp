@@ -74,6 +74,9 @@ Mat6 augmented_jacobian(const Eigen::Matrix3d& Ps, const Vec3& PA, const Control
 // The controlled map with its exact Jacobian (Walker::step_with_sensitivity; the clamp, when
 // active, removes the control's column). nullopt when the step fails.
 std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, const Control& c, const Vec6& z);
+// The same integrated with `opt` instead of the walker's own options (sim::Walker::step).
+std::optional<MapValue<6>> controlled_map_with_jacobian(const sim::Walker& w, const sim::SimOptions& opt,
+                                                        const Control& c, const Vec6& z);
 
 // The uncontrolled map's linearisation at a fixed point, from which every gain's multipliers
 // follow by linear algebra alone.

@@ -6,15 +6,24 @@
 namespace kneewalk::analysis {
 
 MapStep poincare_map(const sim::Walker& w, const Vec3& section_state) {
+  return poincare_map(w, w.options(), section_state);
+}
+
+MapStep poincare_map(const sim::Walker& w, const sim::SimOptions& opt, const Vec3& section_state) {
   MapStep m;
-  m.step = w.step(sim::from_section(section_state));
+  m.step = w.step(opt, sim::from_section(section_state));
   if (m.step.outcome == sim::Outcome::Walked) m.next = sim::to_section(m.step.next);
   return m;
 }
 
 MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state, bool parameters) {
+  return poincare_map_with_sensitivity(w, w.options(), section_state, parameters);
+}
+
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const sim::SimOptions& opt,
+                                             const Vec3& section_state, bool parameters) {
   MapSensitivity m;
-  m.map.step = w.step_with_sensitivity(section_state, parameters, m.d);
+  m.map.step = w.step_with_sensitivity(opt, section_state, parameters, m.d);
   if (m.map.step.outcome == sim::Outcome::Walked) m.map.next = sim::to_section(m.map.step.next);
   return m;
 }
@@ -34,18 +43,18 @@ GaitDescriptors describe(const BipedParams& p, const sim::StepResult& s) {
   return d;
 }
 
-sim::Walker newton_walker(const sim::Walker& w, bool measure_work) {
+sim::SimOptions newton_options(const sim::Walker& w, bool measure_work) {
   sim::SimOptions o = w.options();
   o.tol.abs = o.tol.rel = kNewtonTolerance;
   o.measure_work = measure_work;
-  return w.with_options(o);
+  return o;
 }
 
 GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOptions& opt) {
   GaitFixedPoint g;
-  const sim::Walker precise = newton_walker(w);
-  auto PJ = [&precise](const Vec3& x) -> std::optional<MapValue<3>> {
-    const MapSensitivity m = poincare_map_with_sensitivity(precise, x, false);
+  const sim::SimOptions precise = newton_options(w);
+  auto PJ = [&w, &precise](const Vec3& x) -> std::optional<MapValue<3>> {
+    const MapSensitivity m = poincare_map_with_sensitivity(w, precise, x, false);
     if (!m.map.next) return std::nullopt;
     return MapValue<3>{*m.map.next, m.d.next};
   };
@@ -57,16 +66,16 @@ GaitFixedPoint find_gait(const sim::Walker& w, const Vec3& guess, const NewtonOp
   }
   g.fp = newton_fixed_point_exact<3>(PJ, guess, opt);
   if (!g.fp.converged) {
-    g.failure = poincare_map(precise, g.fp.x).step.outcome;
+    g.failure = poincare_map(w, precise, g.fp.x).step.outcome;
     return g;
   }
-  g.step = newton_walker(w, true).step(sim::from_section(g.fp.x));
+  g.step = w.step(newton_options(w, true), sim::from_section(g.fp.x));
   return g;
 }
 
 std::optional<GaitSensitivities> gait_sensitivities(const sim::Walker& w, const GaitFixedPoint& g) {
   if (!g.fp.converged) return std::nullopt;
-  const MapSensitivity m = poincare_map_with_sensitivity(newton_walker(w, true), g.fp.x, true);
+  const MapSensitivity m = poincare_map_with_sensitivity(w, newton_options(w, true), g.fp.x, true);
   if (!m.map.next) return std::nullopt;
   const sim::StepSensitivity& d = m.d;
   const Eigen::Matrix3d Ps = d.next.leftCols<3>(), Pp = d.next.rightCols<3>();

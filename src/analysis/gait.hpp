@@ -15,6 +15,8 @@ struct MapStep {
   std::optional<Vec3> next;  // set when the step was walked
 };
 MapStep poincare_map(const sim::Walker& w, const Vec3& section_state);
+// The map integrated with `opt` instead of the walker's own options (sim::Walker::step).
+MapStep poincare_map(const sim::Walker& w, const sim::SimOptions& opt, const Vec3& section_state);
 
 // The map with its exact derivatives (sim::Walker::step_with_sensitivity); `d` is filled when
 // the step was walked.
@@ -23,6 +25,8 @@ struct MapSensitivity {
   sim::StepSensitivity d;
 };
 MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const Vec3& section_state, bool parameters);
+MapSensitivity poincare_map_with_sensitivity(const sim::Walker& w, const sim::SimOptions& opt,
+                                             const Vec3& section_state, bool parameters);
 
 // The printed fixed point of Section 6.3 (A_m = 1.2, T_set = 0.8, δ = 0.2, Table I).
 inline Vec3 paper_fixed_point() { return {-0.2548, 1.0992, 0.9299}; }
@@ -48,9 +52,9 @@ struct GaitFixedPoint {
 // Integration tolerance of the maps inside Newton: tight, so that the fixed point is good to
 // Newton's residual (1e-11) and its exact Jacobian to ~1e-11.
 constexpr double kNewtonTolerance = 1e-12;
-// `w` integrating at kNewtonTolerance, the knee work measured only when asked (it is not part of
-// the map): the walker every Newton search and every exact Jacobian uses.
-sim::Walker newton_walker(const sim::Walker& w, bool measure_work = false);
+// `w`'s options integrating at kNewtonTolerance, the knee work measured only when asked (it is not
+// part of the map): the options every Newton search and every exact Jacobian passes to its maps.
+sim::SimOptions newton_options(const sim::Walker& w, bool measure_work = false);
 
 // Newton from `guess` on the exact Jacobian; when the map fails at the guess, the failing
 // outcome is reported. The multipliers are the eigenvalues of the exact Jacobian.

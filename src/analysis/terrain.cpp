@@ -20,8 +20,12 @@ Vec4 section_to_post_impact(const Vec3& s) { return {s[0], -s[0], s[1], s[2]}; }
 Indicators indicators(const sim::StepResult& s) { return {s.duration, s.hip_advance, s.hip_advance / s.duration}; }
 
 TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double behind) {
+  return terrain_map(w, w.options(), x, h, behind);
+}
+
+TerrainStep terrain_map(const sim::Walker& w, const sim::SimOptions& opt, const Vec4& x, double h, double behind) {
   TerrainStep out;
-  out.step = w.step(joint_from_post_impact(x), 0.0, 0.0, nullptr, sim::Ground{behind, h});
+  out.step = w.step(opt, joint_from_post_impact(x), 0.0, 0.0, nullptr, sim::Ground{behind, h});
   if (out.step.outcome == sim::Outcome::Walked) out.next = post_impact_state(out.step.next);
   return out;
 }
@@ -33,12 +37,11 @@ double ground_behind(const sim::Walker& w, const Vec4& x) { return clearance(w.m
 
 }  // namespace
 
-std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& walker, const Vec3& fixed_point,
-                                                          double eps) {
-  const sim::Walker w = newton_walker(walker);  // differences must resolve 1e-6 perturbations
+std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& w, const Vec3& fixed_point, double eps) {
+  const sim::SimOptions precise = newton_options(w);  // differences must resolve 1e-6 perturbations
   TerrainLinearisation lin;
   lin.x_star = section_to_post_impact(fixed_point);
-  const TerrainStep s0 = terrain_map(w, lin.x_star, 0.0, 0.0);
+  const TerrainStep s0 = terrain_map(w, precise, lin.x_star, 0.0, 0.0);
   if (!s0.next) return std::nullopt;
   lin.y_star = indicators(s0.step);
   // Central differences along the four state directions and h.
@@ -49,11 +52,11 @@ std::optional<TerrainLinearisation> linearise_terrain_map(const sim::Walker& wal
     if (j < 4) {
       Vec4 e = Vec4::Zero();
       e[j] = eps;
-      plus = terrain_map(w, lin.x_star + e, 0.0, ground_behind(w, lin.x_star + e));
-      minus = terrain_map(w, lin.x_star - e, 0.0, ground_behind(w, lin.x_star - e));
+      plus = terrain_map(w, precise, lin.x_star + e, 0.0, ground_behind(w, lin.x_star + e));
+      minus = terrain_map(w, precise, lin.x_star - e, 0.0, ground_behind(w, lin.x_star - e));
     } else {
-      plus = terrain_map(w, lin.x_star, eps, 0.0);
-      minus = terrain_map(w, lin.x_star, -eps, 0.0);
+      plus = terrain_map(w, precise, lin.x_star, eps, 0.0);
+      minus = terrain_map(w, precise, lin.x_star, -eps, 0.0);
     }
     if (!plus.next || !minus.next) return std::nullopt;
     dx.col(j) = (*plus.next - *minus.next) / (2.0 * eps);

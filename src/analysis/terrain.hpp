@@ -37,6 +37,8 @@ struct TerrainStep {
   std::optional<Vec4> next;  // when walked
 };
 TerrainStep terrain_map(const sim::Walker& w, const Vec4& x, double h, double behind);
+// The same integrated with `opt` instead of the walker's own options (sim::Walker::step).
+TerrainStep terrain_map(const sim::Walker& w, const sim::SimOptions& opt, const Vec4& x, double h, double behind);
 
 // Disturbance channels: the ground height h_k [m] and a horizontal hip-velocity kick v_k [m/s]
 // applied just after the heel strike (θ̇1 changes by v/(R + (l − R) cos θ1), the swing leg's

@@ -10,15 +10,25 @@ Walker::Walker(const BipedParams& p, const ReferenceParams& ref, const SimOption
 }
 
 StepResult Walker::step(const JointState& start, double x_foot, double t0, Sampler* sampler, Ground ground) const {
-  return kneed_step(system(ground), start, x_foot, t0, sampler);
+  return step(opt_, start, x_foot, t0, sampler, ground);
+}
+
+StepResult Walker::step(const SimOptions& opt, const JointState& start, double x_foot, double t0, Sampler* sampler,
+                        Ground ground) const {
+  return kneed_step(KneedSystem<>(model_, ref_, opt, nullptr, ground), start, x_foot, t0, sampler);
 }
 
 StepResult Walker::step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const {
+  return step_with_sensitivity(opt_, s, parameters, sens);
+}
+
+StepResult Walker::step_with_sensitivity(const SimOptions& opt, const Vec3& s, bool parameters,
+                                         StepSensitivity& sens) const {
   Sampler* const no_sampler = nullptr;
   if (parameters)
-    return kneed_step(KneedSystem<kSectionColumns + kParamColumns>(model_, ref_, opt_, &sens), from_section(s), 0.0,
-                      0.0, no_sampler);
-  return kneed_step(KneedSystem<kSectionColumns>(model_, ref_, opt_, &sens), from_section(s), 0.0, 0.0, no_sampler);
+    return kneed_step(KneedSystem<kSectionColumns + kParamColumns>(model_, ref_, opt, &sens), from_section(s), 0.0, 0.0,
+                      no_sampler);
+  return kneed_step(KneedSystem<kSectionColumns>(model_, ref_, opt, &sens), from_section(s), 0.0, 0.0, no_sampler);
 }
 
 WalkResult walk(const Walker& w, const JointState& start, int n, Sampler* sampler) {

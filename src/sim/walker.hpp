@@ -173,20 +173,18 @@ class Walker {
   // t0 is the global time of the step start, used for sampling; `ground` the step's terrain.
   StepResult step(const JointState& start, double x_foot = 0.0, double t0 = 0.0, Sampler* sampler = nullptr,
                   Ground ground = {}) const;
+  // The same step integrated with `opt` instead of the walker's own options (tolerances, the
+  // knee work measured or not): an analysis that needs tighter maps than walking asks at the call.
+  StepResult step(const SimOptions& opt, const JointState& start, double x_foot = 0.0, double t0 = 0.0,
+                  Sampler* sampler = nullptr, Ground ground = {}) const;
 
   // The same step from the section state s, with its exact derivatives with respect to s and,
   // when `parameters`, to (A_m, T_set, δ) (sim/variational.hpp); `sens` is filled when the step
   // was walked. The variational equations share the stepper's error control, so the step's
   // values agree with step()'s to the integration tolerance, not to the last bit.
   StepResult step_with_sensitivity(const Vec3& s, bool parameters, StepSensitivity& sens) const;
-
-  // The same walker integrating with other options (tolerances, the knee work measured or
-  // not): the model and reference as they are, nothing validated again.
-  Walker with_options(const SimOptions& opt) const {
-    Walker w = *this;
-    w.opt_ = opt;
-    return w;
-  }
+  // The same integrated with `opt` instead of the walker's own options, as step(opt, ...).
+  StepResult step_with_sensitivity(const SimOptions& opt, const Vec3& s, bool parameters, StepSensitivity& sens) const;
 
   const KneedBiped& model() const { return model_; }
   const BipedParams& params() const { return model_.params(); }

@@ -86,6 +86,41 @@ TEST(Walker, Deterministic) {
   EXPECT_EQ(a.duration, b.duration);
 }
 
+TEST(Walker, OptionsPassedPerCallIntegrateAsTheWalkersOwn) {
+  // A step at the walker's options and the same step with those options passed at the call
+  // are one computation: the same bits, with and without sensitivities.
+  SimOptions loose;
+  loose.tol.abs = loose.tol.rel = 1e-4;
+  loose.tol.max_dt = 0.2;  // the default 0.02 alone keeps a step accurate far below 1e-4
+  const Walker w(BipedParams{}, ReferenceParams{}, loose);
+  const StepResult own = w.step(from_section(kFixed)), passed = w.step(loose, from_section(kFixed));
+  ASSERT_EQ(own.outcome, Outcome::Walked);
+  EXPECT_EQ(own.next.th, passed.next.th);
+  EXPECT_EQ(own.next.dth, passed.next.dth);
+  EXPECT_EQ(own.duration, passed.duration);
+  EXPECT_EQ(own.knee_work, passed.knee_work);
+  StepSensitivity own_d, passed_d;
+  const StepResult own_s = w.step_with_sensitivity(kFixed, true, own_d);
+  const StepResult passed_s = w.step_with_sensitivity(loose, kFixed, true, passed_d);
+  EXPECT_EQ(own_s.next.dth, passed_s.next.dth);
+  EXPECT_EQ(own_d.next, passed_d.next);
+
+  // Tighter tolerances at the call integrate closer to a 1e-13 reference than the walker's own,
+  // and the walker's own options are left as they were.
+  SimOptions tight = loose, reference = loose;
+  tight.tol.abs = tight.tol.rel = 1e-10;
+  reference.tol.abs = reference.tol.rel = 1e-13;
+  const StepResult precise = w.step(tight, from_section(kFixed)), exact = w.step(reference, from_section(kFixed));
+  ASSERT_EQ(precise.outcome, Outcome::Walked);
+  ASSERT_EQ(exact.outcome, Outcome::Walked);
+  const double loose_error = (own.next.dth - exact.next.dth).cwiseAbs().maxCoeff();
+  const double tight_error = (precise.next.dth - exact.next.dth).cwiseAbs().maxCoeff();
+  EXPECT_NE(precise.next.dth, own.next.dth);
+  EXPECT_LT(tight_error, 1e-2 * loose_error);
+  EXPECT_EQ(w.options().tol.abs, 1e-4);
+  EXPECT_EQ(w.step(from_section(kFixed)).next.dth, own.next.dth);
+}
+
 TEST(Walker, OutcomeSteppedBackWhenStanceLegTurnsBack) {
   const Walker w(BipedParams{}, ReferenceParams{});
   EXPECT_EQ(w.step(from_section({-0.2548, 0.3, 0.9})).outcome, Outcome::SteppedBack);
