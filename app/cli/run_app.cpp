@@ -59,7 +59,7 @@ int run_app(CLI::App& app, int argc, char** argv) {
     std::cerr << "kneewalk: " << e.what() << "\n";
     return kExitUsage;
   } catch (const study::FieldError& e) {  // a config value a study refused, named by its flag
-    std::cerr << "kneewalk: " << flag_of(e.field) << " " << e.detail << "\n";
+    std::cerr << "kneewalk: " << e.worded(flag_of) << "\n";
     return kExitUsage;
   } catch (const std::invalid_argument& e) {  // ParameterError among them: an impossible value
     std::cerr << "kneewalk: " << e.what() << "\n";

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <regex>
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 
@@ -40,12 +39,7 @@ void run_gsn(const GsnArgs& a) {
   c.model = a.model;
   if (a.sigma > 0.0) c.check = {.sigma = a.sigma, .walks = a.walks, .steps = a.steps, .seed = a.seed};
   c.threads = a.threads;
-  study::gsn::Result r;
-  try {
-    r = study::gsn::run(c);
-  } catch (const std::invalid_argument& e) {  // the study's words, with this command's flags
-    throw std::invalid_argument(std::regex_replace(e.what(), std::regex(R"(--(steps|walks) )"), "--check-$1 "));
-  }
+  const study::gsn::Result r = study::gsn::run(c);
   const nlohmann::json j = study::gsn::sidecar(r);
   if (a.json) {
     emit(a.out, j.dump(2) + "\n");

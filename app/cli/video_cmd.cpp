@@ -127,7 +127,7 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
     if (telescopic) cfg.telescopic = figures::telescopic_config(figures::Spec::load(a.spec));
     result = animation::run(cfg);
   } catch (const study::FieldError& e) {
-    throw CLI::ValidationError(flag_of(e.field) + " " + e.detail);
+    throw CLI::ValidationError(e.worded(flag_of));
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + "; " + a.out + " not written");
   }

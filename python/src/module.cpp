@@ -286,7 +286,7 @@ or a gait search ends in a failed step, with the Outcome in its `outcome` attrib
     try {
       if (p) std::rethrow_exception(p);
     } catch (const study::FieldError& e) {
-      PyErr_SetString(PyExc_ValueError, (keyword_of(e.field) + " " + e.detail).c_str());
+      PyErr_SetString(PyExc_ValueError, e.worded(keyword_of).c_str());
     } catch (const WalkFailure& e) {
       // py::exception's own operator() only sets the error; calling the class makes an instance.
       py::object err = py::handle(walk_error.ptr())(e.what());

@@ -74,3 +74,13 @@ def test_a_field_the_study_refuses_is_named_by_its_keyword():
     # The study names its config field "to"; Python's keyword for it is stop.
     with pytest.raises(ValueError, match=r"^stop = 0\.4 is below from = 0\.5$"):
         kw.speed_radius(0.5, 0.4, 0.01)
+
+
+def test_the_rough_ground_studies_name_their_keywords():
+    # The studies word their refusals with config fields, which Python names by its keywords.
+    with pytest.raises(ValueError, match=r"^variance check: check_steps 50: must exceed the 100-step burn-in$"):
+        kw.gsn(check_sigma=0.001, check_steps=50)
+    with pytest.raises(ValueError, match=r"^variance check: check_walks 1000000 x check_steps 10000000 = 1e\+13 steps"):
+        kw.gsn(check_sigma=0.01, check_walks=1_000_000, check_steps=10_000_000)
+    with pytest.raises(ValueError, match=r"^walks 1000000000: about 200 GB of walk records"):
+        kw.mfpt(0.01, walks=1_000_000_000)

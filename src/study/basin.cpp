@@ -26,9 +26,10 @@ std::vector<BasinGrid> grids(const Config& c, const Vec3& fp) {
   }
   // Each slice is within the limit on its own; their rows are held together.
   if (points > kMaxBasinPoints)
-    throw ParameterError("basin: " + std::to_string(g.size()) + " slices at --res " +
-                         std::to_string(c.res.value_or(kDefaultSliceRes)) + " hold " + format_number(points) +
-                         " points, over the limit of " + format_number(kMaxBasinPoints) + "; lower --res");
+    throw FieldError({"basin: " + std::to_string(g.size()) + " slices at ", "res",
+                      " " + std::to_string(c.res.value_or(kDefaultSliceRes)) + " hold " + format_number(points) +
+                          " points, over the limit of " + format_number(kMaxBasinPoints) + "; lower ",
+                      "res", ""});
   return g;
 }
 

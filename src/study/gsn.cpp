@@ -7,6 +7,7 @@
 
 #include "analysis/parallel.hpp"
 #include "model/fields.hpp"
+#include "study/field_error.hpp"
 #include "study/rough_ground.hpp"
 
 namespace kneewalk::study::gsn {
@@ -30,16 +31,19 @@ constexpr double kBytesPerCheckStep = 2 * sizeof(Indicators) + sizeof(double), k
 // (the slowest multiplier, below 0.9 for these gaits, leaves 0.9^100 ≈ 3e-5 of the start).
 constexpr int kBurnIn = 100;
 
+// The check's fields as Config names them: check_walks and check_steps (`check.walks`, `check.steps`).
 void check_size(const CheckConfig& c) {
-  if (c.walks < 2) throw std::invalid_argument("variance check: walks " + std::to_string(c.walks) + ": at least 2");
+  if (c.walks < 2)
+    throw FieldError({"variance check: ", "check_walks", " " + std::to_string(c.walks) + ": at least 2"});
   if (c.steps <= kBurnIn)
-    throw std::invalid_argument("variance check: --steps " + std::to_string(c.steps) + ": must exceed the " +
-                                std::to_string(kBurnIn) + "-step burn-in");
+    throw FieldError(
+        {"variance check: ", "check_steps",
+         " " + std::to_string(c.steps) + ": must exceed the " + std::to_string(kBurnIn) + "-step burn-in"});
   if (const double total = double(c.walks) * c.steps; total > kMaxCheckSteps)
-    throw ParameterError("variance check: --walks " + std::to_string(c.walks) + " x --steps " +
-                         std::to_string(c.steps) + " = " + format_number(total) + " steps (about " +
-                         format_number(total * kBytesPerCheckStep / 1e9) + " GB), over the limit of " +
-                         format_number(kMaxCheckSteps) + "; give fewer walks or steps");
+    throw FieldError({"variance check: ", "check_walks", " " + std::to_string(c.walks) + " x ", "check_steps",
+                      " " + std::to_string(c.steps) + " = " + format_number(total) + " steps (about " +
+                          format_number(total * kBytesPerCheckStep / 1e9) + " GB), over the limit of " +
+                          format_number(kMaxCheckSteps) + "; give fewer walks or steps"});
 }
 
 // The check at `g`, the gait of `in` (its size checked before).

@@ -60,8 +60,8 @@ struct Result {
   std::optional<VarianceCheck> check;  // when config.check.sigma > 0
 };
 // Throws std::runtime_error when there is no stable gait or a walk of the check falls,
-// std::invalid_argument for a check of fewer than 2 walks or of steps within its 100-step
-// burn-in, ParameterError when walks × steps would pass a few GB.
+// FieldError (check_walks, check_steps) for a check of fewer than 2 walks, of steps within its
+// 100-step burn-in, or whose walks × steps would pass a few GB.
 Result run(const Config& c, const Progress& progress = {});
 // What `kneewalk gsn --json` prints: gsn_h, gsn_v, gain_h, gain_v, indicators, and
 // variance_check (sigma, walks, steps, seed, the variances and the ratios simulated / predicted

@@ -9,6 +9,7 @@
 
 #include "analysis/parallel.hpp"
 #include "model/fields.hpp"
+#include "study/field_error.hpp"
 #include "study/gsn.hpp"
 #include "study/rough_ground.hpp"
 
@@ -26,11 +27,10 @@ std::vector<std::string> columns() { return {"walk", "steps", "fell"}; }
 nlohmann::json null_if_infinite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 gsn::Gait gait_of(const Config& c) {
-  if (!(c.sigma > 0.0)) throw std::invalid_argument("--sigma " + io::number(c.sigma) + ": must be positive");
+  if (!(c.sigma > 0.0)) throw FieldError("sigma", io::number(c.sigma) + ": must be positive");
   if (c.walks > kMaxMfptWalks)
-    throw ParameterError("--walks " + std::to_string(c.walks) + ": about " +
-                         format_number(c.walks * kBytesPerWalk / 1e9) + " GB of walk records, over the limit of " +
-                         format_number(kMaxMfptWalks) + " walks");
+    throw FieldError("walks", std::to_string(c.walks) + ": about " + format_number(c.walks * kBytesPerWalk / 1e9) +
+                                  " GB of walk records, over the limit of " + format_number(kMaxMfptWalks) + " walks");
   const std::optional<gsn::Gait> g = gsn::terrain_gait(c.model, paper_fixed_point());
   if (!g) throw std::runtime_error("mfpt: no stable gait at these parameters");
   return *g;

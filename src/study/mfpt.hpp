@@ -41,8 +41,7 @@ struct Result {
   std::vector<analysis::FirstPassage> passages;  // passages[k]: walk walk[k]
   analysis::MfptEstimate estimate;               // of the shard's walks
 };
-// Throws std::invalid_argument for σ <= 0, ParameterError when the walks' records would pass a
-// few GB, std::runtime_error when there is no stable gait. One "mfpt" phase: a unit per walk.
+// Throws FieldError for σ <= 0 (sigma) or when the walks' records would pass a few GB (walks), std::runtime_error when there is no stable gait. One "mfpt" phase: a unit per walk.
 Result run(const Config& c, const Progress& progress = {});
 // The whole run (c.shard ignored) from all its walks in walk order, as run returns it for
 // shard {0, 1}: for drivers that gather the walks themselves (kneewalk-mpi-mfpt).

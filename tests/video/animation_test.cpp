@@ -124,7 +124,7 @@ TEST(AnimationStudy, AFrameLimitNamesBothFieldsForTheFrontEndToWord) {
     FAIL() << "no error for fps 0";
   } catch (const FieldError& e) {
     EXPECT_EQ(e.field, "fps");
-    EXPECT_EQ(e.detail, "0 must be positive");
+    EXPECT_STREQ(e.what(), "fps 0 must be positive");
   }
 }
 

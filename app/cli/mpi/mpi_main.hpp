@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/options.hpp"
+#include "study/field_error.hpp"
 
 namespace kneewalk::cli {
 
@@ -23,6 +24,9 @@ int mpi_main(const char* name, int argc, char** argv, Run run) {
   int rc = 0;
   try {
     rc = run(argc, argv, rank, size);
+  } catch (const study::FieldError& e) {  // a config value a study refused, named by its flag
+    if (rank == 0) std::cerr << name << ": " << e.worded(flag_of) << "\n";
+    rc = kExitUsage;
   } catch (const std::invalid_argument& e) {
     if (rank == 0) std::cerr << name << ": " << e.what() << "\n";
     rc = kExitUsage;
