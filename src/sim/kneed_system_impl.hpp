@@ -26,14 +26,25 @@ template <int K>
 using StateK = std::array<double, kRows*(1 + K)>;
 using State = StateK<0>;
 
-template <int K>
-double& phi(StateK<K>& y, int row, int col) {
-  return y[kRows * (1 + col) + row];
-}
-template <int K>
-double phi(const StateK<K>& y, int row, int col) {
-  return y[kRows * (1 + col) + row];
-}
+// The state by name: θ1, θ2 and their rates as stored, θ3 and θ̇3 as the knee reference makes
+// them, W, and Φ's entry at (row, column). A view over the integrator's array (const or not),
+// so that the step reads as the model's equations and nothing is copied.
+template <class Array>
+class KneedState {
+ public:
+  explicit KneedState(Array& y) : y_(y) {}
+  auto& theta1() const { return y_[kTheta1]; }
+  auto& theta2() const { return y_[kTheta2]; }
+  auto& dtheta1() const { return y_[kDtheta1]; }
+  auto& dtheta2() const { return y_[kDtheta2]; }
+  auto& work() const { return y_[kWork]; }
+  double theta3(const KneeReference& f) const { return y_[kTheta2] + f.f; }
+  double dtheta3(const KneeReference& f) const { return y_[kDtheta2] + f.df; }
+  auto& phi(int row, int col) const { return y_[kRows * (1 + col) + row]; }
+
+ private:
+  Array& y_;
+};
 
 // The reference, its parameter derivatives seeded in columns [3, 6) when there are 6 columns.
 template <int K>
@@ -51,11 +62,13 @@ struct Flow {
   bool measure_work;
   // The right-hand side (K = 0) from the reference at t and the trig of (θ1, θ2, θ2 + f).
   void with_trig(const State& y, State& dy, const KneeReference& f, const AngleTrig& tr) const {
-    const ConstrainedMotion m = constrained_motion_t(model, tr, y[kDtheta1], y[kDtheta2], f);
-    dy = {y[kDtheta1], y[kDtheta2], m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
+    const KneedState s(y);
+    const ConstrainedMotion m = constrained_motion_t(model, tr, s.dtheta1(), s.dtheta2(), f);
+    dy = {s.dtheta1(), s.dtheta2(), m.ddth1, m.ddth2, measure_work ? std::abs(m.u * f.df) : 0.0};
   }
   void with_reference(const State& y, State& dy, const KneeReference& f) const {
-    const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f};
+    const KneedState s(y);
+    const double th[3] = {s.theta1(), s.theta2(), s.theta3(f)};
     with_trig(y, dy, f, AngleTrig(th));
   }
   void operator()(const StateK<K>& y, StateK<K>& dy, double t) const {
@@ -64,10 +77,12 @@ struct Flow {
     } else {
       // Variational equations: the same right-hand side in dual numbers seeded with Φ's rows.
       using A = Ad<K>;
+      const KneedState s(y);
+      const KneedState ds(dy);
       A x[4];
       for (int r = 0; r < 4; ++r) {
         typename A::DerType d;
-        for (int k = 0; k < K; ++k) d[k] = phi<K>(y, r, k);
+        for (int k = 0; k < K; ++k) d[k] = s.phi(r, k);
         x[r] = A(y[r], d);
       }
       const KneeReferenceT<A> f = reference_ad<K>(ref, t);
@@ -76,17 +91,17 @@ struct Flow {
       // d|P| = sign(P) dP; the kinks of |P| are isolated in time, so W stays differentiable.
       const double v = power.value();
       const double sign = !measure_work ? 0.0 : v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0;
-      dy[kTheta1] = y[kDtheta1];
-      dy[kTheta2] = y[kDtheta2];
-      dy[kDtheta1] = m.ddth1.value();
-      dy[kDtheta2] = m.ddth2.value();
-      dy[kWork] = sign * v;
+      ds.theta1() = s.dtheta1();
+      ds.theta2() = s.dtheta2();
+      ds.dtheta1() = m.ddth1.value();
+      ds.dtheta2() = m.ddth2.value();
+      ds.work() = sign * v;
       for (int k = 0; k < K; ++k) {
-        phi<K>(dy, kTheta1, k) = phi<K>(y, kDtheta1, k);
-        phi<K>(dy, kTheta2, k) = phi<K>(y, kDtheta2, k);
-        phi<K>(dy, kDtheta1, k) = m.ddth1.derivatives()[k];
-        phi<K>(dy, kDtheta2, k) = m.ddth2.derivatives()[k];
-        phi<K>(dy, kWork, k) = sign * power.derivatives()[k];
+        ds.phi(kTheta1, k) = s.phi(kDtheta1, k);
+        ds.phi(kTheta2, k) = s.phi(kDtheta2, k);
+        ds.phi(kDtheta1, k) = m.ddth1.derivatives()[k];
+        ds.phi(kDtheta2, k) = m.ddth2.derivatives()[k];
+        ds.phi(kWork, k) = sign * power.derivatives()[k];
       }
     }
   }
@@ -94,8 +109,9 @@ struct Flow {
 
 template <class StateT>
 JointState joint_state(const ReferenceParams& ref, const StateT& y, double t) {
+  const KneedState s(y);
   const KneeReference f = knee_reference(ref, t);
-  return {full_angles(y[kTheta1], y[kTheta2], f.f), {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df}};
+  return {full_angles(s.theta1(), s.theta2(), f.f), {s.dtheta1(), s.dtheta2(), s.dtheta3(f)}};
 }
 
 // The step's sensitivity at an event: its quantities as functions of (θ1, θ2, θ̇1, θ̇2, t, A_m,
@@ -122,7 +138,7 @@ struct EventSensitivity {
     dth[1] = x[3];
     dth[2] = x[3] + f.df;
     for (int r = 0; r < kRows; ++r)
-      for (int k = 0; k < K; ++k) phi(r, k) = kneed_detail::phi<K>(y, r, k);
+      for (int k = 0; k < K; ++k) phi(r, k) = KneedState(y).phi(r, k);
     State y0, dy0;
     std::copy_n(y.begin(), kRows, y0.begin());
     Flow<0>{flow.model, flow.ref, flow.measure_work}(y0, dy0, t);
@@ -163,7 +179,8 @@ void KneedSystem<K>::time_parts(const double* t, TimePart* out, std::size_t n) c
 template <int K>
 void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, const Anchor& from) const
     requires(K == 0) {
-  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f};
+  const KneedState s(y);
+  const double th[3] = {s.theta1(), s.theta2(), s.theta3(f)};
   AngleTrig tr;
   if (!trig_near(from.th, from.tr, th, tr)) tr = AngleTrig(th);
   Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, tr);
@@ -172,7 +189,8 @@ void KneedSystem<K>::flow(const State& y, State& dy, double, const TimePart& f, 
 template <int K>
 void KneedSystem<K>::anchor_flow(const State& y, State& dy, double, const TimePart& f, Anchor& at) const
     requires(K == 0) {
-  at = {{y[kTheta1], y[kTheta2], y[kTheta2] + f.f}, {}};
+  const KneedState s(y);
+  at = {{s.theta1(), s.theta2(), s.theta3(f)}, {}};
   at.tr = AngleTrig(at.th);
   Flow<0>{model_, ref_, opt_.measure_work}.with_trig(y, dy, f, at.tr);
 }
@@ -197,33 +215,34 @@ double KneedSystem<K>::touchdown(const AngleTrig& tr) const {
 
 template <int K>
 std::array<double, KneedSystem<K>::witness_specs.size()> KneedSystem<K>::witnesses(double t, const State& y) const {
+  const KneedState s(y);
   // One sine and cosine per angle for all six (each witness alone is the same expression).
   const KneeReference f = knee_reference(ref_, t);
-  const double th[3] = {y[kTheta1], y[kTheta2], y[kTheta2] + f.f},
-               dth[3] = {y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df};
+  const double th[3] = {s.theta1(), s.theta2(), s.theta3(f)}, dth[3] = {s.dtheta1(), s.dtheta2(), s.dtheta3(f)};
   const AngleTrig tr(th);
   return {touchdown(tr),
           swing_foot_lead(model_, tr),
-          y[kDtheta1],
-          std::numbers::pi / 2 - std::abs(y[kTheta1]),
+          s.dtheta1(),
+          std::numbers::pi / 2 - std::abs(s.theta1()),
           clearance_rate(model_, tr, dth),
-          constrained_motion_t(model_, tr, y[kDtheta1], y[kDtheta2], f).ddth1};
+          constrained_motion_t(model_, tr, s.dtheta1(), s.dtheta2(), f).ddth1};
 }
 
 template <int K>
 double KneedSystem<K>::witness(std::size_t which, double t, const State& y) const {
+  const KneedState s(y);
   switch (which) {
-    case kTurnBack: return y[kDtheta1];
-    case kFall: return std::numbers::pi / 2 - std::abs(y[kTheta1]);
+    case kTurnBack: return s.dtheta1();
+    case kFall: return std::numbers::pi / 2 - std::abs(s.theta1());
     default: break;
   }
   const KneeReference f = knee_reference(ref_, t);
-  const Vec3 th = full_angles(y[kTheta1], y[kTheta2], f.f);
+  const Vec3 th = full_angles(s.theta1(), s.theta2(), f.f);
   switch (which) {
     case kTouchdown: return touchdown(th);
     case kPassing: return swing_foot_lead(model_, th);
-    case kDip: return clearance_rate(model_, th, Vec3{y[kDtheta1], y[kDtheta2], y[kDtheta2] + f.df});
-    default: return constrained_motion(model_, y[kTheta1], y[kTheta2], y[kDtheta1], y[kDtheta2], f).ddth1;
+    case kDip: return clearance_rate(model_, th, Vec3{s.dtheta1(), s.dtheta2(), s.dtheta3(f)});
+    default: return constrained_motion(model_, s.theta1(), s.theta2(), s.dtheta1(), s.dtheta2(), f).ddth1;
   }
 }
 
@@ -301,6 +320,7 @@ Vec3 KneedSystem<K>::knee_lock(const JointState& before) const {
 
 template <int K>
 void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
+  const KneedState s(y);
   if (t != ref_.Tset) return;
   // The reference arrives with zero relative velocity, so the lock is the identity up to
   // rounding; the loss is recorded to show it. Φ passes through it (variational.hpp).
@@ -320,12 +340,11 @@ void KneedSystem<K>::at_break(double t, State& y, Record& rec) const {
       locked[kDtheta1] = after[0];
       locked[kDtheta2] = after[1];
       plain.with_reference(locked, rate_after, KneeReference{});
-      for (int r = 0; r < kRows; ++r)
-        kneed_detail::phi<K>(y, r, kneed_detail::kOnTset) += rate_before[r] - rate_after[r];
+      for (int r = 0; r < kRows; ++r) s.phi(r, kneed_detail::kOnTset) += rate_before[r] - rate_after[r];
     }
   }
-  y[kDtheta1] = after[0];
-  y[kDtheta2] = after[1];
+  s.dtheta1() = after[0];
+  s.dtheta2() = after[1];
 }
 
 template <int K>
@@ -363,16 +382,17 @@ bool KneedSystem<K>::refuse(const JointState& start, Record& rec) const {
 template <int K>
 typename KneedSystem<K>::State KneedSystem<K>::initial_state(const JointState& start) const {
   State y0{};
-  y0[kTheta1] = start.th[0];
-  y0[kTheta2] = start.th[1];
-  y0[kDtheta1] = start.dth[0];
-  y0[kDtheta2] = start.dth[1];
+  const KneedState s0(y0);
+  s0.theta1() = start.th[0];
+  s0.theta2() = start.th[1];
+  s0.dtheta1() = start.dth[0];
+  s0.dtheta2() = start.dth[1];
   if constexpr (K > 0) {
     // Φ(0) = ∂x0/∂s on the section, where θ2 = −θ1.
-    phi<K>(y0, kTheta1, kOnTheta1) = 1.0;
-    phi<K>(y0, kTheta2, kOnTheta1) = -1.0;
-    phi<K>(y0, kDtheta1, kOnDtheta1) = 1.0;
-    phi<K>(y0, kDtheta2, kOnDtheta2) = 1.0;
+    s0.phi(kTheta1, kOnTheta1) = 1.0;
+    s0.phi(kTheta2, kOnTheta1) = -1.0;
+    s0.phi(kDtheta1, kOnDtheta1) = 1.0;
+    s0.phi(kDtheta2, kOnDtheta2) = 1.0;
   }
   return y0;
 }
@@ -393,7 +413,7 @@ Sample KneedSystem<K>::sample(double t, const State& s, double x_foot) const {
 template <int K>
 void KneedSystem<K>::close(const JointState& start, double x_foot, const SegmentEnd<State>& end, Record& rec) const {
   StepResult& r = rec.step;
-  r.knee_work = end.y[kWork];
+  r.knee_work = KneedState(end.y).work();
   r.before_impact = joint_state(end.t, end.y);
   if (!std::isfinite(r.min_clearance)) r.min_clearance = r.midswing_clearance.value_or(0.0);
   const Kinematics k0 = kinematics(model_, start.th, x_foot);
@@ -413,6 +433,7 @@ void KneedSystem<K>::land(double x_foot, const SegmentEnd<State>& end, Record& r
   if constexpr (K > 0) {
     const double t = end.t;
     const State& y = end.y;
+    const KneedState s(y);
     StepSensitivity* sens = sens_;
     const EventSensitivity<K> e(Flow<K>{model_, ref_, opt_.measure_work}, y, t);
     const Grad w = clearance_t(model_, e.th);
@@ -437,7 +458,7 @@ void KneedSystem<K>::land(double x_foot, const SegmentEnd<State>& end, Record& r
     const double L = p.l - p.R;
     Eigen::Matrix<double, 1, K> d_start = Eigen::Matrix<double, 1, K>::Zero();
     d_start[0] = p.R + L * std::cos(r.start.th[0]);  // the hip's x at the start moves with θ1(0)
-    sens->hip_advance = (p.R + L * std::cos(y[kTheta1])) * before.row(0) - d_start;
+    sens->hip_advance = (p.R + L * std::cos(s.theta1())) * before.row(0) - d_start;
     sens->midswing_clearance = rec.d_midswing;
     sens->min_clearance = rec.d_min;
     // Saltation matrix; the flow after the strike is the next step's at its time 0.
