@@ -1,6 +1,7 @@
 // `kneewalk optimize`: the knee reference of least specific resistance (study::optimize).
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "model/fields.hpp"
 #include "study/optimize.hpp"
 
 namespace kneewalk::cli {
@@ -110,6 +112,23 @@ void print_gait(std::FILE* f, const char* label, const analysis::GaitPoint& g, c
 
 void print_result(std::FILE* f, const OptimizeArgs& a, const study::optimize::Result& r);
 
+// "no feasible reference from 4 starts: the closest optimum (COBYLA, start 2) violates the torque
+// limit (constraint 0.31 > 0)": the limit to relax, or the starts to add. The constraint is the
+// summary's "constraints (<= 0)" value, its worst one.
+std::string why_infeasible(const OptimizeArgs& a, const study::optimize::Result& r) {
+  const std::string what =
+      "no feasible reference from " + std::to_string(a.config.starts) + (a.config.starts == 1 ? " start" : " starts");
+  const study::optimize::Run* closest = nullptr;
+  for (const study::optimize::Run& run : r.runs)
+    if (run.optimum.best && (!closest || run.optimum.max_violation < closest->optimum.max_violation)) closest = &run;
+  if (!closest) return what + ": no start has a gait";
+  const auto values = analysis::constraint_values(*closest->optimum.best, a.config.limits);
+  const auto worst = static_cast<std::size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  return what + ": the closest optimum (" + analysis::to_string(closest->solver) + ", start " +
+         std::to_string(closest->start) + ") violates the " + analysis::kConstraintNames[worst] +
+         " limit (constraint " + format_number(values[worst]) + " > 0)";
+}
+
 void run(OptimizeArgs a) {
   check_out(a.out, Output::Result, a.json);
   if (a.family == "spline") a.config.family = analysis::Family::Bezier;
@@ -121,8 +140,13 @@ void run(OptimizeArgs a) {
   std::optional<EvaluationCount> count;
   const study::optimize::Result r = study::optimize::run(a.config, a.quiet ? study::Progress{} : counted(count));
   count.reset();
-  if (a.json) return emit(a.out, study::optimize::sidecar(r).dump(2) + "\n");
-  emit(a.out, printed([&](std::FILE* f) { print_result(f, a, r); }));
+  if (a.json)
+    emit(a.out, study::optimize::sidecar(r).dump(2) + "\n");
+  else
+    emit(a.out, printed([&](std::FILE* f) { print_result(f, a, r); }));
+  // An infeasible run is still worth reading (its runs' violations say which limit bit), so its
+  // results are written first; the exit status says no reference met the limits.
+  if (r.slsqp.run < 0 && r.cobyla.run < 0) throw std::runtime_error(why_infeasible(a, r));
 }
 
 void print_result(std::FILE* f, const OptimizeArgs& a, const study::optimize::Result& r) {
@@ -182,7 +206,10 @@ void register_optimize(CLI::App& app) {
       ->check(in(ValueDomain::count(1, kMaxShape)))
       ->capture_default_str();
   add_seed(*cmd, a->config.seed);
-  cmd->add_option("--fix", a->fix, "hold these parameters (Am, Tset, delta) at their --am/--t-set/--delta values")
+  cmd->add_option("--fix", a->fix,
+                  "hold these parameters (Am, Tset, delta) at their --am/--t-set/--delta values: a comma list "
+                  "(--fix Tset,delta) or the flag repeated")
+      ->delimiter(',')
       ->check(CLI::IsMember({"Am", "Tset", "delta"}));
   cmd->add_option("--max-torque", a->config.limits.max_torque, "limit on peak |u_K| while the knee is driven [N m]")
       ->check(in(ValueDomain::positive()))

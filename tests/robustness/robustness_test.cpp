@@ -343,6 +343,32 @@ TEST(BoundedWork, AnAbruptFlexionEndsPromptlyWithItsOutcome) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
 }
 
+// A run that finds no reference within the limits fails, naming the limit its closest optimum
+// misses, after writing its results: which limit bit is worth reading.
+TEST(OptimizeCommand, NoFeasibleReferenceIsAFailureAfterItsResults) {
+  TempDir dir;
+  const std::string json = dir.file("opt.json");
+  const CommandRun r = kw("optimize --starts 1 --fix Am,Tset --max-torque 0.001 --json -q -o " + json);
+  expect_error(r, kFailure, "no feasible reference from 1 start: the closest optimum (");
+  EXPECT_NE(r.out.find("violates the torque limit (constraint "), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["free"], nlohmann::json({false, false, true}));
+  EXPECT_TRUE(j["best"]["SLSQP"].is_null() && j["best"]["COBYLA"].is_null()) << j["best"];
+  EXPECT_EQ(dir.entries().size(), 1u);
+}
+
+// --fix takes a comma list as well as the flag repeated, and refuses an unknown name in either.
+TEST(OptimizeCommand, FixTakesACommaListOrRepeatedFlags) {
+  TempDir dir;
+  const std::string list = dir.file("list.json"), repeated = dir.file("repeated.json");
+  ASSERT_EQ(kw("optimize --starts 1 --fix Tset,delta --json -q -o " + list).code, 0);
+  ASSERT_EQ(kw("optimize --starts 1 --fix Tset --fix delta --json -q -o " + repeated).code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(list))["free"], nlohmann::json({true, false, false}));
+  EXPECT_EQ(nlohmann::json::parse(slurp(list))["runs"], nlohmann::json::parse(slurp(repeated))["runs"]);
+  expect_error(kw("optimize --starts 1 --fix Tset,Tsett --json -q -o " + dir.file("bad.json")), kUsage, "Tsett");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad.json")));
+}
+
 TEST(BadFlag, RenderDpi) {
   TempDir dir;
   expect_error(kw("figure-render fig06 --data " + dir.path().string() + " --out " + dir.file("f") + " --dpi nan"),
