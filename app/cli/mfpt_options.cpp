@@ -30,13 +30,13 @@ void report_mfpt(const MfptArgs& a, const study::mfpt::Result& r, double secs) {
   if (!a.out.empty()) {
     if (!is_stdout(a.out)) ensure_parent(a.out);
     io::write_dataset(a.out, study::mfpt::to_dataset(r), study::mfpt::sidecar(r));
+    record_run_time(a.out, secs);
   }
   const auto& e = r.estimate;
   if (a.json) {
     nlohmann::json j = study::mfpt::estimate_json(e);
     j["sigma"] = a.config.sigma;
     j["cap"] = a.config.cap;
-    j["seconds"] = secs;
     io::write_stdout(j.dump(2) + "\n");
     return;
   }

@@ -144,6 +144,7 @@ void run(OptimizeArgs a) {
     emit(a.out, study::optimize::sidecar(r).dump(2) + "\n");
   else
     emit(a.out, printed([&](std::FILE* f) { print_result(f, a, r); }));
+  record_run_time(a.out, r.seconds);
   // An infeasible run is still worth reading (its runs' violations say which limit bit), so its
   // results are written first; the exit status says no reference met the limits.
   if (r.slsqp.run < 0 && r.cobyla.run < 0) throw std::runtime_error(why_infeasible(a, r));

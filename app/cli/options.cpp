@@ -7,6 +7,7 @@
 #include <new>
 #include <numbers>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
 #include "io/stdout.hpp"
@@ -46,6 +47,13 @@ void emit(const std::string& path, std::string_view text) {
     io::write_stdout(text);
   else
     io::write_file_atomic(path, text);
+}
+
+void record_run_time(const std::string& out, double seconds) {
+  if (out.empty() || is_stdout(out)) return;
+  std::filesystem::path timing(out);
+  timing.replace_extension(".timing.json");
+  io::write_file_atomic(timing.string(), nlohmann::json{{"run_s", seconds}}.dump() + "\n");
 }
 
 std::string printed(const std::function<void(std::FILE*)>& print) {

@@ -91,6 +91,10 @@ std::FILE* summary_stream(const std::string& data_out);
 void emit(const std::string& path, std::string_view text);
 // What `print` writes to its stream, as a string (for emit).
 std::string printed(const std::function<void(std::FILE*)>& print);
+// {"run_s": seconds} to PATH.timing.json beside the file `out` names (PATH: `out` without its
+// extension), as a figure stage's timing file: the results themselves carry no wall-clock time,
+// so two runs write the same bytes. Nothing for standard output or no output.
+void record_run_time(const std::string& out, double seconds);
 
 // Adds a flag per field of the model's tables (--am --t-set --delta, --m2 ... --gravity, the
 // paper's symbols --Am --Tset ... --R --l --g as silent aliases) and --scuffing.

@@ -80,7 +80,7 @@ void bind_optimize(py::module_& m) {
       "min_clearance, settle_margin: the limits (--min-speed ...); seed: the starts' random numbers;\n"
       "pareto: least speeds [m/s] of the front (--pareto); threads as -j.\n\n"
       "Returns StudyResult: to_dict() is the `optimize --json` object (family, limits, paper, runs, best,\n"
-      "agreement, pareto, seconds); `reference` is the ReferenceParams of the least-mu feasible optimum\n"
+      "agreement, pareto); `reference` is the ReferenceParams of the least-mu feasible optimum\n"
       "(SLSQP's, else COBYLA's; None when none is feasible) and `specific_resistance` its mu.");
 }
 

@@ -1,7 +1,6 @@
 // The gait on rough ground (study/gsn.hpp, study/mfpt.hpp), set up as `kneewalk gsn` and `kneewalk mfpt` set
 // it up: the gait sensitivity norm with its optional variance check, the mean first-passage time
 // by Monte Carlo, and its Markov-chain estimate as the mfpt figure stage computes it.
-#include <chrono>
 #include <optional>
 #include <nlohmann/json.hpp>
 
@@ -68,7 +67,6 @@ void bind_terrain(py::module_& m) {
       [](double sigma, const std::optional<BipedParams>& p, const std::optional<ReferenceParams>& r,
          const std::string& scuffing, double slope, int walks, int cap, std::uint64_t seed,
          const std::optional<std::string>& shard, int threads) {
-        const auto t0 = std::chrono::steady_clock::now();
         study::mfpt::Config c;
         c.model = walker_inputs(p, r, scuffing, slope);
         c.sigma = checked("sigma", sigma, {.lo = 0.0, .hi = 0.2, .lo_open = true});
@@ -86,7 +84,6 @@ void bind_terrain(py::module_& m) {
           j = study::mfpt::estimate_json(run->estimate);
           j["sigma"] = c.sigma;
           j["cap"] = c.cap;
-          j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         }
         const auto& e = run->estimate;
         StudyResult out{"mfpt",
@@ -106,7 +103,7 @@ void bind_terrain(py::module_& m) {
                    "i = I mod N. As `kneewalk mfpt --sigma S --walks N --cap C --seed K [--shard I/N]`.\n\n") +
        kTerrainModelDoc +
        "\n\nReturns StudyResult: to_dict() is the `mfpt --json` object (walks, falls, capped, steps, mfpt,\n"
-       "lo, hi, sigma, cap, seconds); tables['walks'] the `-o` dataset (walk, steps, fell); meta its sidecar.")
+       "lo, hi, sigma, cap); tables['walks'] the `-o` dataset (walk, steps, fell); meta its sidecar.")
           .c_str());
 
   m.def(
@@ -148,7 +145,7 @@ void bind_terrain(py::module_& m) {
        kTerrainModelDoc +
        "\n\nReturns StudyResult; to_dict(): res, dims, states, from_gait (expected steps to a fall from the\n"
        "gait, the Monte Carlo mfpt's counterpart), qsd (1/(1 - lambda2), from the quasi-stationary\n"
-       "distribution), lambda2, seconds, sigma.")
+       "distribution), lambda2, sigma.")
           .c_str());
 }
 

@@ -87,8 +87,7 @@ void optimize_data(const Spec& spec, const std::string& dir, const DataOptions& 
        {{"eq4", 100.0 * (mu0 - e->descriptors.specific_resistance) / mu0},
         {"spline", 100.0 * (mu0 - b->descriptors.specific_resistance) / mu0}}},
       {"limits_hold", chosen(eq4).verification.holds && chosen(bezier).verification.holds},
-      {"spline_at_or_below_eq4", b->descriptors.specific_resistance <= e->descriptors.specific_resistance},
-      {"seconds", eq4.seconds + bezier.seconds}};
+      {"spline_at_or_below_eq4", b->descriptors.specific_resistance <= e->descriptors.specific_resistance}};
   io::write_dataset(dataset_path(dir, spec.id()), profiles, meta);
 
   // The better optimum walked from its fixed point, sampled on the dense output (Fig. 10's columns).

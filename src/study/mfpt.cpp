@@ -1,7 +1,6 @@
 #include "study/mfpt.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -282,10 +281,7 @@ Convergence run(const ConvergenceConfig& c, const Progress& progress) {
   for (const int n : c.res) {
     MarkovOptions o = c.markov;
     o.res = n;
-    const auto t0 = std::chrono::steady_clock::now();
-    ConvergenceRow row{.res = n, .markov = markov_mfpt(w, g->lin, c.sigma, o), .seconds = 0.0};
-    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    out.rows.push_back(row);
+    out.rows.push_back({.res = n, .markov = markov_mfpt(w, g->lin, c.sigma, o)});
     if (advance) advance();
   }
   return out;
@@ -299,8 +295,7 @@ nlohmann::json sidecar(const Convergence& c) {
                     {"states", r.markov.states},
                     {"from_gait", r.markov.mfpt_from_gait},
                     {"qsd", r.markov.mfpt},
-                    {"lambda2", r.markov.lambda2},
-                    {"seconds", r.seconds}});
+                    {"lambda2", r.markov.lambda2}});
   return {{"R", c.config.model.params.R}, {"sigma", c.config.sigma}, {"rows", rows}};
 }
 

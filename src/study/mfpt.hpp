@@ -114,7 +114,6 @@ struct ConvergenceConfig {
 struct ConvergenceRow {
   int res = 0;
   analysis::MarkovResult markov;
-  double seconds = 0.0;  // the chain's wall-clock time
 };
 struct Convergence {
   ConvergenceConfig config;
@@ -122,7 +121,8 @@ struct Convergence {
 };
 // Throws std::runtime_error when there is no stable gait.
 Convergence run(const ConvergenceConfig& c, const Progress& progress = {});
-// {R, sigma, rows: per mesh {res, dims, states, from_gait, qsd = 1/(1 − λ2), lambda2, seconds}}.
+// {R, sigma, rows: per mesh {res, dims, states, from_gait, qsd = 1/(1 − λ2), lambda2}}: no
+// wall-clock time, so that two runs write the same bytes (the stage's own timing file has it).
 nlohmann::json sidecar(const Convergence& c);
 
 }  // namespace kneewalk::study::mfpt

@@ -244,7 +244,6 @@ nlohmann::json sidecar(const Result& r) {
     front.push_back(e);
   }
   j["pareto"] = front;
-  j["seconds"] = r.seconds;
   return j;
 }
 

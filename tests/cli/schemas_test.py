@@ -114,6 +114,8 @@ def main():
     sidecar("dataset-sidecar", "data/fig06.csv")
     with open(os.path.join(work, "data", "fig06.timing.json")) as f:
         check("timing", f.read(), "data/fig06.timing.json")
+    with open(os.path.join(work, "mfpt.timing.json")) as f:
+        check("timing", f.read(), "mfpt -o mfpt.csv: mfpt.timing.json")
     for f in failures:
         print("FAIL:", f)
     print("%d outputs validated against %d schemas" % (len(checked), len({n for _, n in checked})))

@@ -1,6 +1,6 @@
 // Any thread count gives the same bytes: every command that takes -j writes, at -j 1 and at -j 3,
-// the same datasets, sidecars and JSON. Only a run's wall-clock time may differ (optimize's
-// "seconds", a figure's timing file).
+// the same datasets, sidecars and JSON. Only a run's wall-clock time may differ (basin-ball's
+// "seconds", the timing files beside optimize's, mfpt's and a figure stage's outputs).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,8 +34,8 @@ std::string comparable(const fs::path& p) {
 }
 
 // Runs `args` (with OUT standing for the output folder) at -j 1 and -j 3 and compares every
-// file the two runs wrote.
-void expect_same_outputs(const std::string& args) {
+// file the two runs wrote but the timing files: byte for byte where `exact`, else as comparable.
+void expect_same_outputs(const std::string& args, bool exact = false) {
   TempDir dir;
   for (const char* j : {"1", "3"}) {
     const fs::path out = dir.path() / j;
@@ -50,7 +50,10 @@ void expect_same_outputs(const std::string& args) {
     if (!e.is_regular_file() || e.path().string().ends_with(".timing.json")) continue;
     const fs::path other = dir.path() / "3" / fs::relative(e.path(), dir.path() / "1");
     ASSERT_TRUE(fs::exists(other)) << other;
-    EXPECT_EQ(comparable(e.path()), comparable(other)) << args << ": " << e.path().filename();
+    if (exact)
+      EXPECT_EQ(bytes(e.path()), bytes(other)) << args << ": " << e.path().filename();
+    else
+      EXPECT_EQ(comparable(e.path()), comparable(other)) << args << ": " << e.path().filename();
     ++compared;
   }
   EXPECT_GT(compared, 0) << args;
@@ -63,12 +66,28 @@ TEST(ThreadCount, SweepBasinAndBallAreTheSameBytes) {
 }
 
 TEST(ThreadCount, RoughGroundStudiesAreTheSameBytes) {
-  expect_same_outputs("mfpt --sigma 0.01 --walks 24 --cap 150 -q -o OUT/mfpt.csv");
+  expect_same_outputs("mfpt --sigma 0.01 --walks 24 --cap 150 -q -o OUT/mfpt.csv", /*exact=*/true);
   expect_same_outputs("gsn --json --check-sigma 0.0005 --check-walks 6 -o OUT/gsn.json");
 }
 
+// The run's wall-clock time is in the timing file beside the output, never in the output.
+TEST(ThreadCount, OptimizeAndMfptTimeGoesBesideTheirOutput) {
+  TempDir dir;
+  for (const std::string& args : {"optimize --starts 1 --fix Tset --json -q -o " + (dir.path() / "opt.json").string(),
+                                  "mfpt --sigma 0.01 --walks 4 --cap 20 -q -o " + (dir.path() / "mfpt.csv").string()}) {
+    const auto r = kneewalk::testing::run_command(std::string(KNEEWALK_BIN) + " " + args);
+    ASSERT_EQ(r.code, 0) << args << "\n" << r.out;
+  }
+  for (const char* name : {"opt", "mfpt"}) {
+    const nlohmann::json t = nlohmann::json::parse(bytes(dir.path() / (std::string(name) + ".timing.json")));
+    EXPECT_EQ(t.size(), 1u) << t;
+    EXPECT_GE(t.at("run_s").get<double>(), 0.0) << t;
+  }
+  EXPECT_FALSE(nlohmann::json::parse(bytes(dir.path() / "opt.json")).contains("seconds"));
+}
+
 TEST(ThreadCount, OptimizeAndAFigureStageAreTheSameBytes) {
-  expect_same_outputs("optimize --starts 2 --fix Tset --json -q -o OUT/optimize.json");
+  expect_same_outputs("optimize --starts 2 --fix Tset --json -q -o OUT/optimize.json", /*exact=*/true);
   expect_same_outputs("figure-data orbit_delta --ci -q -o OUT");
 }
 

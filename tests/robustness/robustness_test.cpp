@@ -354,7 +354,9 @@ TEST(OptimizeCommand, NoFeasibleReferenceIsAFailureAfterItsResults) {
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_EQ(j["free"], nlohmann::json({false, false, true}));
   EXPECT_TRUE(j["best"]["SLSQP"].is_null() && j["best"]["COBYLA"].is_null()) << j["best"];
-  EXPECT_EQ(dir.entries().size(), 1u);
+  auto written = dir.entries();
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(written, (std::vector<std::string>{"opt.json", "opt.timing.json"}));
 }
 
 // --fix takes a comma list as well as the flag repeated, and refuses an unknown name in either.
