@@ -13,6 +13,7 @@
 #include "cli/options.hpp"
 #include "cli/paths.hpp"
 #include "compute/telescopic_config.hpp"
+#include "io/atomic_file.hpp"
 #include "io/progress.hpp"
 #include "study/animation.hpp"
 #include "video/walk_video.hpp"
@@ -101,6 +102,11 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
   check_out(a.data, Output::Dataset, false, "--keep-data");
   if (!a.poster.empty() && std::filesystem::path(a.poster).extension() != ".png")
     throw CLI::ValidationError("--poster " + a.poster + ": the poster frame is a .png file");
+  // A path that cannot be written (a directory, a missing folder) fails the run before any work,
+  // as on every command: the encoder's own check comes after the animation, and the poster's
+  // after the MP4 is in place.
+  for (const std::string* path : {&a.out, &a.data, &a.poster})
+    if (!path->empty() && !is_stdout(*path)) io::check_replaceable(*path);
   const Size size = parse_size(a.size);
   const bool pendulum = a.subject == "pendulum", telescopic = a.subject == "telescopic";
   if (pendulum && cmd.count("--steps"))

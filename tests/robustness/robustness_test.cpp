@@ -137,6 +137,54 @@ TEST(OutputPath, AMissingDirectorySaysWhy) {
   expect_error(kw("simulate --steps 1 -o /nonexistent-kneewalk/sim.csv"), kFailure, "No such file or directory");
 }
 
+// A path that cannot be written is a failure (1), not a usage error, on every command: "{dir}"
+// stands for an existing directory (named .png, so that --poster's extension passes), "{file}"
+// for an existing regular file where a folder is wanted, "{missing}" for a path in a folder that
+// does not exist, "{tmp}" for the test's folder. The directory and the file stay as they were.
+class UnwritablePath : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(UnwritablePath, IsAFailureNamingItAndLeavesItAlone) {
+  TempDir dir;
+  const auto [args, culprit] = GetParam();
+  std::filesystem::create_directory(dir.file("out.png"));
+  std::ofstream(dir.file("file")) << "kept\n";
+  std::string command = args, named = culprit;
+  for (std::string* text : {&command, &named})
+    for (const auto& [token, path] :
+         {std::pair{std::string("{dir}"), dir.file("out.png")}, std::pair{std::string("{file}"), dir.file("file")},
+          std::pair{std::string("{missing}"), dir.file("no/such")},
+          std::pair{std::string("{tmp}"), dir.path().string()}})
+      for (auto at = text->find(token); at != std::string::npos; at = text->find(token))
+        text->replace(at, token.size(), path);
+  expect_error(kw(command), kFailure, named);
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("out.png")));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.file("out.png")));
+  EXPECT_EQ(slurp(dir.file("file")), "kept\n");
+  auto left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"file", "out.png"}));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Commands, UnwritablePath,
+    ::testing::Values(
+        std::pair{"simulate --steps 1 -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"simulate --steps 1 -o {missing}/s.csv", "cannot write {missing}/s.csv"},
+        std::pair{"fixed-point -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"sweep --param Am --from 1.1 --to 1.2 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"basin a --res 2 --max-steps 3 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"basin-ball --directions 4 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"mfpt --sigma 0.01 --walks 2 --cap 10 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"optimize --starts 1 --fix Tset --json -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"gsn -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {missing}/v.mp4", "cannot write {missing}/v.mp4"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {tmp}/v.mp4 --poster {dir}",
+                  "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {tmp}/v.mp4 --keep-data {dir}",
+                  "cannot write {dir}: it is a directory"},
+        std::pair{"figure-data fig06 -q -o {file}", "{file}"}, std::pair{"report --out {file}", "{file}"}));
+
 // --- 5, 6. spec files --------------------------------------------------------------------
 struct SpecCase {
   const char *id, *from, *to, *names;
