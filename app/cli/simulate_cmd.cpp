@@ -52,7 +52,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--terrain-sigma", a->config.terrain_sigma,
                   "rough ground: step k lands h_k ~ N(0, S^2) above its stance level [m]")
       ->check(in(ValueDomain::between(0.0, 0.2)));
-  add_seed(*cmd, a->config.seed);
+  add_seed(*cmd, a->config.seed)->needs("--terrain-sigma");  // the terrain's heights, nothing else
   add_dfc_options(*cmd, a->dfc);
   add_dataset_out(*cmd, a->out);
   cmd->callback([a] { run(*a); });

@@ -122,14 +122,20 @@ void register_terrain(CLI::App& app) {
       ->check(in(ValueDomain::between(0.0, 0.05)));
   gsn->add_option("--check-walks", g->walks, "walks of the variance check (walk i: terrain walk i of --seed)")
       ->check(in(ValueDomain::count(2, 1e6)))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->needs("--check-sigma");
   gsn->add_option("--check-steps", g->steps, "steps of each walk of the variance check")
       ->check(in(ValueDomain::count(10, 1e7)))
-      ->capture_default_str();
-  add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)->check(in(ValueDomain::count(2, 1e6)));
-  add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)->check(in(ValueDomain::count(10, 1e7)));
+      ->capture_default_str()
+      ->needs("--check-sigma");
+  add_stale_alias(*gsn, "--walks", "--check-walks", g->walks)
+      ->check(in(ValueDomain::count(2, 1e6)))
+      ->needs("--check-sigma");
+  add_stale_alias(*gsn, "--steps", "--check-steps", g->steps)
+      ->check(in(ValueDomain::count(10, 1e7)))
+      ->needs("--check-sigma");
   add_jobs(*gsn, g->threads);
-  add_seed(*gsn, g->seed);
+  add_seed(*gsn, g->seed)->needs("--check-sigma");  // only the variance check walks on terrain
   add_json(*gsn, g->json);
   add_out(*gsn, g->out, Output::Result);
   gsn->callback([g] { run_gsn(*g); });

@@ -324,9 +324,14 @@ INSTANTIATE_TEST_SUITE_P(
                   "kneewalk: --shard 3/2: the shard index I must lie in 0..1 (0-based)\n"},
         std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
                   "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
-        std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
-        std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
-        std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed -1 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed 1e23 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed 12x -o {out}", "--seed"},
+        // A flag that does nothing without its partner is refused, naming both.
+        std::pair{"simulate --steps 1 --seed 3 -o {out}", "--seed requires --terrain-sigma"},
+        std::pair{"gsn --check-walks 5", "--check-walks requires --check-sigma"},
+        std::pair{"gsn --check-steps 100", "--check-steps requires --check-sigma"},
+        std::pair{"gsn --seed 3", "--seed requires --check-sigma"},
         std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
         std::pair{"fixed-point -o ''", "--out: an empty name"}));
 
@@ -342,12 +347,14 @@ TEST(BadFlag, AnEmptyCsvNameIsRefused) {
 // expect_error's rule on long numbers does not apply).
 TEST(BadFlag, ASeedPastTwoToThe64IsRefused) {
   TempDir dir;
-  const CommandRun r = kw("simulate --steps 1 --seed 18446744073709551616 -o " + dir.file("out.csv"));
+  const CommandRun r =
+      kw("simulate --steps 1 --terrain-sigma 0.001 --seed 18446744073709551616 -o " + dir.file("out.csv"));
   EXPECT_EQ(r.code, kUsage) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
   EXPECT_TRUE(dir.entries().empty());
-  EXPECT_EQ(kw("simulate --steps 1 --seed 18446744073709551615 -o " + dir.file("out.csv")).code, 0);
+  EXPECT_EQ(kw("simulate --steps 1 --terrain-sigma 0.001 --seed 18446744073709551615 -o " + dir.file("out.csv")).code,
+            0);
 }
 
 // KNEEWALK_THREADS is read in one place, before any work: a whole number from 1 to 1024.
