@@ -139,11 +139,14 @@ void run(const VideoArgs& a, const CLI::App& cmd) {
   }
   const io::Dataset table = animation::to_dataset(result);
   const nlohmann::json sidecar = animation::sidecar(result);
-  if (!a.data.empty()) io::write_dataset(a.data, table, sidecar);
+  // The dataset, the poster and the MP4 are one set: a failed render leaves none of them.
+  io::FileSet outputs;
+  if (!a.data.empty()) io::add_dataset(outputs, a.data, table, sidecar);
 
   video::VideoOptions opt;
   opt.out = a.out;
   opt.poster = a.poster;
+  opt.companions = &outputs;
   opt.width = size.width;
   opt.height = size.height;
   opt.view = a.view == "3d" ? video::VideoOptions::ThreeD : video::VideoOptions::TwoD;

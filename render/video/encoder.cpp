@@ -238,6 +238,12 @@ void VideoEncoder::push_frame(const std::uint8_t* pixels, std::ptrdiff_t stride)
 }
 
 void VideoEncoder::finish() {
+  io::FileSet set;
+  finish(set);
+  set.commit();
+}
+
+void VideoEncoder::finish(io::FileSet& set) {
   Impl& m = *impl_;
   m.require_open("finish");
   try {
@@ -246,7 +252,8 @@ void VideoEncoder::finish() {
     m.drain();
     m.ok(av_write_trailer(m.fmt), "writing the MP4 index");
     m.ok(avio_closep(&m.fmt->pb), "closing the output");
-    m.file->commit();
+    set.add(std::move(*m.file));
+    m.file.reset();
     m.state = Impl::State::Finished;
     m.release();
   } catch (...) {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "io/atomic_file.hpp"
 #include "yuv.hpp"
 
 namespace kneewalk::video {
@@ -46,6 +47,9 @@ class VideoEncoder {
   void push_frame(const std::uint8_t* pixels, std::ptrdiff_t stride);
   // Flushes the encoder, writes the index (moov at the front), renames onto the final path.
   void finish();
+  // The same, but the finished file joins `set` (last so far) instead of being renamed: it
+  // appears with its companions when the caller commits the set.
+  void finish(io::FileSet& set);
 
   int frames() const;                    // frames pushed so far
   const std::string& path() const;       // final path

@@ -151,8 +151,11 @@ void render_walk_video(const std::vector<AnimationSample>& samples, const VideoO
     poster_png = png_of_rgba(first.data(), opt.width, opt.height);
   }
   const auto finish = [&] {
-    encoder.finish();
-    if (!opt.poster.empty()) io::write_file_atomic(opt.poster, poster_png);
+    io::FileSet alone;
+    io::FileSet& set = opt.companions ? *opt.companions : alone;
+    if (!opt.poster.empty()) set.add(opt.poster, poster_png);
+    encoder.finish(set);
+    set.commit();
   };
 
   if (!opt.overlap) {

@@ -35,6 +35,10 @@ struct VideoOptions {
   // Also the first frame as a PNG at this path (the report's poster frame), written once the
   // video is complete; empty: none.
   std::string poster;
+  // Files the caller wrote to go with the video (the animation dataset it is drawn from): the
+  // poster and the MP4 join this set, renamed last, and the set is committed once the video is
+  // complete, so that all appear or none. Null: the video and its poster alone.
+  io::FileSet* companions = nullptr;
 };
 
 // samples[k] must be at time samples[0].pose.t + k / fps (within a quarter frame): the caller

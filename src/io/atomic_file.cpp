@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -100,6 +101,17 @@ class DirLock {
  private:
   int fd_;
 };
+
+// After the renames: a rename is durable only once its directory is synced, so a crash cannot
+// bring back the old set, or half of the new one, after the command said it was written.
+void sync_directory(const std::string& dir, const std::string& target) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) fail_write(target, "directory " + dir + ": " + errno_text());
+  const bool ok = ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: a file system without sync
+  const std::string why = ok ? "" : errno_text();
+  ::close(fd);
+  if (!ok) fail_write(target, "syncing directory " + dir + ": " + why);
+}
 
 const char* kind_of(mode_t mode) {
   if (S_ISLNK(mode)) return "a symbolic link";
@@ -249,6 +261,7 @@ void TempFile::commit() {
   if (tmp_.empty()) return rename_over_target();
   const DirLock lock(dir_of(target_));
   rename_over_target();
+  sync_directory(dir_of(target_), target_);
 }
 
 void FileSet::add(const std::string& target, std::string_view bytes) {
@@ -267,6 +280,14 @@ void FileSet::commit() {
   if (files_.empty()) return;
   const DirLock lock(dir_of(files_.back().target()));
   for (TempFile& f : files_) f.rename_over_target();
+  std::vector<std::string> synced;  // each directory once (a set may span several)
+  for (const TempFile& f : files_) {
+    if (f.path().empty()) continue;  // standard output: no directory entry
+    const std::string dir = dir_of(f.target());
+    if (std::find(synced.begin(), synced.end(), dir) != synced.end()) continue;
+    sync_directory(dir, f.target());
+    synced.push_back(dir);
+  }
   files_.clear();
 }
 

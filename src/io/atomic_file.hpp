@@ -5,8 +5,9 @@
 // absent path is ever replaced: a symlink, device, FIFO or directory is refused before any
 // work. Temporaries are removed by their owner's destructor and, on SIGINT/SIGTERM/SIGHUP,
 // by a signal handler. Files that belong together (a dataset and its sidecar, a figure's
-// PNG/PDF/SVG) are committed as one FileSet; the last one added is renamed last, so a
-// Makefile target that names it is never newer than its companions.
+// PNG/PDF/SVG, a video's MP4 with its dataset and poster) are committed as one FileSet; the
+// last one added is renamed last, so a Makefile target that names it is never newer than its
+// companions. After the renames the directory is synced, so that they survive a crash.
 // Every failure is a std::runtime_error "cannot write PATH: <reason>" (errno text).
 #include <filesystem>
 #include <fstream>

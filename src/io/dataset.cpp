@@ -105,6 +105,13 @@ std::optional<std::vector<std::string>> split_csv(const std::string& line) {
 }  // namespace
 
 void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta) {
+  // One set, the CSV (the Makefile's target) renamed last: never a new CSV beside an old sidecar.
+  FileSet set;
+  add_dataset(set, path, data, std::move(meta));
+  set.commit();
+}
+
+void add_dataset(FileSet& set, const std::string& path, const Dataset& data, nlohmann::json meta) {
   std::ostringstream csv;
   for (std::size_t i = 0; i < data.columns().size(); ++i) csv << (i ? "," : "") << csv_cell(data.columns()[i]);
   csv << '\n';
@@ -115,11 +122,8 @@ void write_dataset(const std::string& path, const Dataset& data, nlohmann::json 
   if (is_stdout(path)) return write_stdout(csv.str());  // the CSV alone (io/stdout.hpp)
   meta["provenance"] = provenance();
   meta["data"] = path.substr(path.find_last_of('/') + 1);
-  // One set, the CSV (the Makefile's target) renamed last: never a new CSV beside an old sidecar.
-  FileSet set;
   set.add(path + ".json", meta.dump(2) + "\n");
   set.add(path, csv.str());
-  set.commit();
 }
 
 DatasetWriter::DatasetWriter(const std::string& path, const std::vector<std::string>& columns)

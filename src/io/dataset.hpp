@@ -36,6 +36,9 @@ std::string number(double v);  // shortest round-trip text: "%.17g", with -0 wri
 
 // Writes path (CSV) and path + ".json" (meta plus "provenance"), each atomically.
 void write_dataset(const std::string& path, const Dataset& data, nlohmann::json meta);
+// The same two files, written to temporaries of `set` and renamed with the rest of it (the CSV
+// after the sidecar); standard output gets the CSV alone, at once.
+void add_dataset(FileSet& set, const std::string& path, const Dataset& data, nlohmann::json meta);
 
 // A numeric dataset too large to hold as text (a long trajectory): rows stream into the CSV's
 // temporary as they come; commit() writes the sidecar and renames both as write_dataset does.

@@ -643,6 +643,21 @@ TEST_F(FullDisk, AnOldDatasetPairSurvivesAFailedRewrite) {
   for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".tmp"), std::string::npos) << e;
 }
 
+// A video's outputs (the MP4, the --keep-data dataset and sidecar, the --poster) are one set:
+// room for the dataset and the poster but not the MP4 leaves none of them.
+TEST_F(FullDisk, AVideoSetIsWholeOrAbsent) {
+  fill_leaving(64 * 1024);  // the dataset (32 kB) and the poster (20 kB) fit, the MP4 (160 kB) not
+  const std::string args = "video --seconds 2 --fps 30 --size 640x360 -q --out " + dir.file("v.mp4") + " --keep-data " +
+                           dir.file("v.csv") + " --poster " + dir.file("v.png");
+  expect_error(kw(args), kFailure, "No space left on device");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"filler"}));
+  std::filesystem::remove(dir.file("filler"));
+  ASSERT_EQ(kw(args).code, 0);
+  std::vector<std::string> made = dir.entries();
+  std::sort(made.begin(), made.end());
+  EXPECT_EQ(made, (std::vector<std::string>{"v.csv", "v.csv.json", "v.mp4", "v.png"}));
+}
+
 }  // namespace
 
 namespace {
