@@ -253,7 +253,6 @@ nlohmann::json sidecar(const Result& r) {
     front.push_back(e);
   }
   j["pareto"] = front;
-  j["seconds"] = r.seconds;
   return j;
 }
 
@@ -304,8 +303,7 @@ nlohmann::json sidecar(const Comparison& c) {
             table_row("best eq. (4)", c.eq4_optimum, mu0), table_row("best Bézier (spline)", c.bezier_optimum, mu0)}},
           {"improvement_percent", {{"eq4", 100.0 * (mu0 - mu_e) / mu0}, {"spline", 100.0 * (mu0 - mu_b) / mu0}}},
           {"limits_hold", chosen(c.eq4).verification.holds && chosen(c.bezier).verification.holds},
-          {"spline_at_or_below_eq4", mu_b <= mu_e},
-          {"seconds", c.eq4.seconds + c.bezier.seconds}};
+          {"spline_at_or_below_eq4", mu_b <= mu_e}};
 }
 
 io::Dataset to_profile_dataset(const Comparison& c) {

@@ -108,7 +108,7 @@ struct Comparison {
 Comparison compare(const ComparisonConfig& c);
 // The model, both studies, the table of the paper's gait and the two optima (μ, its improvement
 // on the paper's, V̄, T, multiplier, clearance, peak torque), the improvements, whether the
-// limits hold and the spline is at or below eq. (4), and the seconds.
+// limits hold and the spline is at or below eq. (4). Wall-clock time is the stage's timing file's.
 nlohmann::json sidecar(const Comparison& c);
 // The flexions f(t) on the profile's samples: t, fig9_optimal (Fig. 9's optimum at the nominal
 // amplitude), nominal (eq. (4) at the model's reference), eq4 and spline (the two optima).

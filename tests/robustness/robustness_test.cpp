@@ -137,6 +137,54 @@ TEST(OutputPath, AMissingDirectorySaysWhy) {
   expect_error(kw("simulate --steps 1 -o /nonexistent-kneewalk/sim.csv"), kFailure, "No such file or directory");
 }
 
+// A path that cannot be written is a failure (1), not a usage error, on every command: "{dir}"
+// stands for an existing directory (named .png, so that --poster's extension passes), "{file}"
+// for an existing regular file where a folder is wanted, "{missing}" for a path in a folder that
+// does not exist, "{tmp}" for the test's folder. The directory and the file stay as they were.
+class UnwritablePath : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(UnwritablePath, IsAFailureNamingItAndLeavesItAlone) {
+  TempDir dir;
+  const auto [args, culprit] = GetParam();
+  std::filesystem::create_directory(dir.file("out.png"));
+  std::ofstream(dir.file("file")) << "kept\n";
+  std::string command = args, named = culprit;
+  for (std::string* text : {&command, &named})
+    for (const auto& [token, path] :
+         {std::pair{std::string("{dir}"), dir.file("out.png")}, std::pair{std::string("{file}"), dir.file("file")},
+          std::pair{std::string("{missing}"), dir.file("no/such")},
+          std::pair{std::string("{tmp}"), dir.path().string()}})
+      for (auto at = text->find(token); at != std::string::npos; at = text->find(token))
+        text->replace(at, token.size(), path);
+  expect_error(kw(command), kFailure, named);
+  EXPECT_TRUE(std::filesystem::is_directory(dir.file("out.png")));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.file("out.png")));
+  EXPECT_EQ(slurp(dir.file("file")), "kept\n");
+  auto left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"file", "out.png"}));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Commands, UnwritablePath,
+    ::testing::Values(
+        std::pair{"simulate --steps 1 -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"simulate --steps 1 -o {missing}/s.csv", "cannot write {missing}/s.csv"},
+        std::pair{"fixed-point -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"sweep --param Am --from 1.1 --to 1.2 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"basin a --res 2 --max-steps 3 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"basin-ball --directions 4 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"mfpt --sigma 0.01 --walks 2 --cap 10 -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"optimize --starts 1 --fix Tset --json -q -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"gsn -o {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {dir}", "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {missing}/v.mp4", "cannot write {missing}/v.mp4"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {tmp}/v.mp4 --poster {dir}",
+                  "cannot write {dir}: it is a directory"},
+        std::pair{"video --steps 1 --fps 10 --size 64x36 -q --out {tmp}/v.mp4 --keep-data {dir}",
+                  "cannot write {dir}: it is a directory"},
+        std::pair{"figure-data fig06 -q -o {file}", "{file}"}, std::pair{"report --out {file}", "{file}"}));
+
 // --- 5, 6. spec files --------------------------------------------------------------------
 struct SpecCase {
   const char *id, *from, *to, *names;
@@ -276,9 +324,14 @@ INSTANTIATE_TEST_SUITE_P(
                   "kneewalk: --shard 3/2: the shard index I must lie in 0..1 (0-based)\n"},
         std::pair{"gsn --check-sigma 0.01 --check-walks 1000000 --check-steps 10000000",
                   "--check-walks 1000000 x --check-steps 10000000 = 1e+13 steps"},
-        std::pair{"simulate --steps 1 --seed -1 -o {out}", "--seed"},
-        std::pair{"simulate --steps 1 --seed 1e23 -o {out}", "--seed"},
-        std::pair{"simulate --steps 1 --seed 12x -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed -1 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed 1e23 -o {out}", "--seed"},
+        std::pair{"simulate --steps 1 --terrain-sigma 0.001 --seed 12x -o {out}", "--seed"},
+        // A flag that does nothing without its partner is refused, naming both.
+        std::pair{"simulate --steps 1 --seed 3 -o {out}", "--seed requires --terrain-sigma"},
+        std::pair{"gsn --check-walks 5", "--check-walks requires --check-sigma"},
+        std::pair{"gsn --check-steps 100", "--check-steps requires --check-sigma"},
+        std::pair{"gsn --seed 3", "--seed requires --check-sigma"},
         std::pair{"basin a --res 2 --max-steps 3 -o ''", "--out: an empty name"},
         std::pair{"fixed-point -o ''", "--out: an empty name"}));
 
@@ -294,12 +347,14 @@ TEST(BadFlag, AnEmptyCsvNameIsRefused) {
 // expect_error's rule on long numbers does not apply).
 TEST(BadFlag, ASeedPastTwoToThe64IsRefused) {
   TempDir dir;
-  const CommandRun r = kw("simulate --steps 1 --seed 18446744073709551616 -o " + dir.file("out.csv"));
+  const CommandRun r =
+      kw("simulate --steps 1 --terrain-sigma 0.001 --seed 18446744073709551616 -o " + dir.file("out.csv"));
   EXPECT_EQ(r.code, kUsage) << r.out;
   EXPECT_EQ(lines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("--seed"), std::string::npos) << r.out;
   EXPECT_TRUE(dir.entries().empty());
-  EXPECT_EQ(kw("simulate --steps 1 --seed 18446744073709551615 -o " + dir.file("out.csv")).code, 0);
+  EXPECT_EQ(kw("simulate --steps 1 --terrain-sigma 0.001 --seed 18446744073709551615 -o " + dir.file("out.csv")).code,
+            0);
 }
 
 // KNEEWALK_THREADS is read in one place, before any work: a whole number from 1 to 1024.
@@ -341,6 +396,34 @@ TEST(BoundedWork, AnAbruptFlexionEndsPromptlyWithItsOutcome) {
   const auto t0 = std::chrono::steady_clock::now();
   expect_error(kw("fixed-point --Tset 0.3 --delta 0.29999999"), kFailure, "no gait for these parameters: stepped-back");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 20.0);
+}
+
+// A run that finds no reference within the limits fails, naming the limit its closest optimum
+// misses, after writing its results: which limit bit is worth reading.
+TEST(OptimizeCommand, NoFeasibleReferenceIsAFailureAfterItsResults) {
+  TempDir dir;
+  const std::string json = dir.file("opt.json");
+  const CommandRun r = kw("optimize --starts 1 --fix Am,Tset --max-torque 0.001 --json -q -o " + json);
+  expect_error(r, kFailure, "no feasible reference from 1 start: the closest optimum (");
+  EXPECT_NE(r.out.find("violates the torque limit (constraint "), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["free"], nlohmann::json({false, false, true}));
+  EXPECT_TRUE(j["best"]["SLSQP"].is_null() && j["best"]["COBYLA"].is_null()) << j["best"];
+  auto written = dir.entries();
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(written, (std::vector<std::string>{"opt.json", "opt.timing.json"}));
+}
+
+// --fix takes a comma list as well as the flag repeated, and refuses an unknown name in either.
+TEST(OptimizeCommand, FixTakesACommaListOrRepeatedFlags) {
+  TempDir dir;
+  const std::string list = dir.file("list.json"), repeated = dir.file("repeated.json");
+  ASSERT_EQ(kw("optimize --starts 1 --fix Tset,delta --json -q -o " + list).code, 0);
+  ASSERT_EQ(kw("optimize --starts 1 --fix Tset --fix delta --json -q -o " + repeated).code, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(list))["free"], nlohmann::json({true, false, false}));
+  EXPECT_EQ(nlohmann::json::parse(slurp(list))["runs"], nlohmann::json::parse(slurp(repeated))["runs"]);
+  expect_error(kw("optimize --starts 1 --fix Tset,Tsett --json -q -o " + dir.file("bad.json")), kUsage, "Tsett");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("bad.json")));
 }
 
 TEST(BadFlag, RenderDpi) {
@@ -558,6 +641,21 @@ TEST_F(FullDisk, AnOldDatasetPairSurvivesAFailedRewrite) {
   EXPECT_EQ(slurp(dir.file("fig06.csv")), csv);
   EXPECT_EQ(slurp(dir.file("fig06.csv.json")), side);
   for (const auto& e : dir.entries()) EXPECT_EQ(e.find(".tmp"), std::string::npos) << e;
+}
+
+// A video's outputs (the MP4, the --keep-data dataset and sidecar, the --poster) are one set:
+// room for the dataset and the poster but not the MP4 leaves none of them.
+TEST_F(FullDisk, AVideoSetIsWholeOrAbsent) {
+  fill_leaving(64 * 1024);  // the dataset (32 kB) and the poster (20 kB) fit, the MP4 (160 kB) not
+  const std::string args = "video --seconds 2 --fps 30 --size 640x360 -q --out " + dir.file("v.mp4") + " --keep-data " +
+                           dir.file("v.csv") + " --poster " + dir.file("v.png");
+  expect_error(kw(args), kFailure, "No space left on device");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"filler"}));
+  std::filesystem::remove(dir.file("filler"));
+  ASSERT_EQ(kw(args).code, 0);
+  std::vector<std::string> made = dir.entries();
+  std::sort(made.begin(), made.end());
+  EXPECT_EQ(made, (std::vector<std::string>{"v.csv", "v.csv.json", "v.mp4", "v.png"}));
 }
 
 }  // namespace
